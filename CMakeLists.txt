@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.16)
+project(SubdivisionFFD VERSION 0.1.0 LANGUAGES C CXX)
+
+# SubdivisionFFD: free-form deformation through the subdivision surface of a
+# control mesh (Feng et al. 2005). One VTK module serves ParaView, pvpython,
+# plain VTK Python and pyvista; the ParaView plugin lists that module.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+# Only the components we use: without COMPONENTS, ParaView's package asks for every third-party
+# development package its VTK was built with (HDF5, NetCDF, ...), which Debian does not install.
+find_package(ParaView REQUIRED COMPONENTS RemotingServerManager RemotingApplication)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath vtksys
+  FiltersCore FiltersGeneral FiltersModeling FiltersSources IOXML IOLegacy
+  RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering
+  Python WrappingPythonCore)
+find_package(OpenSubdiv REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(CGAL REQUIRED)
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# CTest must be included before paraview_plugin_build, or ctest finds no tests.
+include(CTest)
+
+vtk_module_scan(
+  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES  SubdivisionFFD::Filters
+  PROVIDES_MODULES ffd_modules
+  ENABLE_TESTS     OFF)
+vtk_module_build(
+  MODULES        ${ffd_modules}
+  INSTALL_EXPORT SubdivisionFFD
+  INSTALL_HEADERS ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/SubdivisionFFD"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/SubdivisionFFD")
+
+# Python package `subdivffd`: the wrapped classes plus our pyvista helpers.
+vtk_module_python_default_destination(SUBDIVFFD_PYTHON_DESTINATION)
+vtk_module_wrap_python(
+  MODULES             ${ffd_modules}
+  INSTALL_HEADERS     OFF
+  PYTHON_PACKAGE      "subdivffd"
+  MODULE_DESTINATION  "${SUBDIVFFD_PYTHON_DESTINATION}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  TARGET              SubdivisionFFD::FiltersPython
+  BUILD_STATIC        OFF)
+set(SUBDIVFFD_PYTHON_DIR "${CMAKE_BINARY_DIR}/${SUBDIVFFD_PYTHON_DESTINATION}")
+add_subdirectory(Filters/Python)
+
+paraview_plugin_scan(
+  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  ENABLE_BY_DEFAULT ON
+  PROVIDES_PLUGINS  ffd_plugins)
+paraview_plugin_build(
+  RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+  PLUGINS ${ffd_plugins})
+set(SUBDIVFFD_PLUGIN_FILE
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/SubdivisionFFD/SubdivisionFFD.so")
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

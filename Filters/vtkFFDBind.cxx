@@ -1,0 +1,193 @@
+#include "vtkFFDBind.h"
+
+#include "vtkFFDBindingArrays.h"
+#include "vtkFFDLocalFrame.h"
+#include "vtkFFDSurfaceLocator.h"
+#include "vtkFFDThreading.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <atomic>
+
+vtkStandardNewMacro(vtkFFDBind);
+
+namespace
+{
+/// Binds a range of object points; records the lowest point id it could not bind.
+struct BindPoints
+{
+  vtkDataArray* Coordinates;
+  const vtkFFDSurfaceLocator* Locator;
+  const double* Normals;
+  vtkIdType* Triangle;
+  double* Barycentric;
+  double* Local;
+  std::atomic<vtkIdType> FirstFailure{ VTK_ID_MAX };
+  std::atomic<vtkIdType> Failures{ 0 };
+
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      double p[3];
+      this->Coordinates->GetTuple(i, p);
+      if (!this->BindPoint(i, p))
+      {
+        ++this->Failures;
+        vtkIdType known = this->FirstFailure.load();
+        while (i < known && !this->FirstFailure.compare_exchange_weak(known, i))
+        {
+        }
+      }
+    }
+  }
+
+  bool BindPoint(vtkIdType i, const double p[3])
+  {
+    vtkFFDSurfaceLocator::Nearest nearest;
+    if (!this->Locator->FindNearest(p, nearest))
+    {
+      return false;
+    }
+    const vtkIdType* corner = this->Locator->GetTriangle(nearest.Triangle);
+    vtkFFDLocalFrame frame;
+    frame.Set(this->Locator->GetPoint(corner[0]), this->Locator->GetPoint(corner[1]),
+      this->Locator->GetPoint(corner[2]), this->Normals + 3 * corner[0],
+      this->Normals + 3 * corner[1], this->Normals + 3 * corner[2], nearest.Weights[0],
+      nearest.Weights[1]);
+    this->Triangle[i] = nearest.Triangle;
+    this->Barycentric[2 * i] = nearest.Weights[0];
+    this->Barycentric[2 * i + 1] = nearest.Weights[1];
+    return frame.ToLocal(p, this->Local + 3 * i);
+  }
+};
+
+template <typename ArrayType>
+vtkNew<ArrayType> MakeArray(const char* name, int components, vtkIdType tuples)
+{
+  vtkNew<ArrayType> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+}
+
+vtkFFDBind::vtkFFDBind()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+void vtkFFDBind::SetSurfaceConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkFFDBind::SetSurfaceData(vtkPolyData* surface)
+{
+  this->SetInputData(1, surface);
+}
+
+int vtkFFDBind::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+bool vtkFFDBind::CheckObjectPoints(vtkPointSet* object)
+{
+  vtkDataArray* coordinates = object->GetPoints()->GetData();
+  vtkIdType bad = 0, first = -1;
+  for (vtkIdType i = 0; i < coordinates->GetNumberOfTuples(); ++i)
+  {
+    double p[3];
+    coordinates->GetTuple(i, p);
+    if (!vtkMath::IsFinite(p[0]) || !vtkMath::IsFinite(p[1]) || !vtkMath::IsFinite(p[2]))
+    {
+      first = bad++ == 0 ? i : first;
+    }
+  }
+  if (bad > 0)
+  {
+    vtkErrorMacro(<< bad << " object points have NaN or infinite coordinates (the first is point "
+                  << first << "); nothing was bound");
+    return false;
+  }
+  return true;
+}
+
+int vtkFFDBind::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* object = vtkPointSet::GetData(inputVector[0]);
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1]);
+  vtkPointSet* output = vtkPointSet::GetData(outputVector);
+  output->Initialize();
+
+  const std::string surfaceProblem = vtkFFDBindingArrays::CheckSurface(surface);
+  if (!surfaceProblem.empty())
+  {
+    vtkErrorMacro(<< surfaceProblem);
+    return 0;
+  }
+  const vtkIdType numberOfPoints = object->GetNumberOfPoints();
+  if (numberOfPoints > 0 && !this->CheckObjectPoints(object))
+  {
+    return 0;
+  }
+
+  auto triangle = MakeArray<vtkIdTypeArray>(vtkFFDBindingArrays::TriangleName, 1, numberOfPoints);
+  auto barycentric =
+    MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::BarycentricName, 2, numberOfPoints);
+  auto local = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::LocalName, 3, numberOfPoints);
+  if (numberOfPoints > 0)
+  {
+    vtkFFDSurfaceLocator locator;
+    if (!locator.Build(surface))
+    {
+      vtkErrorMacro(<< locator.Error());
+      return 0;
+    }
+    vtkNew<vtkDoubleArray> normals;
+    normals->DeepCopy(surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
+
+    vtkFFDThreading::UseThreadsUnlessChosen();
+    BindPoints bind{ object->GetPoints()->GetData(), &locator, normals->GetPointer(0),
+      triangle->GetPointer(0), barycentric->GetPointer(0), local->GetPointer(0) };
+    vtkFFDThreading::ForInBlocks(this, numberOfPoints, bind);
+    if (bind.Failures > 0)
+    {
+      vtkErrorMacro(<< bind.Failures << " object points could not be bound (the first is point "
+                    << bind.FirstFailure << "): no nearest surface point was found, or the "
+                    << "surface normal there lies in its triangle's plane");
+      return 0;
+    }
+  }
+
+  output->ShallowCopy(object);
+  output->GetPointData()->AddArray(triangle);
+  output->GetPointData()->AddArray(barycentric);
+  output->GetPointData()->AddArray(local);
+  vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
+  ++this->NumberOfBindings;
+  return 1;
+}
+
+void vtkFFDBind::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfBindings: " << this->NumberOfBindings << "\n";
+}

@@ -1,0 +1,79 @@
+/**
+ * @class   vtkFFDBind
+ * @brief   Attach any point set to a subdivision control surface (the paper's eqs. 1-4).
+ *
+ * vtkFFDBind takes an object on port 0 (any vtkPointSet: a surface mesh, a point cloud, an
+ * unstructured grid) and the output of vtkFFDControlSurface on port 1 (SetSurfaceConnection).
+ * For every object point p it finds the nearest point q on the triangulated surface (Embree
+ * closest-point queries, finished in double precision), with barycentric weights (uq, vq,
+ * 1 - uq - vq) of the triangle's vertices v1, v2, v3. It interpolates the vertex normals to nq,
+ * builds the frame U = v2 - v1, V = v3 - v1, W = nq / |nq| and solves p = q + uU + vV + wW.
+ *
+ * The output is the object itself, unchanged (cells, points and arrays pass through), plus the
+ * point arrays that freeze it in the deformation space:
+ * - `FFDTriangle` (vtkIdType): the surface triangle holding q;
+ * - `FFDBarycentric` (2 components): (uq, vq), the weights of v1 and v2;
+ * - `FFDLocal` (3 components): (u, v, w);
+ * and the surface's `FFDSignature` in field data. These are plain named arrays, so a binding
+ * survives a saved file, ParaView's client/server split and pyvista. Binding costs 48 bytes per
+ * point whatever the size of the control mesh.
+ *
+ * Ties between equally near triangles go to the lowest triangle id, so the binding does not
+ * depend on Embree's traversal order or the number of threads. The query radius is seeded with
+ * the distance to the nearest surface vertex, so points far from the surface stay cheap. The
+ * loop over points runs through vtkSMPTools (the STDThread backend is selected when the user
+ * has chosen none) and reports progress.
+ *
+ * Errors, each with an empty output: a surface without triangles, `Normals` or `FFDSignature`;
+ * object points with NaN or infinite coordinates (the first is named); a point whose frame is
+ * degenerate. An empty object gives an empty output and no error.
+ *
+ * @sa vtkFFDControlSurface vtkFFDDeform
+ */
+
+#ifndef vtkFFDBind_h
+#define vtkFFDBind_h
+
+#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "vtkPointSetAlgorithm.h"
+
+class vtkPolyData;
+
+class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDBind : public vtkPointSetAlgorithm
+{
+public:
+  static vtkFFDBind* New();
+  vtkTypeMacro(vtkFFDBind, vtkPointSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The control surface (output of vtkFFDControlSurface) on port 1.
+   */
+  void SetSurfaceConnection(vtkAlgorithmOutput* output);
+  void SetSurfaceData(vtkPolyData* surface);
+  ///@}
+
+  /**
+   * How many times this filter has bound an object. Tests use it to show that moving the
+   * control mesh re-runs no binding.
+   */
+  vtkGetMacro(NumberOfBindings, vtkIdType);
+
+protected:
+  vtkFFDBind();
+  ~vtkFFDBind() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkIdType NumberOfBindings = 0;
+
+private:
+  vtkFFDBind(const vtkFFDBind&) = delete;
+  void operator=(const vtkFFDBind&) = delete;
+
+  bool CheckObjectPoints(vtkPointSet* object);
+};
+
+#endif

@@ -1,0 +1,61 @@
+/**
+ * @class   vtkFFDBindingArrays
+ * @brief   Names and checks of the data that travels between the filters (private helper).
+ *
+ * Everything vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform pass to each other is a plain
+ * named array, so a chain survives a saved file and ParaView's client/server split: the surface
+ * carries point `Normals` and field `FFDSignature`; a bound object carries point `FFDTriangle`,
+ * `FFDBarycentric`, `FFDLocal` and the same `FFDSignature`. The checks here return an empty
+ * string when all is well, otherwise the message for vtkErrorMacro.
+ */
+
+#ifndef vtkFFDBindingArrays_h
+#define vtkFFDBindingArrays_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkDataArray;
+class vtkDataObject;
+class vtkDoubleArray;
+class vtkIdTypeArray;
+class vtkPointSet;
+class vtkPolyData;
+
+namespace vtkFFDBindingArrays
+{
+extern const char* const SignatureName;
+extern const char* const NormalsName;
+extern const char* const TriangleName;
+extern const char* const BarycentricName;
+extern const char* const LocalName;
+
+/** The signature string stored in `data`'s field data, or "" when there is none. */
+std::string GetSignature(vtkDataObject* data);
+void SetSignature(vtkDataObject* data, const std::string& signature);
+
+/**
+ * Check that `surface` can anchor a binding: triangles only, at least one, a 3-component
+ * `Normals` point array covering every point, and a signature.
+ */
+std::string CheckSurface(vtkPolyData* surface);
+
+/** The binding arrays of a bound object, as the types the deformation loop reads. */
+struct Arrays
+{
+  vtkSmartPointer<vtkIdTypeArray> Triangle;
+  vtkSmartPointer<vtkDoubleArray> Barycentric;
+  vtkSmartPointer<vtkDoubleArray> Local;
+};
+
+/**
+ * Find and check the binding arrays of `object` (names, components, one tuple per point),
+ * converting other numeric types. On failure returns the message and leaves `arrays` partial.
+ */
+std::string GetArrays(vtkPointSet* object, Arrays& arrays);
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkFFDBindingArrays.h

@@ -1,0 +1,214 @@
+#include "vtkFFDControlSurface.h"
+
+#include "vtkFFDBindingArrays.h"
+#include "vtkFFDControlMeshTopology.h"
+#include "vtkFFDSubdivisionStencils.h"
+#include "vtkFFDThreading.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <vtksys/SystemInformation.hxx>
+
+#include <iomanip>
+#include <sstream>
+
+vtkStandardNewMacro(vtkFFDControlSurface);
+
+namespace
+{
+/// A cell array sharing nothing with `offsets`/`ids` but their values.
+vtkSmartPointer<vtkCellArray> MakeCells(
+  const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& ids)
+{
+  vtkNew<vtkIdTypeArray> offsetArray, idArray;
+  offsetArray->SetNumberOfValues(static_cast<vtkIdType>(offsets.size()));
+  std::copy(offsets.begin(), offsets.end(), offsetArray->GetPointer(0));
+  idArray->SetNumberOfValues(static_cast<vtkIdType>(ids.size()));
+  std::copy(ids.begin(), ids.end(), idArray->GetPointer(0));
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsetArray, idArray);
+  return cells;
+}
+
+vtkSmartPointer<vtkCellArray> MakeTriangles(const std::vector<vtkIdType>& corners)
+{
+  std::vector<vtkIdType> offsets(corners.size() / 3 + 1);
+  for (std::size_t t = 0; t < offsets.size(); ++t)
+  {
+    offsets[t] = static_cast<vtkIdType>(3 * t);
+  }
+  return MakeCells(offsets, corners);
+}
+
+double AvailableMemoryBytes()
+{
+  vtksys::SystemInformation system;
+  return static_cast<double>(system.GetHostMemoryAvailable()) * 1024.0 * 1024.0 * 0.8;
+}
+}
+
+/// What is built once per control connectivity, scheme and level.
+struct vtkFFDControlSurface::vtkInternals
+{
+  vtkFFDControlMeshTopology Topology;
+  vtkFFDSubdivisionStencils Stencils;
+  vtkSmartPointer<vtkCellArray> Triangles;
+  vtkSmartPointer<vtkCellArray> Polygons;
+  std::string Signature; // what the cache was built for (the output's FFDSignature); empty: none
+};
+
+vtkFFDControlSurface::vtkFFDControlSurface()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkFFDControlSurface::~vtkFFDControlSurface() = default;
+
+const char* vtkFFDControlSurface::GetSchemeName(int scheme)
+{
+  switch (scheme)
+  {
+    case LOOP:
+      return "Loop";
+    case CATMULL_CLARK:
+      return "CatmullClark";
+    case DOO_SABIN:
+      return "DooSabin";
+    case MODIFIED_BUTTERFLY:
+      return "ModifiedButterfly";
+    default:
+      return "Unknown";
+  }
+}
+
+bool vtkFFDControlSurface::CheckSettings()
+{
+  if (this->Scheme == DOO_SABIN || this->Scheme == MODIFIED_BUTTERFLY)
+  {
+    vtkErrorMacro("the " << GetSchemeName(this->Scheme)
+                         << " scheme is not implemented yet; use Loop or CatmullClark");
+    return false;
+  }
+  if (this->Limit)
+  {
+    vtkErrorMacro("Limit (exact limit positions and normals) is not implemented yet; turn "
+                  "it off");
+    return false;
+  }
+  return true;
+}
+
+bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
+{
+  vtkInternals& internals = *this->Internals;
+  if (!internals.Topology.Build(control))
+  {
+    vtkErrorMacro(<< internals.Topology.Error());
+    return false;
+  }
+  const vtkIdType lines = control->GetNumberOfLines() + control->GetNumberOfVerts() +
+    control->GetNumberOfStrips();
+  if (lines > 0)
+  {
+    vtkWarningMacro("ignoring " << lines
+                                << " vertices, lines and strips of the control mesh; only "
+                                   "polygons control the surface");
+  }
+  if (internals.Topology.GetNumberOfFlippedFaces() > 0)
+  {
+    vtkWarningMacro("flipped " << internals.Topology.GetNumberOfFlippedFaces()
+                               << " control faces to make the orientation consistent");
+  }
+
+  std::ostringstream signature;
+  signature << GetSchemeName(this->Scheme) << " level " << this->Level << " limit "
+      << (this->Limit ? "on" : "off") << ", " << internals.Topology.GetNumberOfPoints()
+      << " control points, connectivity " << std::hex << std::setw(16) << std::setfill('0')
+      << internals.Topology.GetConnectivityHash();
+  if (signature.str() == internals.Signature)
+  {
+    return true;
+  }
+  internals.Signature.clear();
+
+  const auto scheme = this->Scheme == LOOP ? vtkFFDSubdivisionStencils::Scheme::Loop
+                                           : vtkFFDSubdivisionStencils::Scheme::CatmullClark;
+  if (!internals.Stencils.Build(internals.Topology, scheme, this->Level, AvailableMemoryBytes()))
+  {
+    vtkErrorMacro(<< internals.Stencils.Error());
+    return false;
+  }
+  internals.Triangles = MakeTriangles(internals.Stencils.GetTriangles());
+  internals.Polygons =
+    MakeCells(internals.Stencils.GetPolygonOffsets(), internals.Stencils.GetPolygonPoints());
+  internals.Signature = signature.str();
+  ++this->NumberOfTopologyBuilds;
+  return true;
+}
+
+void vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
+{
+  vtkInternals& internals = *this->Internals;
+  const vtkIdType numberOfControlPoints = control->GetNumberOfPoints();
+  std::vector<double> controlPoints(3 * numberOfControlPoints);
+  vtkDataArray* coordinates = control->GetPoints()->GetData();
+  for (vtkIdType i = 0; i < numberOfControlPoints; ++i)
+  {
+    coordinates->GetTuple(i, &controlPoints[3 * i]);
+  }
+
+  const vtkIdType numberOfVertices = internals.Stencils.GetNumberOfVertices();
+  vtkNew<vtkDoubleArray> surfacePoints, normals;
+  surfacePoints->SetNumberOfComponents(3);
+  surfacePoints->SetNumberOfTuples(numberOfVertices);
+  normals->SetName(vtkFFDBindingArrays::NormalsName);
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(numberOfVertices);
+  internals.Stencils.Evaluate(
+    controlPoints.data(), surfacePoints->GetPointer(0), normals->GetPointer(0));
+
+  vtkNew<vtkPoints> points;
+  points->SetData(surfacePoints);
+  output->SetPoints(points);
+  output->SetPolys(this->OutputTriangles ? internals.Triangles : internals.Polygons);
+  output->GetPointData()->SetNormals(normals);
+  vtkFFDBindingArrays::SetSignature(output, internals.Signature);
+}
+
+int vtkFFDControlSurface::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* control = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  if (!control || !this->CheckSettings())
+  {
+    return 0;
+  }
+  vtkFFDThreading::UseThreadsUnlessChosen();
+  if (!this->UpdateTopology(control))
+  {
+    return 0;
+  }
+  this->FillOutput(control, output);
+  return 1;
+}
+
+void vtkFFDControlSurface::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Scheme: " << GetSchemeName(this->Scheme) << "\n";
+  os << indent << "Level: " << this->Level << "\n";
+  os << indent << "Limit: " << (this->Limit ? "On" : "Off") << "\n";
+  os << indent << "OutputTriangles: " << (this->OutputTriangles ? "On" : "Off") << "\n";
+  os << indent << "NumberOfTopologyBuilds: " << this->NumberOfTopologyBuilds << "\n";
+}

@@ -1,0 +1,145 @@
+/**
+ * @class   vtkFFDControlSurface
+ * @brief   Subdivision surface of a control mesh: the deformation space of SubdivisionFFD.
+ *
+ * vtkFFDControlSurface refines a polygonal control mesh (triangles, quads, n-gons, any genus,
+ * boundaries allowed) with a subdivision scheme to a given level and outputs the triangulated
+ * surface with unit, area-averaged vertex normals named `Normals`. It is the first step of the
+ * free-form deformation of Feng et al. (The Visual Computer, 2005): vtkFFDBind attaches an object
+ * to this surface, vtkFFDDeform moves the object with the surface of a moved control mesh.
+ *
+ * Subdivision is linear in the control points, so the refined points are a fixed sparse matrix
+ * (a stencil table, built with OpenSubdiv) times the control points. The table and the output
+ * connectivity are built once per control connectivity; a re-execution after only the control
+ * point positions changed costs one sparse product and the normals.
+ *
+ * Loop subdivision is given triangles: other polygons are first split into a fan from their
+ * first vertex. Catmull-Clark takes any polygons. Every split into triangles is made by
+ * connectivity alone (fans from the first vertex), never by geometry, so a moved control mesh
+ * triangulates exactly like the one an object was bound to. Boundaries follow OpenSubdiv's
+ * "edge and corner" rule: boundary edges become smooth boundary curves and boundary vertices of
+ * valence two stay sharp corners.
+ *
+ * The control mesh is checked before anything is refined: it needs at least one polygon, point
+ * ids in range, no face with fewer than three distinct points, finite coordinates, no edge in
+ * more than two faces, no vertex where separate fans of faces meet (bow tie), and an orientation
+ * that can be made consistent (faces are flipped to agree with the first face of their piece,
+ * with a warning). Lines and vertices in the control mesh are ignored with a warning. Any other
+ * fault is an error that names the offending face, edge or point and leaves the output empty.
+ * A level whose output would not fit in memory is refused before anything is allocated.
+ *
+ * The output's field data carries `FFDSignature`, a string naming the scheme, level, limit
+ * setting, control point count and a hash of the control connectivity. vtkFFDBind copies it to
+ * the bound object and vtkFFDDeform refuses a surface whose signature differs.
+ *
+ * Doo-Sabin, Modified Butterfly and the exact limit surface (`Limit`) are part of the interface
+ * but not implemented yet: selecting them is reported as an error.
+ *
+ * @sa vtkFFDBind vtkFFDDeform vtkLoopSubdivisionFilter
+ */
+
+#ifndef vtkFFDControlSurface_h
+#define vtkFFDControlSurface_h
+
+#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDControlSurface : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFFDControlSurface* New();
+  vtkTypeMacro(vtkFFDControlSurface, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Subdivision schemes.
+   */
+  enum SchemeType
+  {
+    LOOP = 0,
+    CATMULL_CLARK = 1,
+    DOO_SABIN = 2,
+    MODIFIED_BUTTERFLY = 3
+  };
+
+  ///@{
+  /**
+   * The subdivision scheme. Default is LOOP.
+   */
+  vtkSetClampMacro(Scheme, int, LOOP, MODIFIED_BUTTERFLY);
+  vtkGetMacro(Scheme, int);
+  void SetSchemeToLoop() { this->SetScheme(LOOP); }
+  void SetSchemeToCatmullClark() { this->SetScheme(CATMULL_CLARK); }
+  void SetSchemeToDooSabin() { this->SetScheme(DOO_SABIN); }
+  void SetSchemeToModifiedButterfly() { this->SetScheme(MODIFIED_BUTTERFLY); }
+  const char* GetSchemeAsString() { return GetSchemeName(this->Scheme); }
+  ///@}
+
+  /**
+   * The name of a scheme ("Loop", "CatmullClark", "DooSabin", "ModifiedButterfly").
+   */
+  static const char* GetSchemeName(int scheme);
+
+  ///@{
+  /**
+   * Number of subdivision steps, 0 to 10. Level 0 is the (triangulated) control mesh itself.
+   * Default is 3; the paper uses 2 to 4.
+   */
+  vtkSetClampMacro(Level, int, 0, 10);
+  vtkGetMacro(Level, int);
+  ///@}
+
+  ///@{
+  /**
+   * When on, output the exact limit positions and limit normals (Loop, Catmull-Clark).
+   * Default is off. Not implemented yet: turning it on is reported as an error.
+   */
+  vtkSetMacro(Limit, bool);
+  vtkGetMacro(Limit, bool);
+  vtkBooleanMacro(Limit, bool);
+  ///@}
+
+  ///@{
+  /**
+   * When on (default), output triangles, the surface vtkFFDBind and vtkFFDDeform need. When off,
+   * output the level-k polygons of the scheme: the refined control mesh.
+   */
+  vtkSetMacro(OutputTriangles, bool);
+  vtkGetMacro(OutputTriangles, bool);
+  vtkBooleanMacro(OutputTriangles, bool);
+  ///@}
+
+  /**
+   * How many times this filter has built a stencil table (that is, met a new control
+   * connectivity, scheme or level). A re-execution after a change of point positions only
+   * leaves it unchanged.
+   */
+  vtkGetMacro(NumberOfTopologyBuilds, vtkIdType);
+
+protected:
+  vtkFFDControlSurface();
+  ~vtkFFDControlSurface() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Scheme = LOOP;
+  int Level = 3;
+  bool Limit = false;
+  bool OutputTriangles = true;
+  vtkIdType NumberOfTopologyBuilds = 0;
+
+private:
+  vtkFFDControlSurface(const vtkFFDControlSurface&) = delete;
+  void operator=(const vtkFFDControlSurface&) = delete;
+
+  bool CheckSettings();
+  bool UpdateTopology(vtkPolyData* control);
+  void FillOutput(vtkPolyData* control, vtkPolyData* output);
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,177 @@
+#include "vtkFFDDeform.h"
+
+#include "vtkFFDBindingArrays.h"
+#include "vtkFFDLocalFrame.h"
+#include "vtkFFDThreading.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <atomic>
+#include <sstream>
+
+vtkStandardNewMacro(vtkFFDDeform);
+
+namespace
+{
+/// The moved surface as flat double arrays: corners of each triangle, points and normals.
+struct MovedSurface
+{
+  std::vector<vtkIdType> Corners;
+  vtkSmartPointer<vtkDoubleArray> Points;
+  vtkSmartPointer<vtkDoubleArray> Normals;
+
+  explicit MovedSurface(vtkPolyData* surface)
+    : Points(vtkSmartPointer<vtkDoubleArray>::New())
+    , Normals(vtkSmartPointer<vtkDoubleArray>::New())
+  {
+    vtkNew<vtkIdTypeArray> connectivity;
+    surface->GetPolys()->ExportLegacyFormat(connectivity);
+    const vtkIdType triangles = surface->GetPolys()->GetNumberOfCells();
+    this->Corners.resize(3 * triangles);
+    for (vtkIdType t = 0; t < triangles; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Corners[3 * t + k] = connectivity->GetValue(4 * t + 1 + k);
+      }
+    }
+    this->Points->DeepCopy(surface->GetPoints()->GetData());
+    this->Normals->DeepCopy(surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
+  }
+
+  vtkIdType GetNumberOfTriangles() const
+  {
+    return static_cast<vtkIdType>(this->Corners.size() / 3);
+  }
+};
+
+/// Moves a range of points: p' = q' + uU' + vV' + wW' (the paper's eqs. 5-8).
+struct MovePoints
+{
+  const MovedSurface& Surface;
+  const vtkIdType* Triangle;
+  const double* Barycentric;
+  const double* Local;
+  double* Moved;
+  std::atomic<vtkIdType> BadTriangles{ 0 };
+
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    const double* points = this->Surface.Points->GetPointer(0);
+    const double* normals = this->Surface.Normals->GetPointer(0);
+    const vtkIdType triangles = this->Surface.GetNumberOfTriangles();
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const vtkIdType t = this->Triangle[i];
+      if (t < 0 || t >= triangles)
+      {
+        ++this->BadTriangles;
+        continue;
+      }
+      const vtkIdType* corner = &this->Surface.Corners[3 * t];
+      vtkFFDLocalFrame frame;
+      frame.Set(points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2],
+        normals + 3 * corner[0], normals + 3 * corner[1], normals + 3 * corner[2],
+        this->Barycentric[2 * i], this->Barycentric[2 * i + 1]);
+      frame.ToWorld(this->Local + 3 * i, this->Moved + 3 * i);
+    }
+  }
+};
+}
+
+vtkFFDDeform::vtkFFDDeform()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+void vtkFFDDeform::SetSurfaceConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkFFDDeform::SetSurfaceData(vtkPolyData* surface)
+{
+  this->SetInputData(1, surface);
+}
+
+int vtkFFDDeform::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+int vtkFFDDeform::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* object = vtkPointSet::GetData(inputVector[0]);
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1]);
+  vtkPointSet* output = vtkPointSet::GetData(outputVector);
+  output->Initialize();
+
+  const vtkIdType numberOfPoints = object->GetNumberOfPoints();
+  if (numberOfPoints == 0)
+  {
+    output->ShallowCopy(object);
+    return 1;
+  }
+  vtkFFDBindingArrays::Arrays binding;
+  std::string problem = vtkFFDBindingArrays::CheckSurface(surface);
+  if (problem.empty())
+  {
+    problem = vtkFFDBindingArrays::GetArrays(object, binding);
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+  const std::string bound = vtkFFDBindingArrays::GetSignature(object);
+  const std::string moved = vtkFFDBindingArrays::GetSignature(surface);
+  if (bound != moved)
+  {
+    vtkErrorMacro("the surface on port 1 does not match the binding: the object was bound to '"
+      << (bound.empty() ? "(no FFDSignature)" : bound) << "' but the surface is '" << moved
+      << "'; the moved control mesh needs the same connectivity, scheme and level");
+    return 0;
+  }
+
+  MovedSurface movedSurface(surface);
+  vtkNew<vtkDoubleArray> movedPoints;
+  movedPoints->SetNumberOfComponents(3);
+  movedPoints->SetNumberOfTuples(numberOfPoints);
+  vtkFFDThreading::UseThreadsUnlessChosen();
+  MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
+    binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0),
+    movedPoints->GetPointer(0) };
+  vtkFFDThreading::ForInBlocks(this, numberOfPoints, move);
+  if (move.BadTriangles > 0)
+  {
+    vtkErrorMacro(<< move.BadTriangles << " points of '" << vtkFFDBindingArrays::TriangleName
+                  << "' name a triangle outside the surface's "
+                  << movedSurface.GetNumberOfTriangles() << " triangles");
+    return 0;
+  }
+
+  output->ShallowCopy(object);
+  vtkNew<vtkPoints> points;
+  points->SetData(movedPoints);
+  output->SetPoints(points);
+  return 1;
+}
+
+void vtkFFDDeform::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

@@ -1,0 +1,59 @@
+/**
+ * @class   vtkFFDDeform
+ * @brief   Move a bound object with the subdivision surface of a moved control mesh (eqs. 5-8).
+ *
+ * Port 0 is a bound object: the output of vtkFFDBind, or a file saved from it, carrying the
+ * point arrays `FFDTriangle`, `FFDBarycentric`, `FFDLocal` and the field-data `FFDSignature`.
+ * Port 1 (SetSurfaceConnection) is the output of vtkFFDControlSurface for the moved control
+ * mesh: same connectivity, scheme and level as the surface the object was bound to. For every
+ * point, the stored numbers rebuild q', U', V', W' on the moved surface and the point moves to
+ * p' = q' + uU' + vV' + wW'. Every cell and every array of the object passes through; the
+ * output points are double precision.
+ *
+ * The work per point is a handful of multiply-adds on three surface vertices, threaded through
+ * vtkSMPTools. Nothing is searched: the surface is never re-bound.
+ *
+ * Errors, each with an empty output and a message that names the problem: a missing binding
+ * array, one with the wrong number of components or of tuples (both counts are given), a
+ * triangle id outside the surface, and a surface whose `FFDSignature` differs from the one the
+ * object was bound to (both are given). An empty object gives an empty output and no error.
+ *
+ * @sa vtkFFDControlSurface vtkFFDBind
+ */
+
+#ifndef vtkFFDDeform_h
+#define vtkFFDDeform_h
+
+#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "vtkPointSetAlgorithm.h"
+
+class vtkPolyData;
+
+class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDDeform : public vtkPointSetAlgorithm
+{
+public:
+  static vtkFFDDeform* New();
+  vtkTypeMacro(vtkFFDDeform, vtkPointSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The surface of the moved control mesh (output of vtkFFDControlSurface) on port 1.
+   */
+  void SetSurfaceConnection(vtkAlgorithmOutput* output);
+  void SetSurfaceData(vtkPolyData* surface);
+  ///@}
+
+protected:
+  vtkFFDDeform();
+  ~vtkFFDDeform() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkFFDDeform(const vtkFFDDeform&) = delete;
+  void operator=(const vtkFFDDeform&) = delete;
+};
+
+#endif

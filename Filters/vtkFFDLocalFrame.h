@@ -1,0 +1,44 @@
+/**
+ * @class   vtkFFDLocalFrame
+ * @brief   The affine frame (q, U, V, W) at a point of a surface triangle (private helper).
+ *
+ * The paper's eqs. 1-3 and 5-7 in one place, so binding and deformation build the frame by the
+ * same arithmetic and an unmoved control mesh gives back every point to rounding. For triangle
+ * (v1, v2, v3) with vertex normals (n1, n2, n3) and barycentric (uq, vq):
+ * q = uq v1 + vq v2 + (1 - uq - vq) v3, U = v2 - v1, V = v3 - v1, W = nq / |nq| where nq
+ * interpolates the normals the same way. Where nq vanishes (opposite vertex normals), W is the
+ * triangle's own unit normal.
+ */
+
+#ifndef vtkFFDLocalFrame_h
+#define vtkFFDLocalFrame_h
+
+struct vtkFFDLocalFrame
+{
+  double Q[3];
+  double U[3];
+  double V[3];
+  double W[3];
+
+  /** Build the frame from the triangle's corners and vertex normals. */
+  void Set(const double* v1, const double* v2, const double* v3, const double* n1,
+    const double* n2, const double* n3, double uq, double vq);
+
+  /** p = q + uU + vV + wW. */
+  void ToWorld(const double local[3], double p[3]) const
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      p[i] = this->Q[i] + local[0] * this->U[i] + local[1] * this->V[i] + local[2] * this->W[i];
+    }
+  }
+
+  /**
+   * Solve p = q + uU + vV + wW for (u, v, w). Returns false when the frame is degenerate (W
+   * nearly in the triangle's plane, or a triangle without area).
+   */
+  bool ToLocal(const double p[3], double local[3]) const;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkFFDLocalFrame.h

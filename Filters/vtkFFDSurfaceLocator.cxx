@@ -1,0 +1,252 @@
+#include "vtkFFDSurfaceLocator.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkMath.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStaticPointLocator.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+/**
+ * Closest point of triangle (a, b, c) to p, as barycentric weights of a, b, c (Voronoi regions
+ * of the corners, edges and face, in the manner of Ericson's Real-Time Collision Detection).
+ */
+void ClosestOnTriangle(const double p[3], const double a[3], const double b[3], const double c[3],
+  double weights[3])
+{
+  double ab[3], ac[3], ap[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    ab[i] = b[i] - a[i];
+    ac[i] = c[i] - a[i];
+    ap[i] = p[i] - a[i];
+  }
+  const double d1 = vtkMath::Dot(ab, ap), d2 = vtkMath::Dot(ac, ap);
+  auto set = [&](double wa, double wb, double wc) {
+    weights[0] = wa;
+    weights[1] = wb;
+    weights[2] = wc;
+  };
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return set(1.0, 0.0, 0.0);
+  }
+  double bp[3] = { p[0] - b[0], p[1] - b[1], p[2] - b[2] };
+  const double d3 = vtkMath::Dot(ab, bp), d4 = vtkMath::Dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return set(0.0, 1.0, 0.0);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    const double t = d1 / (d1 - d3);
+    return set(1.0 - t, t, 0.0);
+  }
+  double cp[3] = { p[0] - c[0], p[1] - c[1], p[2] - c[2] };
+  const double d5 = vtkMath::Dot(ab, cp), d6 = vtkMath::Dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return set(0.0, 0.0, 1.0);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    const double t = d2 / (d2 - d6);
+    return set(1.0 - t, 0.0, t);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return set(0.0, 1.0 - t, t);
+  }
+  const double denominator = 1.0 / (va + vb + vc);
+  const double v = vb * denominator, w = vc * denominator;
+  set(1.0 - v - w, v, w);
+}
+}
+
+/// The state of one query, passed to Embree's callback.
+struct vtkFFDSurfaceLocator::Query
+{
+  const vtkFFDSurfaceLocator* Locator;
+  double Point[3];
+  Nearest Best;
+};
+
+vtkFFDSurfaceLocator::vtkFFDSurfaceLocator() = default;
+
+vtkFFDSurfaceLocator::~vtkFFDSurfaceLocator()
+{
+  if (this->Scene)
+  {
+    rtcReleaseScene(this->Scene);
+  }
+  if (this->Device)
+  {
+    rtcReleaseDevice(this->Device);
+  }
+}
+
+bool vtkFFDSurfaceLocator::Build(vtkPolyData* surface)
+{
+  const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
+  this->Points.resize(3 * numberOfPoints);
+  vtkDataArray* coordinates = surface->GetPoints()->GetData();
+  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  {
+    coordinates->GetTuple(i, &this->Points[3 * i]);
+  }
+  this->Triangles.clear();
+  this->Triangles.reserve(3 * surface->GetPolys()->GetNumberOfCells());
+  auto iter = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(size, ids);
+    this->Triangles.insert(this->Triangles.end(), ids, ids + 3);
+  }
+  const vtkIdType numberOfTriangles = static_cast<vtkIdType>(this->Triangles.size() / 3);
+
+  double bounds[6];
+  surface->GetPoints()->GetBounds(bounds);
+  double extent = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    this->Center[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
+    extent = std::max(extent, bounds[2 * i + 1] - bounds[2 * i]);
+  }
+  // Float rounding of recentred coordinates is below 2^-23 of the extent; pad well above it.
+  this->RadiusPadding = 1e-5 * extent + std::numeric_limits<double>::min();
+
+  this->Device = rtcNewDevice(nullptr);
+  if (!this->Device)
+  {
+    this->ErrorMessage = "Embree could not create a device";
+    return false;
+  }
+  this->Scene = rtcNewScene(this->Device);
+  RTCGeometry geometry = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree pads the buffers it allocates itself, as its SIMD loads need.
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+    RTC_FORMAT_FLOAT3, 3 * sizeof(float), static_cast<size_t>(numberOfPoints)));
+  auto* indices = static_cast<unsigned int*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX,
+    0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned int), static_cast<size_t>(numberOfTriangles)));
+  if (!vertices || !indices)
+  {
+    rtcReleaseGeometry(geometry);
+    this->ErrorMessage = "Embree could not allocate the surface buffers";
+    return false;
+  }
+  for (vtkIdType i = 0; i < 3 * numberOfPoints; ++i)
+  {
+    vertices[i] = static_cast<float>(this->Points[i] - this->Center[i % 3]);
+  }
+  this->HasArea.resize(numberOfTriangles);
+  for (vtkIdType t = 0; t < numberOfTriangles; ++t)
+  {
+    const vtkIdType* corner = &this->Triangles[3 * t];
+    double e1[3], e2[3], normal[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      indices[3 * t + i] = static_cast<unsigned int>(corner[i]);
+      e1[i] = this->Points[3 * corner[1] + i] - this->Points[3 * corner[0] + i];
+      e2[i] = this->Points[3 * corner[2] + i] - this->Points[3 * corner[0] + i];
+    }
+    vtkMath::Cross(e1, e2, normal);
+    this->HasArea[t] = vtkMath::Norm(normal) > 0.0;
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(this->Scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(this->Scene);
+  if (rtcGetDeviceError(this->Device) != RTC_ERROR_NONE)
+  {
+    this->ErrorMessage = "Embree failed to build the search structure of the surface";
+    return false;
+  }
+
+  this->VertexLocator = vtkSmartPointer<vtkStaticPointLocator>::New();
+  this->VertexLocator->SetDataSet(surface);
+  this->VertexLocator->BuildLocator();
+  return true;
+}
+
+bool vtkFFDSurfaceLocator::VisitTriangle(RTCPointQueryFunctionArguments* args)
+{
+  auto* query = static_cast<Query*>(args->userPtr);
+  const vtkFFDSurfaceLocator* self = query->Locator;
+  const vtkIdType t = static_cast<vtkIdType>(args->primID);
+  if (!self->HasArea[t])
+  {
+    return false;
+  }
+  const vtkIdType* corner = self->GetTriangle(t);
+  double weights[3];
+  ClosestOnTriangle(query->Point, self->GetPoint(corner[0]), self->GetPoint(corner[1]),
+    self->GetPoint(corner[2]), weights);
+  double distance2 = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double q = weights[0] * self->GetPoint(corner[0])[i] +
+      weights[1] * self->GetPoint(corner[1])[i] + weights[2] * self->GetPoint(corner[2])[i];
+    distance2 += (query->Point[i] - q) * (query->Point[i] - q);
+  }
+  Nearest& best = query->Best;
+  if (best.Triangle >= 0 &&
+    (distance2 > best.Distance2 || (distance2 == best.Distance2 && t > best.Triangle)))
+  {
+    return false;
+  }
+  best.Triangle = t;
+  best.Weights[0] = weights[0];
+  best.Weights[1] = weights[1];
+  best.Distance2 = distance2;
+  args->query->radius = self->PaddedRadius(distance2);
+  return true;
+}
+
+float vtkFFDSurfaceLocator::PaddedRadius(double distance2) const
+{
+  // Relative padding for the float rounding of the query point and radius, absolute padding
+  // for that of the scene.
+  return static_cast<float>((std::sqrt(distance2) + this->RadiusPadding) * (1.0 + 1e-5));
+}
+
+bool vtkFFDSurfaceLocator::FindNearest(const double p[3], Nearest& nearest) const
+{
+  // The nearest surface vertex bounds the distance to the surface; if it is a vertex without
+  // triangles the bound may be too tight, and the search runs again unbounded.
+  const vtkIdType vertex = this->VertexLocator->FindClosestPoint(p);
+  const double seed = vertex >= 0 ? vtkMath::Distance2BetweenPoints(p, this->GetPoint(vertex))
+                                  : std::numeric_limits<double>::infinity();
+  return this->Search(p, this->PaddedRadius(seed), nearest) ||
+    this->Search(p, std::numeric_limits<float>::infinity(), nearest);
+}
+
+bool vtkFFDSurfaceLocator::Search(const double p[3], float radius, Nearest& nearest) const
+{
+  Query query{ this, { p[0], p[1], p[2] }, Nearest() };
+  RTCPointQuery embreeQuery;
+  embreeQuery.x = static_cast<float>(p[0] - this->Center[0]);
+  embreeQuery.y = static_cast<float>(p[1] - this->Center[1]);
+  embreeQuery.z = static_cast<float>(p[2] - this->Center[2]);
+  embreeQuery.time = 0.0f;
+  embreeQuery.radius = radius;
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(this->Scene, &embreeQuery, &context, &vtkFFDSurfaceLocator::VisitTriangle, &query);
+  nearest = query.Best;
+  return nearest.Triangle >= 0;
+}

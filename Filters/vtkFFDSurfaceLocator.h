@@ -1,0 +1,69 @@
+/**
+ * @class   vtkFFDSurfaceLocator
+ * @brief   Nearest point on a triangle surface, through Embree, exact in double (private).
+ *
+ * Embree builds its BVH in single precision. To keep large or far-off coordinates accurate the
+ * surface is recentred in double before it goes to float, every candidate triangle's projection
+ * is recomputed in double from the original coordinates, and the query radius Embree prunes with
+ * is padded by the float rounding of the scene, so no triangle that could win is skipped. The
+ * radius is seeded with the distance to the nearest surface vertex (a vtkStaticPointLocator),
+ * which bounds the search for points far from the surface or on its medial axis. Ties go to the
+ * lowest triangle id, so the answer does not depend on traversal order or threads.
+ * FindNearest() is thread-safe after Build().
+ */
+
+#ifndef vtkFFDSurfaceLocator_h
+#define vtkFFDSurfaceLocator_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+class vtkStaticPointLocator;
+
+class vtkFFDSurfaceLocator
+{
+public:
+  vtkFFDSurfaceLocator();
+  ~vtkFFDSurfaceLocator();
+  vtkFFDSurfaceLocator(const vtkFFDSurfaceLocator&) = delete;
+  vtkFFDSurfaceLocator& operator=(const vtkFFDSurfaceLocator&) = delete;
+
+  /** Build the search structure over the triangles of `surface`. False and Error() on failure. */
+  bool Build(vtkPolyData* surface);
+  const std::string& Error() const { return this->ErrorMessage; }
+
+  /** The nearest point to `p`: its triangle and the barycentric weights of its first two corners. */
+  struct Nearest
+  {
+    vtkIdType Triangle = -1;
+    double Weights[2] = { 0.0, 0.0 };
+    double Distance2 = 0.0;
+  };
+  bool FindNearest(const double p[3], Nearest& nearest) const;
+
+  const double* GetPoint(vtkIdType id) const { return &this->Points[3 * id]; }
+  const vtkIdType* GetTriangle(vtkIdType t) const { return &this->Triangles[3 * t]; }
+
+private:
+  struct Query;
+  static bool VisitTriangle(struct RTCPointQueryFunctionArguments* args);
+  bool Search(const double p[3], float radius, Nearest& nearest) const;
+  float PaddedRadius(double distance2) const;
+
+  std::vector<double> Points;
+  std::vector<vtkIdType> Triangles;
+  std::vector<unsigned char> HasArea;
+  double Center[3] = { 0.0, 0.0, 0.0 };
+  double RadiusPadding = 0.0;
+  vtkSmartPointer<vtkStaticPointLocator> VertexLocator;
+  struct RTCDeviceTy* Device = nullptr;
+  struct RTCSceneTy* Scene = nullptr;
+  std::string ErrorMessage;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkFFDSurfaceLocator.h

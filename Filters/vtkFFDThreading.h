@@ -1,0 +1,45 @@
+/**
+ * @class   vtkFFDThreading
+ * @brief   Threads for the heavy loops, and progress between blocks of them (private helper).
+ *
+ * VTK's SMP backend defaults to Sequential in this build. UseThreadsUnlessChosen() selects
+ * STDThread once, unless the user chose a backend (VTK_SMP_BACKEND_IN_USE). ForInBlocks() runs
+ * a vtkSMPTools::For in a few sequential blocks and reports progress after each, so ParaView
+ * shows a progress bar and the work can be followed.
+ */
+
+#ifndef vtkFFDThreading_h
+#define vtkFFDThreading_h
+
+#include "vtkSMPTools.h"
+#include "vtkType.h"
+
+#include <algorithm>
+
+class vtkAlgorithm;
+
+namespace vtkFFDThreading
+{
+void UseThreadsUnlessChosen();
+
+template <typename Functor>
+void ForInBlocks(vtkAlgorithm* algorithm, vtkIdType count, Functor&& functor);
+
+void ReportProgress(vtkAlgorithm* algorithm, double fraction);
+}
+
+template <typename Functor>
+void vtkFFDThreading::ForInBlocks(vtkAlgorithm* algorithm, vtkIdType count, Functor&& functor)
+{
+  const vtkIdType blocks = count < 100000 ? 1 : 20;
+  const vtkIdType blockSize = (count + blocks - 1) / blocks;
+  for (vtkIdType begin = 0; begin < count; begin += blockSize)
+  {
+    const vtkIdType end = std::min(count, begin + blockSize);
+    vtkSMPTools::For(begin, end, functor);
+    ReportProgress(algorithm, static_cast<double>(end) / static_cast<double>(count));
+  }
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkFFDThreading.h

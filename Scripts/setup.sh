@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Everything a fresh Debian 12 machine needs, as root: the Debian packages, the C++ build
+# (module, Python wrapping, ParaView plugin, tests) in build/, and a virtual environment .venv
+# that sees ParaView's VTK and our `subdivffd` package. Safe to run again: each step skips
+# what is already done.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+
+debian_packages=(
+  paraview paraview-dev python3-paraview
+  qtbase5-dev qttools5-dev libqt5svg5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
+  libqt5opengl5-dev
+  libopenmpi-dev libosd-dev libembree-dev libcgal-dev libtbb-dev
+  # Development files ParaView's CMake package looks for behind the VTK components we use.
+  libdouble-conversion-dev liblz4-dev liblzma-dev libexpat1-dev libfreetype-dev libpng-dev
+  libjpeg-dev libtiff-dev zlib1g-dev libglew-dev libgl2ps-dev libxml2-dev libeigen3-dev
+  libutfcpp-dev libx11-dev libgl-dev
+  cmake ninja-build g++ python3-venv python3-numpy python3-matplotlib python3-pil
+  xvfb xauth
+)
+
+install_debian_packages() {
+  local missing=()
+  for package in "${debian_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \
+      || missing+=("$package")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "== installing Debian packages: ${missing[*]}"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build_project() {
+  echo "== building in $root/build"
+  # Debian's Python, the one ParaView's VTK was built with: another python3 earlier in PATH
+  # (pyenv, conda) would otherwise give the wrapping its headers.
+  cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON \
+    -DPython3_EXECUTABLE=/usr/bin/python3
+  cmake --build "$root/build"
+}
+
+# The venv uses Debian's Python, numpy and ParaView's VTK (system site packages). pyvista is
+# installed without dependencies so pip can neither pull the PyPI vtk wheel (it would shadow
+# ParaView's VTK) nor upgrade numpy past the one ParaView's VTK was built with.
+make_venv() {
+  local venv="$root/.venv"
+  if [ ! -x "$venv/bin/python" ]; then
+    echo "== creating $venv"
+    /usr/bin/python3 -m venv --system-site-packages "$venv"
+  fi
+  if ! "$venv/bin/python" -c "import pyvista, pooch, scooby, cyclopts, pytest" 2>/dev/null; then
+    local numpy_version
+    numpy_version=$(/usr/bin/python3 -c "import numpy; print(numpy.__version__)")
+    echo "numpy==$numpy_version" > "$root/build/pip-constraints.txt"
+    "$venv/bin/pip" install -q --no-deps pyvista==0.48.4
+    "$venv/bin/pip" install -q -c "$root/build/pip-constraints.txt" \
+      pooch scooby typing-extensions cyclopts pytest
+  fi
+  local site
+  site=$("$venv/bin/python" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+  # Make the built package importable from the venv with no environment variables.
+  grep -o '^[^#]*' "$root/build/subdivffd-python-dir.txt" > "$site/subdivffd-build.pth"
+  "$venv/bin/python" -c "import subdivffd, pyvista; print('subdivffd from', subdivffd.__file__)"
+}
+
+install_debian_packages
+build_project
+make_venv

@@ -1,0 +1,6 @@
+# C++ tests of the filters (VTK style, one TestX(int, char*[]) per file).
+add_subdirectory(Cxx)
+# pytest tests of the Python package and its pyvista helpers.
+add_subdirectory(Python)
+# pvpython and pvbatch tests of the ParaView plugin.
+add_subdirectory(ParaView)
