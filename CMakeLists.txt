@@ -12,6 +12,10 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
+# CTest first: before paraview_plugin_build (or ctest finds no tests) and before CGAL's package,
+# whose CGAL_add_test.cmake declares BUILD_TESTING with a default of OFF.
+include(CTest)
+
 # Only the components we use: without COMPONENTS, ParaView's package asks for every third-party
 # development package its VTK was built with (HDF5, NetCDF, ...), which Debian does not install.
 find_package(ParaView REQUIRED COMPONENTS RemotingServerManager RemotingApplication)
@@ -29,9 +33,6 @@ include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-
-# CTest must be included before paraview_plugin_build, or ctest finds no tests.
-include(CTest)
 
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"

@@ -1,0 +1,49 @@
+# C++ tests of the filters, VTK style: each TestX.cxx defines int TestX(int, char*[]); one
+# driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
+set(cxx_tests
+  TestFFDBadInput
+  TestFFDIdentity
+  TestFFDLocality
+  TestFFDReferenceSurfaces
+  TestFFDReExecution
+  TestFFDRender
+  TestFFDRigidMotion)
+
+set(cxx_test_sources)
+foreach (test IN LISTS cxx_tests)
+  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${test}.cxx")
+    list(APPEND cxx_test_sources "${test}.cxx")
+  endif ()
+endforeach ()
+create_test_sourcelist(driver_sources SubdivisionFFDCxxTests.cxx ${cxx_test_sources})
+add_executable(SubdivisionFFDCxxTests ${driver_sources})
+target_include_directories(SubdivisionFFDCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(SubdivisionFFDCxxTests PRIVATE
+  SubdivisionFFD::Filters
+  VTK::CommonTransforms
+  VTK::FiltersCore
+  VTK::FiltersGeneral
+  VTK::FiltersModeling
+  VTK::FiltersSources
+  VTK::InteractionStyle
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
+  VTK::TestingRendering
+  CGAL::CGAL)
+vtk_module_autoinit(TARGETS SubdivisionFFDCxxTests
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
+set(baseline_dir "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline")
+set(temporary_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${temporary_dir}")
+foreach (source IN LISTS cxx_test_sources)
+  get_filename_component(test "${source}" NAME_WE)
+  if (test STREQUAL "TestFFDRender")
+    add_test(NAME Cxx.${test}
+      COMMAND xvfb-run -a -s "-screen 0 1024x768x24" $<TARGET_FILE:SubdivisionFFDCxxTests>
+        ${test} -V "${baseline_dir}/${test}.png" -T "${temporary_dir}")
+  else ()
+    add_test(NAME Cxx.${test} COMMAND SubdivisionFFDCxxTests ${test})
+  endif ()
+  set_tests_properties(Cxx.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
+endforeach ()

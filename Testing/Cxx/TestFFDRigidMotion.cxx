@@ -1,0 +1,74 @@
+// Rigid motion: rotating and translating the control mesh moves the object by the same motion,
+// within 1e-7 of the object's diagonal, near the origin and 1e6 away from it, for Loop and
+// Catmull-Clark. Points inside, outside and far from the control surface are all checked.
+
+#include "FFDTestUtilities.h"
+
+#include "vtkFFDBind.h"
+#include "vtkFFDControlSurface.h"
+#include "vtkFFDDeform.h"
+
+#include "vtkTransform.h"
+#include "vtkTransformFilter.h"
+
+#include <cstdlib>
+
+namespace
+{
+vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform* motion)
+{
+  vtkNew<vtkTransformFilter> filter;
+  filter->SetInputData(data);
+  filter->SetTransform(motion);
+  filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  filter->Update();
+  return filter->GetOutput();
+}
+
+double RigidError(vtkPolyData* control, vtkPointSet* object, vtkTransform* motion, int scheme)
+{
+  vtkNew<vtkFFDControlSurface> rest, moved;
+  rest->SetInputData(control);
+  rest->SetScheme(scheme);
+  auto movedControl = Transformed(control, motion);
+  moved->SetInputData(movedControl);
+  moved->SetScheme(scheme);
+  vtkNew<vtkFFDBind> bind;
+  bind->SetInputData(object);
+  bind->SetSurfaceConnection(rest->GetOutputPort());
+  vtkNew<vtkFFDDeform> deform;
+  deform->SetInputConnection(bind->GetOutputPort());
+  deform->SetSurfaceConnection(moved->GetOutputPort());
+  deform->Update();
+  auto expected = Transformed(object, motion);
+  return ffdtest::MaxDistance(expected, deform->GetOutput()) / ffdtest::Diagonal(object);
+}
+}
+
+int TestFFDRigidMotion(int, char*[])
+{
+  bool ok = true;
+  for (double offset : { 0.0, 1e6 })
+  {
+    // The scene sits at `offset`: control mesh and object alike, in double precision.
+    vtkNew<vtkTransform> place;
+    place->Translate(offset, -0.5 * offset, 0.25 * offset);
+    vtkSmartPointer<vtkPolyData> control =
+      vtkPolyData::SafeDownCast(Transformed(ffdtest::MakeBox(2), place));
+    auto object = Transformed(ffdtest::MakePointShells({ 0.2, 0.5, 0.9, 1.3, 4.0 }, 300, 1.0), place);
+
+    vtkNew<vtkTransform> motion;
+    motion->PostMultiply();
+    motion->Translate(-offset, 0.5 * offset, -0.25 * offset);
+    motion->RotateWXYZ(37.0, 1.0, 2.0, 3.0);
+    motion->Translate(offset + 3.0, -0.5 * offset - 1.0, 0.25 * offset + 2.0);
+    for (int scheme : { vtkFFDControlSurface::LOOP, vtkFFDControlSurface::CATMULL_CLARK })
+    {
+      const double error = RigidError(control, object, motion, scheme);
+      ok &= ffdtest::Check(error < 1e-7,
+        std::string(vtkFFDControlSurface::GetSchemeName(scheme)) + " at offset " +
+          ffdtest::Format(offset) + ": rigid-motion error / diagonal " + ffdtest::Format(error));
+    }
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
