@@ -46,6 +46,17 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/SubdivisionFFD"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/SubdivisionFFD")
 
+# find_package(SubdivisionFFD) for C++ users of an installed tree.
+include(CMakePackageConfigHelpers)
+configure_file(cmake/SubdivisionFFDConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/SubdivisionFFDConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/SubdivisionFFDConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/SubdivisionFFDConfig.cmake"
+  "${CMAKE_BINARY_DIR}/SubdivisionFFDConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SubdivisionFFD")
+
 # Python package `subdivffd`: the wrapped classes plus our pyvista helpers.
 vtk_module_python_default_destination(SUBDIVFFD_PYTHON_DESTINATION)
 vtk_module_wrap_python(

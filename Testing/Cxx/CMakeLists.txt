@@ -47,3 +47,9 @@ foreach (source IN LISTS cxx_test_sources)
   endif ()
   set_tests_properties(Cxx.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
 endforeach ()
+
+# The C++ example, built against an installed copy of this build with find_package.
+add_test(NAME Cxx.InstalledExample
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/InstalledExample
+    -P "${CMAKE_SOURCE_DIR}/Examples/Cxx/RunInstalledExample.cmake")
