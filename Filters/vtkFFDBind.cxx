@@ -129,6 +129,13 @@ bool vtkFFDBind::CheckObjectPoints(vtkPointSet* object)
   return true;
 }
 
+int vtkFFDBind::ComputeInputUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkFFDBindingArrays::RequestWholeSurface(inputVector[1]->GetInformationObject(0));
+  return 1;
+}
+
 int vtkFFDBind::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

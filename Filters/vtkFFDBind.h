@@ -65,6 +65,8 @@ protected:
   ~vtkFFDBind() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int ComputeInputUpdateExtent(
+    vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkIdType NumberOfBindings = 0;

@@ -49,10 +49,11 @@ vtkSmartPointer<vtkCellArray> MakeTriangles(const std::vector<vtkIdType>& corner
   return MakeCells(offsets, corners);
 }
 
+/// Four fifths of the memory this process may use (vtksys reports it in KiB).
 double AvailableMemoryBytes()
 {
   vtksys::SystemInformation system;
-  return static_cast<double>(system.GetHostMemoryAvailable()) * 1024.0 * 1024.0 * 0.8;
+  return static_cast<double>(system.GetHostMemoryAvailable()) * 1024.0 * 0.8;
 }
 }
 

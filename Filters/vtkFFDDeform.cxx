@@ -112,6 +112,13 @@ int vtkFFDDeform::FillInputPortInformation(int port, vtkInformation* info)
   return this->Superclass::FillInputPortInformation(port, info);
 }
 
+int vtkFFDDeform::ComputeInputUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkFFDBindingArrays::RequestWholeSurface(inputVector[1]->GetInformationObject(0));
+  return 1;
+}
+
 int vtkFFDDeform::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

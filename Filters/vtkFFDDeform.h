@@ -49,6 +49,8 @@ protected:
   ~vtkFFDDeform() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int ComputeInputUpdateExtent(
+    vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:

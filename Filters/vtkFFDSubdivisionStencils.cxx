@@ -104,11 +104,19 @@ bool vtkFFDSubdivisionStencils::Build(
   this->ErrorMessage.clear();
   const double bytes = EstimateBytes(topology, scheme, level);
   const double triangles = CountTriangles(topology, scheme, level);
-  if (bytes > memoryBudget || triangles > static_cast<double>(std::numeric_limits<int>::max()))
+  std::ostringstream why;
+  why << "level " << level << " would make about " << static_cast<long long>(triangles)
+      << " triangles";
+  if (triangles > static_cast<double>(std::numeric_limits<int>::max()))
   {
-    std::ostringstream why;
-    why << "level " << level << " would make about " << static_cast<long long>(triangles)
-        << " triangles and need about " << static_cast<long long>(bytes / (1 << 20))
+    why << ", more than OpenSubdiv can index (" << std::numeric_limits<int>::max()
+        << "); choose a lower level";
+    this->ErrorMessage = why.str();
+    return false;
+  }
+  if (bytes > memoryBudget)
+  {
+    why << " and need about " << static_cast<long long>(bytes / (1 << 20))
         << " MiB, more than the " << static_cast<long long>(memoryBudget / (1 << 20))
         << " MiB available; choose a lower level";
     this->ErrorMessage = why.str();
