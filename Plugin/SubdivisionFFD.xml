@@ -1,0 +1,218 @@
+<ServerManagerConfiguration>
+  <!--
+    Server-manager proxies of the SubdivisionFFD plugin: free-form deformation through the
+    subdivision surface of a control mesh (Feng, Shao, Jin, Peng and Forrest, 2005).
+
+    Pipeline:   control mesh       -> FFD Control Surface -> FFD Bind (Input = object)
+                moved control mesh -> FFD Control Surface -> FFD Deform (Input = FFD Bind)
+
+    The labels are the pvpython function names (FFDControlSurface, FFDBind, FFDDeform). The
+    ShowInMenu hints put the three filters together in the "Subdivision FFD" category of the
+    Filters menu.
+  -->
+  <ProxyGroup name="filters">
+
+    <!-- ================================================================================== -->
+    <SourceProxy name="FFDControlSurface"
+                 class="vtkFFDControlSurface"
+                 label="FFD Control Surface">
+      <Documentation
+          short_help="Subdivision surface of a control mesh, the deformation space of an FFD."
+          long_help="Refines a polygonal control mesh with a subdivision scheme and outputs the triangulated subdivision surface with unit vertex normals.">
+        FFD Control Surface refines a polygonal control mesh (triangles, quads or any polygons,
+        any genus, boundaries allowed; every edge shared by at most two faces) with a
+        subdivision scheme to the chosen level and outputs the triangulated subdivision surface
+        with unit, averaged vertex normals in the point array "Normals". The output field data
+        carries "FFDSignature" (scheme, level, limit, control point count and a hash of the
+        connectivity). Use it twice: once on the control mesh an object is bound to (second
+        input of FFD Bind), once on the moved control mesh (second input of FFD Deform), with
+        the same scheme and level. Moving control points only re-uses the cached refinement.
+        Lines and vertices in the control mesh are ignored; quads given to Loop are split by
+        connectivity, never by geometry.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control mesh: a polygonal surface whose faces share their points (use Clean
+          first if a source duplicates the points of each face), with every edge in one or two
+          faces.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="Scheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Loop" />
+          <Entry value="1" text="Catmull-Clark" />
+          <Entry value="2" text="Doo-Sabin" />
+          <Entry value="3" text="Modified Butterfly" />
+        </EnumerationDomain>
+        <Documentation>
+          The subdivision scheme. Loop (default) works on triangles: other polygons are first
+          split into fans. Catmull-Clark works on any polygons. Doo-Sabin and Modified
+          Butterfly are not implemented yet and report an error.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Level"
+                         command="SetLevel"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Number of subdivision steps, 0 to 10 (default 3; 2 to 4 is usual). Level 0 is the
+          triangulated control mesh itself. Each level multiplies the number of triangles by
+          about four.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Limit"
+                         command="SetLimit"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          When on, output the exact limit-surface positions and normals (Loop and
+          Catmull-Clark) instead of the level's vertices. Default off. Not implemented yet:
+          turning it on reports an error.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputTriangles"
+                         command="SetOutputTriangles"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          When on (default), output triangles: the surface FFD Bind and FFD Deform need. When
+          off, output the polygons of the chosen level: a refined control mesh, for
+          multiresolution editing.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+        <Visibility replace_input="0" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================================== -->
+    <SourceProxy name="FFDBind"
+                 class="vtkFFDBind"
+                 label="FFD Bind">
+      <Documentation
+          short_help="Attach an object to a subdivision control surface."
+          long_help="Binds every point of an object to its nearest point on the control surface and stores the local coordinates that let FFD Deform move it with the surface.">
+        FFD Bind attaches any object (a surface, a point cloud, a volume mesh: any point set)
+        to the output of FFD Control Surface. For every object point it finds the nearest
+        point on the surface and stores, as point arrays, the surface triangle
+        ("FFDTriangle"), the barycentric weights of the nearest point in it ("FFDBarycentric")
+        and the point's coordinates in the local frame of the surface there ("FFDLocal"); the
+        surface signature is copied to the field data. The object itself passes through
+        unchanged. Give the result to FFD Deform, or save it: the binding is plain arrays.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>
+          The object to deform: any point set (polygonal data, unstructured grid, point
+          cloud, structured grid).
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="Surface"
+                     command="SetInputConnection"
+                     port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control surface the object is bound to: the output of FFD Control Surface on
+          the undeformed control mesh (triangles, point array "Normals", field data
+          "FFDSignature").
+        </Documentation>
+      </InputProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================================== -->
+    <SourceProxy name="FFDDeform"
+                 class="vtkFFDDeform"
+                 label="FFD Deform">
+      <Documentation
+          short_help="Move a bound object with the subdivision surface of a moved control mesh."
+          long_help="Moves every point of an object bound by FFD Bind so that it keeps its local coordinates on the subdivision surface of the moved control mesh.">
+        FFD Deform takes an object bound by FFD Bind (or a file saved from it) and the output
+        of FFD Control Surface on the moved control mesh, which must have the same
+        connectivity, scheme and level as the surface the object was bound to (their
+        signatures are compared). Every point is rebuilt from its stored triangle,
+        barycentric weights and local coordinates on the moved surface. Cells and all other
+        arrays pass through. Nothing is searched: dragging control points only re-runs FFD
+        Control Surface on the moved mesh and this filter.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>
+          The bound object: the output of FFD Bind, with the point arrays "FFDTriangle",
+          "FFDBarycentric", "FFDLocal" and the field data "FFDSignature".
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="Surface"
+                     command="SetInputConnection"
+                     port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control surface of the moved control mesh: the output of FFD Control Surface,
+          with the same scheme and level as the one given to FFD Bind.
+        </Documentation>
+      </InputProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,83 @@
+# pvpython and pvbatch tests of the ParaView plugin SubdivisionFFD.
+#
+# Each test loads the built plugin (SUBDIVFFD_PLUGIN_FILE, set next to
+# paraview_plugin_build at the top) with LoadPlugin and returns non-zero on
+# failure. They run under `xvfb-run -a` when it exists, with a 24-bit screen:
+# xvfb-run's default 8-bit screen has no GLX visual for the render test.
+# `paraview --script` is not used: it exits 0 even when the script fails.
+
+get_filename_component(_ffd_paraview_bindir "${ParaView_PREFIX_PATH}/bin" ABSOLUTE)
+find_program(SUBDIVFFD_PVPYTHON_EXECUTABLE pvpython
+  HINTS "${_ffd_paraview_bindir}"
+  DOC   "pvpython, to run the ParaView plugin tests")
+find_program(SUBDIVFFD_PVBATCH_EXECUTABLE pvbatch
+  HINTS "${_ffd_paraview_bindir}"
+  DOC   "pvbatch, to run the ParaView plugin tests")
+find_program(SUBDIVFFD_XVFB_RUN_EXECUTABLE xvfb-run
+  DOC "xvfb-run, to give the ParaView tests a display")
+find_program(SUBDIVFFD_MPIEXEC_EXECUTABLE NAMES mpiexec mpirun
+  DOC "mpiexec, to run the plugin test on several pvbatch ranks")
+mark_as_advanced(
+  SUBDIVFFD_PVPYTHON_EXECUTABLE
+  SUBDIVFFD_PVBATCH_EXECUTABLE
+  SUBDIVFFD_XVFB_RUN_EXECUTABLE
+  SUBDIVFFD_MPIEXEC_EXECUTABLE)
+
+set(_ffd_launcher)
+if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+  set(_ffd_launcher
+    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -s "-screen 0 1024x768x24")
+endif ()
+
+set(_ffd_plugin_args --plugin-file "${SUBDIVFFD_PLUGIN_FILE}")
+set(_ffd_temp_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+set(_ffd_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
+# OpenMPI refuses to start as root (containers, CI) unless told it may.
+set(_ffd_mpi_environment
+  "OMPI_ALLOW_RUN_AS_ROOT=1"
+  "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  "OMPI_MCA_rmaps_base_oversubscribe=1")
+
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  add_test(
+    NAME    ParaView.Pipeline
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDPipeline.py" ${_ffd_plugin_args})
+endif ()
+
+if (SUBDIVFFD_PVBATCH_EXECUTABLE)
+  # The same checks in pvbatch: LoadPlugin and the proxies work there too.
+  add_test(
+    NAME    ParaView.PipelineBatch
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDPipeline.py" ${_ffd_plugin_args})
+
+  add_test(
+    NAME    ParaView.Render
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDRender.py" ${_ffd_plugin_args}
+            --baseline "${_ffd_baseline_dir}/TestPVFFDRender.png"
+            --temp-dir "${_ffd_temp_dir}")
+
+  if (SUBDIVFFD_MPIEXEC_EXECUTABLE)
+    # Two ranks: the object is split, every rank needs the whole control surface on
+    # port 1, and the gathered result must equal the serial one.
+    add_test(
+      NAME    ParaView.PipelineMPI
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_MPIEXEC_EXECUTABLE}" -n 2
+              "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDPipeline.py" ${_ffd_plugin_args})
+    set_tests_properties(ParaView.PipelineMPI
+      PROPERTIES
+        ENVIRONMENT "${_ffd_mpi_environment}"
+        PROCESSORS  2)
+  endif ()
+endif ()
+
+get_property(_ffd_tests DIRECTORY PROPERTY TESTS)
+if (_ffd_tests)
+  set_tests_properties(${_ffd_tests}
+    PROPERTIES
+      LABELS  "ParaView"
+      TIMEOUT 300)
+endif ()

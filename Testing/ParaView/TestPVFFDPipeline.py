@@ -1,0 +1,375 @@
+"""pvpython test of the SubdivisionFFD plugin: proxies, pipeline and numbers.
+
+Usage: pvpython TestPVFFDPipeline.py --plugin-file <path to SubdivisionFFD.so>
+
+Loads the plugin with LoadPlugin, builds the pipeline
+
+    control mesh       -> FFDControlSurface -> FFDBind(Input=sphere)
+    moved control mesh -> FFDControlSurface -> FFDDeform(Input=bind)
+
+through the server manager and checks, on the fetched data:
+- the plugin's proxies exist with their documented defaults and domains;
+- the bind output carries FFDTriangle, FFDBarycentric, FFDLocal and FFDSignature;
+- identity: an unmoved control mesh leaves every point where it was (1e-9 of the diagonal);
+- rigid motion: rotating and translating the control mesh moves the object by the same
+  rotation and translation (1e-7 of the diagonal);
+- the Catmull-Clark scheme is selectable through the Scheme property and gives the same
+  two properties;
+- a non-rigid edit moves the object, most near the moved control points, and editing the
+  moved control mesh again re-runs the deformation but not the binding;
+- a control mesh from a piece-aware source (split across ranks under mpiexec) deforms the
+  object exactly like the same mesh made whole on every rank.
+Every check runs and prints ok or FAIL; the exit status is 1 if any failed, 0 otherwise.
+"""
+
+import argparse
+import builtins
+import math
+import sys
+
+from paraview.simple import *  # noqa: F401,F403 (pvpython idiom)
+from paraview import servermanager
+
+
+def parse_arguments():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--plugin-file", required=True, help="path to SubdivisionFFD.so")
+    # pvpython may leave its own options in argv; ignore what we do not know.
+    args, _ = parser.parse_known_args()
+    return args
+
+
+class Checker:
+    """Collects failures so that one run reports every broken check."""
+
+    def __init__(self):
+        self.failures = []
+
+    def check(self, condition, message):
+        status = "ok  " if condition else "FAIL"
+        print("%s %s" % (status, message))
+        if not condition:
+            self.failures.append(message)
+        return condition
+
+
+def diagonal(data):
+    b = data.GetBounds()
+    return math.sqrt(math.fsum((b[2 * i + 1] - b[2 * i]) ** 2 for i in range(3)))
+
+
+def point_array_names(data):
+    pd = data.GetPointData()
+    return [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())]
+
+
+def max_distance(points_a, points_b):
+    """Largest distance between corresponding points of two lists of points.
+
+    builtins.max and math.fsum, not max and sum: a ProgrammableSource running in this
+    interpreter imports VTK's numpy algorithms (their own sum, max, ...) into __main__.
+    """
+    worst = 0.0
+    for a, b in zip(points_a, points_b):
+        worst = builtins.max(worst, math.sqrt(math.fsum((a[k] - b[k]) ** 2 for k in range(3))))
+    return worst
+
+
+def get_points(data):
+    return [data.GetPoint(i) for i in range(data.GetNumberOfPoints())]
+
+
+def apply_matrix(matrix, points):
+    """The 4x4 vtkMatrix4x4 applied, in double precision, to a list of points."""
+    out = []
+    for p in points:
+        q = []
+        for r in range(3):
+            q.append(
+                matrix.GetElement(r, 0) * p[0]
+                + matrix.GetElement(r, 1) * p[1]
+                + matrix.GetElement(r, 2) * p[2]
+                + matrix.GetElement(r, 3)
+            )
+        out.append(q)
+    return out
+
+
+def make_control_mesh():
+    """A 2x2x2 cube as a closed manifold quad mesh with shared points.
+
+    ParaView's Box gives 24 points (each face has its own four, for normals and texture
+    coordinates); Clean merges them into the 8 corners the six quads share.
+    """
+    box = Box(XLength=2.0, YLength=2.0, ZLength=2.0)
+    return Clean(Input=box)
+
+
+def check_proxies(checker):
+    checker.check(
+        all(name in globals() for name in ("FFDControlSurface", "FFDBind", "FFDDeform")),
+        "LoadPlugin(ns=globals()) defines FFDControlSurface, FFDBind and FFDDeform",
+    )
+    source = Sphere()
+    surface = FFDControlSurface(Input=source)
+    checker.check(surface.Scheme == "Loop", "Scheme defaults to Loop (got %r)" % surface.Scheme)
+    checker.check(surface.Level == 3, "Level defaults to 3 (got %r)" % surface.Level)
+    checker.check(surface.Limit == 0, "Limit defaults to off")
+    checker.check(surface.OutputTriangles == 1, "OutputTriangles defaults to on")
+    schemes = list(surface.GetProperty("Scheme").Available)
+    checker.check(
+        schemes == ["Loop", "Catmull-Clark", "Doo-Sabin", "Modified Butterfly"],
+        "Scheme enumeration lists the four schemes (got %r)" % schemes,
+    )
+    level_domain = surface.GetProperty("Level").SMProperty.FindDomain("vtkSMIntRangeDomain")
+    checker.check(
+        level_domain is not None
+        and level_domain.GetMinimum(0) == 0
+        and level_domain.GetMaximum(0) == 10,
+        "Level has the range domain 0..10",
+    )
+    bind = FFDBind(Input=source, Surface=surface)
+    deform = FFDDeform(Input=bind, Surface=surface)
+    for proxy, label in ((surface, "FFD Control Surface"), (bind, "FFD Bind"),
+                         (deform, "FFD Deform")):
+        hints = proxy.SMProxy.GetHints()
+        menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
+        checker.check(
+            menu is not None and menu.GetAttribute("category") == "Subdivision FFD",
+            "%s sits in the Filters menu category 'Subdivision FFD'" % label,
+        )
+        documentation = proxy.SMProxy.GetDocumentation()
+        checker.check(
+            proxy.SMProxy.GetXMLLabel() == label
+            and bool(documentation.GetShortHelp())
+            and bool(documentation.GetLongHelp())
+            and bool(documentation.GetDescription()),
+            "%s has its label, short help, long help and description" % label,
+        )
+        undocumented = [name for name in proxy.ListProperties()
+                        if not proxy.GetProperty(name).SMProperty.GetDocumentation()]
+        checker.check(not undocumented,
+                      "%s documents every property (missing: %s)" % (label, undocumented))
+    checker.check(
+        bind.GetProperty("Surface") is not None and bind.Input is not None,
+        "FFDBind has the input properties Input and Surface",
+    )
+    checker.check(
+        deform.GetProperty("Surface") is not None, "FFDDeform has the input property Surface"
+    )
+    # Doo-Sabin, Modified Butterfly and Limit are listed but not implemented yet: choosing
+    # one must give an empty output (and an error message), not a crash.
+    cube = make_control_mesh()
+    pending = FFDControlSurface(Input=cube, Scheme="Doo-Sabin")
+    print("---- an error from vtkFFDControlSurface about Doo-Sabin is expected here:")
+    empty = servermanager.Fetch(pending)
+    checker.check(
+        empty.GetNumberOfPoints() == 0,
+        "Scheme Doo-Sabin (not implemented) gives an empty output, no crash",
+    )
+    for proxy in (pending, cube, deform, bind, surface, source):
+        Delete(proxy)
+
+
+def check_scheme(checker, scheme):
+    """Identity, rigid motion and a non-rigid edit for one scheme."""
+    control = make_control_mesh()
+    # Box is not split into pieces: under mpiexec every rank has all of it, and a plain Fetch
+    # would append the copies. Fetch one rank's output (in serial the rank is ignored).
+    control_data = servermanager.Fetch(control, 0)
+    checker.check(
+        control_data.GetNumberOfPoints() == 8 and control_data.GetNumberOfPolys() == 6,
+        "[%s] control mesh is 8 shared points and 6 quads (got %d points, %d polygons)"
+        % (scheme, control_data.GetNumberOfPoints(), control_data.GetNumberOfPolys()),
+    )
+    diag = diagonal(control_data)
+
+    sphere = Sphere(Radius=0.6, ThetaResolution=24, PhiResolution=24)
+    sphere_data = servermanager.Fetch(sphere)
+    input_points = get_points(sphere_data)
+
+    surface = FFDControlSurface(Input=control, Scheme=scheme, Level=3)
+    surface_data = servermanager.Fetch(surface)
+    checker.check(
+        surface_data.GetNumberOfPolys() > 0,
+        "[%s] control surface has %d triangles" % (scheme, surface_data.GetNumberOfPolys()),
+    )
+    checker.check(
+        surface_data.GetPointData().GetArray("Normals") is not None,
+        "[%s] control surface has the point array Normals" % scheme,
+    )
+    checker.check(
+        surface_data.GetFieldData().GetAbstractArray("FFDSignature") is not None,
+        "[%s] control surface has the field data FFDSignature" % scheme,
+    )
+
+    bind = FFDBind(Input=sphere, Surface=surface)
+    bind_data = servermanager.Fetch(bind)
+    names = point_array_names(bind_data)
+    for name, components in (("FFDTriangle", 1), ("FFDBarycentric", 2), ("FFDLocal", 3)):
+        array = bind_data.GetPointData().GetArray(name)
+        checker.check(
+            array is not None
+            and array.GetNumberOfComponents() == components
+            and array.GetNumberOfTuples() == sphere_data.GetNumberOfPoints(),
+            "[%s] bind output has %s with %d component(s) for every point (arrays: %s)"
+            % (scheme, name, components, names),
+        )
+    checker.check(
+        bind_data.GetFieldData().GetAbstractArray("FFDSignature") is not None,
+        "[%s] bind output has the field data FFDSignature" % scheme,
+    )
+    checker.check(
+        max_distance(get_points(bind_data), input_points) == 0.0,
+        "[%s] bind output points are the input points, unchanged" % scheme,
+    )
+
+    # Identity: the moved control mesh is the control mesh itself, through its own surface.
+    same_surface = FFDControlSurface(Input=control, Scheme=scheme, Level=3)
+    identity = FFDDeform(Input=bind, Surface=same_surface)
+    identity_data = servermanager.Fetch(identity)
+    error = max_distance(get_points(identity_data), input_points)
+    checker.check(
+        identity_data.GetNumberOfPoints() == len(input_points) and error <= 1e-9 * diag,
+        "[%s] identity: unmoved control leaves the points (max error %.3g, %.3g of diagonal)"
+        % (scheme, error, error / diag),
+    )
+    checker.check(
+        identity_data.GetNumberOfPolys() == sphere_data.GetNumberOfPolys(),
+        "[%s] deform output keeps the %d cells" % (scheme, sphere_data.GetNumberOfPolys()),
+    )
+
+    # Rigid motion: rotate and translate the control mesh with a Transform filter; the
+    # object must follow by the same matrix.
+    moved = Transform(Input=control)
+    moved.Transform = "Transform"
+    moved.Transform.Rotate = [25.0, -40.0, 60.0]
+    moved.Transform.Translate = [0.7, -1.3, 2.1]
+    moved_surface = FFDControlSurface(Input=moved, Scheme=scheme, Level=3)
+    rigid = FFDDeform(Input=bind, Surface=moved_surface)
+    rigid_data = servermanager.Fetch(rigid)
+    matrix = moved.Transform.GetClientSideObject().GetMatrix()
+    expected = apply_matrix(matrix, input_points)
+    error = max_distance(get_points(rigid_data), expected)
+    checker.check(
+        rigid_data.GetNumberOfPoints() == len(input_points) and error <= 1e-7 * diag,
+        "[%s] rigid motion: object follows the rotation and translation (max error %.3g, "
+        "%.3g of diagonal)" % (scheme, error, error / diag),
+    )
+
+    # Non-rigid edit: lift the two top corners at x > 0. The object moves, and more near
+    # the lifted corners than at the opposite side.
+    edited = Calculator(Input=control)
+    edited.CoordinateResults = 1
+    edited.Function = "coords + 0.7*kHat*(coordsZ>0)*(coordsX>0)"
+    edited_surface = FFDControlSurface(Input=edited, Scheme=scheme, Level=3)
+    deform = FFDDeform(Input=bind, Surface=edited_surface)
+    deform_data = servermanager.Fetch(deform)
+    deformed = get_points(deform_data)
+    near = [i for i, p in enumerate(input_points) if p[0] > 0.3 and p[2] > 0.3]
+    far = [i for i, p in enumerate(input_points) if p[0] < -0.3 and p[2] < -0.3]
+    lift_near = builtins.min(deformed[i][2] - input_points[i][2] for i in near)
+    lift_far = builtins.max(builtins.abs(deformed[i][2] - input_points[i][2]) for i in far)
+    checker.check(
+        lift_near > 0.05 and lift_far < lift_near,
+        "[%s] non-rigid edit: points near the lifted corners rise (min %.3g) more than "
+        "the far side moves (max %.3g)" % (scheme, lift_near, lift_far),
+    )
+
+    # Changing the moved control mesh re-runs only its own surface and the deformation: the
+    # bind filter does not execute again (its output keeps its modification time). The
+    # filters' Python classes are not loaded in pvpython, so only vtkAlgorithm API is used.
+    bind_output = bind.GetClientSideObject().GetOutputDataObject(0)
+    bind_time = bind_output.GetMTime()
+    deform_output = deform.GetClientSideObject().GetOutputDataObject(0)
+    deform_time = deform_output.GetMTime()
+    edited.Function = "coords + 0.4*kHat*(coordsZ>0)*(coordsX>0)"
+    deform.UpdatePipeline()
+    checker.check(
+        bind.GetClientSideObject().GetOutputDataObject(0).GetMTime() == bind_time,
+        "[%s] editing the moved control mesh does not re-bind the object" % scheme,
+    )
+    checker.check(
+        deform.GetClientSideObject().GetOutputDataObject(0).GetMTime() > deform_time,
+        "[%s] editing the moved control mesh re-runs the deformation" % scheme,
+    )
+
+    for proxy in (deform, edited_surface, edited, rigid, moved_surface, moved, identity,
+                  same_surface, bind, surface, sphere, control):
+        Delete(proxy)
+
+
+WHOLE_SPHERE_SCRIPT = """
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+sphere = vtkSphereSource()
+sphere.SetRadius(1.5)
+sphere.SetThetaResolution(8)
+sphere.SetPhiResolution(6)
+sphere.Update()
+self.GetOutput().ShallowCopy(sphere.GetOutput())
+"""
+
+
+def check_distributed_control(checker):
+    """A control mesh split across ranks must give the result of a whole one.
+
+    Sphere is piece-aware: under `mpiexec pvbatch` each rank makes only its part. The same
+    sphere made inside a ProgrammableSource is whole on every rank. Bind and Deform ask for
+    the whole control surface on port 1, so the two pipelines must agree point for point.
+    In one process both are whole and this is a plain consistency check.
+    """
+    results = []
+    proxies = []
+    split = Sphere(Radius=1.5, ThetaResolution=8, PhiResolution=6)
+    whole = ProgrammableSource(Script=WHOLE_SPHERE_SCRIPT, OutputDataSetType="vtkPolyData")
+    for control in (split, whole):
+        obj = Sphere(Radius=0.8, ThetaResolution=16, PhiResolution=16)
+        surface = FFDControlSurface(Input=control, Level=2)
+        bind = FFDBind(Input=obj, Surface=surface)
+        edited = Calculator(Input=control)
+        edited.CoordinateResults = 1
+        edited.Function = "coords + 0.8*iHat*(coordsX>0.5)"
+        edited_surface = FFDControlSurface(Input=edited, Level=2)
+        deform = FFDDeform(Input=bind, Surface=edited_surface)
+        results.append(get_points(servermanager.Fetch(deform)))
+        proxies.extend([deform, edited_surface, edited, bind, surface, obj, control])
+    error = max_distance(results[0], results[1]) if len(results[0]) == len(results[1]) else -1
+    checker.check(
+        len(results[0]) > 0 and 0.0 <= error <= 1e-9 * 3.0 * math.sqrt(3.0),
+        "a piece-aware (split under MPI) control mesh deforms like a whole one "
+        "(max difference %.3g over %d points)" % (error, len(results[0])),
+    )
+    for proxy in proxies:
+        Delete(proxy)
+
+
+def main():
+    args = parse_arguments()
+    checker = Checker()
+    try:
+        LoadPlugin(args.plugin_file, ns=globals())
+    except Exception as error:  # a missing or broken plugin is a failure, not a crash
+        print("FAIL LoadPlugin(%r): %s" % (args.plugin_file, error))
+        return 1
+    print("ok   LoadPlugin(%r)" % args.plugin_file)
+
+    check_proxies(checker)
+    check_scheme(checker, "Loop")
+    check_scheme(checker, "Catmull-Clark")
+    check_distributed_control(checker)
+
+    if checker.failures:
+        print("\n%d check(s) failed:" % len(checker.failures))
+        for message in checker.failures:
+            print("  " + message)
+        return 1
+    print("\nall checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    # Exit only on failure: under `mpiexec pvbatch` an explicit sys.exit(0) on the root rank
+    # skips the shutdown of the other ranks, which mpiexec then reports as a failure.
+    status = main()
+    if status:
+        sys.exit(status)
