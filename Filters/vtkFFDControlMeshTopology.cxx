@@ -85,6 +85,12 @@ bool vtkFFDControlMeshTopology::Build(vtkPolyData* control)
     this->CheckEdgesAndOrient() && this->CheckVertexFans();
 }
 
+bool vtkFFDControlMeshTopology::CheckPoints(vtkPolyData* control)
+{
+  this->ErrorMessage.clear();
+  return this->CheckCoordinates(control);
+}
+
 bool vtkFFDControlMeshTopology::ReadPolygons(vtkPolyData* control)
 {
   this->NumberOfPoints = control->GetNumberOfPoints();

@@ -30,6 +30,12 @@ public:
    */
   bool Build(vtkPolyData* control);
 
+  /**
+   * Check only the coordinates of `control` (finite), for a control mesh whose polygons are
+   * those of the last successful Build(). Returns false and sets Error() on a fault.
+   */
+  bool CheckPoints(vtkPolyData* control);
+
   /** Why Build() failed. */
   const std::string& Error() const { return this->ErrorMessage; }
 

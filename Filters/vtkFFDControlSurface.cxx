@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkWeakPointer.h"
 
 #include <vtksys/SystemInformation.hxx>
 
@@ -65,6 +66,25 @@ struct vtkFFDControlSurface::vtkInternals
   vtkSmartPointer<vtkCellArray> Triangles;
   vtkSmartPointer<vtkCellArray> Polygons;
   std::string Signature; // what the cache was built for (the output's FFDSignature); empty: none
+
+  // The polygons Topology was last built from: when the same cell array comes back unmodified
+  // with as many points, only the coordinates need checking.
+  vtkWeakPointer<vtkCellArray> CheckedPolygons;
+  vtkMTimeType CheckedPolygonsTime = 0;
+  vtkIdType CheckedNumberOfPoints = -1;
+
+  bool SamePolygons(vtkPolyData* control) const
+  {
+    return this->CheckedPolygons && this->CheckedPolygons == control->GetPolys() &&
+      this->CheckedPolygonsTime == control->GetPolys()->GetMTime() &&
+      this->CheckedNumberOfPoints == control->GetNumberOfPoints();
+  }
+  void RememberPolygons(vtkPolyData* control)
+  {
+    this->CheckedPolygons = control->GetPolys();
+    this->CheckedPolygonsTime = control->GetPolys()->GetMTime();
+    this->CheckedNumberOfPoints = control->GetNumberOfPoints();
+  }
 };
 
 vtkFFDControlSurface::vtkFFDControlSurface()
@@ -111,10 +131,23 @@ bool vtkFFDControlSurface::CheckSettings()
 bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
 {
   vtkInternals& internals = *this->Internals;
-  if (!internals.Topology.Build(control))
+  if (internals.SamePolygons(control))
   {
+    if (!internals.Topology.CheckPoints(control))
+    {
+      vtkErrorMacro(<< internals.Topology.Error());
+      return false;
+    }
+  }
+  else if (!internals.Topology.Build(control))
+  {
+    internals.CheckedPolygons = nullptr;
     vtkErrorMacro(<< internals.Topology.Error());
     return false;
+  }
+  else
+  {
+    internals.RememberPolygons(control);
   }
   const vtkIdType lines = control->GetNumberOfLines() + control->GetNumberOfVerts() +
     control->GetNumberOfStrips();

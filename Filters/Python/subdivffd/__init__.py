@@ -1,0 +1,43 @@
+"""Free-form deformation through the subdivision surface of a control mesh.
+
+SubdivisionFFD deforms any geometry (surface meshes, point clouds, volume meshes) with a
+coarse polygonal control mesh, following Feng, Shao, Jin, Peng and Forrest (The Visual
+Computer, 2005). The control mesh is subdivided (Loop or Catmull-Clark) into a smooth surface;
+every object point is frozen in a local frame on that surface (binding); when control points
+move, the surface of the moved control mesh carries the object along (deformation).
+
+Two levels of interface live here:
+
+- the wrapped VTK filters ``vtkFFDControlSurface``, ``vtkFFDBind`` and ``vtkFFDDeform``, for
+  VTK pipelines (the same classes serve the ParaView plugin);
+- pyvista helpers: :func:`control_surface`, :func:`bind` and :class:`Binding`, which take and
+  return pyvista meshes, and the ``ffd`` accessor registered on every pyvista dataset
+  (``mesh.ffd.bind(control)``, ``mesh.ffd.deform(control, moved)``).
+
+Examples
+--------
+>>> import pyvista as pv
+>>> import subdivffd
+>>> sphere = pv.Sphere(radius=0.8)
+>>> box = pv.Box((-1, 1, -1, 1, -1, 1), level=2, quads=True)
+>>> binding = subdivffd.bind(sphere, box, scheme="catmull-clark", level=3)
+>>> moved = box.points * [1.0, 1.0, 1.5]
+>>> stretched = binding.deform(moved)
+"""
+
+from .SubdivisionFFDFilters import vtkFFDBind, vtkFFDControlSurface, vtkFFDDeform
+from ._pyvista import SCHEMES, Binding, bind, control_surface
+from ._accessor import FFDAccessor
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "SCHEMES",
+    "Binding",
+    "FFDAccessor",
+    "bind",
+    "control_surface",
+    "vtkFFDBind",
+    "vtkFFDControlSurface",
+    "vtkFFDDeform",
+]

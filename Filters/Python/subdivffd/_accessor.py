@@ -1,0 +1,145 @@
+"""The ``ffd`` accessor: SubdivisionFFD as methods of every pyvista dataset."""
+
+import pyvista as pv
+
+from ._pyvista import Binding, _scheme_name, control_surface
+
+
+@pv.register_dataset_accessor("ffd", pv.DataSet)
+class FFDAccessor:
+    """SubdivisionFFD methods on pyvista datasets, available as ``mesh.ffd.<method>``.
+
+    Importing :mod:`subdivffd` registers this accessor. Its methods are the package helpers
+    with the dataset as the object (or, for :meth:`control_surface`, as the control mesh).
+
+    Parameters
+    ----------
+    mesh : pyvista.DataSet
+        The dataset the accessor belongs to.
+
+    Examples
+    --------
+    >>> import pyvista as pv
+    >>> import subdivffd
+    >>> box = pv.Box(level=2, quads=True)
+    >>> sphere = pv.Sphere(radius=0.7)
+    >>> moved = box.points * [1.0, 1.0, 1.4]
+    >>> taller = sphere.ffd.deform(box, moved, scheme="catmull-clark", level=2)
+    >>> surface = box.ffd.control_surface("catmull-clark", level=2)
+    """
+
+    def __init__(self, mesh):
+        self._mesh = mesh
+        self._binding = None
+        self._binding_key = None
+
+    @property
+    def binding(self):
+        """subdivffd.Binding or None: the binding :meth:`deform` keeps and reuses."""
+        return self._binding
+
+    def bind(self, control, scheme="loop", level=3, limit=False):
+        """Bind this mesh to the subdivision surface of ``control``.
+
+        Parameters
+        ----------
+        control : pyvista.PolyData or vtkPolyData
+            The control mesh at rest.
+        scheme : str, default: "loop"
+            Subdivision scheme, see :func:`subdivffd.control_surface`.
+        level : int, default: 3
+            Subdivision level.
+        limit : bool, default: False
+            Use the exact limit surface.
+
+        Returns
+        -------
+        subdivffd.Binding
+            The same as ``subdivffd.bind(mesh, control, scheme, level, limit)``.
+
+        Examples
+        --------
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> box = pv.Box(level=2, quads=True)
+        >>> binding = pv.Sphere(radius=0.7).ffd.bind(box, "catmull-clark", level=2)
+        >>> same = binding.deform(box.points)
+        """
+        return Binding(self._mesh, control, scheme=scheme, level=level, limit=limit)
+
+    def deform(self, control, moved_control, scheme="loop", level=3, limit=False):
+        """Return this mesh deformed from ``control`` to ``moved_control``.
+
+        The binding is kept in the accessor and reused while this mesh, ``control`` (the same
+        object, unmodified: compared by ``GetMTime()``) and the settings stay the same, so a
+        loop over moved control meshes binds once.
+
+        Parameters
+        ----------
+        control : pyvista.PolyData or vtkPolyData
+            The control mesh at rest.
+        moved_control : pyvista.PolyData, vtkPolyData or array_like
+            The moved control mesh, or its ``(n, 3)`` points, see
+            :meth:`subdivffd.Binding.deform`.
+        scheme : str, default: "loop"
+            Subdivision scheme.
+        level : int, default: 3
+            Subdivision level.
+        limit : bool, default: False
+            Use the exact limit surface.
+
+        Returns
+        -------
+        pyvista.DataSet
+            A new mesh of this mesh's type with moved points.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> box = pv.Box(level=2, quads=True)
+        >>> sphere = pv.Sphere(radius=0.7)
+        >>> frames = [sphere.ffd.deform(box, box.points * [1.0, 1.0, 1.0 + 0.1 * step],
+        ...                             scheme="catmull-clark", level=2)
+        ...           for step in range(5)]
+        """
+        key = (
+            self._mesh.GetMTime(),
+            id(control),
+            control.GetMTime(),
+            _scheme_name(scheme),
+            level,
+            bool(limit),
+        )
+        if key != self._binding_key:
+            self._binding = self.bind(control, scheme=scheme, level=level, limit=limit)
+            self._binding_key = key
+        return self._binding.deform(moved_control)
+
+    def control_surface(self, scheme="loop", level=3, limit=False, triangles=True):
+        """Return the subdivision surface of this mesh, taken as a control mesh.
+
+        Parameters
+        ----------
+        scheme : str, default: "loop"
+            Subdivision scheme.
+        level : int, default: 3
+            Subdivision level.
+        limit : bool, default: False
+            Use the exact limit surface.
+        triangles : bool, default: True
+            Output triangles; ``False`` gives the refined control mesh.
+
+        Returns
+        -------
+        pyvista.PolyData
+            See :func:`subdivffd.control_surface`.
+
+        Examples
+        --------
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> rounded = pv.Box(level=1, quads=True).ffd.control_surface("catmull-clark")
+        """
+        return control_surface(self._mesh, scheme, level, limit=limit, triangles=triangles)

@@ -1,0 +1,488 @@
+"""pyvista helpers around the SubdivisionFFD filters: pyvista meshes in, pyvista meshes out."""
+
+import operator
+import re
+import warnings
+
+import numpy as np
+import pyvista as pv
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPointSet, vtkPolyData
+
+from .SubdivisionFFDFilters import vtkFFDBind, vtkFFDControlSurface, vtkFFDDeform
+
+#: Canonical scheme names accepted by :func:`control_surface` and :func:`bind`.
+SCHEMES = ("loop", "catmull-clark", "doo-sabin", "modified-butterfly")
+
+_SCHEME_SETTERS = {
+    "loop": "SetSchemeToLoop",
+    "catmull-clark": "SetSchemeToCatmullClark",
+    "doo-sabin": "SetSchemeToDooSabin",
+    "modified-butterfly": "SetSchemeToModifiedButterfly",
+}
+
+_SCHEME_ALIASES = {
+    "catmullclark": "catmull-clark",
+    "doosabin": "doo-sabin",
+    "butterfly": "modified-butterfly",
+    "modifiedbutterfly": "modified-butterfly",
+}
+
+#: Point arrays written by vtkFFDBind; the field-data array is the surface signature.
+BINDING_POINT_ARRAYS = ("FFDTriangle", "FFDBarycentric", "FFDLocal")
+SIGNATURE_ARRAY = "FFDSignature"
+
+
+def _scheme_name(scheme):
+    """Return the canonical name of ``scheme`` or raise ValueError listing the valid names."""
+    key = str(scheme).strip().lower().replace("_", "-").replace(" ", "-")
+    key = _SCHEME_ALIASES.get(key, key)
+    if key not in _SCHEME_SETTERS:
+        valid = ", ".join(repr(name) for name in SCHEMES)
+        raise ValueError(
+            f"unknown subdivision scheme {scheme!r}; valid schemes are {valid} "
+            "(also 'catmullclark', 'catmull_clark', 'butterfly')"
+        )
+    return key
+
+
+def _make_surface_filter(scheme, level, limit, triangles=True):
+    """Return a configured vtkFFDControlSurface; ``scheme`` must be canonical."""
+    surface_filter = vtkFFDControlSurface()
+    getattr(surface_filter, _SCHEME_SETTERS[scheme])()
+    level = operator.index(level)
+    lowest, highest = surface_filter.GetLevelMinValue(), surface_filter.GetLevelMaxValue()
+    if not lowest <= level <= highest:
+        raise ValueError(f"level must be between {lowest} and {highest}, got {level}")
+    surface_filter.SetLevel(level)
+    surface_filter.SetLimit(bool(limit))
+    surface_filter.SetOutputTriangles(bool(triangles))
+    return surface_filter
+
+
+def _clean_vtk_message(text):
+    """Strip the file/line header and object addresses from a VTK error or warning text."""
+    text = re.sub(r"^\s*(ERROR|Warning|WARNING): In .*?, line \d+\s*", "", text)
+    text = re.sub(r" \(0x[0-9a-fA-F]+\)", "", text)
+    return text.strip()
+
+
+class _VTKMessages:
+    """Capture the errors and warnings of VTK algorithms and their executives.
+
+    An observer on ``ErrorEvent`` or ``WarningEvent`` replaces VTK's default output, so
+    nothing is printed to stderr while the capture is active. After the ``with`` block,
+    :meth:`raise_if_failed` turns the warnings into Python warnings and the errors into one
+    RuntimeError.
+    """
+
+    def __init__(self, *algorithms):
+        self._subjects = [obj for alg in algorithms for obj in (alg, alg.GetExecutive())]
+        self._observers = []
+        self.errors = []
+        self.warnings = []
+
+    def __enter__(self):
+        for subject in self._subjects:
+            for event, callback in (
+                (vtkCommand.ErrorEvent, self._on_error),
+                (vtkCommand.WarningEvent, self._on_warning),
+            ):
+                self._observers.append((subject, subject.AddObserver(event, callback)))
+        return self
+
+    def __exit__(self, *exc_info):
+        for subject, tag in self._observers:
+            subject.RemoveObserver(tag)
+        self._observers.clear()
+        return False
+
+    @calldata_type(VTK_STRING)
+    def _on_error(self, caller, event, text):
+        self.errors.append(_clean_vtk_message(text))
+
+    @calldata_type(VTK_STRING)
+    def _on_warning(self, caller, event, text):
+        self.warnings.append(_clean_vtk_message(text))
+
+    def raise_if_failed(self, action):
+        """Emit the warnings; raise RuntimeError naming ``action`` if there were errors."""
+        for text in self.warnings:
+            warnings.warn(text, RuntimeWarning, stacklevel=4)
+        if not self.errors:
+            return
+        # The executives only add "returned failure for request" after the filter's own text.
+        specific = [text for text in self.errors if "returned failure for request" not in text]
+        reasons = specific or [self.errors[0].splitlines()[0]]
+        raise RuntimeError(f"{action} failed: " + "\n".join(reasons))
+
+
+def _run(algorithm, action, *upstream):
+    """Update ``algorithm``; raise RuntimeError with the VTK error text if it fails."""
+    with _VTKMessages(algorithm, *upstream) as messages:
+        algorithm.Update()
+    messages.raise_if_failed(action)
+
+
+def _output_copy(algorithm):
+    """Return a deep pyvista copy of an algorithm's output, independent of the pipeline."""
+    return pv.wrap(algorithm.GetOutputDataObject(0)).copy(deep=True)
+
+
+def _as_point_set(obj):
+    """Wrap ``obj`` (pyvista mesh, VTK point set or (n, 3) points) as a pyvista point set."""
+    try:
+        mesh = pv.wrap(obj)
+    except (NotImplementedError, TypeError, ValueError) as error:
+        raise TypeError(
+            f"cannot use {type(obj).__name__} as an object to deform: {error}"
+        ) from error
+    if not isinstance(mesh, vtkPointSet):
+        raise TypeError(
+            f"the object must be a point set (PolyData, UnstructuredGrid, StructuredGrid, "
+            f"PointSet), got {type(mesh).__name__}; convert it first, e.g. with "
+            "mesh.cast_to_unstructured_grid()"
+        )
+    return mesh
+
+
+def _as_control_mesh(control):
+    """Wrap ``control`` (pyvista or VTK polydata) as a pyvista PolyData."""
+    if not isinstance(control, vtkPolyData):
+        raise TypeError(
+            f"the control mesh must be a pyvista.PolyData or vtkPolyData, got "
+            f"{type(control).__name__}; a volume mesh gives one with mesh.extract_surface()"
+        )
+    return pv.wrap(control)
+
+
+def control_surface(control, scheme="loop", level=3, limit=False, triangles=True):
+    """Return the subdivision surface of a control mesh, the deformation space of the FFD.
+
+    Parameters
+    ----------
+    control : pyvista.PolyData or vtkPolyData
+        The control mesh: polygons (triangles, quads, n-gons), any genus, boundaries allowed,
+        every edge in one or two faces, shared vertices (run ``clean()`` on meshes with
+        duplicated points). Lines and vertices in it are ignored with a warning.
+    scheme : str, default: "loop"
+        ``"loop"``, ``"catmull-clark"`` (or ``"catmullclark"``, ``"catmull_clark"``),
+        ``"doo-sabin"`` or ``"modified-butterfly"`` (or ``"butterfly"``). Loop is given
+        triangles: other polygons are split into fans first.
+    level : int, default: 3
+        Number of subdivision steps, 0 to 10; level 0 is the triangulated control mesh.
+    limit : bool, default: False
+        Place the vertices on the exact limit surface (Loop and Catmull-Clark).
+    triangles : bool, default: True
+        Output triangles (the surface :func:`bind` uses). ``False`` gives the level-k polygons
+        of the scheme: a refined control mesh with the same surface, for multiresolution
+        editing (refine once with ``level=1``, bind to the result, edit it).
+
+    Returns
+    -------
+    pyvista.PolyData
+        The surface, with unit vertex normals in the point array ``Normals`` and the
+        ``FFDSignature`` string (scheme, level, limit, control point count, connectivity
+        hash) in its field data.
+
+    Raises
+    ------
+    ValueError
+        Unknown scheme or level out of range.
+    RuntimeError
+        The filter refused the control mesh (non-manifold edge, NaN coordinates, ...) or the
+        settings; the message is the filter's.
+
+    Examples
+    --------
+    >>> import pyvista as pv
+    >>> import subdivffd
+    >>> box = pv.Box(level=1, quads=True)
+    >>> surface = subdivffd.control_surface(box, scheme="catmull-clark", level=3)
+    >>> surface.plot(show_edges=True)  # doctest: +SKIP
+
+    A refined control mesh (polygons, not triangles) with the same limit shape:
+
+    >>> finer = subdivffd.control_surface(box, "catmull-clark", level=1, triangles=False)
+    """
+    surface_filter = _make_surface_filter(_scheme_name(scheme), level, limit, triangles)
+    surface_filter.SetInputData(_as_control_mesh(control))
+    _run(surface_filter, "subdividing the control mesh")
+    return _output_copy(surface_filter)
+
+
+class Binding:
+    """An object bound to the subdivision surface of a control mesh, ready to be deformed.
+
+    Build it with :func:`bind` (same parameters). Binding finds, once, the nearest surface
+    point of every object point and stores the point's coordinates in a local frame there;
+    :meth:`deform` then moves the object with the surface of a moved control mesh.
+
+    Parameters
+    ----------
+    obj : pyvista.DataSet, vtkPointSet or array_like
+        The object to deform, see :func:`bind`.
+    control : pyvista.PolyData or vtkPolyData
+        The control mesh at rest.
+    scheme : str, default: "loop"
+        Subdivision scheme, see :func:`control_surface`.
+    level : int, default: 3
+        Subdivision level.
+    limit : bool, default: False
+        Use the exact limit surface.
+
+    Attributes
+    ----------
+    surface_filter : vtkFFDControlSurface
+        The filter that subdivides the control mesh: first the rest control, then every moved
+        control given to :meth:`deform`. It caches the refinement by connectivity, so its
+        ``GetNumberOfTopologyBuilds()`` stays 1 while only point positions change.
+    bind_filter : vtkFFDBind
+        The filter that bound the object; it runs once (``GetNumberOfBindings()`` is 1).
+    deform_filter : vtkFFDDeform
+        The filter that moves the bound object; its port 1 is ``surface_filter``'s output.
+
+    Examples
+    --------
+    >>> import pyvista as pv
+    >>> from pyvista import examples
+    >>> import subdivffd
+    >>> plane = examples.load_airplane()
+    >>> box = pv.Box(plane.bounds, level=2, quads=True)
+    >>> binding = subdivffd.bind(plane, box, scheme="catmull-clark")
+    >>> binding
+    Binding(PolyData with 1335 points, control 56 points / 54 faces, scheme='catmull-clark', ...)
+    >>> moved = box.points.copy()
+    >>> moved[:, 2] += 0.001 * (moved[:, 0] - plane.center[0]) ** 2
+    >>> bent = binding.deform(moved)
+    >>> binding.bind_filter.GetNumberOfBindings()
+    1
+    """
+
+    def __init__(self, obj, control, scheme="loop", level=3, limit=False):
+        self._scheme = _scheme_name(scheme)
+        mesh = _as_point_set(obj)
+        self._control = _as_control_mesh(control).copy(deep=True)
+        self._moved_control = self._control.copy(deep=True)
+
+        self.surface_filter = _make_surface_filter(self._scheme, level, limit)
+        self.surface_filter.SetInputData(self._control)
+        _run(self.surface_filter, "subdividing the control mesh")
+        self._surface = _output_copy(self.surface_filter)
+
+        self.bind_filter = vtkFFDBind()
+        self.bind_filter.SetInputData(mesh)
+        self.bind_filter.SetSurfaceData(self._surface)
+        _run(self.bind_filter, "binding the object")
+        self._bound = _output_copy(self.bind_filter)
+
+        self.deform_filter = vtkFFDDeform()
+        self.deform_filter.SetInputData(self._bound)
+        self.deform_filter.SetSurfaceConnection(self.surface_filter.GetOutputPort())
+
+    @property
+    def bound(self):
+        """pyvista mesh: a copy of the object with the binding arrays.
+
+        Point arrays ``FFDTriangle`` (surface triangle id), ``FFDBarycentric`` (uq, vq of the
+        nearest surface point) and ``FFDLocal`` (u, v, w in the local frame), and the
+        ``FFDSignature`` of the surface in field data. Save it to deform later with
+        vtkFFDDeform or the ParaView filter ``FFD Deform``.
+        """
+        return self._bound.copy(deep=True)
+
+    @property
+    def surface(self):
+        """pyvista.PolyData: the subdivision surface of the rest control mesh."""
+        return self._surface
+
+    @property
+    def control(self):
+        """pyvista.PolyData: the rest control mesh (a copy taken at binding time)."""
+        return self._control
+
+    @property
+    def scheme(self):
+        """str: the canonical scheme name, one of :data:`SCHEMES`."""
+        return self._scheme
+
+    @property
+    def level(self):
+        """int: the subdivision level."""
+        return self.surface_filter.GetLevel()
+
+    @property
+    def limit(self):
+        """bool: whether the exact limit surface is used."""
+        return bool(self.surface_filter.GetLimit())
+
+    def deform(self, moved_control):
+        """Return the object moved with the surface of a moved control mesh.
+
+        Parameters
+        ----------
+        moved_control : pyvista.PolyData, vtkPolyData or array_like
+            The moved control mesh with the connectivity of the rest control mesh, or just its
+            new point positions as an ``(n, 3)`` array (``n`` control points), which reuse the
+            rest connectivity.
+
+        Returns
+        -------
+        pyvista.DataSet
+            A new mesh of the object's type (PolyData in, PolyData out; UnstructuredGrid in,
+            UnstructuredGrid out) with moved, double-precision points, the object's cells and
+            its other arrays; the binding arrays are left out. It is a copy, independent of
+            this Binding and of later calls.
+
+        Raises
+        ------
+        ValueError
+            The array is not ``(n, 3)`` or ``n`` differs from the control point count (both
+            counts are named).
+        RuntimeError
+            The filters refused the moved control mesh, e.g. a different connectivity, whose
+            surface signature differs from the one the object was bound to.
+
+        Notes
+        -----
+        Nothing is searched again: the object is never re-bound, and moving only points
+        reuses the cached refinement, so one call costs a sparse product for the surface and
+        a few multiply-adds per object point, plus the copy of the result. For the fastest
+        loop (no copy, no checks), drive the filters directly: give
+        ``binding.surface_filter.SetInputData(moved_polydata)``, call
+        ``binding.deform_filter.Update()`` and read ``binding.deform_filter.GetOutput()``,
+        which the next update overwrites.
+
+        Examples
+        --------
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> box = pv.Box(level=2, quads=True)
+        >>> binding = subdivffd.bind(pv.Sphere(radius=0.7), box, "catmull-clark", level=2)
+        >>> moved = box.points.copy()
+        >>> moved[:, 2] *= 1.5
+        >>> taller = binding.deform(moved)
+        >>> same = binding.deform(box)  # the rest control: no motion
+        """
+        self.surface_filter.SetInputData(self._moved_control_input(moved_control))
+        _run(self.deform_filter, "deforming the object", self.surface_filter)
+        deformed = pv.wrap(self.deform_filter.GetOutputDataObject(0)).copy(deep=False)
+        for name in BINDING_POINT_ARRAYS:
+            deformed.point_data.pop(name, None)
+        deformed.field_data.pop(SIGNATURE_ARRAY, None)
+        return deformed.copy(deep=True)
+
+    def _moved_control_input(self, moved_control):
+        """Return the polydata to subdivide for ``moved_control``, after checking its size."""
+        expected = self._control.n_points
+        if isinstance(moved_control, vtkPolyData):
+            count = moved_control.GetNumberOfPoints()
+            if count != expected:
+                raise ValueError(
+                    f"the moved control mesh has {count} points, the control mesh the object "
+                    f"was bound to has {expected}"
+                )
+            return moved_control
+        if isinstance(moved_control, vtkDataObject):
+            raise TypeError(
+                f"moved_control must be polydata or an (n, 3) array, got "
+                f"{type(moved_control).__name__}"
+            )
+        points = np.array(moved_control, dtype=float)
+        if points.ndim != 2 or points.shape[1] != 3:
+            raise ValueError(
+                f"moved control points must have shape ({expected}, 3), got {points.shape}"
+            )
+        if points.shape[0] != expected:
+            raise ValueError(
+                f"got {points.shape[0]} moved control points, the control mesh has {expected}"
+            )
+        self._moved_control.points = points
+        return self._moved_control
+
+    def __repr__(self):
+        control = self._control
+        return (
+            f"Binding({type(self._bound).__name__} with {self._bound.n_points} points, "
+            f"control {control.n_points} points / {control.GetNumberOfPolys()} faces, "
+            f"scheme={self._scheme!r}, level={self.level}, limit={self.limit}, "
+            f"surface {self._surface.n_cells} triangles)"
+        )
+
+
+def bind(obj, control, scheme="loop", level=3, limit=False):
+    """Bind an object to the subdivision surface of a control mesh.
+
+    The free-form deformation of Feng et al. (2005): the control mesh is subdivided into a
+    smooth triangulated surface; for every object point p the nearest surface point q is found,
+    and p is stored as (u, v, w) in the frame of q's triangle edges and interpolated normal.
+    Deforming the control mesh then rebuilds the frames on the moved surface and the points
+    follow, so the object moves smoothly and locally with the control points.
+
+    Parameters
+    ----------
+    obj : pyvista.DataSet, vtkPointSet or array_like
+        The object to deform: any point set, of any shape and topology (a surface mesh, a
+        point cloud, a volume mesh, several pieces). pyvista.PolyData, UnstructuredGrid,
+        StructuredGrid, PointSet, the matching VTK objects, or an ``(n, 3)`` array of points
+        (a point cloud). ImageData and RectilinearGrid are not point sets: cast them first.
+    control : pyvista.PolyData or vtkPolyData
+        The control mesh at rest, usually a coarse polygonal mesh around the object (for
+        instance ``pyvista.Box(obj.bounds, level=2, quads=True)``). It must be manifold with
+        shared vertices: see :func:`control_surface`. It is copied.
+    scheme : str, default: "loop"
+        ``"loop"``, ``"catmull-clark"``, ``"doo-sabin"`` or ``"modified-butterfly"``,
+        see :func:`control_surface`. Catmull-Clark suits quad control meshes.
+    level : int, default: 3
+        Subdivision level (0 to 10). Higher levels follow the limit surface more closely; the
+        paper uses 2 to 4.
+    limit : bool, default: False
+        Use the exact limit surface.
+
+    Returns
+    -------
+    Binding
+        Call ``binding.deform(moved_control)`` with a moved control mesh (same connectivity)
+        or an ``(n, 3)`` array of new control point positions to get the deformed object.
+        ``binding.bound`` is the object with the binding arrays ``FFDTriangle`` (triangle
+        id), ``FFDBarycentric`` (2 components) and ``FFDLocal`` (3 components), and
+        ``binding.surface`` the rest subdivision surface.
+
+    Raises
+    ------
+    TypeError
+        ``obj`` is not a point set or ``control`` is not polydata.
+    ValueError
+        Unknown scheme or level out of range.
+    RuntimeError
+        The filters refused the input (bad control mesh, NaN object coordinates, ...).
+
+    Notes
+    -----
+    Binding is the expensive step (a closest-point query per object point, threaded) and runs
+    once. It stores 48 bytes per point, whatever the size of the control mesh. Each
+    :meth:`Binding.deform` reuses the binding and the cached refinement of the control
+    connectivity; no edit gives back the object to rounding, and a rigid motion of the control
+    mesh moves the object rigidly.
+
+    Examples
+    --------
+    Stretch a sphere with a quad box around it:
+
+    >>> import pyvista as pv
+    >>> import subdivffd
+    >>> sphere = pv.Sphere(radius=0.8)
+    >>> box = pv.Box((-1, 1, -1, 1, -1, 1), level=2, quads=True)
+    >>> binding = subdivffd.bind(sphere, box, scheme="catmull-clark", level=3)
+    >>> moved = box.points.copy()
+    >>> moved[moved[:, 2] > 0.9, 2] += 0.5  # lift the top face
+    >>> stretched = binding.deform(moved)
+
+    Any point set works, for instance a volume mesh:
+
+    >>> grid = pv.ImageData(dimensions=(5, 5, 5), spacing=(0.3, 0.3, 0.3),
+    ...                     origin=(-0.6, -0.6, -0.6)).cast_to_unstructured_grid()
+    >>> moved_grid = subdivffd.bind(grid, box, "catmull-clark").deform(moved)
+    """
+    return Binding(obj, control, scheme=scheme, level=level, limit=limit)
