@@ -36,11 +36,16 @@ struct BindPoints
 
   void operator()(vtkIdType first, vtkIdType last)
   {
+    vtkIdType hint = -1; // the previous point's triangle: object points are mostly coherent
     for (vtkIdType i = first; i < last; ++i)
     {
       double p[3];
       this->Coordinates->GetTuple(i, p);
-      if (!this->BindPoint(i, p))
+      if (this->BindPoint(i, p, hint))
+      {
+        hint = this->Triangle[i];
+      }
+      else
       {
         ++this->Failures;
         vtkIdType known = this->FirstFailure.load();
@@ -51,10 +56,10 @@ struct BindPoints
     }
   }
 
-  bool BindPoint(vtkIdType i, const double p[3])
+  bool BindPoint(vtkIdType i, const double p[3], vtkIdType hint)
   {
     vtkFFDSurfaceLocator::Nearest nearest;
-    if (!this->Locator->FindNearest(p, nearest))
+    if (!this->Locator->FindNearest(p, hint, nearest))
     {
       return false;
     }

@@ -6,7 +6,6 @@
 #include "vtkMath.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStaticPointLocator.h"
 
 #include <embree3/rtcore.h>
 
@@ -177,9 +176,6 @@ bool vtkFFDSurfaceLocator::Build(vtkPolyData* surface)
     return false;
   }
 
-  this->VertexLocator = vtkSmartPointer<vtkStaticPointLocator>::New();
-  this->VertexLocator->SetDataSet(surface);
-  this->VertexLocator->BuildLocator();
   return true;
 }
 
@@ -192,17 +188,8 @@ bool vtkFFDSurfaceLocator::VisitTriangle(RTCPointQueryFunctionArguments* args)
   {
     return false;
   }
-  const vtkIdType* corner = self->GetTriangle(t);
   double weights[3];
-  ClosestOnTriangle(query->Point, self->GetPoint(corner[0]), self->GetPoint(corner[1]),
-    self->GetPoint(corner[2]), weights);
-  double distance2 = 0.0;
-  for (int i = 0; i < 3; ++i)
-  {
-    const double q = weights[0] * self->GetPoint(corner[0])[i] +
-      weights[1] * self->GetPoint(corner[1])[i] + weights[2] * self->GetPoint(corner[2])[i];
-    distance2 += (query->Point[i] - q) * (query->Point[i] - q);
-  }
+  const double distance2 = self->Distance2ToTriangle(query->Point, t, weights);
   Nearest& best = query->Best;
   if (best.Triangle >= 0 &&
     (distance2 > best.Distance2 || (distance2 == best.Distance2 && t > best.Triangle)))
@@ -224,15 +211,34 @@ float vtkFFDSurfaceLocator::PaddedRadius(double distance2) const
   return static_cast<float>((std::sqrt(distance2) + this->RadiusPadding) * (1.0 + 1e-5));
 }
 
-bool vtkFFDSurfaceLocator::FindNearest(const double p[3], Nearest& nearest) const
+double vtkFFDSurfaceLocator::Distance2ToTriangle(
+  const double p[3], vtkIdType t, double weights[3]) const
 {
-  // The nearest surface vertex bounds the distance to the surface; if it is a vertex without
-  // triangles the bound may be too tight, and the search runs again unbounded.
-  const vtkIdType vertex = this->VertexLocator->FindClosestPoint(p);
-  const double seed = vertex >= 0 ? vtkMath::Distance2BetweenPoints(p, this->GetPoint(vertex))
-                                  : std::numeric_limits<double>::infinity();
-  return this->Search(p, this->PaddedRadius(seed), nearest) ||
-    this->Search(p, std::numeric_limits<float>::infinity(), nearest);
+  const vtkIdType* corner = this->GetTriangle(t);
+  const double *a = this->GetPoint(corner[0]), *b = this->GetPoint(corner[1]),
+               *c = this->GetPoint(corner[2]);
+  ClosestOnTriangle(p, a, b, c, weights);
+  double distance2 = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double q = weights[0] * a[i] + weights[1] * b[i] + weights[2] * c[i];
+    distance2 += (p[i] - q) * (p[i] - q);
+  }
+  return distance2;
+}
+
+bool vtkFFDSurfaceLocator::FindNearest(const double p[3], vtkIdType hint, Nearest& nearest) const
+{
+  // Any surface point bounds the distance to the surface: the hint triangle (the answer for a
+  // nearby point) usually bounds it tightly. The answer does not depend on the bound: every
+  // triangle within it is visited and ties go to the lowest id.
+  const bool useHint = hint >= 0 && hint < static_cast<vtkIdType>(this->HasArea.size()) &&
+    this->HasArea[hint];
+  double weights[3];
+  const float radius = useHint ? this->PaddedRadius(this->Distance2ToTriangle(p, hint, weights))
+                               : std::numeric_limits<float>::infinity();
+  return this->Search(p, radius, nearest) ||
+    (useHint && this->Search(p, std::numeric_limits<float>::infinity(), nearest));
 }
 
 bool vtkFFDSurfaceLocator::Search(const double p[3], float radius, Nearest& nearest) const

@@ -6,23 +6,21 @@
  * surface is recentred in double before it goes to float, every candidate triangle's projection
  * is recomputed in double from the original coordinates, and the query radius Embree prunes with
  * is padded by the float rounding of the scene, so no triangle that could win is skipped. The
- * radius is seeded with the distance to the nearest surface vertex (a vtkStaticPointLocator),
- * which bounds the search for points far from the surface or on its medial axis. Ties go to the
- * lowest triangle id, so the answer does not depend on traversal order or threads.
- * FindNearest() is thread-safe after Build().
+ * radius is seeded with the distance to a hint triangle (the answer for a nearby point), which
+ * keeps the search short for coherent objects, far points and points on the medial axis alike.
+ * Ties go to the lowest triangle id, so the answer depends neither on the hint nor on the
+ * traversal order or threads. FindNearest() is thread-safe after Build().
  */
 
 #ifndef vtkFFDSurfaceLocator_h
 #define vtkFFDSurfaceLocator_h
 
-#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <string>
 #include <vector>
 
 class vtkPolyData;
-class vtkStaticPointLocator;
 
 class vtkFFDSurfaceLocator
 {
@@ -43,7 +41,12 @@ public:
     double Weights[2] = { 0.0, 0.0 };
     double Distance2 = 0.0;
   };
-  bool FindNearest(const double p[3], Nearest& nearest) const;
+
+  /**
+   * Find the nearest point to `p`. `hint` is a triangle likely to be near (or -1): it only
+   * bounds the search, the answer is the same whatever it is. False when nothing was found.
+   */
+  bool FindNearest(const double p[3], vtkIdType hint, Nearest& nearest) const;
 
   const double* GetPoint(vtkIdType id) const { return &this->Points[3 * id]; }
   const vtkIdType* GetTriangle(vtkIdType t) const { return &this->Triangles[3 * t]; }
@@ -53,13 +56,13 @@ private:
   static bool VisitTriangle(struct RTCPointQueryFunctionArguments* args);
   bool Search(const double p[3], float radius, Nearest& nearest) const;
   float PaddedRadius(double distance2) const;
+  double Distance2ToTriangle(const double p[3], vtkIdType t, double weights[3]) const;
 
   std::vector<double> Points;
   std::vector<vtkIdType> Triangles;
   std::vector<unsigned char> HasArea;
   double Center[3] = { 0.0, 0.0, 0.0 };
   double RadiusPadding = 0.0;
-  vtkSmartPointer<vtkStaticPointLocator> VertexLocator;
   struct RTCDeviceTy* Device = nullptr;
   struct RTCSceneTy* Scene = nullptr;
   std::string ErrorMessage;
