@@ -26,10 +26,27 @@ Examples
 """
 
 from .SubdivisionFFDFilters import vtkFFDBind, vtkFFDControlSurface, vtkFFDDeform
-from ._pyvista import SCHEMES, Binding, bind, control_surface
-from ._accessor import FFDAccessor
 
 __version__ = "0.1.0"
+
+_PYVISTA_HELPERS = ("SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface")
+
+try:
+    import pyvista as _pyvista  # noqa: F401
+except ImportError:
+    # Plain VTK Python and pvpython have no pyvista: the filters alone are importable, and the
+    # helpers say what they need when used.
+    def __getattr__(name):
+        if name in _PYVISTA_HELPERS:
+            raise ImportError(
+                f"subdivffd.{name} needs pyvista (0.48 for this VTK 9.2); the VTK filters "
+                "vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform work without it"
+            )
+        raise AttributeError(f"module 'subdivffd' has no attribute '{name}'")
+
+else:
+    from ._pyvista import SCHEMES, Binding, bind, control_surface
+    from ._accessor import FFDAccessor
 
 __all__ = [
     "SCHEMES",

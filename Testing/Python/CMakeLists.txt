@@ -1,0 +1,55 @@
+# pytest tests of the Python package `subdivffd` and its pyvista helpers, run as one CTest test.
+#
+# They use the virtual environment of Scripts/setup.sh (<repo>/.venv), which imports
+# `subdivffd` from this build tree through a .pth file. The venv is made after the build, so it
+# is checked when the test runs, not here. The test renders (the example writes PNGs): it runs
+# under `xvfb-run -a` when that exists, with a 24-bit screen, which has a GLX visual.
+
+set(SUBDIVFFD_VENV_PYTHON "${CMAKE_SOURCE_DIR}/.venv/bin/python"
+  CACHE FILEPATH "Python of the venv with pyvista and pytest that imports subdivffd")
+find_program(SUBDIVFFD_XVFB_RUN_EXECUTABLE xvfb-run
+  DOC "xvfb-run, to give the rendering tests a display")
+mark_as_advanced(SUBDIVFFD_VENV_PYTHON SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+
+set(_ffd_pytest_launcher)
+if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+  set(_ffd_pytest_launcher
+    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -s "-screen 0 1024x768x24")
+endif ()
+
+# sh script: $1 is the venv Python to check, the rest is the command to run.
+set(_ffd_check_venv [=[
+python="$1"
+shift
+if [ ! -x "$python" ]
+then
+  echo "Python.pytest: no Python at $python. Run Scripts/setup.sh to create the venv, or" \
+       "configure with -DSUBDIVFFD_VENV_PYTHON=<python with pyvista, pytest and subdivffd>." >&2
+  exit 1
+fi
+exec "$@"
+]=])
+
+add_test(
+  NAME    Python.pytest
+  COMMAND sh -c "${_ffd_check_venv}" check-venv "${SUBDIVFFD_VENV_PYTHON}"
+          ${_ffd_pytest_launcher} "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q
+          -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}"
+  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+set_tests_properties(Python.pytest
+  PROPERTIES
+    LABELS      "Python"
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT     600)
+
+# Plain VTK Python (Debian's, without pyvista) imports the package and uses the filters.
+add_test(
+  NAME    Python.ImportWithoutPyvista
+  COMMAND /usr/bin/python3 -c
+          "import subdivffd, importlib.util; assert importlib.util.find_spec('pyvista') is None; subdivffd.vtkFFDControlSurface().SetSchemeToCatmullClark(); print('filters without pyvista: ok')"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_tests_properties(Python.ImportWithoutPyvista
+  PROPERTIES
+    LABELS      "Python"
+    ENVIRONMENT "PYTHONPATH=${SUBDIVFFD_PYTHON_DIR}"
+    PASS_REGULAR_EXPRESSION "filters without pyvista: ok")
