@@ -195,8 +195,8 @@ bool vtkFFDControlMeshTopology::CheckEdgesAndOrient()
     if (j - i > 2)
     {
       std::ostringstream why;
-      why << "control edge (" << uses[i].Low << ", " << uses[i].High << ") is shared by "
-          << (j - i) << " faces (";
+      why << "control edge (" << uses[i].Low << ", " << uses[i].High << ") is shared by " << (j - i)
+          << " faces (";
       for (std::size_t k = i; k < j; ++k)
       {
         why << (k > i ? ", " : "") << uses[k].Face;
@@ -231,7 +231,8 @@ bool vtkFFDControlMeshTopology::CheckEdgesAndOrient()
       const vtkIdType face = piece[next];
       for (const auto& neighbour : neighbours[face])
       {
-        const signed char wanted = static_cast<signed char>(flip[face] ^ (neighbour.second ? 1 : 0));
+        const signed char wanted =
+          static_cast<signed char>(flip[face] ^ (neighbour.second ? 1 : 0));
         if (flip[neighbour.first] < 0)
         {
           flip[neighbour.first] = wanted;
@@ -276,8 +277,7 @@ bool vtkFFDControlMeshTopology::CheckVertexFans()
     const vtkIdType begin = this->FaceOffsets[f], end = this->FaceOffsets[f + 1];
     for (vtkIdType k = begin; k < end; ++k)
     {
-      corners.push_back({ this->FacePoints[k], f,
-        this->FacePoints[k > begin ? k - 1 : end - 1],
+      corners.push_back({ this->FacePoints[k], f, this->FacePoints[k > begin ? k - 1 : end - 1],
         this->FacePoints[k + 1 < end ? k + 1 : begin] });
     }
   }
@@ -304,7 +304,8 @@ bool vtkFFDControlMeshTopology::CheckVertexFans()
     int components = count;
     for (std::size_t s = 1; s < spokes.size(); ++s)
     {
-      if (spokes[s].first == spokes[s - 1].first && fans.Unite(spokes[s].second, spokes[s - 1].second))
+      if (spokes[s].first == spokes[s - 1].first &&
+        fans.Unite(spokes[s].second, spokes[s - 1].second))
       {
         --components;
       }

@@ -149,8 +149,8 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
   {
     internals.RememberPolygons(control);
   }
-  const vtkIdType lines = control->GetNumberOfLines() + control->GetNumberOfVerts() +
-    control->GetNumberOfStrips();
+  const vtkIdType lines =
+    control->GetNumberOfLines() + control->GetNumberOfVerts() + control->GetNumberOfStrips();
   if (lines > 0)
   {
     vtkWarningMacro("ignoring " << lines
@@ -165,9 +165,9 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
 
   std::ostringstream signature;
   signature << GetSchemeName(this->Scheme) << " level " << this->Level << " limit "
-      << (this->Limit ? "on" : "off") << ", " << internals.Topology.GetNumberOfPoints()
-      << " control points, connectivity " << std::hex << std::setw(16) << std::setfill('0')
-      << internals.Topology.GetConnectivityHash();
+            << (this->Limit ? "on" : "off") << ", " << internals.Topology.GetNumberOfPoints()
+            << " control points, connectivity " << std::hex << std::setw(16) << std::setfill('0')
+            << internals.Topology.GetConnectivityHash();
   if (signature.str() == internals.Signature)
   {
     return true;

@@ -148,7 +148,8 @@ int vtkFFDDeform::RequestData(
   const std::string moved = vtkFFDBindingArrays::GetSignature(surface);
   if (bound != moved)
   {
-    vtkErrorMacro("the surface on port 1 does not match the binding: the object was bound to '"
+    vtkErrorMacro(
+      "the surface signature on port 1 does not match the binding: the object was bound to '"
       << (bound.empty() ? "(no FFDSignature)" : bound) << "' but the surface is '" << moved
       << "'; the moved control mesh needs the same connectivity, scheme and level");
     return 0;
@@ -160,8 +161,7 @@ int vtkFFDDeform::RequestData(
   movedPoints->SetNumberOfTuples(numberOfPoints);
   vtkFFDThreading::UseThreadsUnlessChosen();
   MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
-    binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0),
-    movedPoints->GetPointer(0) };
+    binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
   vtkFFDThreading::ForInBlocks(this, numberOfPoints, move);
   if (move.BadTriangles > 0)
   {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-void vtkFFDLocalFrame::Set(const double* v1, const double* v2, const double* v3,
-  const double* n1, const double* n2, const double* n3, double uq, double vq)
+void vtkFFDLocalFrame::Set(const double* v1, const double* v2, const double* v3, const double* n1,
+  const double* n2, const double* n3, double uq, double vq)
 {
   const double wq = 1.0 - uq - vq;
   double nq[3];

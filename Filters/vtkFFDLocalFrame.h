@@ -21,8 +21,8 @@ struct vtkFFDLocalFrame
   double W[3];
 
   /** Build the frame from the triangle's corners and vertex normals. */
-  void Set(const double* v1, const double* v2, const double* v3, const double* n1,
-    const double* n2, const double* n3, double uq, double vq);
+  void Set(const double* v1, const double* v2, const double* v3, const double* n1, const double* n2,
+    const double* n3, double uq, double vq);
 
   /** p = q + uU + vV + wW. */
   void ToWorld(const double local[3], double p[3]) const

@@ -29,7 +29,8 @@ struct CompactFaces
   CompactFaces(const vtkFFDControlMeshTopology& topology, bool trianglesOnly)
   {
     std::vector<int> compact(topology.GetNumberOfPoints(), -1);
-    auto compactId = [&](vtkIdType id) {
+    auto compactId = [&](vtkIdType id)
+    {
       if (compact[id] < 0)
       {
         compact[id] = static_cast<int>(this->Original.size());
@@ -64,7 +65,8 @@ struct CompactFaces
   }
 };
 
-double CountTriangles(const vtkFFDControlMeshTopology& topology, vtkFFDSubdivisionStencils::Scheme scheme, int level)
+double CountTriangles(
+  const vtkFFDControlMeshTopology& topology, vtkFFDSubdivisionStencils::Scheme scheme, int level)
 {
   const auto& offsets = topology.GetFaceOffsets();
   double triangles = 0.0;
@@ -116,8 +118,8 @@ bool vtkFFDSubdivisionStencils::Build(
   }
   if (bytes > memoryBudget)
   {
-    why << " and need about " << static_cast<long long>(bytes / (1 << 20))
-        << " MiB, more than the " << static_cast<long long>(memoryBudget / (1 << 20))
+    why << " and need about " << static_cast<long long>(bytes / (1 << 20)) << " MiB, more than the "
+        << static_cast<long long>(memoryBudget / (1 << 20))
         << " MiB available; choose a lower level";
     this->ErrorMessage = why.str();
     return false;
@@ -251,7 +253,8 @@ void vtkFFDSubdivisionStencils::BuildVertexTriangles()
     this->VertexTriangleOffsets[v + 1] += this->VertexTriangleOffsets[v];
   }
   this->VertexTriangles.resize(this->Triangles.size());
-  std::vector<vtkIdType> fill(this->VertexTriangleOffsets.begin(), this->VertexTriangleOffsets.end() - 1);
+  std::vector<vtkIdType> fill(
+    this->VertexTriangleOffsets.begin(), this->VertexTriangleOffsets.end() - 1);
   for (std::size_t k = 0; k < this->Triangles.size(); ++k)
   {
     this->VertexTriangles[fill[this->Triangles[k]]++] = static_cast<vtkIdType>(k / 3);
@@ -261,23 +264,25 @@ void vtkFFDSubdivisionStencils::BuildVertexTriangles()
 void vtkFFDSubdivisionStencils::Evaluate(
   const double* controlPoints, double* surfacePoints, double* normals) const
 {
-  vtkSMPTools::For(0, this->GetNumberOfVertices(), [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType i = first; i < last; ++i)
+  vtkSMPTools::For(0, this->GetNumberOfVertices(),
+    [&](vtkIdType first, vtkIdType last)
     {
-      double sum[3] = { 0.0, 0.0, 0.0 };
-      for (vtkIdType k = this->StencilOffsets[i]; k < this->StencilOffsets[i + 1]; ++k)
+      for (vtkIdType i = first; i < last; ++i)
       {
-        const double w = this->StencilWeights[k];
-        const double* p = controlPoints + 3 * this->StencilIndices[k];
-        sum[0] += w * p[0];
-        sum[1] += w * p[1];
-        sum[2] += w * p[2];
+        double sum[3] = { 0.0, 0.0, 0.0 };
+        for (vtkIdType k = this->StencilOffsets[i]; k < this->StencilOffsets[i + 1]; ++k)
+        {
+          const double w = this->StencilWeights[k];
+          const double* p = controlPoints + 3 * this->StencilIndices[k];
+          sum[0] += w * p[0];
+          sum[1] += w * p[1];
+          sum[2] += w * p[2];
+        }
+        surfacePoints[3 * i] = sum[0];
+        surfacePoints[3 * i + 1] = sum[1];
+        surfacePoints[3 * i + 2] = sum[2];
       }
-      surfacePoints[3 * i] = sum[0];
-      surfacePoints[3 * i + 1] = sum[1];
-      surfacePoints[3 * i + 2] = sum[2];
-    }
-  });
+    });
   this->ComputeNormals(surfacePoints, normals);
 }
 
@@ -285,27 +290,30 @@ void vtkFFDSubdivisionStencils::ComputeNormals(const double* points, double* nor
 {
   // Each vertex sums the (area-weighted) normals of its triangles: a gather, so threads never
   // write to the same vertex and the result does not depend on the number of threads.
-  vtkSMPTools::For(0, this->GetNumberOfVertices(), [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType v = first; v < last; ++v)
+  vtkSMPTools::For(0, this->GetNumberOfVertices(),
+    [&](vtkIdType first, vtkIdType last)
     {
-      double sum[3] = { 0.0, 0.0, 0.0 };
-      for (vtkIdType k = this->VertexTriangleOffsets[v]; k < this->VertexTriangleOffsets[v + 1]; ++k)
+      for (vtkIdType v = first; v < last; ++v)
       {
-        const vtkIdType* corner = &this->Triangles[3 * this->VertexTriangles[k]];
-        const double* a = points + 3 * corner[0];
-        const double* b = points + 3 * corner[1];
-        const double* c = points + 3 * corner[2];
-        const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-        const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-        sum[0] += e1[1] * e2[2] - e1[2] * e2[1];
-        sum[1] += e1[2] * e2[0] - e1[0] * e2[2];
-        sum[2] += e1[0] * e2[1] - e1[1] * e2[0];
+        double sum[3] = { 0.0, 0.0, 0.0 };
+        for (vtkIdType k = this->VertexTriangleOffsets[v]; k < this->VertexTriangleOffsets[v + 1];
+             ++k)
+        {
+          const vtkIdType* corner = &this->Triangles[3 * this->VertexTriangles[k]];
+          const double* a = points + 3 * corner[0];
+          const double* b = points + 3 * corner[1];
+          const double* c = points + 3 * corner[2];
+          const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+          const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+          sum[0] += e1[1] * e2[2] - e1[2] * e2[1];
+          sum[1] += e1[2] * e2[0] - e1[0] * e2[2];
+          sum[2] += e1[0] * e2[1] - e1[1] * e2[0];
+        }
+        const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+        const double scale = length > 0.0 ? 1.0 / length : 0.0;
+        normals[3 * v] = sum[0] * scale;
+        normals[3 * v + 1] = sum[1] * scale;
+        normals[3 * v + 2] = sum[2] * scale;
       }
-      const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
-      const double scale = length > 0.0 ? 1.0 / length : 0.0;
-      normals[3 * v] = sum[0] * scale;
-      normals[3 * v + 1] = sum[1] * scale;
-      normals[3 * v + 2] = sum[2] * scale;
-    }
-  });
+    });
 }

@@ -33,8 +33,8 @@ public:
    * Refine `topology` `level` times. Refuses (false, Error()) when the estimated memory of the
    * result exceeds `memoryBudget` bytes, before anything large is allocated.
    */
-  bool Build(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level,
-    double memoryBudget);
+  bool Build(
+    const vtkFFDControlMeshTopology& topology, Scheme scheme, int level, double memoryBudget);
   const std::string& Error() const { return this->ErrorMessage; }
 
   /** Estimated bytes for refining `topology` to `level` (stencils, topology, output). */

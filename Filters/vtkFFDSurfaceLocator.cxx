@@ -19,8 +19,8 @@ namespace
  * Closest point of triangle (a, b, c) to p, as barycentric weights of a, b, c (Voronoi regions
  * of the corners, edges and face, in the manner of Ericson's Real-Time Collision Detection).
  */
-void ClosestOnTriangle(const double p[3], const double a[3], const double b[3], const double c[3],
-  double weights[3])
+void ClosestOnTriangle(
+  const double p[3], const double a[3], const double b[3], const double c[3], double weights[3])
 {
   double ab[3], ac[3], ap[3];
   for (int i = 0; i < 3; ++i)
@@ -30,7 +30,8 @@ void ClosestOnTriangle(const double p[3], const double a[3], const double b[3], 
     ap[i] = p[i] - a[i];
   }
   const double d1 = vtkMath::Dot(ab, ap), d2 = vtkMath::Dot(ac, ap);
-  auto set = [&](double wa, double wb, double wc) {
+  auto set = [&](double wa, double wb, double wc)
+  {
     weights[0] = wa;
     weights[1] = wb;
     weights[2] = wc;
@@ -140,8 +141,9 @@ bool vtkFFDSurfaceLocator::Build(vtkPolyData* surface)
   // Embree pads the buffers it allocates itself, as its SIMD loads need.
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
     RTC_FORMAT_FLOAT3, 3 * sizeof(float), static_cast<size_t>(numberOfPoints)));
-  auto* indices = static_cast<unsigned int*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX,
-    0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned int), static_cast<size_t>(numberOfTriangles)));
+  auto* indices =
+    static_cast<unsigned int*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
+      RTC_FORMAT_UINT3, 3 * sizeof(unsigned int), static_cast<size_t>(numberOfTriangles)));
   if (!vertices || !indices)
   {
     rtcReleaseGeometry(geometry);
@@ -232,8 +234,8 @@ bool vtkFFDSurfaceLocator::FindNearest(const double p[3], vtkIdType hint, Neares
   // Any surface point bounds the distance to the surface: the hint triangle (the answer for a
   // nearby point) usually bounds it tightly. The answer does not depend on the bound: every
   // triangle within it is visited and ties go to the lowest id.
-  const bool useHint = hint >= 0 && hint < static_cast<vtkIdType>(this->HasArea.size()) &&
-    this->HasArea[hint];
+  const bool useHint =
+    hint >= 0 && hint < static_cast<vtkIdType>(this->HasArea.size()) && this->HasArea[hint];
   double weights[3];
   const float radius = useHint ? this->PaddedRadius(this->Distance2ToTriangle(p, hint, weights))
                                : std::numeric_limits<float>::infinity();

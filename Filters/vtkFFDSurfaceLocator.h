@@ -34,7 +34,8 @@ public:
   bool Build(vtkPolyData* surface);
   const std::string& Error() const { return this->ErrorMessage; }
 
-  /** The nearest point to `p`: its triangle and the barycentric weights of its first two corners. */
+  /** The nearest point to `p`: its triangle and the barycentric weights of its first two corners.
+   */
   struct Nearest
   {
     vtkIdType Triangle = -1;

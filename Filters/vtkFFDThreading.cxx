@@ -8,13 +8,15 @@
 void vtkFFDThreading::UseThreadsUnlessChosen()
 {
   static std::once_flag chosen;
-  std::call_once(chosen, [] {
-    if (!std::getenv("VTK_SMP_BACKEND_IN_USE") &&
-      std::string(vtkSMPTools::GetBackend()) == "Sequential")
+  std::call_once(chosen,
+    []
     {
-      vtkSMPTools::SetBackend("STDThread");
-    }
-  });
+      if (!std::getenv("VTK_SMP_BACKEND_IN_USE") &&
+        std::string(vtkSMPTools::GetBackend()) == "Sequential")
+      {
+        vtkSMPTools::SetBackend("STDThread");
+      }
+    });
 }
 
 void vtkFFDThreading::ReportProgress(vtkAlgorithm* algorithm, double fraction)

@@ -72,7 +72,6 @@ int main()
   }
   std::cout << "deformed " << after->GetNumberOfPoints() << " points; the largest move is "
             << largest << std::endl;
-  return after->GetNumberOfPoints() == before->GetNumberOfPoints() && largest > 0.1
-    ? EXIT_SUCCESS
-    : EXIT_FAILURE;
+  return after->GetNumberOfPoints() == before->GetNumberOfPoints() && largest > 0.1 ? EXIT_SUCCESS
+                                                                                    : EXIT_FAILURE;
 }

@@ -99,7 +99,8 @@ inline vtkSmartPointer<vtkPolyData> MakeBox(int n, double half = 1.0)
 {
   std::vector<double> xyz;
   std::vector<std::vector<vtkIdType>> faces;
-  auto index = [&](int i, int j, int k) -> vtkIdType {
+  auto index = [&](int i, int j, int k) -> vtkIdType
+  {
     // Points on the box surface only, found by search: small meshes, simple code.
     const double p[3] = { -half + 2.0 * half * i / n, -half + 2.0 * half * j / n,
       -half + 2.0 * half * k / n };
@@ -147,8 +148,8 @@ inline vtkSmartPointer<vtkPolyData> MakeBox(int n, double half = 1.0)
 }
 
 /// A torus triangulated regularly: every vertex has valence 6.
-inline vtkSmartPointer<vtkPolyData> MakeRegularTorus(int around, int tube, double major = 2.0,
-  double minor = 0.7)
+inline vtkSmartPointer<vtkPolyData> MakeRegularTorus(
+  int around, int tube, double major = 2.0, double minor = 0.7)
 {
   std::vector<double> xyz;
   std::vector<std::vector<vtkIdType>> faces;
@@ -212,8 +213,8 @@ inline double Diagonal(vtkPointSet* data)
 {
   double b[6];
   data->GetBounds(b);
-  return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
 
 /// Largest distance between corresponding points.

@@ -194,8 +194,8 @@ bool ControlMeshRejected(vtkPolyData* bad, const Words& words, const std::string
 }
 
 /// The surface of `control`, copied out of its pipeline; null (and a failed check) on error.
-vtkSmartPointer<vtkPolyData> MakeSurface(vtkPolyData* control, int level,
-  int scheme = vtkFFDControlSurface::LOOP, bool triangles = true)
+vtkSmartPointer<vtkPolyData> MakeSurface(
+  vtkPolyData* control, int level, int scheme = vtkFFDControlSurface::LOOP, bool triangles = true)
 {
   vtkNew<MessageObserver> observer;
   vtkNew<vtkFFDControlSurface> filter;
@@ -273,8 +273,8 @@ vtkSmartPointer<DataType> Transformed(DataType* data, double scale, const double
 
 /// Bind `object` to the surface of `control` and deform it by the same surface: no motion,
 /// within `tolerance`.
-bool IdentityHolds(vtkPointSet* object, vtkPolyData* control, int level, double tolerance,
-  const std::string& what)
+bool IdentityHolds(
+  vtkPointSet* object, vtkPolyData* control, int level, double tolerance, const std::string& what)
 {
   auto surface = MakeSurface(control, level);
   auto bound = BindTo(object, surface);
@@ -343,8 +343,8 @@ bool TestControlNonManifold()
   auto finned = ffdtest::MakeCube();
   finned->GetPoints()->InsertNextPoint(0.0, -2.0, -2.0);
   finned = WithFaces(finned, { { 0, 1, 8 } });
-  bool ok = ControlMeshRejected(finned, { "control edge (0, 1)", "3 faces (0, 2, 6)" },
-    "non-manifold edge with three faces");
+  bool ok = ControlMeshRejected(
+    finned, { "control edge (0, 1)", "3 faces (0, 2, 6)" }, "non-manifold edge with three faces");
 
   // Two triangles that share only vertex 0.
   auto fans = ffdtest::MakePolyData(
@@ -353,10 +353,10 @@ bool TestControlNonManifold()
     fans, { "control point 0", "2 separate fans", "bow-tie" }, "two triangles joined at a vertex");
 
   // Two closed tetrahedra that share only vertex 0.
-  auto tetrahedra = ffdtest::MakePolyData(
-    { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 0, 0, 0, -1, 0, 0, 0, -1 },
-    { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 }, { 0, 4, 5 }, { 0, 6, 4 },
-      { 0, 5, 6 }, { 4, 6, 5 } });
+  auto tetrahedra =
+    ffdtest::MakePolyData({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 0, 0, 0, -1, 0, 0, 0, -1 },
+      { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 }, { 0, 4, 5 }, { 0, 6, 4 }, { 0, 5, 6 },
+        { 4, 6, 5 } });
   ok &= ControlMeshRejected(tetrahedra, { "control point 0", "2 separate fans", "bow-tie" },
     "two tetrahedra joined at a vertex");
   return ok;
@@ -408,7 +408,10 @@ public:
   }
   AddressSpaceCap(const AddressSpaceCap&) = delete;
   AddressSpaceCap& operator=(const AddressSpaceCap&) = delete;
-  bool IsActive() const { return this->Active; }
+  bool IsActive() const
+  {
+    return this->Active;
+  }
 
 private:
   bool Active = false;
@@ -479,7 +482,8 @@ bool TestControlTooLarge()
   surface->SetLevel(1);
   bool ok = ExpectSuccess(surface, observer, "Loop torus of 40000 triangles at level 1");
   surface->SetLevel(10);
-  ok &= ExpectRefusal(surface, observer, { "level 10", "more than OpenSubdiv can index", "choose a lower level" },
+  ok &= ExpectRefusal(surface, observer,
+    { "level 10", "more than OpenSubdiv can index", "choose a lower level" },
     "Loop torus of 40000 triangles at level 10 (4e10 triangles, more than an int counts)");
   if (!cap.IsActive())
   {
@@ -626,9 +630,9 @@ bool TestControlQuadsToLoop()
   split->SetPoints(cube->GetPoints());
   split->SetPolys(triangles);
   auto got = AcceptedSurface(cube, "", "quads given to Loop");
-  bool ok = Check(
-    got && got->GetNumberOfPolys() == 12 * 16 && got->GetPolys()->IsHomogeneous() == 3,
-    "quads given to Loop: 12 * 4^2 triangles");
+  bool ok =
+    Check(got && got->GetNumberOfPolys() == 12 * 16 && got->GetPolys()->IsHomogeneous() == 3,
+      "quads given to Loop: 12 * 4^2 triangles");
   ok &= SameSurface(got, AcceptedSurface(split, "", "cube split by hand"),
     "Loop on quads equals Loop on their fans");
   return ok;
@@ -711,8 +715,8 @@ bool TestControlFlippedFace()
 
 /// Bind a good object to a good surface, then run `change` and check the bind fails with
 /// `words`.
-bool BindRejected(const std::function<void(vtkFFDBind*)>& change, const Words& words,
-  const std::string& what)
+bool BindRejected(
+  const std::function<void(vtkFFDBind*)>& change, const Words& words, const std::string& what)
 {
   vtkNew<MessageObserver> observer;
   vtkNew<vtkFFDBind> bind;
@@ -736,8 +740,8 @@ bool TestBindErrors()
 
   auto noNormals = MakeSurface(ffdtest::MakeCube(), 2);
   noNormals->GetPointData()->RemoveArray("Normals");
-  ok &= BindRejected([&](vtkFFDBind* bind) { bind->SetSurfaceData(noNormals); },
-    { "'Normals'" }, "surface without Normals");
+  ok &= BindRejected([&](vtkFFDBind* bind) { bind->SetSurfaceData(noNormals); }, { "'Normals'" },
+    "surface without Normals");
 
   auto noSignature = MakeSurface(ffdtest::MakeCube(), 2);
   noSignature->GetFieldData()->RemoveArray("FFDSignature");
@@ -795,8 +799,8 @@ bool TestBindFarObject()
   // A rigid translation of the control mesh translates the far object (same tolerance).
   const double shift[3] = { 0.25, -0.5, 0.75 };
   auto surface = MakeSurface(control, 3);
-  auto moved = DeformWith(BindTo(object, surface),
-    MakeSurface(Transformed(control.Get(), 1.0, shift), 3));
+  auto moved =
+    DeformWith(BindTo(object, surface), MakeSurface(Transformed(control.Get(), 1.0, shift), 3));
   if (!moved)
   {
     return Check(false, "object 1e3 sizes away: deformed by a translated control mesh");
@@ -880,40 +884,46 @@ bool TestDeformArrayErrors()
   for (const char* name : { "FFDTriangle", "FFDBarycentric", "FFDLocal" })
   {
     auto missing = Edited(scene.Bound, [&](vtkPointData* pd) { pd->RemoveArray(name); });
-    ok &= DeformRejected(scene, missing, nullptr,
-      { std::string("no point array '") + name + "'" }, std::string("object without ") + name);
+    ok &= DeformRejected(scene, missing, nullptr, { std::string("no point array '") + name + "'" },
+      std::string("object without ") + name);
   }
 
-  auto short_ = Edited(scene.Bound, [&](vtkPointData* pd) {
-    vtkNew<vtkDoubleArray> local;
-    local->DeepCopy(pd->GetArray("FFDLocal"));
-    local->SetNumberOfTuples(n - 1);
-    pd->AddArray(local);
-  });
+  auto short_ = Edited(scene.Bound,
+    [&](vtkPointData* pd)
+    {
+      vtkNew<vtkDoubleArray> local;
+      local->DeepCopy(pd->GetArray("FFDLocal"));
+      local->SetNumberOfTuples(n - 1);
+      pd->AddArray(local);
+    });
   ok &= DeformRejected(scene, short_, nullptr,
     { "'FFDLocal' has " + Text(n - 1) + " tuples", "has " + Text(n) + " points" },
     "FFDLocal with one tuple too few");
 
-  auto wide = Edited(scene.Bound, [&](vtkPointData* pd) {
-    vtkNew<vtkDoubleArray> barycentric;
-    barycentric->SetName("FFDBarycentric");
-    barycentric->SetNumberOfComponents(3);
-    barycentric->SetNumberOfTuples(n);
-    barycentric->Fill(0.25);
-    pd->AddArray(barycentric);
-  });
+  auto wide = Edited(scene.Bound,
+    [&](vtkPointData* pd)
+    {
+      vtkNew<vtkDoubleArray> barycentric;
+      barycentric->SetName("FFDBarycentric");
+      barycentric->SetNumberOfComponents(3);
+      barycentric->SetNumberOfTuples(n);
+      barycentric->Fill(0.25);
+      pd->AddArray(barycentric);
+    });
   ok &= DeformRejected(scene, wide, nullptr, { "'FFDBarycentric' has 3 components, expected 2" },
     "FFDBarycentric with 3 components");
 
   const vtkIdType triangles = scene.Surface->GetNumberOfPolys();
-  auto outside = Edited(scene.Bound, [&](vtkPointData* pd) {
-    auto* ids = vtkIdTypeArray::SafeDownCast(pd->GetArray("FFDTriangle"));
-    for (vtkIdType i : { 0, 7, 19, 33 })
+  auto outside = Edited(scene.Bound,
+    [&](vtkPointData* pd)
     {
-      ids->SetValue(i, triangles + i);
-    }
-    ids->SetValue(50, -1);
-  });
+      auto* ids = vtkIdTypeArray::SafeDownCast(pd->GetArray("FFDTriangle"));
+      for (vtkIdType i : { 0, 7, 19, 33 })
+      {
+        ids->SetValue(i, triangles + i);
+      }
+      ids->SetValue(50, -1);
+    });
   ok &= DeformRejected(scene, outside, nullptr,
     { "5 points of 'FFDTriangle'", Text(triangles) + " triangles" },
     "FFDTriangle with 5 ids out of range");

@@ -118,7 +118,8 @@ bool CheckPassThrough(vtkPolyData* control)
   deform->SetSurfaceConnection(surface->GetOutputPort());
   deform->Update();
   auto* output = vtkUnstructuredGrid::SafeDownCast(deform->GetOutput());
-  auto* outputTag = output ? vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("Tag")) : nullptr;
+  auto* outputTag =
+    output ? vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("Tag")) : nullptr;
   return ffdtest::Check(output && output->GetNumberOfCells() == 2 &&
       output->GetCellType(1) == VTK_TETRA && outputTag && outputTag->GetValue(4) == 40 &&
       output->GetPointData()->GetArray("FFDLocal"),

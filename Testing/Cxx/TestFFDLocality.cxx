@@ -1,7 +1,8 @@
 // Locality: moving one control vertex leaves bit-identical (to the deformation with the unmoved
 // control mesh) every object point bound to a triangle outside that vertex's support (triangles
-// whose corners and corner normals did not change), and moves the points bound inside it. The support must also be a real part of the
-// surface, not all of it. Loop and Catmull-Clark, on a 4x4-per-side box.
+// whose corners and corner normals did not change), and moves the points bound inside it. The
+// support must also be a real part of the surface, not all of it. Loop and Catmull-Clark, on a
+// 4x4-per-side box.
 
 #include "FFDTestUtilities.h"
 
@@ -79,8 +80,8 @@ bool CheckScheme(int scheme)
   moved->Update();
 
   const auto untouched = UntouchedTriangles(rest->GetOutput(), moved->GetOutput());
-  const auto* triangle = vtkIdTypeArray::SafeDownCast(
-    bind->GetOutput()->GetPointData()->GetArray("FFDTriangle"));
+  const auto* triangle =
+    vtkIdTypeArray::SafeDownCast(bind->GetOutput()->GetPointData()->GetArray("FFDTriangle"));
   vtkDataArray* before = identity->GetOutput()->GetPoints()->GetData();
   vtkDataArray* after = deform->GetOutput()->GetPoints()->GetData();
   vtkIdType outside = 0, outsideMoved = 0, inside = 0, insideMoved = 0;

@@ -51,8 +51,7 @@ struct Pipeline
   vtkNew<MessageObserver> Observer;
   vtkSmartPointer<vtkPolyData> Control = ffdtest::MakeBox(2);
   vtkNew<vtkPolyData> MovedControl;
-  vtkSmartPointer<vtkPolyData> Object =
-    ffdtest::MakePointShells({ 0.4, 0.9, 1.1, 1.6 }, 150, 1.0);
+  vtkSmartPointer<vtkPolyData> Object = ffdtest::MakePointShells({ 0.4, 0.9, 1.1, 1.6 }, 150, 1.0);
   vtkNew<vtkFFDControlSurface> SurfaceA;
   vtkNew<vtkFFDControlSurface> SurfaceB;
   vtkNew<vtkFFDBind> Bind;
@@ -78,10 +77,7 @@ struct Pipeline
     }
   }
 
-  vtkPointSet* Output()
-  {
-    return vtkPointSet::SafeDownCast(this->Deform->GetOutputDataObject(0));
-  }
+  vtkPointSet* Output() { return vtkPointSet::SafeDownCast(this->Deform->GetOutputDataObject(0)); }
 
   vtkIdType BuildsOfB() { return this->SurfaceB->GetNumberOfTopologyBuilds(); }
 
@@ -122,9 +118,9 @@ vtkSmartPointer<vtkPointSet> FreshResult(Pipeline& live)
   deform->SetInputConnection(bind->GetOutputPort());
   deform->SetSurfaceConnection(surfaceB->GetOutputPort());
   vtkNew<MessageObserver> observer;
-  for (vtkAlgorithm* algorithm : { static_cast<vtkAlgorithm*>(surfaceA.Get()),
-         static_cast<vtkAlgorithm*>(surfaceB.Get()), static_cast<vtkAlgorithm*>(bind.Get()),
-         static_cast<vtkAlgorithm*>(deform.Get()) })
+  for (vtkAlgorithm* algorithm :
+    { static_cast<vtkAlgorithm*>(surfaceA.Get()), static_cast<vtkAlgorithm*>(surfaceB.Get()),
+      static_cast<vtkAlgorithm*>(bind.Get()), static_cast<vtkAlgorithm*>(deform.Get()) })
   {
     observer->Watch(algorithm);
   }

@@ -101,8 +101,8 @@ vtkSmartPointer<vtkPolyData> PointsOf(const Mesh& mesh)
 std::string Describe(const std::string& what, int level, double distance, double tolerance)
 {
   std::ostringstream text;
-  text << what << " level " << level << ": largest distance between the point sets "
-       << distance << " (tolerance " << tolerance << ")";
+  text << what << " level " << level << ": largest distance between the point sets " << distance
+       << " (tolerance " << tolerance << ")";
   return text.str();
 }
 
@@ -171,17 +171,17 @@ vtkSmartPointer<vtkPolyData> TriangulatedCube()
 int TestFFDReferenceSurfaces(int, char*[])
 {
   namespace Subdivision = CGAL::Subdivision_method_3;
-  auto loop = [](Mesh& mesh, int level) {
-    Subdivision::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(level));
-  };
-  auto catmullClark = [](Mesh& mesh, int level) {
-    Subdivision::CatmullClark_subdivision(mesh, CGAL::parameters::number_of_iterations(level));
-  };
+  auto loop = [](Mesh& mesh, int level)
+  { Subdivision::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(level)); };
+  auto catmullClark = [](Mesh& mesh, int level)
+  { Subdivision::CatmullClark_subdivision(mesh, CGAL::parameters::number_of_iterations(level)); };
   auto torus = ffdtest::MakeRegularTorus(12, 8);
   bool ok = CompareWithVTKLoop(torus);
   ok &= CompareWithCGAL("torus", torus, vtkFFDControlSurface::LOOP, loop);
   ok &= CompareWithCGAL("triangulated cube", TriangulatedCube(), vtkFFDControlSurface::LOOP, loop);
-  ok &= CompareWithCGAL("cube", ffdtest::MakeCube(), vtkFFDControlSurface::CATMULL_CLARK, catmullClark);
-  ok &= CompareWithCGAL("3x3 box", ffdtest::MakeBox(3), vtkFFDControlSurface::CATMULL_CLARK, catmullClark);
+  ok &=
+    CompareWithCGAL("cube", ffdtest::MakeCube(), vtkFFDControlSurface::CATMULL_CLARK, catmullClark);
+  ok &= CompareWithCGAL(
+    "3x3 box", ffdtest::MakeBox(3), vtkFFDControlSurface::CATMULL_CLARK, catmullClark);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -55,7 +55,8 @@ int TestFFDRigidMotion(int, char*[])
     place->Translate(offset, -0.5 * offset, 0.25 * offset);
     vtkSmartPointer<vtkPolyData> control =
       vtkPolyData::SafeDownCast(Transformed(ffdtest::MakeBox(2), place));
-    auto object = Transformed(ffdtest::MakePointShells({ 0.2, 0.5, 0.9, 1.3, 4.0 }, 300, 1.0), place);
+    auto object =
+      Transformed(ffdtest::MakePointShells({ 0.2, 0.5, 0.9, 1.3, 4.0 }, 300, 1.0), place);
 
     vtkNew<vtkTransform> motion;
     motion->PostMultiply();
