@@ -1,7 +1,8 @@
 set(classes
   vtkFFDBind
   vtkFFDControlSurface
-  vtkFFDDeform)
+  vtkFFDDeform
+  vtkFFDSurfaceInputAlgorithm)
 
 # Private helpers: plain C++ (OpenSubdiv, Embree and CGAL types stay in here,
 # never in the public, wrapped headers).

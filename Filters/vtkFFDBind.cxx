@@ -87,31 +87,6 @@ vtkNew<ArrayType> MakeArray(const char* name, int components, vtkIdType tuples)
 }
 }
 
-vtkFFDBind::vtkFFDBind()
-{
-  this->SetNumberOfInputPorts(2);
-}
-
-void vtkFFDBind::SetSurfaceConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(1, output);
-}
-
-void vtkFFDBind::SetSurfaceData(vtkPolyData* surface)
-{
-  this->SetInputData(1, surface);
-}
-
-int vtkFFDBind::FillInputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
-}
-
 bool vtkFFDBind::CheckObjectPoints(vtkPointSet* object)
 {
   vtkDataArray* coordinates = object->GetPoints()->GetData();
@@ -132,13 +107,6 @@ bool vtkFFDBind::CheckObjectPoints(vtkPointSet* object)
     return false;
   }
   return true;
-}
-
-int vtkFFDBind::ComputeInputUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
-{
-  vtkFFDBindingArrays::RequestWholeSurface(inputVector[1]->GetInformationObject(0));
-  return 1;
 }
 
 int vtkFFDBind::RequestData(

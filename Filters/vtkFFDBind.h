@@ -35,24 +35,14 @@
 #define vtkFFDBind_h
 
 #include "SubdivisionFFDFiltersModule.h" // for export macro
-#include "vtkPointSetAlgorithm.h"
+#include "vtkFFDSurfaceInputAlgorithm.h"
 
-class vtkPolyData;
-
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDBind : public vtkPointSetAlgorithm
+class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDBind : public vtkFFDSurfaceInputAlgorithm
 {
 public:
   static vtkFFDBind* New();
-  vtkTypeMacro(vtkFFDBind, vtkPointSetAlgorithm);
+  vtkTypeMacro(vtkFFDBind, vtkFFDSurfaceInputAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The control surface (output of vtkFFDControlSurface) on port 1.
-   */
-  void SetSurfaceConnection(vtkAlgorithmOutput* output);
-  void SetSurfaceData(vtkPolyData* surface);
-  ///@}
 
   /**
    * How many times this filter has bound an object. Tests use it to show that moving the
@@ -61,12 +51,9 @@ public:
   vtkGetMacro(NumberOfBindings, vtkIdType);
 
 protected:
-  vtkFFDBind();
+  vtkFFDBind() = default;
   ~vtkFFDBind() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int ComputeInputUpdateExtent(
-    vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkIdType NumberOfBindings = 0;

@@ -5,12 +5,10 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
-#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
 #include <sstream>
@@ -20,13 +18,6 @@ const char* const vtkFFDBindingArrays::NormalsName = "Normals";
 const char* const vtkFFDBindingArrays::TriangleName = "FFDTriangle";
 const char* const vtkFFDBindingArrays::BarycentricName = "FFDBarycentric";
 const char* const vtkFFDBindingArrays::LocalName = "FFDLocal";
-
-void vtkFFDBindingArrays::RequestWholeSurface(vtkInformation* surfaceInformation)
-{
-  surfaceInformation->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  surfaceInformation->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  surfaceInformation->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
-}
 
 std::string vtkFFDBindingArrays::GetSignature(vtkDataObject* data)
 {

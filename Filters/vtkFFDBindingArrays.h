@@ -21,7 +21,6 @@ class vtkDataArray;
 class vtkDataObject;
 class vtkDoubleArray;
 class vtkIdTypeArray;
-class vtkInformation;
 class vtkPointSet;
 class vtkPolyData;
 
@@ -32,13 +31,6 @@ extern const char* const NormalsName;
 extern const char* const TriangleName;
 extern const char* const BarycentricName;
 extern const char* const LocalName;
-
-/**
- * Ask for the whole control surface on a surface input, whatever piece of the object this
- * process works on (piece 0 of 1, no ghost levels), as vtkProbeFilter does for its source:
- * under MPI every rank binds and deforms its points against the same, complete surface.
- */
-void RequestWholeSurface(vtkInformation* surfaceInformation);
 
 /** The signature string stored in `data`'s field data, or "" when there is none. */
 std::string GetSignature(vtkDataObject* data);

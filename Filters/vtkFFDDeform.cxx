@@ -87,38 +87,6 @@ struct MovePoints
 };
 }
 
-vtkFFDDeform::vtkFFDDeform()
-{
-  this->SetNumberOfInputPorts(2);
-}
-
-void vtkFFDDeform::SetSurfaceConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(1, output);
-}
-
-void vtkFFDDeform::SetSurfaceData(vtkPolyData* surface)
-{
-  this->SetInputData(1, surface);
-}
-
-int vtkFFDDeform::FillInputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
-}
-
-int vtkFFDDeform::ComputeInputUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
-{
-  vtkFFDBindingArrays::RequestWholeSurface(inputVector[1]->GetInformationObject(0));
-  return 1;
-}
-
 int vtkFFDDeform::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -25,32 +25,19 @@
 #define vtkFFDDeform_h
 
 #include "SubdivisionFFDFiltersModule.h" // for export macro
-#include "vtkPointSetAlgorithm.h"
+#include "vtkFFDSurfaceInputAlgorithm.h"
 
-class vtkPolyData;
-
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDDeform : public vtkPointSetAlgorithm
+class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDDeform : public vtkFFDSurfaceInputAlgorithm
 {
 public:
   static vtkFFDDeform* New();
-  vtkTypeMacro(vtkFFDDeform, vtkPointSetAlgorithm);
+  vtkTypeMacro(vtkFFDDeform, vtkFFDSurfaceInputAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  ///@{
-  /**
-   * The surface of the moved control mesh (output of vtkFFDControlSurface) on port 1.
-   */
-  void SetSurfaceConnection(vtkAlgorithmOutput* output);
-  void SetSurfaceData(vtkPolyData* surface);
-  ///@}
-
 protected:
-  vtkFFDDeform();
+  vtkFFDDeform() = default;
   ~vtkFFDDeform() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int ComputeInputUpdateExtent(
-    vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:

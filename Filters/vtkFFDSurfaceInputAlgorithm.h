@@ -1,0 +1,49 @@
+/**
+ * @class   vtkFFDSurfaceInputAlgorithm
+ * @brief   A point-set filter with a control surface on its second input (port 1).
+ *
+ * The common base of vtkFFDBind and vtkFFDDeform: port 0 is any vtkPointSet (the object), port 1
+ * the vtkPolyData output of vtkFFDControlSurface, set with SetSurfaceConnection (the VTK way of
+ * vtkProbeFilter's SetSourceConnection). Whatever piece of the object a process works on, the
+ * surface port asks for the whole surface (piece 0 of 1, no ghost levels), so under MPI every
+ * rank binds and deforms its points against the same, complete surface.
+ *
+ * @sa vtkFFDBind vtkFFDDeform vtkFFDControlSurface
+ */
+
+#ifndef vtkFFDSurfaceInputAlgorithm_h
+#define vtkFFDSurfaceInputAlgorithm_h
+
+#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "vtkPointSetAlgorithm.h"
+
+class vtkPolyData;
+
+class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDSurfaceInputAlgorithm : public vtkPointSetAlgorithm
+{
+public:
+  vtkAbstractTypeMacro(vtkFFDSurfaceInputAlgorithm, vtkPointSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The control surface (output of vtkFFDControlSurface) on port 1.
+   */
+  void SetSurfaceConnection(vtkAlgorithmOutput* output);
+  void SetSurfaceData(vtkPolyData* surface);
+  ///@}
+
+protected:
+  vtkFFDSurfaceInputAlgorithm();
+  ~vtkFFDSurfaceInputAlgorithm() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int ComputeInputUpdateExtent(
+    vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;
+
+private:
+  vtkFFDSurfaceInputAlgorithm(const vtkFFDSurfaceInputAlgorithm&) = delete;
+  void operator=(const vtkFFDSurfaceInputAlgorithm&) = delete;
+};
+
+#endif
