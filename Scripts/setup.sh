@@ -55,8 +55,10 @@ make_venv() {
     local numpy_version
     numpy_version=$(/usr/bin/python3 -c "import numpy; print(numpy.__version__)")
     echo "numpy==$numpy_version" > "$root/build/pip-constraints.txt"
-    "$venv/bin/pip" install -q --no-deps pyvista==0.48.4
-    "$venv/bin/pip" install -q -c "$root/build/pip-constraints.txt" \
+    # --no-warn-conflicts: pip would report pyvista's missing `vtk` requirement as an error,
+    # although ParaView's VTK is exactly what stands in for it.
+    "$venv/bin/pip" install -q --no-warn-conflicts --no-deps pyvista==0.48.4
+    "$venv/bin/pip" install -q --no-warn-conflicts -c "$root/build/pip-constraints.txt" \
       pooch scooby typing-extensions cyclopts pytest
   fi
   local site
