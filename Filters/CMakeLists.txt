@@ -8,15 +8,22 @@ set(classes
 # never in the public, wrapped headers).
 set(private_sources
   vtkFFDBindingArrays.cxx
+  vtkFFDButterflyRefinement.cxx
   vtkFFDControlMeshTopology.cxx
+  vtkFFDDooSabinRefinement.cxx
   vtkFFDLocalFrame.cxx
+  vtkFFDSparseRows.cxx
   vtkFFDSubdivisionStencils.cxx
   vtkFFDSurfaceLocator.cxx
   vtkFFDThreading.cxx)
 set(private_headers
   vtkFFDBindingArrays.h
+  vtkFFDButterflyRefinement.h
   vtkFFDControlMeshTopology.h
+  vtkFFDDooSabinRefinement.h
   vtkFFDLocalFrame.h
+  vtkFFDPolygons.h
+  vtkFFDSparseRows.h
   vtkFFDSubdivisionStencils.h
   vtkFFDSurfaceLocator.h
   vtkFFDThreading.h)

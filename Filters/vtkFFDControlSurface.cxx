@@ -113,16 +113,11 @@ const char* vtkFFDControlSurface::GetSchemeName(int scheme)
 
 bool vtkFFDControlSurface::CheckSettings()
 {
-  if (this->Scheme == DOO_SABIN || this->Scheme == MODIFIED_BUTTERFLY)
+  if (this->Limit && this->Scheme != LOOP && this->Scheme != CATMULL_CLARK)
   {
-    vtkErrorMacro("the " << GetSchemeName(this->Scheme)
-                         << " scheme is not implemented yet; use Loop or CatmullClark");
-    return false;
-  }
-  if (this->Limit)
-  {
-    vtkErrorMacro("Limit (exact limit positions and normals) is not implemented yet; turn "
-                  "it off");
+    vtkErrorMacro("Limit (exact limit positions and normals) applies to Loop and CatmullClark, "
+                  "not to "
+      << GetSchemeName(this->Scheme) << "; turn it off or choose one of those schemes");
     return false;
   }
   return true;
@@ -174,16 +169,18 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
   }
   internals.Signature.clear();
 
-  const auto scheme = this->Scheme == LOOP ? vtkFFDSubdivisionStencils::Scheme::Loop
-                                           : vtkFFDSubdivisionStencils::Scheme::CatmullClark;
-  if (!internals.Stencils.Build(internals.Topology, scheme, this->Level, AvailableMemoryBytes()))
+  const vtkFFDSubdivisionStencils::Scheme schemes[] = { vtkFFDSubdivisionStencils::Scheme::Loop,
+    vtkFFDSubdivisionStencils::Scheme::CatmullClark, vtkFFDSubdivisionStencils::Scheme::DooSabin,
+    vtkFFDSubdivisionStencils::Scheme::ModifiedButterfly };
+  if (!internals.Stencils.Build(internals.Topology, schemes[this->Scheme], this->Level, this->Limit,
+        AvailableMemoryBytes()))
   {
     vtkErrorMacro(<< internals.Stencils.Error());
     return false;
   }
   internals.Triangles = MakeTriangles(internals.Stencils.GetTriangles());
   internals.Polygons =
-    MakeCells(internals.Stencils.GetPolygonOffsets(), internals.Stencils.GetPolygonPoints());
+    MakeCells(internals.Stencils.GetPolygons().Offsets, internals.Stencils.GetPolygons().Points);
   internals.Signature = signature.str();
   ++this->NumberOfTopologyBuilds;
   return true;

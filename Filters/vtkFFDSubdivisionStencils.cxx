@@ -1,8 +1,11 @@
 #include "vtkFFDSubdivisionStencils.h"
 
+#include "vtkFFDButterflyRefinement.h"
 #include "vtkFFDControlMeshTopology.h"
+#include "vtkFFDDooSabinRefinement.h"
 #include "vtkSMPTools.h"
 
+#include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/far/stencilTableFactory.h>
 #include <opensubdiv/far/topologyDescriptor.h>
@@ -17,58 +20,94 @@ namespace
 {
 namespace Far = OpenSubdiv::Far;
 namespace Sdc = OpenSubdiv::Sdc;
+using Scheme = vtkFFDSubdivisionStencils::Scheme;
 
-/// Control polygons as OpenSubdiv wants them: only the used points, numbered compactly, and
-/// for Loop only triangles (other polygons split into a fan from their first vertex).
+/// The control polygons, with the original point ids; for triangle schemes, every polygon split
+/// into a fan from its first vertex.
+vtkFFDPolygons ControlPolygons(const vtkFFDControlMeshTopology& topology, bool trianglesOnly)
+{
+  vtkFFDPolygons polygons;
+  polygons.NumberOfPoints = topology.GetNumberOfPoints();
+  const auto& offsets = topology.GetFaceOffsets();
+  const auto& ids = topology.GetFacePoints();
+  for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
+  {
+    const std::vector<vtkIdType> face(ids.begin() + offsets[f], ids.begin() + offsets[f + 1]);
+    if (!trianglesOnly)
+    {
+      polygons.AddFace(face);
+      continue;
+    }
+    for (std::size_t k = 1; k + 1 < face.size(); ++k)
+    {
+      polygons.AddFace({ face[0], face[k], face[k + 1] });
+    }
+  }
+  return polygons;
+}
+
+/// The control polygons as OpenSubdiv wants them: only the used points, numbered compactly.
 struct CompactFaces
 {
   std::vector<int> Sizes;
   std::vector<int> Points;
   std::vector<vtkIdType> Original; // compact point -> control point id
 
-  CompactFaces(const vtkFFDControlMeshTopology& topology, bool trianglesOnly)
+  explicit CompactFaces(const vtkFFDPolygons& polygons)
   {
-    std::vector<int> compact(topology.GetNumberOfPoints(), -1);
-    auto compactId = [&](vtkIdType id)
+    std::vector<int> compact(polygons.NumberOfPoints, -1);
+    for (vtkIdType f = 0; f < polygons.GetNumberOfFaces(); ++f)
     {
-      if (compact[id] < 0)
+      this->Sizes.push_back(static_cast<int>(polygons.GetSize(f)));
+      for (vtkIdType k = 0; k < polygons.GetSize(f); ++k)
       {
-        compact[id] = static_cast<int>(this->Original.size());
-        this->Original.push_back(id);
-      }
-      return compact[id];
-    };
-    const auto& offsets = topology.GetFaceOffsets();
-    const auto& ids = topology.GetFacePoints();
-    for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
-    {
-      const vtkIdType begin = offsets[f], size = offsets[f + 1] - offsets[f];
-      if (trianglesOnly)
-      {
-        for (vtkIdType k = 1; k + 1 < size; ++k)
+        const vtkIdType id = polygons.GetCorner(f, k);
+        if (compact[id] < 0)
         {
-          this->Sizes.push_back(3);
-          this->Points.push_back(compactId(ids[begin]));
-          this->Points.push_back(compactId(ids[begin + k]));
-          this->Points.push_back(compactId(ids[begin + k + 1]));
+          compact[id] = static_cast<int>(this->Original.size());
+          this->Original.push_back(id);
         }
-      }
-      else
-      {
-        this->Sizes.push_back(static_cast<int>(size));
-        for (vtkIdType k = 0; k < size; ++k)
-        {
-          this->Points.push_back(compactId(ids[begin + k]));
-        }
+        this->Points.push_back(compact[id]);
       }
     }
   }
 };
 
-double CountTriangles(
-  const vtkFFDControlMeshTopology& topology, vtkFFDSubdivisionStencils::Scheme scheme, int level)
+/// What PrimvarRefiner::Limit reads: a last-level vertex, by index.
+struct LevelVertex
+{
+  int Index;
+};
+
+/// What it writes: the weights of the last-level vertices in one limit value.
+struct LimitWeights
+{
+  std::vector<std::pair<int, double>> Entries;
+  void Clear() { this->Entries.clear(); }
+  void AddWithWeight(const LevelVertex& vertex, double weight)
+  {
+    this->Entries.emplace_back(vertex.Index, weight);
+  }
+};
+
+vtkFFDSparseRows ToRows(const std::vector<LimitWeights>& weights)
+{
+  vtkFFDSparseRows rows;
+  for (const auto& row : weights)
+  {
+    rows.BeginRow();
+    for (const auto& entry : row.Entries)
+    {
+      rows.AddWeight(entry.first, entry.second);
+    }
+  }
+  return rows;
+}
+
+double CountTriangles(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level)
 {
   const auto& offsets = topology.GetFaceOffsets();
+  const bool triangleScheme = scheme == Scheme::Loop || scheme == Scheme::ModifiedButterfly;
   double triangles = 0.0;
   for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
   {
@@ -77,35 +116,33 @@ double CountTriangles(
     {
       triangles += size - 2.0;
     }
-    else if (scheme == vtkFFDSubdivisionStencils::Scheme::Loop)
+    else if (triangleScheme)
     {
       triangles += (size - 2.0) * std::pow(4.0, level);
     }
     else
     {
+      // Catmull-Clark exactly; Doo-Sabin has about as many faces.
       triangles += 2.0 * size * std::pow(4.0, level - 1);
     }
   }
   return triangles;
 }
-}
 
-double vtkFFDSubdivisionStencils::EstimateBytes(
-  const vtkFFDControlMeshTopology& topology, Scheme scheme, int level)
+double EstimateBytes(double triangles, vtkIdType controlPoints)
 {
-  // Per triangle about half a vertex. Per vertex: a stencil of up to ~30 entries (index and
+  // Per triangle about half a vertex. Per vertex: a row of up to ~30 entries (index and
   // weight), OpenSubdiv's refinement tables, points and normals here and in the output.
-  const double triangles = CountTriangles(topology, scheme, level);
-  const double vertices = 0.5 * triangles + topology.GetNumberOfPoints();
+  const double vertices = 0.5 * triangles + static_cast<double>(controlPoints);
   return vertices * (30.0 * 16.0 + 200.0 + 4.0 * 24.0) + triangles * (3.0 * 8.0 * 3.0 + 16.0);
 }
+}
 
-bool vtkFFDSubdivisionStencils::Build(
+bool vtkFFDSubdivisionStencils::CheckSize(
   const vtkFFDControlMeshTopology& topology, Scheme scheme, int level, double memoryBudget)
 {
-  this->ErrorMessage.clear();
-  const double bytes = EstimateBytes(topology, scheme, level);
   const double triangles = CountTriangles(topology, scheme, level);
+  const double bytes = EstimateBytes(triangles, topology.GetNumberOfPoints());
   std::ostringstream why;
   why << "level " << level << " would make about " << static_cast<long long>(triangles)
       << " triangles";
@@ -124,42 +161,68 @@ bool vtkFFDSubdivisionStencils::Build(
     this->ErrorMessage = why.str();
     return false;
   }
-  if (level == 0)
-  {
-    this->SetIdentityStencils(topology);
-  }
-  else if (!this->RefineWithOpenSubdiv(topology, scheme, level))
+  return true;
+}
+
+bool vtkFFDSubdivisionStencils::Build(const vtkFFDControlMeshTopology& topology, Scheme scheme,
+  int level, bool limit, double memoryBudget)
+{
+  this->ErrorMessage.clear();
+  this->UseLimitNormals = false;
+  if (!this->CheckSize(topology, scheme, level, memoryBudget))
   {
     return false;
+  }
+  const bool openSubdiv = scheme == Scheme::Loop || scheme == Scheme::CatmullClark;
+  if (openSubdiv && (level > 0 || limit))
+  {
+    if (!this->RefineWithOpenSubdiv(topology, scheme, level, limit))
+    {
+      return false;
+    }
+  }
+  else
+  {
+    this->RefineLevelByLevel(topology, scheme, level);
   }
   this->Triangulate();
   this->BuildVertexTriangles();
   return true;
 }
 
-void vtkFFDSubdivisionStencils::SetIdentityStencils(const vtkFFDControlMeshTopology& topology)
+void vtkFFDSubdivisionStencils::RefineLevelByLevel(
+  const vtkFFDControlMeshTopology& topology, Scheme scheme, int level)
 {
-  const vtkIdType n = topology.GetNumberOfPoints();
-  this->StencilOffsets.resize(n + 1);
-  this->StencilIndices.resize(n);
-  this->StencilWeights.assign(n, 1.0);
-  for (vtkIdType i = 0; i <= n; ++i)
+  const bool triangles = scheme == Scheme::Loop || scheme == Scheme::ModifiedButterfly;
+  this->Polygons = ControlPolygons(topology, triangles);
+  this->Positions.Clear();
+  for (vtkIdType i = 0; i < this->Polygons.NumberOfPoints; ++i)
   {
-    this->StencilOffsets[i] = i;
+    this->Positions.AddIdentityRow(i);
   }
-  for (vtkIdType i = 0; i < n; ++i)
+  for (int step = 0; step < level; ++step)
   {
-    this->StencilIndices[i] = i;
+    vtkFFDPolygons finer;
+    vtkFFDSparseRows weights, composed;
+    if (scheme == Scheme::DooSabin)
+    {
+      vtkFFDDooSabinRefinement::Refine(this->Polygons, finer, weights);
+    }
+    else
+    {
+      vtkFFDButterflyRefinement::Refine(this->Polygons, finer, weights);
+    }
+    composed.Compose(weights, this->Positions);
+    this->Positions = std::move(composed);
+    this->Polygons = std::move(finer);
   }
-  this->PolygonOffsets = topology.GetFaceOffsets();
-  this->PolygonPoints = topology.GetFacePoints();
 }
 
 bool vtkFFDSubdivisionStencils::RefineWithOpenSubdiv(
-  const vtkFFDControlMeshTopology& topology, Scheme scheme, int level)
+  const vtkFFDControlMeshTopology& topology, Scheme scheme, int level, bool limit)
 {
   const bool loop = scheme == Scheme::Loop;
-  CompactFaces faces(topology, loop);
+  const CompactFaces faces(ControlPolygons(topology, loop));
 
   Far::TopologyDescriptor descriptor;
   descriptor.numVertices = static_cast<int>(faces.Original.size());
@@ -177,65 +240,79 @@ bool vtkFFDSubdivisionStencils::RefineWithOpenSubdiv(
     this->ErrorMessage = "OpenSubdiv refused the control mesh topology";
     return false;
   }
-  refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
 
-  Far::StencilTableFactoryReal<double>::Options stencilOptions;
-  stencilOptions.generateIntermediateLevels = false;
-  stencilOptions.generateOffsets = true;
-  stencilOptions.maxLevel = static_cast<unsigned int>(level);
-  std::unique_ptr<const Far::StencilTableReal<double>> table(
-    Far::StencilTableFactoryReal<double>::Create(*refiner, stencilOptions));
-
-  const int rows = table->GetNumStencils();
-  const auto& sizes = table->GetSizes();
-  const auto& offsets = table->GetOffsets();
-  const auto& indices = table->GetControlIndices();
-  const auto& weights = table->GetWeights();
-  this->StencilOffsets.resize(rows + 1);
-  this->StencilOffsets[0] = 0;
-  for (int i = 0; i < rows; ++i)
+  // Rows of the level-k vertices over the control points (original ids).
+  vtkFFDSparseRows levelRows;
+  if (level > 0)
   {
-    this->StencilOffsets[i + 1] = this->StencilOffsets[i] + sizes[i];
-  }
-  this->StencilIndices.resize(this->StencilOffsets[rows]);
-  this->StencilWeights.resize(this->StencilOffsets[rows]);
-  for (int i = 0; i < rows; ++i)
-  {
-    for (int k = 0; k < sizes[i]; ++k)
+    Far::TopologyRefiner::UniformOptions uniform(level);
+    uniform.fullTopologyInLastLevel = limit; // the limit masks need the last level's rings
+    refiner->RefineUniform(uniform);
+    Far::StencilTableFactoryReal<double>::Options stencilOptions;
+    stencilOptions.generateIntermediateLevels = false;
+    stencilOptions.generateOffsets = true;
+    stencilOptions.maxLevel = static_cast<unsigned int>(level);
+    std::unique_ptr<const Far::StencilTableReal<double>> table(
+      Far::StencilTableFactoryReal<double>::Create(*refiner, stencilOptions));
+    for (int i = 0; i < table->GetNumStencils(); ++i)
     {
-      this->StencilIndices[this->StencilOffsets[i] + k] = faces.Original[indices[offsets[i] + k]];
-      this->StencilWeights[this->StencilOffsets[i] + k] = weights[offsets[i] + k];
+      levelRows.BeginRow();
+      for (int k = 0; k < table->GetSizes()[i]; ++k)
+      {
+        const int entry = table->GetOffsets()[i] + k;
+        levelRows.AddWeight(
+          faces.Original[table->GetControlIndices()[entry]], table->GetWeights()[entry]);
+      }
+    }
+  }
+  else
+  {
+    for (vtkIdType original : faces.Original)
+    {
+      levelRows.AddIdentityRow(original);
     }
   }
 
   const Far::TopologyLevel& last = refiner->GetLevel(level);
-  this->PolygonOffsets.assign(1, 0);
-  this->PolygonPoints.clear();
-  this->PolygonPoints.reserve(static_cast<std::size_t>(last.GetNumFaceVertices()));
+  this->Polygons = vtkFFDPolygons();
+  this->Polygons.NumberOfPoints = last.GetNumVertices();
   for (int f = 0; f < last.GetNumFaces(); ++f)
   {
     const Far::ConstIndexArray corners = last.GetFaceVertices(f);
-    for (int k = 0; k < corners.size(); ++k)
-    {
-      this->PolygonPoints.push_back(corners[k]);
-    }
-    this->PolygonOffsets.push_back(static_cast<vtkIdType>(this->PolygonPoints.size()));
+    this->Polygons.AddFace(std::vector<vtkIdType>(corners.begin(), corners.end()));
   }
+
+  if (!limit)
+  {
+    this->Positions = std::move(levelRows);
+    return true;
+  }
+  // Limit masks over the last level's vertices, composed with that level's rows.
+  std::vector<LevelVertex> vertices(last.GetNumVertices());
+  for (int v = 0; v < last.GetNumVertices(); ++v)
+  {
+    vertices[v].Index = v;
+  }
+  std::vector<LimitWeights> position(vertices.size()), first(vertices.size()),
+    second(vertices.size());
+  Far::PrimvarRefinerReal<double>(*refiner).Limit(vertices, position, first, second);
+  this->Positions.Compose(ToRows(position), levelRows);
+  this->FirstTangents.Compose(ToRows(first), levelRows);
+  this->SecondTangents.Compose(ToRows(second), levelRows);
+  this->UseLimitNormals = true;
   return true;
 }
 
 void vtkFFDSubdivisionStencils::Triangulate()
 {
   this->Triangles.clear();
-  const vtkIdType faces = static_cast<vtkIdType>(this->PolygonOffsets.size()) - 1;
-  for (vtkIdType f = 0; f < faces; ++f)
+  for (vtkIdType f = 0; f < this->Polygons.GetNumberOfFaces(); ++f)
   {
-    const vtkIdType begin = this->PolygonOffsets[f], end = this->PolygonOffsets[f + 1];
-    for (vtkIdType k = begin + 1; k + 1 < end; ++k)
+    for (vtkIdType k = 1; k + 1 < this->Polygons.GetSize(f); ++k)
     {
-      this->Triangles.push_back(this->PolygonPoints[begin]);
-      this->Triangles.push_back(this->PolygonPoints[k]);
-      this->Triangles.push_back(this->PolygonPoints[k + 1]);
+      this->Triangles.push_back(this->Polygons.GetCorner(f, 0));
+      this->Triangles.push_back(this->Polygons.GetCorner(f, k));
+      this->Triangles.push_back(this->Polygons.GetCorner(f, k + 1));
     }
   }
 }
@@ -264,29 +341,15 @@ void vtkFFDSubdivisionStencils::BuildVertexTriangles()
 void vtkFFDSubdivisionStencils::Evaluate(
   const double* controlPoints, double* surfacePoints, double* normals) const
 {
-  vtkSMPTools::For(0, this->GetNumberOfVertices(),
-    [&](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType i = first; i < last; ++i)
-      {
-        double sum[3] = { 0.0, 0.0, 0.0 };
-        for (vtkIdType k = this->StencilOffsets[i]; k < this->StencilOffsets[i + 1]; ++k)
-        {
-          const double w = this->StencilWeights[k];
-          const double* p = controlPoints + 3 * this->StencilIndices[k];
-          sum[0] += w * p[0];
-          sum[1] += w * p[1];
-          sum[2] += w * p[2];
-        }
-        surfacePoints[3 * i] = sum[0];
-        surfacePoints[3 * i + 1] = sum[1];
-        surfacePoints[3 * i + 2] = sum[2];
-      }
-    });
-  this->ComputeNormals(surfacePoints, normals);
+  this->Positions.Apply(controlPoints, surfacePoints);
+  this->AverageTriangleNormals(surfacePoints, normals);
+  if (this->UseLimitNormals)
+  {
+    this->LimitNormals(controlPoints, normals);
+  }
 }
 
-void vtkFFDSubdivisionStencils::ComputeNormals(const double* points, double* normals) const
+void vtkFFDSubdivisionStencils::AverageTriangleNormals(const double* points, double* normals) const
 {
   // Each vertex sums the (area-weighted) normals of its triangles: a gather, so threads never
   // write to the same vertex and the result does not depend on the number of threads.
@@ -314,6 +377,34 @@ void vtkFFDSubdivisionStencils::ComputeNormals(const double* points, double* nor
         normals[3 * v] = sum[0] * scale;
         normals[3 * v + 1] = sum[1] * scale;
         normals[3 * v + 2] = sum[2] * scale;
+      }
+    });
+}
+
+void vtkFFDSubdivisionStencils::LimitNormals(const double* controlPoints, double* normals) const
+{
+  const vtkIdType n = this->GetNumberOfVertices();
+  std::vector<double> first(3 * n), second(3 * n);
+  this->FirstTangents.Apply(controlPoints, first.data());
+  this->SecondTangents.Apply(controlPoints, second.data());
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        const double* t1 = &first[3 * v];
+        const double* t2 = &second[3 * v];
+        const double cross[3] = { t1[1] * t2[2] - t1[2] * t2[1], t1[2] * t2[0] - t1[0] * t2[2],
+          t1[0] * t2[1] - t1[1] * t2[0] };
+        const double length =
+          std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+        if (length > 0.0) // else keep the triangle average (degenerate tangents)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            normals[3 * v + c] = cross[c] / length;
+          }
+        }
       }
     });
 }

@@ -2,17 +2,24 @@
  * @class   vtkFFDSubdivisionStencils
  * @brief   A subdivision surface as a fixed sparse matrix times the control points (private).
  *
- * Build() refines the checked control polygons once with OpenSubdiv (Loop or Catmull-Clark) and
- * keeps: the stencil table (row i gives surface vertex i as a weighted sum of control points,
- * with indices into the original, uncompacted control points), the level-k polygons, their
- * triangulation by connectivity (a fan from each polygon's first vertex) and the triangles
- * around each vertex. Evaluate() is then the whole per-edit cost: the sparse product and the
- * area-weighted unit vertex normals, both threaded with vtkSMPTools.
+ * Build() refines the checked control polygons once and keeps: the table of rows that give each
+ * surface vertex as a weighted sum of control points (indices of the original, uncompacted
+ * control points), the level-k polygons, their triangulation by connectivity (a fan from each
+ * polygon's first vertex) and the triangles around each vertex. Evaluate() is then the whole
+ * per-edit cost: the sparse product and the vertex normals, threaded with vtkSMPTools.
+ *
+ * Loop and Catmull-Clark come from OpenSubdiv's stencil tables; with Limit, from its limit masks
+ * (PrimvarRefiner::Limit) applied to them: exact limit positions, and exact limit normals from
+ * the two limit tangents. Doo-Sabin and modified Butterfly refine level by level
+ * (vtkFFDDooSabinRefinement, vtkFFDButterflyRefinement), each step composed into the table.
+ * Without Limit the normals are the unit, area-weighted averages of the triangle normals.
  */
 
 #ifndef vtkFFDSubdivisionStencils_h
 #define vtkFFDSubdivisionStencils_h
 
+#include "vtkFFDPolygons.h"
+#include "vtkFFDSparseRows.h"
 #include "vtkType.h"
 
 #include <string>
@@ -26,55 +33,50 @@ public:
   enum class Scheme
   {
     Loop,
-    CatmullClark
+    CatmullClark,
+    DooSabin,
+    ModifiedButterfly
   };
 
   /**
-   * Refine `topology` `level` times. Refuses (false, Error()) when the estimated memory of the
-   * result exceeds `memoryBudget` bytes, before anything large is allocated.
+   * Refine `topology` `level` times (at the limit for Loop and Catmull-Clark when `limit`).
+   * Refuses (false, Error()) when the result would exceed `memoryBudget` bytes or OpenSubdiv's
+   * index range, before anything large is allocated.
    */
-  bool Build(
-    const vtkFFDControlMeshTopology& topology, Scheme scheme, int level, double memoryBudget);
+  bool Build(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level, bool limit,
+    double memoryBudget);
   const std::string& Error() const { return this->ErrorMessage; }
-
-  /** Estimated bytes for refining `topology` to `level` (stencils, topology, output). */
-  static double EstimateBytes(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level);
 
   /**
    * Surface points (3 per vertex) and unit normals from control points given as 3 doubles each.
    */
   void Evaluate(const double* controlPoints, double* surfacePoints, double* normals) const;
 
-  vtkIdType GetNumberOfVertices() const
-  {
-    return static_cast<vtkIdType>(this->StencilOffsets.size()) - 1;
-  }
-  /** Level-k polygons, as offsets and point ids. */
-  const std::vector<vtkIdType>& GetPolygonOffsets() const { return this->PolygonOffsets; }
-  const std::vector<vtkIdType>& GetPolygonPoints() const { return this->PolygonPoints; }
+  vtkIdType GetNumberOfVertices() const { return this->Positions.GetNumberOfRows(); }
+  /** Level-k polygons. */
+  const vtkFFDPolygons& GetPolygons() const { return this->Polygons; }
   /** Their triangulation: three point ids per triangle. */
   const std::vector<vtkIdType>& GetTriangles() const { return this->Triangles; }
-  vtkIdType GetNumberOfTriangles() const
-  {
-    return static_cast<vtkIdType>(this->Triangles.size() / 3);
-  }
 
 private:
-  void SetIdentityStencils(const vtkFFDControlMeshTopology& topology);
-  bool RefineWithOpenSubdiv(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level);
+  bool CheckSize(
+    const vtkFFDControlMeshTopology& topology, Scheme scheme, int level, double memoryBudget);
+  bool RefineWithOpenSubdiv(
+    const vtkFFDControlMeshTopology& topology, Scheme scheme, int level, bool limit);
+  void RefineLevelByLevel(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level);
   void Triangulate();
   void BuildVertexTriangles();
-  void ComputeNormals(const double* surfacePoints, double* normals) const;
+  void AverageTriangleNormals(const double* surfacePoints, double* normals) const;
+  void LimitNormals(const double* controlPoints, double* normals) const;
 
-  // Stencil table, compressed rows: StencilOffsets[i] .. StencilOffsets[i+1].
-  std::vector<vtkIdType> StencilOffsets;
-  std::vector<vtkIdType> StencilIndices;
-  std::vector<double> StencilWeights;
+  vtkFFDSparseRows Positions;
+  // With Limit: the two limit tangents, whose cross product is the limit normal.
+  vtkFFDSparseRows FirstTangents;
+  vtkFFDSparseRows SecondTangents;
+  bool UseLimitNormals = false;
 
-  std::vector<vtkIdType> PolygonOffsets;
-  std::vector<vtkIdType> PolygonPoints;
+  vtkFFDPolygons Polygons;
   std::vector<vtkIdType> Triangles;
-
   // Triangles around each vertex, compressed rows.
   std::vector<vtkIdType> VertexTriangleOffsets;
   std::vector<vtkIdType> VertexTriangles;
