@@ -505,27 +505,27 @@ bool TestControlTooLarge()
   return ok;
 }
 
-bool TestControlNotImplemented()
+/// Limit is defined for Loop and Catmull-Clark only: with the other schemes it is an error that
+/// names the scheme, and the output is emptied.
+bool TestControlLimitScheme()
 {
   vtkNew<MessageObserver> observer;
   vtkNew<vtkFFDControlSurface> surface;
   surface->SetLevel(2);
   observer->Watch(surface);
   surface->SetInputData(ffdtest::MakeCube());
-  bool ok = ExpectSuccess(surface, observer, "Loop before Doo-Sabin");
-  surface->SetSchemeToDooSabin();
-  ok &= ExpectError(surface, observer, { "DooSabin", "not implemented yet" }, "Doo-Sabin");
-  surface->SetSchemeToCatmullClark();
-  ok &= ExpectSuccess(surface, observer, "Catmull-Clark before Modified Butterfly");
-  surface->SetSchemeToModifiedButterfly();
-  ok &= ExpectError(
-    surface, observer, { "ModifiedButterfly", "not implemented yet" }, "Modified Butterfly");
-  surface->SetSchemeToLoop();
-  ok &= ExpectSuccess(surface, observer, "Loop before Limit");
   surface->LimitOn();
-  ok &= ExpectError(surface, observer, { "Limit", "not implemented yet" }, "Limit on");
+  bool ok = ExpectSuccess(surface, observer, "Loop with Limit");
+  surface->SetSchemeToDooSabin();
+  ok &= ExpectError(
+    surface, observer, { "DooSabin", "applies to Loop and CatmullClark" }, "Doo-Sabin with Limit");
+  surface->SetSchemeToCatmullClark();
+  ok &= ExpectSuccess(surface, observer, "Catmull-Clark with Limit");
+  surface->SetSchemeToModifiedButterfly();
+  ok &= ExpectError(surface, observer, { "ModifiedButterfly", "applies to Loop and CatmullClark" },
+    "Modified Butterfly with Limit");
   surface->LimitOff();
-  ok &= ExpectSuccess(surface, observer, "Limit off again");
+  ok &= ExpectSuccess(surface, observer, "Modified Butterfly without Limit");
   return ok;
 }
 
@@ -980,7 +980,7 @@ int TestFFDBadInput(int, char*[])
   ok &= TestControlNonManifold();
   ok &= TestControlNonOrientable();
   ok &= TestControlTooLarge();
-  ok &= TestControlNotImplemented();
+  ok &= TestControlLimitScheme();
   ok &= TestControlLinesAndVertices();
   ok &= TestControlQuadsToLoop();
   ok &= TestControlUnusedPoints();

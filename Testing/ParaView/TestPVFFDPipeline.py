@@ -157,15 +157,15 @@ def check_proxies(checker):
     checker.check(
         deform.GetProperty("Surface") is not None, "FFDDeform has the input property Surface"
     )
-    # Doo-Sabin, Modified Butterfly and Limit are listed but not implemented yet: choosing
-    # one must give an empty output (and an error message), not a crash.
+    # Limit applies to Loop and Catmull-Clark only: with Doo-Sabin it must give an empty output
+    # (and an error message), not a crash.
     cube = make_control_mesh()
-    pending = FFDControlSurface(Input=cube, Scheme="Doo-Sabin")
-    print("---- an error from vtkFFDControlSurface about Doo-Sabin is expected here:")
+    pending = FFDControlSurface(Input=cube, Scheme="Doo-Sabin", Limit=1)
+    print("---- an error from vtkFFDControlSurface about Limit with DooSabin is expected here:")
     empty = servermanager.Fetch(pending)
     checker.check(
         empty.GetNumberOfPoints() == 0,
-        "Scheme Doo-Sabin (not implemented) gives an empty output, no crash",
+        "Scheme Doo-Sabin with Limit gives an empty output, no crash",
     )
     for proxy in (pending, cube, deform, bind, surface, source):
         Delete(proxy)
@@ -354,8 +354,8 @@ def main():
     print("ok   LoadPlugin(%r)" % args.plugin_file)
 
     check_proxies(checker)
-    check_scheme(checker, "Loop")
-    check_scheme(checker, "Catmull-Clark")
+    for scheme in ("Loop", "Catmull-Clark", "Doo-Sabin", "Modified Butterfly"):
+        check_scheme(checker, scheme)
     check_distributed_control(checker)
 
     if checker.failures:

@@ -144,11 +144,6 @@ def test_refined_control_mesh_keeps_polygons(box):
     ],
 )
 def test_scheme_names_are_accepted_and_forwarded(box, alias, filter_name):
-    # The filter names its scheme in the surface signature, or in its error for a scheme it
-    # does not implement yet.
-    try:
-        surface = subdivffd.control_surface(box, scheme=alias, level=1)
-        text = str(surface.field_data["FFDSignature"][0])
-    except RuntimeError as error:
-        text = str(error)
-    assert filter_name in text
+    # The filter names its scheme in the surface signature.
+    surface = subdivffd.control_surface(box, scheme=alias, level=1)
+    assert filter_name in str(surface.field_data["FFDSignature"][0])
