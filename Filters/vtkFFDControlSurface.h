@@ -4,21 +4,39 @@
  *
  * vtkFFDControlSurface refines a polygonal control mesh (triangles, quads, n-gons, any genus,
  * boundaries allowed) with a subdivision scheme to a given level and outputs the triangulated
- * surface with unit, area-averaged vertex normals named `Normals`. It is the first step of the
+ * surface with unit vertex normals named `Normals`. It is the first step of the
  * free-form deformation of Feng et al. (The Visual Computer, 2005): vtkFFDBind attaches an object
  * to this surface, vtkFFDDeform moves the object with the surface of a moved control mesh.
  *
  * Subdivision is linear in the control points, so the refined points are a fixed sparse matrix
- * (a stencil table, built with OpenSubdiv) times the control points. The table and the output
- * connectivity are built once per control connectivity; a re-execution after only the control
- * point positions changed costs one sparse product and the normals.
+ * (a stencil table) times the control points, whatever the scheme. The table and the output
+ * connectivity are built once per control connectivity, scheme and level; a re-execution after
+ * only the control point positions changed costs one sparse product and the normals.
  *
- * Loop subdivision is given triangles: other polygons are first split into a fan from their
- * first vertex. Catmull-Clark takes any polygons. Every split into triangles is made by
- * connectivity alone (fans from the first vertex), never by geometry, so a moved control mesh
- * triangulates exactly like the one an object was bound to. Boundaries follow OpenSubdiv's
- * "edge and corner" rule: boundary edges become smooth boundary curves and boundary vertices of
- * valence two stay sharp corners.
+ * The schemes (paper section 3.2, figure 11):
+ * - Loop (approximating, splits triangles): through OpenSubdiv. Other polygons are first split
+ *   into a fan from their first vertex.
+ * - Catmull-Clark (approximating, splits faces into quads): through OpenSubdiv; any polygons.
+ * - Doo-Sabin (approximating, splits vertices): level by level, one new point per face corner
+ *   with the Doo-Sabin weights; new faces for every face, interior edge and interior vertex.
+ * - Modified Butterfly (interpolating, splits triangles; Zorin, Schroeder and Sweldens 1996, with
+ *   the rules of vtkButterflySubdivisionFilter): level by level; other polygons are first split
+ *   into fans. The surface passes through every control point.
+ * Every split into triangles is made by connectivity alone (fans from the first vertex), never by
+ * geometry, so a moved control mesh triangulates exactly like the one an object was bound to.
+ *
+ * Boundaries: Loop and Catmull-Clark follow OpenSubdiv's "edge and corner" rule (boundary edges
+ * become smooth boundary curves, boundary vertices of valence two stay sharp corners).
+ * Butterfly uses the four-point rule (-1/16, 9/16, 9/16, -1/16) on boundary edges and, where the
+ * ring of an interior edge meets the boundary, the butterfly with a missing wing point replaced
+ * by the opposite point of the edge's other triangle. Doo-Sabin makes no new face for boundary
+ * edges and vertices: the surface ends at the shrunk copies of the boundary faces.
+ *
+ * With `Limit` (Loop and Catmull-Clark), the output vertices are the exact limit positions of
+ * the level's vertices and `Normals` the exact limit normals (the cross product of the two limit
+ * tangents), from OpenSubdiv's limit masks; the paper could only approximate the limit surface
+ * by refining more. Otherwise the normals are the unit, area-weighted averages of the normals of
+ * the triangles around each vertex.
  *
  * The control mesh is checked before anything is refined: it needs at least one polygon, point
  * ids in range, no face with fewer than three distinct points, finite coordinates, no edge in
@@ -32,10 +50,7 @@
  * setting, control point count and a hash of the control connectivity. vtkFFDBind copies it to
  * the bound object and vtkFFDDeform refuses a surface whose signature differs.
  *
- * Doo-Sabin, Modified Butterfly and the exact limit surface (`Limit`) are part of the interface
- * but not implemented yet: selecting them is reported as an error.
- *
- * @sa vtkFFDBind vtkFFDDeform vtkLoopSubdivisionFilter
+ * @sa vtkFFDBind vtkFFDDeform vtkLoopSubdivisionFilter vtkButterflySubdivisionFilter
  */
 
 #ifndef vtkFFDControlSurface_h
@@ -93,8 +108,8 @@ public:
 
   ///@{
   /**
-   * When on, output the exact limit positions and limit normals (Loop, Catmull-Clark).
-   * Default is off. Not implemented yet: turning it on is reported as an error.
+   * When on, output the exact limit positions and limit normals (Loop and Catmull-Clark only;
+   * with the other schemes it is an error). Default is off.
    */
   vtkSetMacro(Limit, bool);
   vtkGetMacro(Limit, bool);

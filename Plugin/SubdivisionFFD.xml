@@ -58,9 +58,11 @@
           <Entry value="3" text="Modified Butterfly" />
         </EnumerationDomain>
         <Documentation>
-          The subdivision scheme. Loop (default) works on triangles: other polygons are first
-          split into fans. Catmull-Clark works on any polygons. Doo-Sabin and Modified
-          Butterfly are not implemented yet and report an error.
+          The subdivision scheme (paper figure 11). Loop (default, approximating) works on
+          triangles: other polygons are first split into fans. Catmull-Clark (approximating)
+          works on any polygons. Doo-Sabin (approximating, corner cutting) works on any
+          polygons. Modified Butterfly (interpolating: the surface passes through every control
+          point) works on triangles, other polygons first split into fans.
         </Documentation>
       </IntVectorProperty>
 
@@ -82,9 +84,9 @@
                          default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>
-          When on, output the exact limit-surface positions and normals (Loop and
-          Catmull-Clark) instead of the level's vertices. Default off. Not implemented yet:
-          turning it on reports an error.
+          When on, output the exact limit-surface positions and normals instead of the level's
+          vertices and averaged normals. Loop and Catmull-Clark only: with Doo-Sabin or
+          Modified Butterfly it reports an error. Default off.
         </Documentation>
       </IntVectorProperty>
 
