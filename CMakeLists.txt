@@ -21,7 +21,7 @@ include(CTest)
 find_package(ParaView REQUIRED COMPONENTS RemotingServerManager RemotingApplication)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath vtksys
-  FiltersCore FiltersGeneral FiltersModeling FiltersSources IOXML IOLegacy
+  FiltersCore FiltersGeneral FiltersModeling FiltersSources IOGeometry IOXML IOLegacy
   RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering
   Python WrappingPythonCore)
 find_package(OpenSubdiv REQUIRED)

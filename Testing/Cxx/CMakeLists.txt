@@ -2,8 +2,11 @@
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
   TestFFDBadInput
+  TestFFDFigure11
   TestFFDIdentity
+  TestFFDLimit
   TestFFDLocality
+  TestFFDReferenceSchemes
   TestFFDReferenceSurfaces
   TestFFDReExecution
   TestFFDRender
@@ -18,6 +21,8 @@ endforeach ()
 create_test_sourcelist(driver_sources SubdivisionFFDCxxTests.cxx ${cxx_test_sources})
 add_executable(SubdivisionFFDCxxTests ${driver_sources})
 target_include_directories(SubdivisionFFDCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(SubdivisionFFDCxxTests PRIVATE
+  SUBDIVFFD_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   SubdivisionFFD::Filters
   VTK::CommonTransforms
@@ -25,6 +30,7 @@ target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   VTK::FiltersGeneral
   VTK::FiltersModeling
   VTK::FiltersSources
+  VTK::IOGeometry
   VTK::InteractionStyle
   VTK::RenderingCore
   VTK::RenderingOpenGL2

@@ -251,4 +251,195 @@ inline bool Check(bool ok, const std::string& what)
 }
 }
 
+// Helpers added for the tests of the Doo-Sabin, Modified Butterfly and Limit settings.
+
+#include "vtkStaticPointLocator.h"
+
+#include <algorithm>
+
+namespace ffdtest
+{
+/// A torus of around x tube quads, outward: every vertex has valence 4 (genus 1, no
+/// extraordinary vertex).
+inline vtkSmartPointer<vtkPolyData> MakeQuadTorus(
+  int around, int tube, double major = 2.0, double minor = 0.7)
+{
+  std::vector<double> xyz;
+  std::vector<std::vector<vtkIdType>> faces;
+  for (int i = 0; i < around; ++i)
+  {
+    const double u = 2.0 * vtkMath::Pi() * i / around;
+    for (int j = 0; j < tube; ++j)
+    {
+      const double v = 2.0 * vtkMath::Pi() * j / tube;
+      xyz.push_back((major + minor * std::cos(v)) * std::cos(u));
+      xyz.push_back((major + minor * std::cos(v)) * std::sin(u));
+      xyz.push_back(minor * std::sin(v));
+    }
+  }
+  auto id = [&](int i, int j) { return static_cast<vtkIdType>((i % around) * tube + (j % tube)); };
+  for (int i = 0; i < around; ++i)
+  {
+    for (int j = 0; j < tube; ++j)
+    {
+      faces.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  return MakePolyData(xyz, faces);
+}
+
+/// The same points, every polygon split into a fan of triangles from its first vertex (the
+/// split vtkFFDControlSurface makes when a triangle scheme is given polygons).
+inline vtkSmartPointer<vtkPolyData> FanTriangulated(vtkPolyData* mesh)
+{
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(mesh);
+  vtkNew<vtkCellArray> triangles;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, npts, ids);
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
+    {
+      const vtkIdType triangle[3] = { ids[0], ids[k], ids[k + 1] };
+      triangles->InsertNextCell(3, triangle);
+    }
+  }
+  result->SetPolys(triangles);
+  return result;
+}
+
+/// A convex polyhedron with equilateral triangle faces, centred at the origin: its faces are
+/// the triples of points at mutual distance `edge`, oriented outward.
+inline vtkSmartPointer<vtkPolyData> MakeDeltahedron(const std::vector<double>& xyz, double edge)
+{
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  auto distance = [&](vtkIdType a, vtkIdType b)
+  { return std::sqrt(vtkMath::Distance2BetweenPoints(&xyz[3 * a], &xyz[3 * b])); };
+  std::vector<std::vector<vtkIdType>> faces;
+  for (vtkIdType a = 0; a < n; ++a)
+  {
+    for (vtkIdType b = a + 1; b < n; ++b)
+    {
+      for (vtkIdType c = b + 1; c < n; ++c)
+      {
+        if (std::abs(distance(a, b) - edge) < 1e-9 * edge &&
+          std::abs(distance(b, c) - edge) < 1e-9 * edge &&
+          std::abs(distance(a, c) - edge) < 1e-9 * edge)
+        {
+          double u[3], v[3], normal[3];
+          for (int k = 0; k < 3; ++k)
+          {
+            u[k] = xyz[3 * b + k] - xyz[3 * a + k];
+            v[k] = xyz[3 * c + k] - xyz[3 * a + k];
+          }
+          vtkMath::Cross(u, v, normal);
+          if (vtkMath::Dot(normal, &xyz[3 * a]) > 0.0)
+          {
+            faces.push_back({ a, b, c });
+          }
+          else
+          {
+            faces.push_back({ a, c, b });
+          }
+        }
+      }
+    }
+  }
+  return MakePolyData(xyz, faces);
+}
+
+/// Regular tetrahedron: 4 vertices of valence 3.
+inline vtkSmartPointer<vtkPolyData> MakeTetrahedron()
+{
+  return MakeDeltahedron({ 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1 }, std::sqrt(8.0));
+}
+
+/// Regular octahedron: 6 vertices of valence 4.
+inline vtkSmartPointer<vtkPolyData> MakeOctahedron()
+{
+  return MakeDeltahedron(
+    { 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1 }, std::sqrt(2.0));
+}
+
+/// Regular icosahedron: 12 vertices of valence 5.
+inline vtkSmartPointer<vtkPolyData> MakeIcosahedron()
+{
+  const double phi = 0.5 * (1.0 + std::sqrt(5.0));
+  std::vector<double> xyz;
+  for (double s : { -1.0, 1.0 })
+  {
+    for (double t : { -phi, phi })
+    {
+      xyz.insert(xyz.end(), { 0.0, s, t, s, t, 0.0, t, 0.0, s });
+    }
+  }
+  return MakeDeltahedron(xyz, 2.0);
+}
+
+/// Largest distance from a point of `from` to the nearest point of `to`.
+inline double OneSidedPointDistance(vtkPointSet* from, vtkPointSet* to)
+{
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(to);
+  locator->BuildLocator();
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < from->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    from->GetPoint(i, p);
+    to->GetPoint(locator->FindClosestPoint(p), q);
+    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  return worst;
+}
+
+/// Distance between two point sets of equal size, whatever their orderings: the largest
+/// distance from a point of either to the nearest point of the other (VTK_DOUBLE_MAX when the
+/// counts differ).
+inline double PointSetDistance(vtkPointSet* a, vtkPointSet* b)
+{
+  return a->GetNumberOfPoints() != b->GetNumberOfPoints() || a->GetNumberOfPoints() == 0
+    ? VTK_DOUBLE_MAX
+    : std::max(OneSidedPointDistance(a, b), OneSidedPointDistance(b, a));
+}
+
+/// Largest absolute coordinate of a point set (the scale of its float rounding).
+inline double LargestCoordinate(vtkPointSet* data)
+{
+  double b[6];
+  data->GetBounds(b);
+  double largest = 0.0;
+  for (double c : b)
+  {
+    largest = std::max(largest, std::abs(c));
+  }
+  return largest;
+}
+
+/// Volume enclosed by the closed, outward polygons of a mesh (divergence theorem on the fans of
+/// its polygons): positive for an outward orientation.
+inline double SignedVolume(vtkPolyData* mesh)
+{
+  double volume = 0.0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, npts, ids);
+    double a[3], b[3], d[3], cross[3];
+    mesh->GetPoint(ids[0], a);
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
+    {
+      mesh->GetPoint(ids[k], b);
+      mesh->GetPoint(ids[k + 1], d);
+      vtkMath::Cross(b, d, cross);
+      volume += vtkMath::Dot(a, cross) / 6.0;
+    }
+  }
+  return volume;
+}
+}
+
 #endif

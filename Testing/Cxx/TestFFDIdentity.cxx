@@ -1,7 +1,8 @@
 // Identity: an unmoved control mesh gives every object point back, within 1e-9 of the object's
-// bounding-box diagonal, for points on, inside, outside and far from the surface, with Loop and
-// Catmull-Clark at levels 1 to 4, on a closed and an open control mesh. Also: the output keeps
-// the object's type, cells and arrays.
+// bounding-box diagonal, for points on, inside, outside and far from the surface, with every
+// scheme (Loop, Catmull-Clark, Doo-Sabin, Modified Butterfly, and Loop and Catmull-Clark with
+// Limit) at levels 1 to 4, on closed and open control meshes. Also: the output keeps the
+// object's type, cells and arrays.
 
 #include "FFDTestUtilities.h"
 
@@ -44,11 +45,29 @@ vtkSmartPointer<vtkPolyData> PointsOnSurface(vtkPolyData* surface)
   return cloud;
 }
 
-double IdentityError(vtkPolyData* control, vtkPointSet* object, int scheme, int level)
+/// A scheme and the Limit setting (Limit applies to Loop and Catmull-Clark only).
+struct Setting
+{
+  int Scheme;
+  bool Limit;
+  std::string Name() const
+  {
+    return std::string(vtkFFDControlSurface::GetSchemeName(this->Scheme)) +
+      (this->Limit ? "+Limit" : "");
+  }
+};
+
+const Setting Settings[] = { { vtkFFDControlSurface::LOOP, false },
+  { vtkFFDControlSurface::CATMULL_CLARK, false }, { vtkFFDControlSurface::DOO_SABIN, false },
+  { vtkFFDControlSurface::MODIFIED_BUTTERFLY, false }, { vtkFFDControlSurface::LOOP, true },
+  { vtkFFDControlSurface::CATMULL_CLARK, true } };
+
+double IdentityError(vtkPolyData* control, vtkPointSet* object, const Setting& setting, int level)
 {
   vtkNew<vtkFFDControlSurface> surface;
   surface->SetInputData(control);
-  surface->SetScheme(scheme);
+  surface->SetScheme(setting.Scheme);
+  surface->SetLimit(setting.Limit);
   surface->SetLevel(level);
   vtkNew<vtkFFDBind> bind;
   bind->SetInputData(object);
@@ -63,23 +82,25 @@ double IdentityError(vtkPolyData* control, vtkPointSet* object, int scheme, int 
 bool CheckControlMesh(const char* name, vtkPolyData* control)
 {
   bool ok = true;
-  for (int scheme : { vtkFFDControlSurface::LOOP, vtkFFDControlSurface::CATMULL_CLARK })
+  for (const Setting& setting : Settings)
   {
     for (int level = 1; level <= 4; ++level)
     {
       vtkNew<vtkFFDControlSurface> surface;
       surface->SetInputData(control);
-      surface->SetScheme(scheme);
+      surface->SetScheme(setting.Scheme);
+      surface->SetLimit(setting.Limit);
       surface->SetLevel(level);
       surface->Update();
       auto onSurface = PointsOnSurface(surface->GetOutput());
       auto around = ffdtest::MakePointShells({ 0.3, 0.6, 0.95, 1.5, 3.0, 100.0 }, 200, 1.0);
-      const double errorOn = IdentityError(control, onSurface, scheme, level);
-      const double errorAround = IdentityError(control, around, scheme, level);
-      ok &= ffdtest::Check(errorOn < 1e-9 && errorAround < 1e-9,
-        std::string(name) + " " + vtkFFDControlSurface::GetSchemeName(scheme) + " level " +
-          std::to_string(level) + ": identity error / diagonal " + ffdtest::Format(errorOn) +
-          " (on the surface), " + ffdtest::Format(errorAround) + " (inside, outside, far)");
+      const bool made = surface->GetOutput()->GetNumberOfPolys() > 0;
+      const double errorOn = IdentityError(control, onSurface, setting, level);
+      const double errorAround = IdentityError(control, around, setting, level);
+      ok &= ffdtest::Check(made && errorOn < 1e-9 && errorAround < 1e-9,
+        std::string(name) + " " + setting.Name() + " level " + std::to_string(level) +
+          ": identity error / diagonal " + ffdtest::Format(errorOn) + " (on the surface), " +
+          ffdtest::Format(errorAround) + " (inside, outside, far)");
     }
   }
   return ok;

@@ -1,8 +1,17 @@
 // Locality: moving one control vertex leaves bit-identical (to the deformation with the unmoved
-// control mesh) every object point bound to a triangle outside that vertex's support (triangles
-// whose corners and corner normals did not change), and moves the points bound inside it. The
-// support must also be a real part of the surface, not all of it. Loop and Catmull-Clark, on a
-// 4x4-per-side box.
+// control mesh) every object point whose anchor does not depend on the edit, and moves every
+// point whose anchor does. The support of the edit is the set of surface triangles whose corners
+// or corner normals changed (bitwise); a point bound to such a triangle depends on the edit when
+// a corner position changed (the frame U, V uses all three) or when a corner whose normal changed
+// has a nonzero barycentric weight in the point's anchor (the interpolated normal W). A point
+// anchored on the edge opposite the only changed corner, whose normal alone changed, depends on
+// nothing that changed and must stay put: Modified Butterfly, whose weights have exact zeros,
+// has such points at the rim of its support. Anchors whose weight on a changed normal is nonzero
+// but below 1e-9 (rounding of an edge anchor) are counted apart and not checked.
+// The support must also be a real part of the surface, not all of it (under a quarter of its
+// triangles). Every scheme (Loop, Catmull-Clark, Doo-Sabin, Modified Butterfly, and Loop and
+// Catmull-Clark with Limit), on a 4x4-per-side box: Butterfly's support is the widest (paper fig.
+// 12), 2838 of 12288 triangles at the time of writing, still under a quarter at this size.
 
 #include "FFDTestUtilities.h"
 
@@ -51,9 +60,57 @@ std::vector<bool> UntouchedTriangles(vtkPolyData* rest, vtkPolyData* moved)
   return untouched;
 }
 
-bool CheckScheme(int scheme)
+enum Dependence
 {
-  auto control = ffdtest::MakeBox(4);
+  INDEPENDENT,
+  MARGINAL,
+  DEPENDENT
+};
+
+/// Whether a point anchored in triangle `t` with barycentric `b` (weights of the first two
+/// corners; the third has 1 - b0 - b1, as vtkFFDDeform computes it) depends on the edit.
+Dependence Depends(vtkPolyData* rest, vtkPolyData* moved, vtkIdType t, const double b[2])
+{
+  vtkDataArray* restNormals = rest->GetPointData()->GetArray("Normals");
+  vtkDataArray* movedNormals = moved->GetPointData()->GetArray("Normals");
+  const double weights[3] = { b[0], b[1], 1.0 - b[0] - b[1] };
+  vtkIdType npts;
+  const vtkIdType* ids;
+  rest->GetCellPoints(t, npts, ids);
+  Dependence result = INDEPENDENT;
+  for (vtkIdType k = 0; k < npts; ++k)
+  {
+    if (!SameTuple(rest->GetPoints()->GetData(), moved->GetPoints()->GetData(), ids[k]))
+    {
+      return DEPENDENT;
+    }
+    if (!SameTuple(restNormals, movedNormals, ids[k]) && weights[k] != 0.0)
+    {
+      if (std::abs(weights[k]) > 1e-9)
+      {
+        return DEPENDENT;
+      }
+      result = MARGINAL;
+    }
+  }
+  return result;
+}
+
+/// A scheme and the Limit setting (Limit applies to Loop and Catmull-Clark only).
+struct Setting
+{
+  int Scheme;
+  bool Limit;
+  std::string Name() const
+  {
+    return std::string(vtkFFDControlSurface::GetSchemeName(this->Scheme)) +
+      (this->Limit ? "+Limit" : "");
+  }
+};
+
+bool CheckScheme(const Setting& setting, int boxSize)
+{
+  auto control = ffdtest::MakeBox(boxSize);
   auto movedControl = vtkSmartPointer<vtkPolyData>::New();
   movedControl->DeepCopy(control);
   double p[3];
@@ -63,9 +120,11 @@ bool CheckScheme(int scheme)
   auto object = ffdtest::MakePointShells({ 0.3, 0.7, 0.95, 1.2 }, 2000, 1.0);
   vtkNew<vtkFFDControlSurface> rest, moved;
   rest->SetInputData(control);
-  rest->SetScheme(scheme);
+  rest->SetScheme(setting.Scheme);
+  rest->SetLimit(setting.Limit);
   moved->SetInputData(movedControl);
-  moved->SetScheme(scheme);
+  moved->SetScheme(setting.Scheme);
+  moved->SetLimit(setting.Limit);
   vtkNew<vtkFFDBind> bind;
   bind->SetInputData(object);
   bind->SetSurfaceConnection(rest->GetOutputPort());
@@ -82,21 +141,32 @@ bool CheckScheme(int scheme)
   const auto untouched = UntouchedTriangles(rest->GetOutput(), moved->GetOutput());
   const auto* triangle =
     vtkIdTypeArray::SafeDownCast(bind->GetOutput()->GetPointData()->GetArray("FFDTriangle"));
+  vtkDataArray* barycentric = bind->GetOutput()->GetPointData()->GetArray("FFDBarycentric");
   vtkDataArray* before = identity->GetOutput()->GetPoints()->GetData();
   vtkDataArray* after = deform->GetOutput()->GetPoints()->GetData();
-  vtkIdType outside = 0, outsideMoved = 0, inside = 0, insideMoved = 0;
+  vtkIdType outside = 0, outsideMoved = 0, inside = 0, insideMoved = 0, rim = 0, marginal = 0;
   for (vtkIdType i = 0; i < object->GetNumberOfPoints(); ++i)
   {
     const bool still = SameTuple(before, after, i);
-    if (untouched[triangle->GetValue(i)])
+    const vtkIdType t = triangle->GetValue(i);
+    double b[2];
+    barycentric->GetTuple(i, b);
+    const Dependence dependence =
+      untouched[t] ? INDEPENDENT : Depends(rest->GetOutput(), moved->GetOutput(), t, b);
+    if (dependence == INDEPENDENT)
     {
       ++outside;
+      rim += untouched[t] ? 0 : 1;
       outsideMoved += still ? 0 : 1;
     }
-    else
+    else if (dependence == DEPENDENT)
     {
       ++inside;
       insideMoved += still ? 0 : 1;
+    }
+    else
+    {
+      ++marginal;
     }
   }
   vtkIdType supportTriangles = 0;
@@ -104,13 +174,16 @@ bool CheckScheme(int scheme)
   {
     supportTriangles += u ? 0 : 1;
   }
-  const std::string name = vtkFFDControlSurface::GetSchemeName(scheme);
+  const std::string name =
+    setting.Name() + " on a " + std::to_string(boxSize) + "x" + std::to_string(boxSize) + " box";
   bool ok = ffdtest::Check(outsideMoved == 0 && outside > 0,
-    name + ": " + std::to_string(outside) + " points outside the support, " +
+    name + ": " + std::to_string(outside) + " points independent of the edit (" +
+      std::to_string(rim) + " of them bound in the support through unchanged data), " +
       std::to_string(outsideMoved) + " of them moved (must be 0)");
   ok &= ffdtest::Check(inside > 0 && insideMoved == inside,
-    name + ": " + std::to_string(inside) + " points inside the support, " +
-      std::to_string(insideMoved) + " of them moved (must be all)");
+    name + ": " + std::to_string(inside) + " points depending on the edit, " +
+      std::to_string(insideMoved) + " of them moved (must be all); " + std::to_string(marginal) +
+      " with a weight below 1e-9 on a changed normal, not checked");
   ok &= ffdtest::Check(4 * supportTriangles < static_cast<vtkIdType>(untouched.size()),
     name + ": the support is " + std::to_string(supportTriangles) + " of " +
       std::to_string(untouched.size()) + " triangles (must be under a quarter)");
@@ -120,7 +193,12 @@ bool CheckScheme(int scheme)
 
 int TestFFDLocality(int, char*[])
 {
-  const bool loop = CheckScheme(vtkFFDControlSurface::LOOP);
-  const bool catmullClark = CheckScheme(vtkFFDControlSurface::CATMULL_CLARK);
-  return loop && catmullClark ? EXIT_SUCCESS : EXIT_FAILURE;
+  bool ok = true;
+  ok &= CheckScheme({ vtkFFDControlSurface::LOOP, false }, 4);
+  ok &= CheckScheme({ vtkFFDControlSurface::CATMULL_CLARK, false }, 4);
+  ok &= CheckScheme({ vtkFFDControlSurface::DOO_SABIN, false }, 4);
+  ok &= CheckScheme({ vtkFFDControlSurface::MODIFIED_BUTTERFLY, false }, 4);
+  ok &= CheckScheme({ vtkFFDControlSurface::LOOP, true }, 4);
+  ok &= CheckScheme({ vtkFFDControlSurface::CATMULL_CLARK, true }, 4);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,6 +1,7 @@
 // Rigid motion: rotating and translating the control mesh moves the object by the same motion,
-// within 1e-7 of the object's diagonal, near the origin and 1e6 away from it, for Loop and
-// Catmull-Clark. Points inside, outside and far from the control surface are all checked.
+// within 1e-7 of the object's diagonal, near the origin and 1e6 away from it, for every scheme
+// (Loop, Catmull-Clark, Doo-Sabin, Modified Butterfly, and Loop and Catmull-Clark with Limit).
+// Points inside, outside and far from the control surface are all checked.
 
 #include "FFDTestUtilities.h"
 
@@ -25,14 +26,34 @@ vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform* motion
   return filter->GetOutput();
 }
 
-double RigidError(vtkPolyData* control, vtkPointSet* object, vtkTransform* motion, int scheme)
+/// A scheme and the Limit setting (Limit applies to Loop and Catmull-Clark only).
+struct Setting
+{
+  int Scheme;
+  bool Limit;
+  std::string Name() const
+  {
+    return std::string(vtkFFDControlSurface::GetSchemeName(this->Scheme)) +
+      (this->Limit ? "+Limit" : "");
+  }
+};
+
+const Setting Settings[] = { { vtkFFDControlSurface::LOOP, false },
+  { vtkFFDControlSurface::CATMULL_CLARK, false }, { vtkFFDControlSurface::DOO_SABIN, false },
+  { vtkFFDControlSurface::MODIFIED_BUTTERFLY, false }, { vtkFFDControlSurface::LOOP, true },
+  { vtkFFDControlSurface::CATMULL_CLARK, true } };
+
+double RigidError(
+  vtkPolyData* control, vtkPointSet* object, vtkTransform* motion, const Setting& setting)
 {
   vtkNew<vtkFFDControlSurface> rest, moved;
   rest->SetInputData(control);
-  rest->SetScheme(scheme);
+  rest->SetScheme(setting.Scheme);
+  rest->SetLimit(setting.Limit);
   auto movedControl = Transformed(control, motion);
   moved->SetInputData(movedControl);
-  moved->SetScheme(scheme);
+  moved->SetScheme(setting.Scheme);
+  moved->SetLimit(setting.Limit);
   vtkNew<vtkFFDBind> bind;
   bind->SetInputData(object);
   bind->SetSurfaceConnection(rest->GetOutputPort());
@@ -63,12 +84,12 @@ int TestFFDRigidMotion(int, char*[])
     motion->Translate(-offset, 0.5 * offset, -0.25 * offset);
     motion->RotateWXYZ(37.0, 1.0, 2.0, 3.0);
     motion->Translate(offset + 3.0, -0.5 * offset - 1.0, 0.25 * offset + 2.0);
-    for (int scheme : { vtkFFDControlSurface::LOOP, vtkFFDControlSurface::CATMULL_CLARK })
+    for (const Setting& setting : Settings)
     {
-      const double error = RigidError(control, object, motion, scheme);
+      const double error = RigidError(control, object, motion, setting);
       ok &= ffdtest::Check(error < 1e-7,
-        std::string(vtkFFDControlSurface::GetSchemeName(scheme)) + " at offset " +
-          ffdtest::Format(offset) + ": rigid-motion error / diagonal " + ffdtest::Format(error));
+        setting.Name() + " at offset " + ffdtest::Format(offset) +
+          ": rigid-motion error / diagonal " + ffdtest::Format(error));
     }
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
