@@ -1,5 +1,6 @@
-"""The example script runs and writes its pictures; a real scanned mesh (spot) deforms well."""
+"""The example scripts run and write their pictures; a real scanned mesh (spot) deforms well."""
 
+import re
 import subprocess
 import sys
 
@@ -61,3 +62,24 @@ def test_spot_identity_rigid_motion_and_bend(spot):
     assert np.all(np.isfinite(bent.points))
     np.testing.assert_array_equal(bent.faces, spot.faces)
     assert np.max(np.linalg.norm(bent.points - spot.points, axis=1)) > 0.05 * diagonal
+
+
+COMPARED_SCHEMES = ("Doo-Sabin", "Loop", "Modified Butterfly", "Catmull-Clark", "Loop, limit",
+                    "Catmull-Clark, limit")
+
+
+def test_compare_schemes_example_writes_its_picture_and_table(repo_root, tmp_path):
+    script = repo_root / "Examples" / "compare_schemes.py"
+    completed = subprocess.run(
+        [sys.executable, str(script), "--output-dir", str(tmp_path), "--off-screen",
+         "--level", "2"],
+        cwd=repo_root, capture_output=True, text=True, timeout=300,
+    )
+    assert completed.returncode == 0, completed.stderr
+    picture = tmp_path / "compare_schemes.png"
+    assert picture.is_file(), "compare_schemes.png not written"
+    assert picture.stat().st_size > 10_000, "compare_schemes.png is nearly empty"
+    # One row per scheme: label, surface triangles, bind ms, deform ms, max displacement, ...
+    for label in COMPARED_SCHEMES:
+        row = re.compile(rf"^{re.escape(label)}\s+\d+(\s+[0-9.]+){{4,}}\s*$", re.MULTILINE)
+        assert row.search(completed.stdout), f"no table row for {label}:\n{completed.stdout}"
