@@ -4,6 +4,7 @@
 #include "vtkFFDLocalFrame.h"
 #include "vtkFFDThreading.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
@@ -21,36 +22,60 @@ vtkStandardNewMacro(vtkFFDDeform);
 
 namespace
 {
-/// The moved surface as flat double arrays: corners of each triangle, points and normals.
+/// Shares `array` when it already holds doubles, else a double copy of it.
+vtkSmartPointer<vtkDoubleArray> AsDoubles(vtkDataArray* array)
+{
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
+  {
+    return doubles;
+  }
+  auto copy = vtkSmartPointer<vtkDoubleArray>::New();
+  copy->DeepCopy(array);
+  return copy;
+}
+
+/// The moved surface as flat arrays: three corners per triangle, points and normals. The
+/// surface's own arrays are read in place when they have these types (as vtkFFDControlSurface
+/// makes them), so an update copies nothing.
 struct MovedSurface
 {
-  std::vector<vtkIdType> Corners;
   vtkSmartPointer<vtkDoubleArray> Points;
   vtkSmartPointer<vtkDoubleArray> Normals;
+  const vtkIdType* Corners = nullptr;
+  vtkIdType NumberOfTriangles = 0;
 
   explicit MovedSurface(vtkPolyData* surface)
-    : Points(vtkSmartPointer<vtkDoubleArray>::New())
-    , Normals(vtkSmartPointer<vtkDoubleArray>::New())
+    : Points(AsDoubles(surface->GetPoints()->GetData()))
+    , Normals(AsDoubles(surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName)))
   {
-    vtkNew<vtkIdTypeArray> connectivity;
-    surface->GetPolys()->ExportLegacyFormat(connectivity);
-    const vtkIdType triangles = surface->GetPolys()->GetNumberOfCells();
-    this->Corners.resize(3 * triangles);
-    for (vtkIdType t = 0; t < triangles; ++t)
+    // The cells are all triangles (checked): triangle t's corners are connectivity 3t .. 3t+2.
+    vtkCellArray* triangles = surface->GetPolys();
+    this->NumberOfTriangles = triangles->GetNumberOfCells();
+    this->Corners = SharedCorners(triangles);
+    if (!this->Corners)
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        this->Corners[3 * t + k] = connectivity->GetValue(4 * t + 1 + k);
-      }
+      this->CornerCopy = vtkSmartPointer<vtkIdTypeArray>::New();
+      this->CornerCopy->DeepCopy(triangles->GetConnectivityArray());
+      this->Corners = this->CornerCopy->GetPointer(0);
     }
-    this->Points->DeepCopy(surface->GetPoints()->GetData());
-    this->Normals->DeepCopy(surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
   }
 
-  vtkIdType GetNumberOfTriangles() const
+  vtkIdType GetNumberOfTriangles() const { return this->NumberOfTriangles; }
+
+private:
+  /// The connectivity itself when it is stored with vtkIdType's width, else null.
+  static const vtkIdType* SharedCorners(vtkCellArray* triangles)
   {
-    return static_cast<vtkIdType>(this->Corners.size() / 3);
+#ifdef VTK_USE_64BIT_IDS
+    return triangles->IsStorage64Bit() ? triangles->GetConnectivityArray64()->GetPointer(0)
+                                       : nullptr;
+#else
+    return triangles->IsStorage64Bit() ? nullptr
+                                       : triangles->GetConnectivityArray32()->GetPointer(0);
+#endif
   }
+
+  vtkSmartPointer<vtkIdTypeArray> CornerCopy;
 };
 
 /// Moves a range of points: p' = q' + uU' + vV' + wW' (the paper's eqs. 5-8).
@@ -76,7 +101,7 @@ struct MovePoints
         ++this->BadTriangles;
         continue;
       }
-      const vtkIdType* corner = &this->Surface.Corners[3 * t];
+      const vtkIdType* corner = this->Surface.Corners + 3 * t;
       vtkFFDLocalFrame frame;
       frame.Set(points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2],
         normals + 3 * corner[0], normals + 3 * corner[1], normals + 3 * corner[2],
