@@ -5,8 +5,10 @@
 #include "vtkFFDSurfaceLocator.h"
 #include "vtkFFDThreading.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -15,6 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <atomic>
 
@@ -109,6 +112,47 @@ bool vtkFFDBind::CheckObjectPoints(vtkPointSet* object)
   return true;
 }
 
+bool vtkFFDBind::AddInfluence(vtkPolyData* surface, vtkPointSet* output)
+{
+  vtkFFDBindingArrays::Stencils stencils;
+  const std::string problem = vtkFFDBindingArrays::GetStencils(surface, stencils);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  const vtkIdType controlPoints = stencils.ControlPointCount->GetValue(0);
+  const vtkIdType k = this->InfluenceControlPoint;
+  if (k >= controlPoints)
+  {
+    vtkErrorMacro("InfluenceControlPoint is " << k << " but the control mesh has " << controlPoints
+                                              << " points");
+    return false;
+  }
+  auto* triangle = vtkIdTypeArray::SafeDownCast(
+    output->GetPointData()->GetArray(vtkFFDBindingArrays::TriangleName));
+  auto* barycentric = vtkDoubleArray::SafeDownCast(
+    output->GetPointData()->GetArray(vtkFFDBindingArrays::BarycentricName));
+  vtkCellArray* triangles = surface->GetPolys();
+  const vtkIdType n = output->GetNumberOfPoints();
+  auto influence = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::InfluenceName, 1, n);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      vtkNew<vtkIdList> corners;
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        triangles->GetCellAtId(triangle->GetValue(i), corners);
+        const double b0 = barycentric->GetValue(2 * i), b1 = barycentric->GetValue(2 * i + 1);
+        influence->SetValue(i,
+          b0 * stencils.Weight(corners->GetId(0), k) + b1 * stencils.Weight(corners->GetId(1), k) +
+            (1.0 - b0 - b1) * stencils.Weight(corners->GetId(2), k));
+      }
+    });
+  output->GetPointData()->AddArray(influence);
+  return true;
+}
+
 int vtkFFDBind::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -162,6 +206,11 @@ int vtkFFDBind::RequestData(
   output->GetPointData()->AddArray(barycentric);
   output->GetPointData()->AddArray(local);
   vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
+  if (this->InfluenceControlPoint >= 0 && !this->AddInfluence(surface, output))
+  {
+    output->Initialize();
+    return 0;
+  }
   ++this->NumberOfBindings;
   return 1;
 }
@@ -169,5 +218,6 @@ int vtkFFDBind::RequestData(
 void vtkFFDBind::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "InfluenceControlPoint: " << this->InfluenceControlPoint << "\n";
   os << indent << "NumberOfBindings: " << this->NumberOfBindings << "\n";
 }

@@ -14,7 +14,8 @@
  * - `FFDTriangle` (vtkIdType): the surface triangle holding q;
  * - `FFDBarycentric` (2 components): (uq, vq), the weights of v1 and v2;
  * - `FFDLocal` (3 components): (u, v, w);
- * and the surface's `FFDSignature` in field data. These are plain named arrays, so a binding
+ * (and `FFDInfluence` when InfluenceControlPoint is set) and the surface's `FFDSignature` in
+ * field data. These are plain named arrays, so a binding
  * survives a saved file, ParaView's client/server split and pyvista. Binding costs 48 bytes per
  * point whatever the size of the control mesh.
  *
@@ -44,6 +45,19 @@ public:
   vtkTypeMacro(vtkFFDBind, vtkFFDSurfaceInputAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /**
+   * A control point whose influence to write, or -1 (default: none). When set, the output also
+   * holds the point array `FFDInfluence`: for every object point, the weight of that control
+   * point in the point's anchor q on the surface (the sum over the anchor triangle's corners of
+   * barycentric weight times the corner's subdivision weight), zero where q does not depend on
+   * it. Colour the object by it to see the region the control point moves (paper figures 12,
+   * 15, 22). It is read from the stencil arrays the control surface carries in field data.
+   */
+  vtkSetClampMacro(InfluenceControlPoint, vtkIdType, -1, VTK_ID_MAX);
+  vtkGetMacro(InfluenceControlPoint, vtkIdType);
+  ///@}
+
   /**
    * How many times this filter has bound an object. Tests use it to show that moving the
    * control mesh re-runs no binding.
@@ -56,6 +70,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  vtkIdType InfluenceControlPoint = -1;
   vtkIdType NumberOfBindings = 0;
 
 private:
@@ -63,6 +78,7 @@ private:
   void operator=(const vtkFFDBind&) = delete;
 
   bool CheckObjectPoints(vtkPointSet* object);
+  bool AddInfluence(vtkPolyData* surface, vtkPointSet* output);
 };
 
 #endif

@@ -18,6 +18,11 @@ const char* const vtkFFDBindingArrays::NormalsName = "Normals";
 const char* const vtkFFDBindingArrays::TriangleName = "FFDTriangle";
 const char* const vtkFFDBindingArrays::BarycentricName = "FFDBarycentric";
 const char* const vtkFFDBindingArrays::LocalName = "FFDLocal";
+const char* const vtkFFDBindingArrays::InfluenceName = "FFDInfluence";
+const char* const vtkFFDBindingArrays::StencilOffsetsName = "FFDStencilOffsets";
+const char* const vtkFFDBindingArrays::StencilIndicesName = "FFDStencilIndices";
+const char* const vtkFFDBindingArrays::StencilWeightsName = "FFDStencilWeights";
+const char* const vtkFFDBindingArrays::ControlPointCountName = "FFDControlPointCount";
 
 std::string vtkFFDBindingArrays::GetSignature(vtkDataObject* data)
 {
@@ -129,5 +134,56 @@ std::string vtkFFDBindingArrays::GetArrays(vtkPointSet* object, Arrays& arrays)
   arrays.Triangle = AsType<vtkIdTypeArray>(triangle);
   arrays.Barycentric = AsType<vtkDoubleArray>(barycentric);
   arrays.Local = AsType<vtkDoubleArray>(local);
+  return "";
+}
+
+double vtkFFDBindingArrays::Stencils::Weight(vtkIdType v, vtkIdType k) const
+{
+  const vtkIdType end = this->Offsets->GetValue(v + 1);
+  for (vtkIdType e = this->Offsets->GetValue(v); e < end; ++e)
+  {
+    if (this->Indices->GetValue(e) == k)
+    {
+      return this->Weights->GetValue(e);
+    }
+  }
+  return 0.0;
+}
+
+void vtkFFDBindingArrays::SetStencils(vtkDataObject* surface, const Stencils& stencils)
+{
+  vtkFieldData* field = surface->GetFieldData();
+  field->AddArray(stencils.Offsets);
+  field->AddArray(stencils.Indices);
+  field->AddArray(stencils.Weights);
+  field->AddArray(stencils.ControlPointCount);
+}
+
+std::string vtkFFDBindingArrays::GetStencils(vtkPolyData* surface, Stencils& stencils)
+{
+  vtkFieldData* field = surface->GetFieldData();
+  stencils.Offsets = vtkIdTypeArray::SafeDownCast(field->GetAbstractArray(StencilOffsetsName));
+  stencils.Indices = vtkIdTypeArray::SafeDownCast(field->GetAbstractArray(StencilIndicesName));
+  stencils.Weights = vtkDoubleArray::SafeDownCast(field->GetAbstractArray(StencilWeightsName));
+  stencils.ControlPointCount =
+    vtkIdTypeArray::SafeDownCast(field->GetAbstractArray(ControlPointCountName));
+  std::ostringstream why;
+  if (!stencils.Offsets || !stencils.Indices || !stencils.Weights || !stencils.ControlPointCount ||
+    stencils.ControlPointCount->GetNumberOfValues() != 1)
+  {
+    why << "the control surface on port 1 has no stencil arrays ('" << StencilOffsetsName << "', '"
+        << StencilIndicesName << "', '" << StencilWeightsName << "', '" << ControlPointCountName
+        << "' in field data); connect the output of vtkFFDControlSurface";
+    return why.str();
+  }
+  const vtkIdType rows = stencils.Offsets->GetNumberOfValues() - 1;
+  const vtkIdType entries = stencils.Indices->GetNumberOfValues();
+  if (rows != surface->GetNumberOfPoints() || stencils.Weights->GetNumberOfValues() != entries ||
+    stencils.Offsets->GetValue(rows) != entries)
+  {
+    why << "the stencil arrays of the control surface describe " << rows
+        << " vertices, but the surface has " << surface->GetNumberOfPoints() << " points";
+    return why.str();
+  }
   return "";
 }

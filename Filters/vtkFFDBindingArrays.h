@@ -31,6 +31,11 @@ extern const char* const NormalsName;
 extern const char* const TriangleName;
 extern const char* const BarycentricName;
 extern const char* const LocalName;
+extern const char* const InfluenceName;
+extern const char* const StencilOffsetsName;
+extern const char* const StencilIndicesName;
+extern const char* const StencilWeightsName;
+extern const char* const ControlPointCountName;
 
 /** The signature string stored in `data`'s field data, or "" when there is none. */
 std::string GetSignature(vtkDataObject* data);
@@ -41,6 +46,31 @@ void SetSignature(vtkDataObject* data, const std::string& signature);
  * `Normals` point array covering every point, and a signature.
  */
 std::string CheckSurface(vtkPolyData* surface);
+
+/**
+ * The surface's stencil table, as vtkFFDControlSurface stores it in field data: row v of
+ * `Offsets` .. `Offsets + 1` lists the control points (`Indices`) and `Weights` of surface
+ * vertex v. It lets vtkFFDBind compute a control point's influence without the control mesh.
+ */
+struct Stencils
+{
+  vtkSmartPointer<vtkIdTypeArray> Offsets;
+  vtkSmartPointer<vtkIdTypeArray> Indices;
+  vtkSmartPointer<vtkDoubleArray> Weights;
+  vtkSmartPointer<vtkIdTypeArray> ControlPointCount; // one value: the control mesh's points
+
+  /** The weight of control point `k` in surface vertex `v` (0 when it has none). */
+  double Weight(vtkIdType v, vtkIdType k) const;
+};
+
+/** Store `stencils` in `surface`'s field data (the arrays are shared, not copied). */
+void SetStencils(vtkDataObject* surface, const Stencils& stencils);
+
+/**
+ * Read and check the stencil arrays of `surface` (one row per point, indices in range). On
+ * failure returns the message.
+ */
+std::string GetStencils(vtkPolyData* surface, Stencils& stencils);
 
 /** The binding arrays of a bound object, as the types the deformation loop reads. */
 struct Arrays

@@ -51,6 +51,35 @@ vtkSmartPointer<vtkCellArray> MakeTriangles(const std::vector<vtkIdType>& corner
 }
 
 /// Four fifths of the memory this process may use (vtksys reports it in KiB).
+/// The surface's rows over the control points as named arrays, for vtkFFDBind's influence.
+vtkFFDBindingArrays::Stencils MakeStencilArrays(const vtkFFDSparseRows& rows, vtkIdType points)
+{
+  vtkFFDBindingArrays::Stencils arrays;
+  arrays.Offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  arrays.Indices = vtkSmartPointer<vtkIdTypeArray>::New();
+  arrays.Weights = vtkSmartPointer<vtkDoubleArray>::New();
+  arrays.ControlPointCount = vtkSmartPointer<vtkIdTypeArray>::New();
+  arrays.Offsets->SetName(vtkFFDBindingArrays::StencilOffsetsName);
+  arrays.Indices->SetName(vtkFFDBindingArrays::StencilIndicesName);
+  arrays.Weights->SetName(vtkFFDBindingArrays::StencilWeightsName);
+  arrays.ControlPointCount->SetName(vtkFFDBindingArrays::ControlPointCountName);
+  arrays.Offsets->SetNumberOfValues(rows.GetNumberOfRows() + 1);
+  arrays.Indices->SetNumberOfValues(rows.GetNumberOfEntries());
+  arrays.Weights->SetNumberOfValues(rows.GetNumberOfEntries());
+  for (vtkIdType r = 0; r <= rows.GetNumberOfRows(); ++r)
+  {
+    arrays.Offsets->SetValue(
+      r, r < rows.GetNumberOfRows() ? rows.GetRowBegin(r) : rows.GetNumberOfEntries());
+  }
+  for (vtkIdType e = 0; e < rows.GetNumberOfEntries(); ++e)
+  {
+    arrays.Indices->SetValue(e, rows.GetIndex(e));
+    arrays.Weights->SetValue(e, rows.GetWeight(e));
+  }
+  arrays.ControlPointCount->InsertNextValue(points);
+  return arrays;
+}
+
 double AvailableMemoryBytes()
 {
   vtksys::SystemInformation system;
@@ -65,6 +94,7 @@ struct vtkFFDControlSurface::vtkInternals
   vtkFFDSubdivisionStencils Stencils;
   vtkSmartPointer<vtkCellArray> Triangles;
   vtkSmartPointer<vtkCellArray> Polygons;
+  vtkFFDBindingArrays::Stencils StencilArrays;
   std::string Signature; // what the cache was built for (the output's FFDSignature); empty: none
 
   // The polygons Topology was last built from: when the same cell array comes back unmodified
@@ -181,6 +211,8 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
   internals.Triangles = MakeTriangles(internals.Stencils.GetTriangles());
   internals.Polygons =
     MakeCells(internals.Stencils.GetPolygons().Offsets, internals.Stencils.GetPolygons().Points);
+  internals.StencilArrays =
+    MakeStencilArrays(internals.Stencils.GetPositions(), internals.Topology.GetNumberOfPoints());
   internals.Signature = signature.str();
   ++this->NumberOfTopologyBuilds;
   return true;
@@ -213,6 +245,7 @@ void vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   output->SetPolys(this->OutputTriangles ? internals.Triangles : internals.Polygons);
   output->GetPointData()->SetNormals(normals);
   vtkFFDBindingArrays::SetSignature(output, internals.Signature);
+  vtkFFDBindingArrays::SetStencils(output, internals.StencilArrays);
 }
 
 int vtkFFDControlSurface::RequestData(

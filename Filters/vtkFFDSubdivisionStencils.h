@@ -53,6 +53,8 @@ public:
   void Evaluate(const double* controlPoints, double* surfacePoints, double* normals) const;
 
   vtkIdType GetNumberOfVertices() const { return this->Positions.GetNumberOfRows(); }
+  /** The rows of the surface vertices over the control points. */
+  const vtkFFDSparseRows& GetPositions() const { return this->Positions; }
   /** Level-k polygons. */
   const vtkFFDPolygons& GetPolygons() const { return this->Polygons; }
   /** Their triangulation: three point ids per triangle. */
