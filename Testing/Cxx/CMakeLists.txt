@@ -6,6 +6,7 @@ set(cxx_tests
   TestFFDIdentity
   TestFFDLimit
   TestFFDLocality
+  TestFFDMultiresolution
   TestFFDReferenceSchemes
   TestFFDReferenceSurfaces
   TestFFDReExecution
