@@ -158,6 +158,22 @@
         </Documentation>
       </InputProperty>
 
+      <IdTypeVectorProperty name="InfluenceControlPoint"
+                            command="SetInfluenceControlPoint"
+                            number_of_elements="1"
+                            default_values="-1">
+        <IntRangeDomain name="range" min="-1" />
+        <Documentation>
+          A control point id (0 to the number of control points minus one) whose influence to
+          show, or -1 (default: none). When set, the output also holds the point array
+          "FFDInfluence": for every object point, the weight of that control point in the
+          point's anchor on the surface, zero where the anchor does not depend on it. Colour
+          the object by it to see the region the control point moves (paper figures 12, 15
+          and 22); a control point of a refined control mesh moves a smaller region. Changing
+          it binds the object again.
+        </Documentation>
+      </IdTypeVectorProperty>
+
       <Hints>
         <ShowInMenu category="Subdivision FFD" />
       </Hints>

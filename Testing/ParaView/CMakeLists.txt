@@ -45,6 +45,14 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDPipeline.py" ${_ffd_plugin_args})
 endif ()
 
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  # Multiresolution chain of proxies (refine, rebind, local edit) and InfluenceControlPoint.
+  add_test(
+    NAME    ParaView.Multiresolution
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMultiresolution.py" ${_ffd_plugin_args})
+endif ()
+
 if (SUBDIVFFD_PVBATCH_EXECUTABLE)
   # The same checks in pvbatch: LoadPlugin and the proxies work there too.
   add_test(

@@ -11,12 +11,16 @@ from subdivffd import _accessor, _pyvista
 PUBLIC = [
     subdivffd.bind,
     subdivffd.control_surface,
+    subdivffd.refine_control,
     subdivffd.Binding,
     subdivffd.Binding.deform,
+    subdivffd.Binding.refine,
+    subdivffd.Binding.influence,
     subdivffd.FFDAccessor,
     subdivffd.FFDAccessor.bind,
     subdivffd.FFDAccessor.deform,
     subdivffd.FFDAccessor.control_surface,
+    subdivffd.FFDAccessor.refine_control,
 ]
 
 

@@ -83,3 +83,34 @@ def test_compare_schemes_example_writes_its_picture_and_table(repo_root, tmp_pat
     for label in COMPARED_SCHEMES:
         row = re.compile(rf"^{re.escape(label)}\s+\d+(\s+[0-9.]+){{4,}}\s*$", re.MULTILINE)
         assert row.search(completed.stdout), f"no table row for {label}:\n{completed.stdout}"
+
+
+MULTIRESOLUTION_PICTURES = (
+    "multires_0_rest.png", "multires_1_bend.png", "multires_2_refine.png",
+    "multires_3_edit.png", "multires_influence.png", "multiresolution.png",
+)
+
+
+def test_multiresolution_example_writes_its_pictures_and_regions(repo_root, tmp_path):
+    script = repo_root / "Examples" / "multiresolution.py"
+    completed = subprocess.run(
+        [sys.executable, str(script), "--output-dir", str(tmp_path), "--off-screen",
+         "--level", "2"],
+        cwd=repo_root, capture_output=True, text=True, timeout=300,
+    )
+    assert completed.returncode == 0, completed.stderr
+    for figure in ("object:", "coarse control:", "1 bend:", "2 refine:", "3 edit:"):
+        assert figure in completed.stdout
+    regions = re.search(r"coarse control point \d+: (\d+) points.*refined control point \d+: "
+                        r"(\d+) points", completed.stdout)
+    assert regions, completed.stdout
+    coarse, refined = map(int, regions.groups())
+    assert 0 < refined < coarse
+    moved = re.search(r"the object moved by ([0-9.e+-]+) of the diagonal", completed.stdout)
+    assert moved and float(moved.group(1)) <= 1e-9
+    for name in MULTIRESOLUTION_PICTURES:
+        picture = tmp_path / name
+        assert picture.is_file(), f"{name} not written"
+        image = pv.read(picture)
+        colors = image.point_data.active_scalars
+        assert np.unique(colors.reshape(len(colors), -1), axis=0).shape[0] > 10, f"{name} is blank"

@@ -10,8 +10,10 @@ Two levels of interface live here:
 
 - the wrapped VTK filters ``vtkFFDControlSurface``, ``vtkFFDBind`` and ``vtkFFDDeform``, for
   VTK pipelines (the same classes serve the ParaView plugin);
-- pyvista helpers: :func:`control_surface`, :func:`bind` and :class:`Binding`, which take and
-  return pyvista meshes, and the ``ffd`` accessor registered on every pyvista dataset
+- pyvista helpers: :func:`control_surface`, :func:`refine_control`, :func:`bind` and
+  :class:`Binding` (with :meth:`Binding.refine` for multiresolution editing and
+  :meth:`Binding.influence` for the region a control point moves), which take and return
+  pyvista meshes, and the ``ffd`` accessor registered on every pyvista dataset
   (``mesh.ffd.bind(control)``, ``mesh.ffd.deform(control, moved)``).
 
 Examples
@@ -29,7 +31,9 @@ from .SubdivisionFFDFilters import vtkFFDBind, vtkFFDControlSurface, vtkFFDDefor
 
 __version__ = "0.1.0"
 
-_PYVISTA_HELPERS = ("SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface")
+_PYVISTA_HELPERS = (
+    "SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control"
+)
 
 try:
     import pyvista as _pyvista  # noqa: F401
@@ -45,7 +49,7 @@ except ImportError:
         raise AttributeError(f"module 'subdivffd' has no attribute '{name}'")
 
 else:
-    from ._pyvista import SCHEMES, Binding, bind, control_surface
+    from ._pyvista import SCHEMES, Binding, bind, control_surface, refine_control
     from ._accessor import FFDAccessor
 
 __all__ = [
@@ -54,6 +58,7 @@ __all__ = [
     "FFDAccessor",
     "bind",
     "control_surface",
+    "refine_control",
     "vtkFFDBind",
     "vtkFFDControlSurface",
     "vtkFFDDeform",

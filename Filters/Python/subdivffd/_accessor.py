@@ -2,7 +2,7 @@
 
 import pyvista as pv
 
-from ._pyvista import Binding, _scheme_name, control_surface
+from ._pyvista import Binding, _scheme_name, control_surface, refine_control
 
 
 @pv.register_dataset_accessor("ffd", pv.DataSet)
@@ -38,7 +38,7 @@ class FFDAccessor:
         """subdivffd.Binding or None: the binding :meth:`deform` keeps and reuses."""
         return self._binding
 
-    def bind(self, control, scheme="loop", level=3, limit=False):
+    def bind(self, control, scheme="loop", level=3, limit=False, influence=None):
         """Bind this mesh to the subdivision surface of ``control``.
 
         Parameters
@@ -51,11 +51,14 @@ class FFDAccessor:
             Subdivision level.
         limit : bool, default: False
             Use the exact limit surface.
+        influence : int, optional
+            A control point whose influence to write as ``FFDInfluence``, see
+            :func:`subdivffd.bind`.
 
         Returns
         -------
         subdivffd.Binding
-            The same as ``subdivffd.bind(mesh, control, scheme, level, limit)``.
+            The same as ``subdivffd.bind(mesh, control, scheme, level, limit, influence)``.
 
         Examples
         --------
@@ -65,7 +68,8 @@ class FFDAccessor:
         >>> binding = pv.Sphere(radius=0.7).ffd.bind(box, "catmull-clark", level=2)
         >>> same = binding.deform(box.points)
         """
-        return Binding(self._mesh, control, scheme=scheme, level=level, limit=limit)
+        return Binding(self._mesh, control, scheme=scheme, level=level, limit=limit,
+                       influence=influence)
 
     def deform(self, control, moved_control, scheme="loop", level=3, limit=False):
         """Return this mesh deformed from ``control`` to ``moved_control``.
@@ -143,3 +147,26 @@ class FFDAccessor:
         >>> rounded = pv.Box(level=1, quads=True).ffd.control_surface("catmull-clark")
         """
         return control_surface(self._mesh, scheme, level, limit=limit, triangles=triangles)
+
+    def refine_control(self, scheme="loop"):
+        """Return this mesh, taken as a control mesh, refined once by ``scheme``.
+
+        Parameters
+        ----------
+        scheme : str, default: "loop"
+            Subdivision scheme.
+
+        Returns
+        -------
+        pyvista.PolyData
+            The level-1 polygons of the scheme, see :func:`subdivffd.refine_control`.
+
+        Examples
+        --------
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> finer = pv.Box(level=1, quads=True).clean().ffd.refine_control("catmull-clark")
+        >>> finer.n_points
+        98
+        """
+        return refine_control(self._mesh, scheme)

@@ -32,6 +32,10 @@ _SCHEME_ALIASES = {
 #: Point arrays written by vtkFFDBind; the field-data array is the surface signature.
 BINDING_POINT_ARRAYS = ("FFDTriangle", "FFDBarycentric", "FFDLocal")
 SIGNATURE_ARRAY = "FFDSignature"
+#: Point array of the influence of one control point, written when ``influence=`` is given.
+INFLUENCE_ARRAY = "FFDInfluence"
+#: Field-data arrays of vtkFFDControlSurface's output: the stencil table of the surface.
+_STENCIL_ARRAYS = ("FFDStencilOffsets", "FFDStencilIndices", "FFDStencilWeights")
 
 
 def _scheme_name(scheme):
@@ -212,6 +216,74 @@ def control_surface(control, scheme="loop", level=3, limit=False, triangles=True
     return _output_copy(surface_filter)
 
 
+def refine_control(control, scheme="loop"):
+    """Return the control mesh refined once: the level-1 polygons of the subdivision scheme.
+
+    The refined mesh has the same subdivision surface one level lower: its level ``L - 1``
+    surface is the level ``L`` surface of ``control``. Its control points are four times as
+    many (about) and each one moves a smaller region of the surface, so an object bound to it
+    can be edited locally; this is the multiresolution deformation of the paper's section 3.5,
+    which :meth:`Binding.refine` does in one call.
+
+    Parameters
+    ----------
+    control : pyvista.PolyData or vtkPolyData
+        The control mesh (rest or moved), see :func:`control_surface`.
+    scheme : str, default: "loop"
+        The subdivision scheme, see :func:`control_surface`. Loop and Modified Butterfly give
+        triangles, Catmull-Clark quads, Doo-Sabin the polygons of its face, edge and vertex
+        faces.
+
+    Returns
+    -------
+    pyvista.PolyData
+        The refined control mesh: polygons, not triangulated, with shared points.
+
+    Raises
+    ------
+    ValueError
+        Unknown scheme.
+    RuntimeError
+        The filter refused the control mesh; the message is the filter's.
+
+    Examples
+    --------
+    >>> import pyvista as pv
+    >>> import subdivffd
+    >>> box = pv.Box(level=1, quads=True).clean()
+    >>> finer = subdivffd.refine_control(box, "catmull-clark")
+    >>> box.n_points, finer.n_points, finer.n_cells
+    (26, 98, 96)
+
+    Same surface, one level lower (the same vertices, numbered in another order):
+
+    >>> import numpy as np
+    >>> coarse = subdivffd.control_surface(box, "catmull-clark", level=3)
+    >>> fine = subdivffd.control_surface(finer, "catmull-clark", level=2)
+    >>> fine.n_points == coarse.n_points
+    True
+    >>> bool(np.allclose(np.sort(fine.points, axis=0), np.sort(coarse.points, axis=0)))
+    True
+    """
+    return control_surface(control, scheme, level=1, limit=False, triangles=False)
+
+
+def _check_control_point_id(point_id, count):
+    """Return ``point_id`` as an int, or raise naming it and the control point count."""
+    try:
+        index = operator.index(point_id)
+    except TypeError:
+        raise TypeError(
+            f"a control point id must be an integer, got {type(point_id).__name__}"
+        ) from None
+    if not 0 <= index < count:
+        raise ValueError(
+            f"control point {index} is out of range: the control mesh has {count} points "
+            f"(ids 0 to {count - 1})"
+        )
+    return index
+
+
 class Binding:
     """An object bound to the subdivision surface of a control mesh, ready to be deformed.
 
@@ -231,6 +303,8 @@ class Binding:
         Subdivision level.
     limit : bool, default: False
         Use the exact limit surface.
+    influence : int, optional
+        A control point id: :attr:`bound` then also holds ``FFDInfluence``, see :func:`bind`.
 
     Attributes
     ----------
@@ -260,11 +334,15 @@ class Binding:
     1
     """
 
-    def __init__(self, obj, control, scheme="loop", level=3, limit=False):
+    def __init__(self, obj, control, scheme="loop", level=3, limit=False, influence=None):
         self._scheme = _scheme_name(scheme)
         mesh = _as_point_set(obj)
         self._control = _as_control_mesh(control).copy(deep=True)
         self._moved_control = self._control.copy(deep=True)
+        # The control points of the last successful deform(), None before the first one.
+        self._last_moved_points = None
+        if influence is not None:
+            influence = _check_control_point_id(influence, self._control.n_points)
 
         self.surface_filter = _make_surface_filter(self._scheme, level, limit)
         self.surface_filter.SetInputData(self._control)
@@ -274,6 +352,8 @@ class Binding:
         self.bind_filter = vtkFFDBind()
         self.bind_filter.SetInputData(mesh)
         self.bind_filter.SetSurfaceData(self._surface)
+        if influence is not None:
+            self.bind_filter.SetInfluenceControlPoint(influence)
         _run(self.bind_filter, "binding the object")
         self._bound = _output_copy(self.bind_filter)
 
@@ -287,7 +367,8 @@ class Binding:
 
         Point arrays ``FFDTriangle`` (surface triangle id), ``FFDBarycentric`` (uq, vq of the
         nearest surface point) and ``FFDLocal`` (u, v, w in the local frame), and the
-        ``FFDSignature`` of the surface in field data. Save it to deform later with
+        ``FFDSignature`` of the surface in field data; ``FFDInfluence`` too when the binding
+        was made with ``influence=``. Save it to deform later with
         vtkFFDDeform or the ParaView filter ``FFD Deform``.
         """
         return self._bound.copy(deep=True)
@@ -316,6 +397,18 @@ class Binding:
     def limit(self):
         """bool: whether the exact limit surface is used."""
         return bool(self.surface_filter.GetLimit())
+
+    @property
+    def moved_control(self):
+        """pyvista.PolyData: the control mesh of the last :meth:`deform` (a copy).
+
+        The rest control mesh before the first :meth:`deform`. :meth:`refine` without
+        arguments refines this one.
+        """
+        moved = self._control.copy(deep=True)
+        if self._last_moved_points is not None:
+            moved.points = self._last_moved_points
+        return moved
 
     def deform(self, moved_control):
         """Return the object moved with the surface of a moved control mesh.
@@ -365,13 +458,159 @@ class Binding:
         >>> taller = binding.deform(moved)
         >>> same = binding.deform(box)  # the rest control: no motion
         """
-        self.surface_filter.SetInputData(self._moved_control_input(moved_control))
+        moved_input = self._moved_control_input(moved_control)
+        self.surface_filter.SetInputData(moved_input)
         _run(self.deform_filter, "deforming the object", self.surface_filter)
+        self._last_moved_points = np.array(pv.wrap(moved_input).points, dtype=float)
         deformed = pv.wrap(self.deform_filter.GetOutputDataObject(0)).copy(deep=False)
         for name in BINDING_POINT_ARRAYS:
             deformed.point_data.pop(name, None)
         deformed.field_data.pop(SIGNATURE_ARRAY, None)
         return deformed.copy(deep=True)
+
+    def refine(self, moved_control=None):
+        """Rebind the deformed object to the refined moved control mesh, for local edits.
+
+        The multiresolution deformation of the paper (section 3.5): after a global edit with
+        a coarse control mesh, refine the moved control mesh once (:func:`refine_control`),
+        bind the deformed object to it and edit the finer control points, whose influence
+        regions are smaller. Repeat for finer detail.
+
+        Parameters
+        ----------
+        moved_control : pyvista.PolyData, vtkPolyData or array_like, optional
+            The moved control mesh (or its ``(n, 3)`` points) to start from, as in
+            :meth:`deform`. By default, the one of the last :meth:`deform` call: the object
+            is taken in the state the user last saw. Before any :meth:`deform`, the rest
+            control mesh and the object itself.
+
+        Returns
+        -------
+        Binding
+            A new binding: its object is the deformed object (``deform(moved_control)``, the
+            object itself when there was no deformation), its control mesh
+            (:attr:`control`) the refined moved control mesh, with the same scheme and limit
+            setting and the level ``max(level - 1, 1)``. Calling its :meth:`deform` with its
+            own :attr:`control` gives the deformed object back; moving some of its control
+            points edits it locally. This binding is left as it was.
+
+        Raises
+        ------
+        ValueError, RuntimeError
+            As :meth:`deform` for a ``moved_control`` that does not fit.
+
+        Notes
+        -----
+        Why one level less: the refined mesh is the scheme's level-1 polygons, so its level
+        ``L - 1`` surface is the level ``L`` surface of the coarse moved mesh, the same
+        triangles at the same places. The new binding therefore works in the same deformation
+        space, at the same resolution, and an edit of the refined control points continues the
+        coarse one smoothly. The level stays at least 1: level 0 would be the refined control
+        mesh itself, piecewise flat, and the object would follow its facets.
+
+        It binds again (a closest-point query per object point, the cost of :func:`bind`),
+        against a surface with about as many triangles as before.
+
+        Examples
+        --------
+        A global stretch with the coarse box, then a bump with one refined control point:
+
+        >>> import numpy as np
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> box = pv.Box(level=1, quads=True).clean()
+        >>> binding = subdivffd.bind(pv.Sphere(radius=0.7), box, "catmull-clark", level=3)
+        >>> stretched = binding.deform(box.points * [1.0, 1.0, 1.5])
+        >>> finer = binding.refine()
+        >>> finer.level, finer.control.n_points
+        (2, 98)
+        >>> same = finer.deform(finer.control)
+        >>> bool(np.abs(same.points - stretched.points).max() < 1e-9)
+        True
+        >>> moved = finer.control.points.copy()
+        >>> top = np.argmax(moved[:, 2])
+        >>> moved[top, 2] += 0.3
+        >>> bumped = finer.deform(moved)
+        """
+        if moved_control is not None:
+            deformed = self.deform(moved_control)
+        elif self._last_moved_points is not None:
+            deformed = self.deform(self._last_moved_points)
+        else:
+            deformed = self._bound.copy(deep=True)
+            for name in BINDING_POINT_ARRAYS:
+                deformed.point_data.pop(name, None)
+            deformed.field_data.pop(SIGNATURE_ARRAY, None)
+        # The influence of a coarse control point means nothing for the refined binding.
+        deformed.point_data.pop(INFLUENCE_ARRAY, None)
+        refined = refine_control(self.moved_control, self._scheme)
+        return Binding(deformed, refined, scheme=self._scheme, level=max(self.level - 1, 1),
+                       limit=self.limit)
+
+    def influence(self, point_id):
+        """Return the rest object with the influence of one control point, ``FFDInfluence``.
+
+        For every object point, the weight of control point ``point_id`` in the point's anchor
+        on the surface (the sum over the anchor triangle's corners of barycentric weight times
+        the corner's subdivision weight); zero where the anchor does not depend on it. Moving
+        that control point by d moves the anchor by weight times d. Colour the object by it to
+        see the region the control point moves (the paper's figures 12, 15 and 22).
+
+        Parameters
+        ----------
+        point_id : int
+            The control point, 0 to ``control.n_points - 1``.
+
+        Returns
+        -------
+        pyvista.DataSet
+            A copy of the object at rest (as bound) with the point array ``FFDInfluence``
+            (float64); the binding arrays are left out.
+
+        Raises
+        ------
+        ValueError
+            ``point_id`` is out of range (the message names the control point count).
+
+        Notes
+        -----
+        Nothing is bound again: the weights come from the stencil table the control surface
+        carries in its field data and the stored anchors, the same numbers vtkFFDBind writes
+        with ``SetInfluenceControlPoint`` (or ``bind(..., influence=point_id)``). One call costs
+        a pass over the stencils and one over the object's points.
+
+        Examples
+        --------
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> box = pv.Box(level=2, quads=True).clean()
+        >>> binding = subdivffd.bind(pv.Sphere(radius=0.7), box, "catmull-clark", level=2)
+        >>> corner = binding.influence(0)
+        >>> region = int((corner["FFDInfluence"] > 0).sum())
+        >>> corner.plot(scalars="FFDInfluence")  # doctest: +SKIP
+        """
+        point_id = _check_control_point_id(point_id, self._control.n_points)
+        field = self._surface.GetFieldData()
+        offsets, indices, weights = (
+            np.asarray(pv.convert_array(field.GetArray(name))) for name in _STENCIL_ARRAYS
+        )
+        vertices = self._surface.n_points
+        rows = np.repeat(np.arange(vertices), np.diff(offsets))
+        chosen = indices == point_id
+        vertex_weight = np.bincount(rows[chosen], weights[chosen], minlength=vertices)
+        corners = self._surface.regular_faces[self._bound.point_data["FFDTriangle"]]
+        barycentric = self._bound.point_data["FFDBarycentric"]
+        b0, b1 = barycentric[:, 0], barycentric[:, 1]
+        result = self._bound.copy(deep=True)
+        for name in BINDING_POINT_ARRAYS:
+            result.point_data.pop(name, None)
+        result.field_data.pop(SIGNATURE_ARRAY, None)
+        result.point_data[INFLUENCE_ARRAY] = (
+            b0 * vertex_weight[corners[:, 0]]
+            + b1 * vertex_weight[corners[:, 1]]
+            + (1.0 - b0 - b1) * vertex_weight[corners[:, 2]]
+        )
+        return result
 
     def _moved_control_input(self, moved_control):
         """Return the polydata to subdivide for ``moved_control``, after checking its size."""
@@ -411,7 +650,7 @@ class Binding:
         )
 
 
-def bind(obj, control, scheme="loop", level=3, limit=False):
+def bind(obj, control, scheme="loop", level=3, limit=False, influence=None):
     """Bind an object to the subdivision surface of a control mesh.
 
     The free-form deformation of Feng et al. (2005): the control mesh is subdivided into a
@@ -439,6 +678,12 @@ def bind(obj, control, scheme="loop", level=3, limit=False):
         paper uses 2 to 4.
     limit : bool, default: False
         Use the exact limit surface.
+    influence : int, optional
+        A control point id (0 to ``control.n_points - 1``). The bound object then also holds
+        the point array ``FFDInfluence``: the weight of that control point in each point's
+        anchor on the surface, zero where it has none (colour by it to see the region the
+        control point moves). :meth:`Binding.influence` gives it for any control point
+        without binding again.
 
     Returns
     -------
@@ -454,7 +699,8 @@ def bind(obj, control, scheme="loop", level=3, limit=False):
     TypeError
         ``obj`` is not a point set or ``control`` is not polydata.
     ValueError
-        Unknown scheme or level out of range.
+        Unknown scheme, level out of range, or ``influence`` not a control point id (the
+        message names the control point count).
     RuntimeError
         The filters refused the input (bad control mesh, NaN object coordinates, ...).
 
@@ -484,5 +730,13 @@ def bind(obj, control, scheme="loop", level=3, limit=False):
     >>> grid = pv.ImageData(dimensions=(5, 5, 5), spacing=(0.3, 0.3, 0.3),
     ...                     origin=(-0.6, -0.6, -0.6)).cast_to_unstructured_grid()
     >>> moved_grid = subdivffd.bind(grid, box, "catmull-clark").deform(moved)
+
+    The region a control point moves, and multiresolution editing (see
+    :meth:`Binding.refine`):
+
+    >>> top = int(box.points[:, 2].argmax())
+    >>> binding = subdivffd.bind(sphere, box, "catmull-clark", influence=top)
+    >>> weights = binding.bound["FFDInfluence"]
+    >>> finer = subdivffd.bind(sphere, box, "catmull-clark").refine(moved)
     """
-    return Binding(obj, control, scheme=scheme, level=level, limit=limit)
+    return Binding(obj, control, scheme=scheme, level=level, limit=limit, influence=influence)
