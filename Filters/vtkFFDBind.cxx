@@ -17,7 +17,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 
 #include <atomic>
 
@@ -136,7 +135,7 @@ bool vtkFFDBind::AddInfluence(vtkPolyData* surface, vtkPointSet* output)
   vtkCellArray* triangles = surface->GetPolys();
   const vtkIdType n = output->GetNumberOfPoints();
   auto influence = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::InfluenceName, 1, n);
-  vtkSMPTools::For(0, n,
+  vtkFFDThreading::For(0, n,
     [&](vtkIdType first, vtkIdType last)
     {
       vtkNew<vtkIdList> corners;

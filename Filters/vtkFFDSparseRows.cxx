@@ -1,6 +1,6 @@
 #include "vtkFFDSparseRows.h"
 
-#include "vtkSMPTools.h"
+#include "vtkFFDThreading.h"
 
 #include <algorithm>
 #include <utility>
@@ -64,7 +64,7 @@ void vtkFFDSparseRows::Compose(const vtkFFDSparseRows& step, const vtkFFDSparseR
 
 void vtkFFDSparseRows::Apply(const double* in, double* out) const
 {
-  vtkSMPTools::For(0, this->GetNumberOfRows(),
+  vtkFFDThreading::For(0, this->GetNumberOfRows(),
     [&](vtkIdType first, vtkIdType last)
     {
       for (vtkIdType r = first; r < last; ++r)

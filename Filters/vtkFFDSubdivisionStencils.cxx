@@ -3,7 +3,7 @@
 #include "vtkFFDButterflyRefinement.h"
 #include "vtkFFDControlMeshTopology.h"
 #include "vtkFFDDooSabinRefinement.h"
-#include "vtkSMPTools.h"
+#include "vtkFFDThreading.h"
 
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/stencilTable.h>
@@ -353,7 +353,7 @@ void vtkFFDSubdivisionStencils::AverageTriangleNormals(const double* points, dou
 {
   // Each vertex sums the (area-weighted) normals of its triangles: a gather, so threads never
   // write to the same vertex and the result does not depend on the number of threads.
-  vtkSMPTools::For(0, this->GetNumberOfVertices(),
+  vtkFFDThreading::For(0, this->GetNumberOfVertices(),
     [&](vtkIdType first, vtkIdType last)
     {
       for (vtkIdType v = first; v < last; ++v)
@@ -387,7 +387,7 @@ void vtkFFDSubdivisionStencils::LimitNormals(const double* controlPoints, double
   std::vector<double> first(3 * n), second(3 * n);
   this->FirstTangents.Apply(controlPoints, first.data());
   this->SecondTangents.Apply(controlPoints, second.data());
-  vtkSMPTools::For(0, n,
+  vtkFFDThreading::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType v = begin; v < end; ++v)

@@ -3,9 +3,12 @@
  * @brief   Threads for the heavy loops, and progress between blocks of them (private helper).
  *
  * VTK's SMP backend defaults to Sequential in this build. UseThreadsUnlessChosen() selects
- * STDThread once, unless the user chose a backend (VTK_SMP_BACKEND_IN_USE). ForInBlocks() runs
- * a vtkSMPTools::For in a few sequential blocks and reports progress after each, so ParaView
- * shows a progress bar and the work can be followed.
+ * STDThread once, unless the user chose a backend (VTK_SMP_BACKEND_IN_USE). For() is
+ * vtkSMPTools::For with a grain: this VTK's STDThread backend starts its threads anew for every
+ * loop (about 60-85 microseconds, as much as a whole small update), so ranges of up to Grain
+ * items run in the calling thread and larger ones in chunks of at least Grain. ForInBlocks()
+ * runs For() in a few sequential blocks and reports progress after each, so ParaView shows a
+ * progress bar and the work can be followed.
  */
 
 #ifndef vtkFFDThreading_h
@@ -22,6 +25,15 @@ namespace vtkFFDThreading
 {
 void UseThreadsUnlessChosen();
 
+/** Smallest chunk of a threaded loop; shorter loops run in the calling thread. */
+constexpr vtkIdType Grain = 16384;
+
+template <typename Functor>
+void For(vtkIdType first, vtkIdType last, Functor&& functor)
+{
+  vtkSMPTools::For(first, last, Grain, functor);
+}
+
 template <typename Functor>
 void ForInBlocks(vtkAlgorithm* algorithm, vtkIdType count, Functor&& functor);
 
@@ -36,7 +48,7 @@ void vtkFFDThreading::ForInBlocks(vtkAlgorithm* algorithm, vtkIdType count, Func
   for (vtkIdType begin = 0; begin < count; begin += blockSize)
   {
     const vtkIdType end = std::min(count, begin + blockSize);
-    vtkSMPTools::For(begin, end, functor);
+    For(begin, end, functor);
     ReportProgress(algorithm, static_cast<double>(end) / static_cast<double>(count));
   }
 }
