@@ -4,3 +4,5 @@ add_subdirectory(Cxx)
 add_subdirectory(Python)
 # pvpython and pvbatch tests of the ParaView plugin.
 add_subdirectory(ParaView)
+# The benchmark of issue 8 (ctest runs its --quick configuration, label long).
+add_subdirectory(Benchmarks)
