@@ -9,6 +9,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkFFDControlSurface.h"
 #include "vtkMath.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
@@ -242,6 +243,24 @@ inline std::string Format(double value)
   text << std::scientific << std::setprecision(3) << value;
   return text.str();
 }
+
+/// A scheme and the Limit setting (Limit applies to Loop and Catmull-Clark only).
+struct Setting
+{
+  int Scheme;
+  bool Limit;
+  std::string Name() const
+  {
+    return std::string(vtkFFDControlSurface::GetSchemeName(this->Scheme)) +
+      (this->Limit ? "+Limit" : "");
+  }
+};
+
+/// Every scheme, and Loop and Catmull-Clark with Limit.
+const Setting AllSettings[] = { { vtkFFDControlSurface::LOOP, false },
+  { vtkFFDControlSurface::CATMULL_CLARK, false }, { vtkFFDControlSurface::DOO_SABIN, false },
+  { vtkFFDControlSurface::MODIFIED_BUTTERFLY, false }, { vtkFFDControlSurface::LOOP, true },
+  { vtkFFDControlSurface::CATMULL_CLARK, true } };
 
 /// Report a check; returns whether it held.
 inline bool Check(bool ok, const std::string& what)

@@ -45,24 +45,8 @@ vtkSmartPointer<vtkPolyData> PointsOnSurface(vtkPolyData* surface)
   return cloud;
 }
 
-/// A scheme and the Limit setting (Limit applies to Loop and Catmull-Clark only).
-struct Setting
-{
-  int Scheme;
-  bool Limit;
-  std::string Name() const
-  {
-    return std::string(vtkFFDControlSurface::GetSchemeName(this->Scheme)) +
-      (this->Limit ? "+Limit" : "");
-  }
-};
-
-const Setting Settings[] = { { vtkFFDControlSurface::LOOP, false },
-  { vtkFFDControlSurface::CATMULL_CLARK, false }, { vtkFFDControlSurface::DOO_SABIN, false },
-  { vtkFFDControlSurface::MODIFIED_BUTTERFLY, false }, { vtkFFDControlSurface::LOOP, true },
-  { vtkFFDControlSurface::CATMULL_CLARK, true } };
-
-double IdentityError(vtkPolyData* control, vtkPointSet* object, const Setting& setting, int level)
+double IdentityError(
+  vtkPolyData* control, vtkPointSet* object, const ffdtest::Setting& setting, int level)
 {
   vtkNew<vtkFFDControlSurface> surface;
   surface->SetInputData(control);
@@ -82,7 +66,7 @@ double IdentityError(vtkPolyData* control, vtkPointSet* object, const Setting& s
 bool CheckControlMesh(const char* name, vtkPolyData* control)
 {
   bool ok = true;
-  for (const Setting& setting : Settings)
+  for (const ffdtest::Setting& setting : ffdtest::AllSettings)
   {
     for (int level = 1; level <= 4; ++level)
     {

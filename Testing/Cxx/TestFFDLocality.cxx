@@ -96,19 +96,7 @@ Dependence Depends(vtkPolyData* rest, vtkPolyData* moved, vtkIdType t, const dou
   return result;
 }
 
-/// A scheme and the Limit setting (Limit applies to Loop and Catmull-Clark only).
-struct Setting
-{
-  int Scheme;
-  bool Limit;
-  std::string Name() const
-  {
-    return std::string(vtkFFDControlSurface::GetSchemeName(this->Scheme)) +
-      (this->Limit ? "+Limit" : "");
-  }
-};
-
-bool CheckScheme(const Setting& setting, int boxSize)
+bool CheckScheme(const ffdtest::Setting& setting, int boxSize)
 {
   auto control = ffdtest::MakeBox(boxSize);
   auto movedControl = vtkSmartPointer<vtkPolyData>::New();

@@ -62,21 +62,9 @@
 
 namespace
 {
-/// A scheme and the Limit setting (Limit applies to Loop and Catmull-Clark only).
-struct Setting
-{
-  int Scheme;
-  bool Limit;
-  std::string Name() const
-  {
-    return std::string(vtkFFDControlSurface::GetSchemeName(this->Scheme)) +
-      (this->Limit ? "+Limit" : "");
-  }
-};
-
 /// The output of vtkFFDControlSurface, detached from its pipeline; any error is a failure.
 vtkSmartPointer<vtkPolyData> Surface(
-  vtkPolyData* control, const Setting& setting, int level, bool triangles = true)
+  vtkPolyData* control, const ffdtest::Setting& setting, int level, bool triangles = true)
 {
   vtkNew<ffdtest::MessageObserver> observer;
   vtkNew<vtkFFDControlSurface> surface;
@@ -322,7 +310,7 @@ bool CheckRefinedControl(const std::string& name, vtkPolyData* control, int sche
 
 // ---- 2. FFDInfluence as a finite difference ------------------------------------------------
 
-bool CheckFiniteDifference(const Setting& setting)
+bool CheckFiniteDifference(const ffdtest::Setting& setting)
 {
   bool ok = true;
   auto control = ffdtest::MakeBox(2);
@@ -413,7 +401,7 @@ bool CheckFiniteDifference(const Setting& setting)
 bool CheckRegionShrinks(const std::string& name, vtkPolyData* c0, int scheme, bool assert)
 {
   bool ok = true;
-  const Setting setting{ scheme, false };
+  const ffdtest::Setting setting{ scheme, false };
   // A uniform sphere of object points at the mean radius of C0's level-3 surface.
   auto s0 = Surface(c0, setting, 3);
   double radius = 0.0;
@@ -480,7 +468,7 @@ bool CheckRebinding(int scheme)
 {
   bool ok = true;
   const int level = 3;
-  const Setting setting{ scheme, false };
+  const ffdtest::Setting setting{ scheme, false };
   const std::string name = setting.Name();
   auto c0 = ffdtest::MakeBox(2);
   auto object = ffdtest::MakePointShells({ 0.3, 0.7, 0.95, 1.2 }, 2000, 1.0);
@@ -689,8 +677,8 @@ int TestFFDMultiresolution(int, char*[])
   ok &= CheckRefinedControl("icosahedron", icosahedron, butterfly);
 
   std::cout << "-- 2. FFDInfluence = finite difference on the surface" << std::endl;
-  for (const Setting& setting : std::vector<Setting>{ { loop, false }, { cc, false }, { ds, false },
-         { butterfly, false }, { loop, true }, { cc, true } })
+  for (const ffdtest::Setting& setting : std::vector<ffdtest::Setting>{ { loop, false },
+         { cc, false }, { ds, false }, { butterfly, false }, { loop, true }, { cc, true } })
   {
     ok &= CheckFiniteDifference(setting);
   }

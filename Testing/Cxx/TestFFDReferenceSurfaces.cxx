@@ -14,7 +14,6 @@
 #include "vtkFFDControlSurface.h"
 
 #include "vtkLoopSubdivisionFilter.h"
-#include "vtkStaticPointLocator.h"
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -28,30 +27,6 @@ namespace
 {
 using Kernel = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-
-/// Largest distance from a point of `from` to the nearest point of `to`.
-double OneSidedDistance(vtkPolyData* from, vtkPolyData* to)
-{
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(to);
-  locator->BuildLocator();
-  double worst = 0.0;
-  for (vtkIdType i = 0; i < from->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    from->GetPoint(i, p);
-    to->GetPoint(locator->FindClosestPoint(p), q);
-    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-  }
-  return worst;
-}
-
-double PointSetDistance(vtkPolyData* a, vtkPolyData* b)
-{
-  return a->GetNumberOfPoints() != b->GetNumberOfPoints()
-    ? VTK_DOUBLE_MAX
-    : std::max(OneSidedDistance(a, b), OneSidedDistance(b, a));
-}
 
 vtkSmartPointer<vtkPolyData> Ours(vtkPolyData* control, int scheme, int level)
 {
@@ -124,7 +99,7 @@ bool CompareWithVTKLoop(vtkPolyData* torus)
     reference->Update();
     auto ours = Ours(torus, vtkFFDControlSurface::LOOP, level);
     const double tolerance = level * std::ldexp(largest, -23);
-    const double distance = PointSetDistance(ours, reference->GetOutput());
+    const double distance = ffdtest::PointSetDistance(ours, reference->GetOutput());
     ok &= ffdtest::Check(ours->GetNumberOfCells() == reference->GetOutput()->GetNumberOfCells() &&
         distance <= tolerance,
       Describe("Loop vs vtkLoopSubdivisionFilter, torus,", level, distance, tolerance));
@@ -141,7 +116,7 @@ bool CompareWithCGAL(const std::string& name, vtkPolyData* control, int scheme,
     Mesh mesh = ToCGAL(control);
     subdivide(mesh, level);
     auto ours = Ours(control, scheme, level);
-    const double distance = PointSetDistance(ours, PointsOf(mesh));
+    const double distance = ffdtest::PointSetDistance(ours, PointsOf(mesh));
     ok &= ffdtest::Check(distance <= 1e-12,
       Describe(std::string(vtkFFDControlSurface::GetSchemeName(scheme)) + " vs CGAL, " + name + ",",
         level, distance, 1e-12));

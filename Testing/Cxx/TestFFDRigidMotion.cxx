@@ -26,25 +26,8 @@ vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform* motion
   return filter->GetOutput();
 }
 
-/// A scheme and the Limit setting (Limit applies to Loop and Catmull-Clark only).
-struct Setting
-{
-  int Scheme;
-  bool Limit;
-  std::string Name() const
-  {
-    return std::string(vtkFFDControlSurface::GetSchemeName(this->Scheme)) +
-      (this->Limit ? "+Limit" : "");
-  }
-};
-
-const Setting Settings[] = { { vtkFFDControlSurface::LOOP, false },
-  { vtkFFDControlSurface::CATMULL_CLARK, false }, { vtkFFDControlSurface::DOO_SABIN, false },
-  { vtkFFDControlSurface::MODIFIED_BUTTERFLY, false }, { vtkFFDControlSurface::LOOP, true },
-  { vtkFFDControlSurface::CATMULL_CLARK, true } };
-
 double RigidError(
-  vtkPolyData* control, vtkPointSet* object, vtkTransform* motion, const Setting& setting)
+  vtkPolyData* control, vtkPointSet* object, vtkTransform* motion, const ffdtest::Setting& setting)
 {
   vtkNew<vtkFFDControlSurface> rest, moved;
   rest->SetInputData(control);
@@ -84,7 +67,7 @@ int TestFFDRigidMotion(int, char*[])
     motion->Translate(-offset, 0.5 * offset, -0.25 * offset);
     motion->RotateWXYZ(37.0, 1.0, 2.0, 3.0);
     motion->Translate(offset + 3.0, -0.5 * offset - 1.0, 0.25 * offset + 2.0);
-    for (const Setting& setting : Settings)
+    for (const ffdtest::Setting& setting : ffdtest::AllSettings)
     {
       const double error = RigidError(control, object, motion, setting);
       ok &= ffdtest::Check(error < 1e-7,
