@@ -155,7 +155,10 @@ int vtkFFDDeform::RequestData(
   vtkFFDThreading::UseThreadsUnlessChosen();
   MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
     binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
-  vtkFFDThreading::ForInBlocks(this, numberOfPoints, move);
+  // One loop, no progress blocks: a million points move in a few milliseconds, and every block
+  // would start the threads anew.
+  vtkFFDThreading::For(0, numberOfPoints, move);
+  this->UpdateProgress(1.0);
   if (move.BadTriangles > 0)
   {
     vtkErrorMacro(<< move.BadTriangles << " points of '" << vtkFFDBindingArrays::TriangleName
