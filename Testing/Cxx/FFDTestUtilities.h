@@ -148,35 +148,6 @@ inline vtkSmartPointer<vtkPolyData> MakeBox(int n, double half = 1.0)
   return MakePolyData(xyz, faces);
 }
 
-/// A torus triangulated regularly: every vertex has valence 6.
-inline vtkSmartPointer<vtkPolyData> MakeRegularTorus(
-  int around, int tube, double major = 2.0, double minor = 0.7)
-{
-  std::vector<double> xyz;
-  std::vector<std::vector<vtkIdType>> faces;
-  for (int i = 0; i < around; ++i)
-  {
-    const double u = 2.0 * vtkMath::Pi() * i / around;
-    for (int j = 0; j < tube; ++j)
-    {
-      const double v = 2.0 * vtkMath::Pi() * j / tube;
-      xyz.push_back((major + minor * std::cos(v)) * std::cos(u));
-      xyz.push_back((major + minor * std::cos(v)) * std::sin(u));
-      xyz.push_back(minor * std::sin(v));
-    }
-  }
-  auto id = [&](int i, int j) { return static_cast<vtkIdType>((i % around) * tube + (j % tube)); };
-  for (int i = 0; i < around; ++i)
-  {
-    for (int j = 0; j < tube; ++j)
-    {
-      faces.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
-      faces.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
-    }
-  }
-  return MakePolyData(xyz, faces);
-}
-
 /// Random points in shells around the origin: at radius fractions of `scale`.
 inline vtkSmartPointer<vtkPolyData> MakePointShells(
   std::initializer_list<double> radii, int perShell, double scale, unsigned seed = 7)
@@ -327,6 +298,14 @@ inline vtkSmartPointer<vtkPolyData> FanTriangulated(vtkPolyData* mesh)
   }
   result->SetPolys(triangles);
   return result;
+}
+
+/// A torus triangulated regularly (the quad torus, each quad split from its first corner):
+/// every vertex has valence 6.
+inline vtkSmartPointer<vtkPolyData> MakeRegularTorus(
+  int around, int tube, double major = 2.0, double minor = 0.7)
+{
+  return FanTriangulated(MakeQuadTorus(around, tube, major, minor));
 }
 
 /// A convex polyhedron with equilateral triangle faces, centred at the origin: its faces are

@@ -26,6 +26,7 @@
 // Orderings differ between the implementations, so point sets are compared: same counts, and
 // every point of each set has a point of the other within the tolerance.
 
+#include "FFDTestCGAL.h"
 #include "FFDTestUtilities.h"
 
 #include "vtkFFDControlSurface.h"
@@ -35,8 +36,6 @@
 #include "vtkOBJReader.h"
 #include "vtksys/SystemTools.hxx"
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
 
 #include <cstdlib>
@@ -47,8 +46,7 @@
 
 namespace
 {
-using Kernel = CGAL::Simple_cartesian<double>;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Mesh = ffdtest::CGALMesh;
 namespace Subdivision = CGAL::Subdivision_method_3;
 
 vtkSmartPointer<vtkPolyData> Ours(
@@ -71,44 +69,6 @@ vtkSmartPointer<vtkPolyData> Ours(
   return surface->GetOutput();
 }
 
-Mesh ToCGAL(vtkPolyData* polydata)
-{
-  Mesh mesh;
-  for (vtkIdType i = 0; i < polydata->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    polydata->GetPoint(i, p);
-    mesh.add_vertex(Kernel::Point_3(p[0], p[1], p[2]));
-  }
-  for (vtkIdType c = 0; c < polydata->GetNumberOfCells(); ++c)
-  {
-    vtkIdType npts;
-    const vtkIdType* ids;
-    polydata->GetCellPoints(c, npts, ids);
-    std::vector<Mesh::Vertex_index> face;
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      face.emplace_back(static_cast<Mesh::size_type>(ids[k]));
-    }
-    if (mesh.add_face(face) == Mesh::null_face())
-    {
-      std::cout << "FAILED: CGAL refused face " << c << " of the control mesh" << std::endl;
-    }
-  }
-  return mesh;
-}
-
-vtkSmartPointer<vtkPolyData> PointsOf(const Mesh& mesh)
-{
-  std::vector<double> xyz;
-  for (const auto& vertex : mesh.vertices())
-  {
-    const auto& p = mesh.point(vertex);
-    xyz.insert(xyz.end(), { p.x(), p.y(), p.z() });
-  }
-  return ffdtest::MakePolyData(xyz, {});
-}
-
 std::string Describe(const std::string& what, int level, double distance, double tolerance)
 {
   std::ostringstream text;
@@ -122,13 +82,13 @@ std::string Describe(const std::string& what, int level, double distance, double
 bool DooSabinAgainstCGAL(const std::string& name, vtkPolyData* control, int maxLevel)
 {
   bool ok = true;
-  Mesh mesh = ToCGAL(control);
+  Mesh mesh = ffdtest::ToCGAL(control);
   for (int level = 1; level <= maxLevel; ++level)
   {
     Subdivision::DooSabin_subdivision(mesh, CGAL::parameters::number_of_iterations(1));
     auto polygons = Ours(control, vtkFFDControlSurface::DOO_SABIN, level, false);
     auto triangles = Ours(control, vtkFFDControlSurface::DOO_SABIN, level, true);
-    const double distance = ffdtest::PointSetDistance(polygons, PointsOf(mesh));
+    const double distance = ffdtest::PointSetDistance(polygons, ffdtest::PointsOf(mesh));
     const auto faces = static_cast<vtkIdType>(mesh.number_of_faces());
     ok &= ffdtest::Check(polygons->GetNumberOfPolys() == faces && distance <= 1e-12,
       Describe("DooSabin vs CGAL, " + name + ", " + std::to_string(polygons->GetNumberOfPolys()) +
@@ -148,12 +108,12 @@ bool DooSabinAgainstCGAL(const std::string& name, vtkPolyData* control, int maxL
 bool CatmullClarkAgainstCGAL(const std::string& name, vtkPolyData* control)
 {
   bool ok = true;
-  Mesh mesh = ToCGAL(control);
+  Mesh mesh = ffdtest::ToCGAL(control);
   for (int level = 1; level <= 3; ++level)
   {
     Subdivision::CatmullClark_subdivision(mesh, CGAL::parameters::number_of_iterations(1));
     auto ours = Ours(control, vtkFFDControlSurface::CATMULL_CLARK, level);
-    const double distance = ffdtest::PointSetDistance(ours, PointsOf(mesh));
+    const double distance = ffdtest::PointSetDistance(ours, ffdtest::PointsOf(mesh));
     ok &= ffdtest::Check(
       distance <= 1e-12, Describe("CatmullClark vs CGAL, " + name + ",", level, distance, 1e-12));
   }

@@ -9,14 +9,13 @@
 // Orderings differ, so point sets are compared: same counts, and every point of each set has a
 // point of the other within the tolerance.
 
+#include "FFDTestCGAL.h"
 #include "FFDTestUtilities.h"
 
 #include "vtkFFDControlSurface.h"
 
 #include "vtkLoopSubdivisionFilter.h"
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
 
 #include <cstdlib>
@@ -25,8 +24,7 @@
 
 namespace
 {
-using Kernel = CGAL::Simple_cartesian<double>;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Mesh = ffdtest::CGALMesh;
 
 vtkSmartPointer<vtkPolyData> Ours(vtkPolyData* control, int scheme, int level)
 {
@@ -36,41 +34,6 @@ vtkSmartPointer<vtkPolyData> Ours(vtkPolyData* control, int scheme, int level)
   surface->SetLevel(level);
   surface->Update();
   return surface->GetOutput();
-}
-
-Mesh ToCGAL(vtkPolyData* polydata)
-{
-  Mesh mesh;
-  for (vtkIdType i = 0; i < polydata->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    polydata->GetPoint(i, p);
-    mesh.add_vertex(Kernel::Point_3(p[0], p[1], p[2]));
-  }
-  for (vtkIdType c = 0; c < polydata->GetNumberOfCells(); ++c)
-  {
-    vtkIdType npts;
-    const vtkIdType* ids;
-    polydata->GetCellPoints(c, npts, ids);
-    std::vector<Mesh::Vertex_index> face;
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      face.emplace_back(static_cast<Mesh::size_type>(ids[k]));
-    }
-    mesh.add_face(face);
-  }
-  return mesh;
-}
-
-vtkSmartPointer<vtkPolyData> PointsOf(const Mesh& mesh)
-{
-  std::vector<double> xyz;
-  for (const auto& vertex : mesh.vertices())
-  {
-    const auto& p = mesh.point(vertex);
-    xyz.insert(xyz.end(), { p.x(), p.y(), p.z() });
-  }
-  return ffdtest::MakePolyData(xyz, {});
 }
 
 std::string Describe(const std::string& what, int level, double distance, double tolerance)
@@ -113,10 +76,10 @@ bool CompareWithCGAL(const std::string& name, vtkPolyData* control, int scheme,
   bool ok = true;
   for (int level = 1; level <= 3; ++level)
   {
-    Mesh mesh = ToCGAL(control);
+    Mesh mesh = ffdtest::ToCGAL(control);
     subdivide(mesh, level);
     auto ours = Ours(control, scheme, level);
-    const double distance = ffdtest::PointSetDistance(ours, PointsOf(mesh));
+    const double distance = ffdtest::PointSetDistance(ours, ffdtest::PointsOf(mesh));
     ok &= ffdtest::Check(distance <= 1e-12,
       Describe(std::string(vtkFFDControlSurface::GetSchemeName(scheme)) + " vs CGAL, " + name + ",",
         level, distance, 1e-12));
