@@ -17,6 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkWeakPointer.h"
 
 #include <atomic>
 
@@ -152,6 +153,79 @@ bool vtkFFDBind::AddInfluence(vtkPolyData* surface, vtkPointSet* output)
   return true;
 }
 
+/// The last binding, kept so that a change of InfluenceControlPoint alone binds nothing anew.
+struct vtkFFDBind::vtkInternals
+{
+  vtkSmartPointer<vtkIdTypeArray> Triangle;
+  vtkSmartPointer<vtkDoubleArray> Barycentric;
+  vtkSmartPointer<vtkDoubleArray> Local;
+  // What the arrays were made from: the same objects, unmodified since.
+  vtkWeakPointer<vtkPointSet> Object;
+  vtkWeakPointer<vtkPolyData> Surface;
+  vtkMTimeType ObjectTime = 0;
+  vtkMTimeType SurfaceTime = 0;
+
+  bool Holds(vtkPointSet* object, vtkPolyData* surface) const
+  {
+    return this->Triangle && this->Object == object && this->Surface == surface &&
+      this->ObjectTime == object->GetMTime() && this->SurfaceTime == surface->GetMTime();
+  }
+};
+
+vtkFFDBind::vtkFFDBind()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkFFDBind::~vtkFFDBind() = default;
+
+bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
+{
+  vtkInternals& internals = *this->Internals;
+  internals.Triangle = nullptr;
+  const vtkIdType numberOfPoints = object->GetNumberOfPoints();
+  if (numberOfPoints > 0 && !this->CheckObjectPoints(object))
+  {
+    return false;
+  }
+  auto triangle = MakeArray<vtkIdTypeArray>(vtkFFDBindingArrays::TriangleName, 1, numberOfPoints);
+  auto barycentric =
+    MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::BarycentricName, 2, numberOfPoints);
+  auto local = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::LocalName, 3, numberOfPoints);
+  if (numberOfPoints > 0)
+  {
+    vtkFFDSurfaceLocator locator;
+    if (!locator.Build(surface))
+    {
+      vtkErrorMacro(<< locator.Error());
+      return false;
+    }
+    vtkNew<vtkDoubleArray> normals;
+    normals->DeepCopy(surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
+
+    vtkFFDThreading::UseThreadsUnlessChosen();
+    BindPoints bind{ object->GetPoints()->GetData(), &locator, normals->GetPointer(0),
+      triangle->GetPointer(0), barycentric->GetPointer(0), local->GetPointer(0) };
+    vtkFFDThreading::ForInBlocks(this, numberOfPoints, bind);
+    if (bind.Failures > 0)
+    {
+      vtkErrorMacro(<< bind.Failures << " object points could not be bound (the first is point "
+                    << bind.FirstFailure << "): no nearest surface point was found, or the "
+                    << "surface normal there lies in its triangle's plane");
+      return false;
+    }
+  }
+  internals.Triangle = triangle.Get();
+  internals.Barycentric = barycentric.Get();
+  internals.Local = local.Get();
+  internals.Object = object;
+  internals.Surface = surface;
+  internals.ObjectTime = object->GetMTime();
+  internals.SurfaceTime = surface->GetMTime();
+  ++this->NumberOfBindings;
+  return true;
+}
+
 int vtkFFDBind::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -166,51 +240,21 @@ int vtkFFDBind::RequestData(
     vtkErrorMacro(<< surfaceProblem);
     return 0;
   }
-  const vtkIdType numberOfPoints = object->GetNumberOfPoints();
-  if (numberOfPoints > 0 && !this->CheckObjectPoints(object))
+  if (!this->Internals->Holds(object, surface) && !this->BindObject(object, surface))
   {
     return 0;
   }
 
-  auto triangle = MakeArray<vtkIdTypeArray>(vtkFFDBindingArrays::TriangleName, 1, numberOfPoints);
-  auto barycentric =
-    MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::BarycentricName, 2, numberOfPoints);
-  auto local = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::LocalName, 3, numberOfPoints);
-  if (numberOfPoints > 0)
-  {
-    vtkFFDSurfaceLocator locator;
-    if (!locator.Build(surface))
-    {
-      vtkErrorMacro(<< locator.Error());
-      return 0;
-    }
-    vtkNew<vtkDoubleArray> normals;
-    normals->DeepCopy(surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
-
-    vtkFFDThreading::UseThreadsUnlessChosen();
-    BindPoints bind{ object->GetPoints()->GetData(), &locator, normals->GetPointer(0),
-      triangle->GetPointer(0), barycentric->GetPointer(0), local->GetPointer(0) };
-    vtkFFDThreading::ForInBlocks(this, numberOfPoints, bind);
-    if (bind.Failures > 0)
-    {
-      vtkErrorMacro(<< bind.Failures << " object points could not be bound (the first is point "
-                    << bind.FirstFailure << "): no nearest surface point was found, or the "
-                    << "surface normal there lies in its triangle's plane");
-      return 0;
-    }
-  }
-
   output->ShallowCopy(object);
-  output->GetPointData()->AddArray(triangle);
-  output->GetPointData()->AddArray(barycentric);
-  output->GetPointData()->AddArray(local);
+  output->GetPointData()->AddArray(this->Internals->Triangle);
+  output->GetPointData()->AddArray(this->Internals->Barycentric);
+  output->GetPointData()->AddArray(this->Internals->Local);
   vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
   if (this->InfluenceControlPoint >= 0 && !this->AddInfluence(surface, output))
   {
     output->Initialize();
     return 0;
   }
-  ++this->NumberOfBindings;
   return 1;
 }
 

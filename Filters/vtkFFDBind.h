@@ -38,6 +38,8 @@
 #include "SubdivisionFFDFiltersModule.h" // for export macro
 #include "vtkFFDSurfaceInputAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDBind : public vtkFFDSurfaceInputAlgorithm
 {
 public:
@@ -53,6 +55,8 @@ public:
    * barycentric weight times the corner's subdivision weight), zero where q does not depend on
    * it. Colour the object by it to see the region the control point moves (paper figures 12,
    * 15, 22). It is read from the stencil arrays the control surface carries in field data.
+   * Changing only this setting does not bind again: the last binding is kept while the object
+   * and the surface are unchanged, and only `FFDInfluence` is computed anew.
    */
   vtkSetClampMacro(InfluenceControlPoint, vtkIdType, -1, VTK_ID_MAX);
   vtkGetMacro(InfluenceControlPoint, vtkIdType);
@@ -65,8 +69,8 @@ public:
   vtkGetMacro(NumberOfBindings, vtkIdType);
 
 protected:
-  vtkFFDBind() = default;
-  ~vtkFFDBind() override = default;
+  vtkFFDBind();
+  ~vtkFFDBind() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -78,7 +82,11 @@ private:
   void operator=(const vtkFFDBind&) = delete;
 
   bool CheckObjectPoints(vtkPointSet* object);
+  bool BindObject(vtkPointSet* object, vtkPolyData* surface);
   bool AddInfluence(vtkPolyData* surface, vtkPointSet* output);
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
 };
 
 #endif
