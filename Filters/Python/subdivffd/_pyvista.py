@@ -35,7 +35,6 @@ SIGNATURE_ARRAY = "FFDSignature"
 #: Point array of the influence of one control point, written when ``influence=`` is given.
 INFLUENCE_ARRAY = "FFDInfluence"
 #: Field-data arrays of vtkFFDControlSurface's output: the stencil table of the surface.
-_STENCIL_ARRAYS = ("FFDStencilOffsets", "FFDStencilIndices", "FFDStencilWeights")
 
 
 def _scheme_name(scheme):
@@ -574,10 +573,10 @@ class Binding:
 
         Notes
         -----
-        Nothing is bound again: the weights come from the stencil table the control surface
-        carries in its field data and the stored anchors, the same numbers vtkFFDBind writes
-        with ``SetInfluenceControlPoint`` (or ``bind(..., influence=point_id)``). One call costs
-        a pass over the stencils and one over the object's points.
+        Nothing is bound again: vtkFFDBind keeps its binding while the object and the surface
+        are unchanged and only computes ``FFDInfluence`` anew (the same array as
+        ``bind(..., influence=point_id)``), from the stencil table the control surface carries in
+        its field data. One call costs a pass over the object's points.
 
         Examples
         --------
@@ -590,26 +589,16 @@ class Binding:
         >>> corner.plot(scalars="FFDInfluence")  # doctest: +SKIP
         """
         point_id = _check_control_point_id(point_id, self._control.n_points)
-        field = self._surface.GetFieldData()
-        offsets, indices, weights = (
-            np.asarray(pv.convert_array(field.GetArray(name))) for name in _STENCIL_ARRAYS
-        )
-        vertices = self._surface.n_points
-        rows = np.repeat(np.arange(vertices), np.diff(offsets))
-        chosen = indices == point_id
-        vertex_weight = np.bincount(rows[chosen], weights[chosen], minlength=vertices)
-        corners = self._surface.regular_faces[self._bound.point_data["FFDTriangle"]]
-        barycentric = self._bound.point_data["FFDBarycentric"]
-        b0, b1 = barycentric[:, 0], barycentric[:, 1]
-        result = self._bound.copy(deep=True)
+        previous = self.bind_filter.GetInfluenceControlPoint()
+        self.bind_filter.SetInfluenceControlPoint(point_id)
+        try:
+            _run(self.bind_filter, "computing the influence of a control point")
+            result = _output_copy(self.bind_filter)
+        finally:
+            self.bind_filter.SetInfluenceControlPoint(previous)
         for name in BINDING_POINT_ARRAYS:
             result.point_data.pop(name, None)
         result.field_data.pop(SIGNATURE_ARRAY, None)
-        result.point_data[INFLUENCE_ARRAY] = (
-            b0 * vertex_weight[corners[:, 0]]
-            + b1 * vertex_weight[corners[:, 1]]
-            + (1.0 - b0 - b1) * vertex_weight[corners[:, 2]]
-        )
         return result
 
     def _moved_control_input(self, moved_control):
