@@ -24,48 +24,30 @@ and checks, on the fetched data:
 Every check prints ok or FAIL; the exit status is 1 if any failed.
 """
 
-import argparse
 import builtins
-import math
+import os
 import sys
 
 from paraview.simple import *  # noqa: F401,F403 (pvpython idiom)
 from paraview import servermanager
 
+# The tests' shared helpers live beside them.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ffd_pv_testing import (  # noqa: E402
+    Checker,
+    diagonal,
+    distance,
+    get_points,
+    plugin_argument_parser,
+)
+
+
 LEVEL = 3
 
 
 def parse_arguments():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--plugin-file", required=True, help="path to SubdivisionFFD.so")
-    args, _ = parser.parse_known_args()
+    args, _ = plugin_argument_parser(__doc__.splitlines()[0]).parse_known_args()
     return args
-
-
-class Checker:
-    """Collects failures so that one run reports every broken check."""
-
-    def __init__(self):
-        self.failures = []
-
-    def check(self, condition, message):
-        print("%s %s" % ("ok  " if condition else "FAIL", message))
-        if not condition:
-            self.failures.append(message)
-        return condition
-
-
-def get_points(data):
-    return [data.GetPoint(i) for i in range(data.GetNumberOfPoints())]
-
-
-def distance(a, b):
-    return math.sqrt(math.fsum((a[k] - b[k]) ** 2 for k in range(3)))
-
-
-def diagonal(data):
-    b = data.GetBounds()
-    return math.sqrt(math.fsum((b[2 * i + 1] - b[2 * i]) ** 2 for i in range(3)))
 
 
 def point_array(data, name):

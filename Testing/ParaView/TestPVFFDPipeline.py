@@ -22,61 +22,34 @@ through the server manager and checks, on the fetched data:
 Every check runs and prints ok or FAIL; the exit status is 1 if any failed, 0 otherwise.
 """
 
-import argparse
 import builtins
 import math
+import os
 import sys
 
 from paraview.simple import *  # noqa: F401,F403 (pvpython idiom)
 from paraview import servermanager
 
+# The tests' shared helpers live beside them.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ffd_pv_testing import (  # noqa: E402
+    Checker,
+    diagonal,
+    get_points,
+    max_distance,
+    plugin_argument_parser,
+)
+
+
 
 def parse_arguments():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--plugin-file", required=True, help="path to SubdivisionFFD.so")
-    # pvpython may leave its own options in argv; ignore what we do not know.
-    args, _ = parser.parse_known_args()
+    args, _ = plugin_argument_parser(__doc__.splitlines()[0]).parse_known_args()
     return args
-
-
-class Checker:
-    """Collects failures so that one run reports every broken check."""
-
-    def __init__(self):
-        self.failures = []
-
-    def check(self, condition, message):
-        status = "ok  " if condition else "FAIL"
-        print("%s %s" % (status, message))
-        if not condition:
-            self.failures.append(message)
-        return condition
-
-
-def diagonal(data):
-    b = data.GetBounds()
-    return math.sqrt(math.fsum((b[2 * i + 1] - b[2 * i]) ** 2 for i in range(3)))
 
 
 def point_array_names(data):
     pd = data.GetPointData()
     return [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())]
-
-
-def max_distance(points_a, points_b):
-    """Largest distance between corresponding points of two lists of points.
-
-    builtins.max and math.fsum, not max and sum: a ProgrammableSource running in this
-    interpreter imports VTK's numpy algorithms (their own sum, max, ...) into __main__.
-    """
-    worst = 0.0
-    for a, b in zip(points_a, points_b):
-        worst = builtins.max(worst, math.sqrt(math.fsum((a[k] - b[k]) ** 2 for k in range(3))))
-    return worst
-
-
-def get_points(data):
-    return [data.GetPoint(i) for i in range(data.GetNumberOfPoints())]
 
 
 def apply_matrix(matrix, points):

@@ -11,7 +11,6 @@ and the difference image are left in the temporary directory; when the baseline 
 exist yet, the test fails and says where the new image is, to be checked in.
 """
 
-import argparse
 import os
 import sys
 
@@ -20,10 +19,15 @@ from paraview.simple import *  # noqa: F401,F403 (pvpython idiom)
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkTestingRendering import vtkTesting
 
+# The tests' shared helpers live beside them.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ffd_pv_testing import (  # noqa: E402
+    plugin_argument_parser,
+)
+
 
 def parse_arguments():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--plugin-file", required=True, help="path to SubdivisionFFD.so")
+    parser = plugin_argument_parser(__doc__.splitlines()[0])
     parser.add_argument("--baseline", required=True, help="baseline PNG")
     parser.add_argument("--temp-dir", default=".", help="where test and difference images go")
     parser.add_argument("--threshold", type=float, default=10.0,
