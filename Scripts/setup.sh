@@ -17,6 +17,8 @@ debian_packages=(
   libjpeg-dev libtiff-dev zlib1g-dev libglew-dev libgl2ps-dev libxml2-dev libeigen3-dev
   libutfcpp-dev libx11-dev libgl-dev
   cmake ninja-build g++ python3-venv python3-numpy python3-matplotlib python3-pil
+  # Progress bars (progress_bar=True) and the GIF of Examples/animate_bend.py.
+  python3-tqdm python3-imageio
   xvfb xauth
 )
 

@@ -20,3 +20,28 @@ list(TRANSFORM python_files PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/subdivffd/")
 install(
   FILES       ${python_files}
   DESTINATION "${SUBDIVFFD_PYTHON_DESTINATION}/subdivffd")
+
+# Distribution metadata next to the package, as an installer would leave it: wherever the
+# package folder is on sys.path (the venv's .pth file, PYTHONPATH, an installed tree),
+# importlib.metadata sees a `subdivffd` distribution with its version and its entry point in
+# pyvista's group `pyvista.accessors`, so `mesh.ffd` works without importing subdivffd first.
+set(_ffd_dist_info "subdivffd-${PROJECT_VERSION}.dist-info")
+file(GLOB _ffd_stale_dist_infos LIST_DIRECTORIES true
+  "${SUBDIVFFD_PYTHON_DIR}/subdivffd-*.dist-info")
+list(REMOVE_ITEM _ffd_stale_dist_infos "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info}")
+if (_ffd_stale_dist_infos)
+  file(REMOVE_RECURSE ${_ffd_stale_dist_infos})  # left by an older version
+endif ()
+configure_file(
+  "${CMAKE_CURRENT_SOURCE_DIR}/dist-info/METADATA.in"
+  "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info}/METADATA"
+  @ONLY)
+foreach (metadata_file IN ITEMS entry_points.txt INSTALLER)
+  configure_file(
+    "${CMAKE_CURRENT_SOURCE_DIR}/dist-info/${metadata_file}"
+    "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info}/${metadata_file}"
+    COPYONLY)
+endforeach ()
+install(
+  DIRECTORY   "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info}"
+  DESTINATION "${SUBDIVFFD_PYTHON_DESTINATION}")

@@ -1,5 +1,9 @@
 """The ``ffd`` accessor registered on pyvista datasets."""
 
+import importlib.metadata
+import subprocess
+import sys
+
 import numpy as np
 
 import subdivffd
@@ -32,3 +36,35 @@ def test_accessor_bind_and_control_surface(box, sphere):
     assert isinstance(binding, subdivffd.Binding) and binding.level == 2
     surface = box.ffd.control_surface("loop", level=2)
     np.testing.assert_array_equal(surface.points, binding.surface.points)
+
+
+FRESH_PROCESS = """
+import sys
+import pyvista
+sphere = pyvista.Sphere()
+assert "subdivffd" not in sys.modules, "subdivffd imported before mesh.ffd"
+accessor = sphere.ffd
+assert "subdivffd" in sys.modules, "mesh.ffd did not load subdivffd"
+print(type(accessor).__module__, type(accessor).__name__)
+box = pyvista.Box(level=1, quads=True).clean()
+print(sphere.ffd.deform(box, box.points + [0.3, 0, 0], "catmull-clark", level=2).bounds[1])
+"""
+
+
+def test_accessor_is_found_through_the_entry_point_without_import():
+    """A fresh ``import pyvista; pyvista.Sphere().ffd`` works: pyvista reads our entry point."""
+    completed = subprocess.run([sys.executable, "-c", FRESH_PROCESS], capture_output=True,
+                               text=True, timeout=120)
+    assert completed.returncode == 0, completed.stderr
+    lines = completed.stdout.split()
+    assert lines[:2] == ["subdivffd._accessor", "FFDAccessor"], completed.stdout
+    # The default sphere reaches x = 0.5 (to its tessellation); moving the box moves it along.
+    assert abs(float(lines[2]) - 0.8) < 0.01, completed.stdout
+
+
+def test_distribution_metadata_names_the_accessor_module():
+    assert importlib.metadata.version("subdivffd") == subdivffd.__version__
+    entry_points = importlib.metadata.entry_points(group="pyvista.accessors")
+    ours = [entry for entry in entry_points if entry.name == "ffd"]
+    assert len(ours) == 1 and ours[0].value == "subdivffd._accessor"
+    assert ours[0].dist.name == "subdivffd"

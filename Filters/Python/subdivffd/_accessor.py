@@ -1,4 +1,12 @@
-"""The ``ffd`` accessor: SubdivisionFFD as methods of every pyvista dataset."""
+"""The ``ffd`` accessor: SubdivisionFFD as methods of every pyvista dataset.
+
+pyvista finds it without ``import subdivffd``: the build (and an installed tree) holds the
+distribution metadata ``subdivffd-<version>.dist-info`` next to the package, whose
+``entry_points.txt`` names this module in pyvista's entry-point group ``pyvista.accessors``.
+The first ``mesh.ffd`` on any pyvista dataset imports this module, which registers the
+accessor with :func:`pyvista.register_dataset_accessor`; importing :mod:`subdivffd` does the
+same.
+"""
 
 import pyvista as pv
 
@@ -9,8 +17,10 @@ from ._pyvista import Binding, _scheme_name, control_surface, refine_control
 class FFDAccessor:
     """SubdivisionFFD methods on pyvista datasets, available as ``mesh.ffd.<method>``.
 
-    Importing :mod:`subdivffd` registers this accessor. Its methods are the package helpers
-    with the dataset as the object (or, for :meth:`control_surface`, as the control mesh).
+    pyvista loads it on the first ``mesh.ffd`` through the ``pyvista.accessors`` entry point
+    of the ``subdivffd`` distribution, so no import is needed; importing :mod:`subdivffd`
+    registers it too. Its methods are the package helpers with the dataset as the object (or,
+    for :meth:`control_surface` and :meth:`refine_control`, as the control mesh).
 
     Parameters
     ----------
@@ -20,7 +30,6 @@ class FFDAccessor:
     Examples
     --------
     >>> import pyvista as pv
-    >>> import subdivffd
     >>> box = pv.Box(level=2, quads=True)
     >>> sphere = pv.Sphere(radius=0.7)
     >>> moved = box.points * [1.0, 1.0, 1.4]
@@ -38,7 +47,8 @@ class FFDAccessor:
         """subdivffd.Binding or None: the binding :meth:`deform` keeps and reuses."""
         return self._binding
 
-    def bind(self, control, scheme="loop", level=3, limit=False, influence=None):
+    def bind(self, control, scheme="loop", level=3, limit=False, influence=None, *,
+             progress_bar=False):
         """Bind this mesh to the subdivision surface of ``control``.
 
         Parameters
@@ -54,6 +64,8 @@ class FFDAccessor:
         influence : int, optional
             A control point whose influence to write as ``FFDInfluence``, see
             :func:`subdivffd.bind`.
+        progress_bar : bool, default: False
+            Show the progress of the subdivision and of the binding.
 
         Returns
         -------
@@ -69,9 +81,10 @@ class FFDAccessor:
         >>> same = binding.deform(box.points)
         """
         return Binding(self._mesh, control, scheme=scheme, level=level, limit=limit,
-                       influence=influence)
+                       influence=influence, progress_bar=progress_bar)
 
-    def deform(self, control, moved_control, scheme="loop", level=3, limit=False):
+    def deform(self, control, moved_control, scheme="loop", level=3, limit=False, *,
+               progress_bar=False):
         """Return this mesh deformed from ``control`` to ``moved_control``.
 
         The binding is kept in the accessor and reused while this mesh, ``control`` (the same
@@ -91,6 +104,8 @@ class FFDAccessor:
             Subdivision level.
         limit : bool, default: False
             Use the exact limit surface.
+        progress_bar : bool, default: False
+            Show the progress of the binding (when it is made) and of the deformation.
 
         Returns
         -------
@@ -117,11 +132,13 @@ class FFDAccessor:
             bool(limit),
         )
         if key != self._binding_key:
-            self._binding = self.bind(control, scheme=scheme, level=level, limit=limit)
+            self._binding = self.bind(control, scheme=scheme, level=level, limit=limit,
+                                      progress_bar=progress_bar)
             self._binding_key = key
-        return self._binding.deform(moved_control)
+        return self._binding.deform(moved_control, progress_bar=progress_bar)
 
-    def control_surface(self, scheme="loop", level=3, limit=False, triangles=True):
+    def control_surface(self, scheme="loop", level=3, limit=False, triangles=True, *,
+                        progress_bar=False):
         """Return the subdivision surface of this mesh, taken as a control mesh.
 
         Parameters
@@ -134,6 +151,8 @@ class FFDAccessor:
             Use the exact limit surface.
         triangles : bool, default: True
             Output triangles; ``False`` gives the refined control mesh.
+        progress_bar : bool, default: False
+            Show the progress of the subdivision.
 
         Returns
         -------
@@ -146,15 +165,18 @@ class FFDAccessor:
         >>> import subdivffd
         >>> rounded = pv.Box(level=1, quads=True).ffd.control_surface("catmull-clark")
         """
-        return control_surface(self._mesh, scheme, level, limit=limit, triangles=triangles)
+        return control_surface(self._mesh, scheme, level, limit=limit, triangles=triangles,
+                               progress_bar=progress_bar)
 
-    def refine_control(self, scheme="loop"):
+    def refine_control(self, scheme="loop", *, progress_bar=False):
         """Return this mesh, taken as a control mesh, refined once by ``scheme``.
 
         Parameters
         ----------
         scheme : str, default: "loop"
             Subdivision scheme.
+        progress_bar : bool, default: False
+            Show the progress of the refinement.
 
         Returns
         -------
@@ -169,4 +191,4 @@ class FFDAccessor:
         >>> finer.n_points
         98
         """
-        return refine_control(self._mesh, scheme)
+        return refine_control(self._mesh, scheme, progress_bar=progress_bar)

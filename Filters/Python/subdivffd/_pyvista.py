@@ -1,7 +1,9 @@
 """pyvista helpers around the SubdivisionFFD filters: pyvista meshes in, pyvista meshes out."""
 
+import contextlib
 import operator
 import re
+import sys
 import warnings
 
 import numpy as np
@@ -121,10 +123,65 @@ class _VTKMessages:
         raise RuntimeError(f"{action} failed: " + "\n".join(reasons))
 
 
-def _run(algorithm, action, *upstream):
-    """Update ``algorithm``; raise RuntimeError with the VTK error text if it fails."""
+class _TextProgress:
+    """Progress of a VTK algorithm as a plain line on stderr, when tqdm is not installed.
+
+    Prints ``message: 0% .. 10% .. 100%`` as the algorithm's ``ProgressEvent`` goes by, one
+    mark per tenth.
+    """
+
+    def __init__(self, algorithm, message):
+        self._algorithm = algorithm
+        self._message = message
+        self._tag = None
+        self._printed = -1
+
+    def _on_progress(self, caller, event):
+        tenth = min(10, int(10 * caller.GetProgress() + 1e-9))
+        while self._printed < tenth:
+            self._printed += 1
+            prefix = f"{self._message}: " if self._printed == 0 else " .. "
+            sys.stderr.write(f"{prefix}{10 * self._printed}%")
+        sys.stderr.flush()
+
+    def __enter__(self):
+        self._tag = self._algorithm.AddObserver(vtkCommand.ProgressEvent, self._on_progress)
+        return self
+
+    def __exit__(self, *exc_info):
+        self._algorithm.RemoveObserver(self._tag)
+        if self._printed >= 0:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+        return False
+
+
+def _progress(algorithm, message, progress_bar):
+    """Return a context that shows the progress of ``algorithm`` when ``progress_bar`` is true.
+
+    The bar is pyvista's own, ``ProgressMonitor`` (the one ``progress_bar=True`` of pyvista's
+    filters shows, drawn by tqdm); without tqdm, a plain line on stderr (:class:`_TextProgress`).
+    """
+    if not progress_bar:
+        return contextlib.nullcontext()
+    try:
+        import tqdm  # noqa: F401
+        from pyvista.core.utilities.observers import ProgressMonitor
+    except ImportError:
+        return _TextProgress(algorithm, message)
+    return ProgressMonitor(algorithm, message=message)
+
+
+def _run(algorithm, action, *upstream, progress_bar=False, message=None):
+    """Update ``algorithm``; raise RuntimeError with the VTK error text if it fails.
+
+    With ``progress_bar``, show the progress of ``algorithm`` (labelled ``message``, by default
+    ``action``) while it runs, see :func:`_progress`.
+    """
+    label = message or action[:1].upper() + action[1:]
     with _VTKMessages(algorithm, *upstream) as messages:
-        algorithm.Update()
+        with _progress(algorithm, label, progress_bar):
+            algorithm.Update()
     messages.raise_if_failed(action)
 
 
@@ -160,7 +217,8 @@ def _as_control_mesh(control):
     return pv.wrap(control)
 
 
-def control_surface(control, scheme="loop", level=3, limit=False, triangles=True):
+def control_surface(control, scheme="loop", level=3, limit=False, triangles=True, *,
+                    progress_bar=False):
     """Return the subdivision surface of a control mesh, the deformation space of the FFD.
 
     Parameters
@@ -181,6 +239,9 @@ def control_surface(control, scheme="loop", level=3, limit=False, triangles=True
         Output triangles (the surface :func:`bind` uses). ``False`` gives the level-k polygons
         of the scheme: a refined control mesh with the same surface, for multiresolution
         editing (refine once with ``level=1``, bind to the result, edit it).
+    progress_bar : bool, default: False
+        Show the progress of the subdivision (pyvista's tqdm progress bar, as its own filters show
+        with ``progress_bar=True``; a plain progress line on stderr when tqdm is absent).
 
     Returns
     -------
@@ -211,11 +272,12 @@ def control_surface(control, scheme="loop", level=3, limit=False, triangles=True
     """
     surface_filter = _make_surface_filter(_scheme_name(scheme), level, limit, triangles)
     surface_filter.SetInputData(_as_control_mesh(control))
-    _run(surface_filter, "subdividing the control mesh")
+    _run(surface_filter, "subdividing the control mesh", progress_bar=progress_bar,
+         message="Subdividing the control mesh" if triangles else "Refining the control mesh")
     return _output_copy(surface_filter)
 
 
-def refine_control(control, scheme="loop"):
+def refine_control(control, scheme="loop", *, progress_bar=False):
     """Return the control mesh refined once: the level-1 polygons of the subdivision scheme.
 
     The refined mesh has the same subdivision surface one level lower: its level ``L - 1``
@@ -232,6 +294,9 @@ def refine_control(control, scheme="loop"):
         The subdivision scheme, see :func:`control_surface`. Loop and Modified Butterfly give
         triangles, Catmull-Clark quads, Doo-Sabin the polygons of its face, edge and vertex
         faces.
+    progress_bar : bool, default: False
+        Show the progress of the refinement (pyvista's tqdm progress bar, as its own filters show
+        with ``progress_bar=True``; a plain progress line on stderr when tqdm is absent).
 
     Returns
     -------
@@ -264,7 +329,8 @@ def refine_control(control, scheme="loop"):
     >>> bool(np.allclose(np.sort(fine.points, axis=0), np.sort(coarse.points, axis=0)))
     True
     """
-    return control_surface(control, scheme, level=1, limit=False, triangles=False)
+    return control_surface(control, scheme, level=1, limit=False, triangles=False,
+                           progress_bar=progress_bar)
 
 
 def _check_control_point_id(point_id, count):
@@ -304,6 +370,8 @@ class Binding:
         Use the exact limit surface.
     influence : int, optional
         A control point id: :attr:`bound` then also holds ``FFDInfluence``, see :func:`bind`.
+    progress_bar : bool, default: False
+        Show the progress of the subdivision and of the binding, see :func:`bind`.
 
     Attributes
     ----------
@@ -333,7 +401,8 @@ class Binding:
     1
     """
 
-    def __init__(self, obj, control, scheme="loop", level=3, limit=False, influence=None):
+    def __init__(self, obj, control, scheme="loop", level=3, limit=False, influence=None, *,
+                 progress_bar=False):
         self._scheme = _scheme_name(scheme)
         mesh = _as_point_set(obj)
         self._control = _as_control_mesh(control).copy(deep=True)
@@ -345,7 +414,7 @@ class Binding:
 
         self.surface_filter = _make_surface_filter(self._scheme, level, limit)
         self.surface_filter.SetInputData(self._control)
-        _run(self.surface_filter, "subdividing the control mesh")
+        _run(self.surface_filter, "subdividing the control mesh", progress_bar=progress_bar)
         self._surface = _output_copy(self.surface_filter)
 
         self.bind_filter = vtkFFDBind()
@@ -353,7 +422,7 @@ class Binding:
         self.bind_filter.SetSurfaceData(self._surface)
         if influence is not None:
             self.bind_filter.SetInfluenceControlPoint(influence)
-        _run(self.bind_filter, "binding the object")
+        _run(self.bind_filter, "binding the object", progress_bar=progress_bar)
         self._bound = _output_copy(self.bind_filter)
 
         self.deform_filter = vtkFFDDeform()
@@ -409,7 +478,7 @@ class Binding:
             moved.points = self._last_moved_points
         return moved
 
-    def deform(self, moved_control):
+    def deform(self, moved_control, *, progress_bar=False):
         """Return the object moved with the surface of a moved control mesh.
 
         Parameters
@@ -418,6 +487,9 @@ class Binding:
             The moved control mesh with the connectivity of the rest control mesh, or just its
             new point positions as an ``(n, 3)`` array (``n`` control points), which reuse the
             rest connectivity.
+        progress_bar : bool, default: False
+            Show the progress of the deformation (pyvista's tqdm progress bar; a plain line on
+            stderr when tqdm is absent).
 
         Returns
         -------
@@ -459,7 +531,8 @@ class Binding:
         """
         moved_input = self._moved_control_input(moved_control)
         self.surface_filter.SetInputData(moved_input)
-        _run(self.deform_filter, "deforming the object", self.surface_filter)
+        _run(self.deform_filter, "deforming the object", self.surface_filter,
+             progress_bar=progress_bar)
         self._last_moved_points = np.array(pv.wrap(moved_input).points, dtype=float)
         deformed = pv.wrap(self.deform_filter.GetOutputDataObject(0)).copy(deep=False)
         for name in BINDING_POINT_ARRAYS:
@@ -467,7 +540,7 @@ class Binding:
         deformed.field_data.pop(SIGNATURE_ARRAY, None)
         return deformed.copy(deep=True)
 
-    def refine(self, moved_control=None):
+    def refine(self, moved_control=None, *, progress_bar=False):
         """Rebind the deformed object to the refined moved control mesh, for local edits.
 
         The multiresolution deformation of the paper (section 3.5): after a global edit with
@@ -482,6 +555,9 @@ class Binding:
             :meth:`deform`. By default, the one of the last :meth:`deform` call: the object
             is taken in the state the user last saw. Before any :meth:`deform`, the rest
             control mesh and the object itself.
+        progress_bar : bool, default: False
+            Show the progress of the deformation, the refinement and the new binding, one bar
+            each (see :func:`bind`).
 
         Returns
         -------
@@ -532,9 +608,9 @@ class Binding:
         >>> bumped = finer.deform(moved)
         """
         if moved_control is not None:
-            deformed = self.deform(moved_control)
+            deformed = self.deform(moved_control, progress_bar=progress_bar)
         elif self._last_moved_points is not None:
-            deformed = self.deform(self._last_moved_points)
+            deformed = self.deform(self._last_moved_points, progress_bar=progress_bar)
         else:
             deformed = self._bound.copy(deep=True)
             for name in BINDING_POINT_ARRAYS:
@@ -542,9 +618,9 @@ class Binding:
             deformed.field_data.pop(SIGNATURE_ARRAY, None)
         # The influence of a coarse control point means nothing for the refined binding.
         deformed.point_data.pop(INFLUENCE_ARRAY, None)
-        refined = refine_control(self.moved_control, self._scheme)
+        refined = refine_control(self.moved_control, self._scheme, progress_bar=progress_bar)
         return Binding(deformed, refined, scheme=self._scheme, level=max(self.level - 1, 1),
-                       limit=self.limit)
+                       limit=self.limit, progress_bar=progress_bar)
 
     def influence(self, point_id):
         """Return the rest object with the influence of one control point, ``FFDInfluence``.
@@ -639,8 +715,9 @@ class Binding:
         )
 
 
-def bind(obj, control, scheme="loop", level=3, limit=False, influence=None):
-    """Bind an object to the subdivision surface of a control mesh.
+def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
+         progress_bar=False):
+    """Bind an object to the subdivision surface of a control mesh, once, to deform it later.
 
     The free-form deformation of Feng et al. (2005): the control mesh is subdivided into a
     smooth triangulated surface; for every object point p the nearest surface point q is found,
@@ -654,34 +731,49 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None):
         The object to deform: any point set, of any shape and topology (a surface mesh, a
         point cloud, a volume mesh, several pieces). pyvista.PolyData, UnstructuredGrid,
         StructuredGrid, PointSet, the matching VTK objects, or an ``(n, 3)`` array of points
-        (a point cloud). ImageData and RectilinearGrid are not point sets: cast them first.
+        (a point cloud). ImageData and RectilinearGrid are not point sets: cast them first
+        (``cast_to_unstructured_grid()``). Only the control mesh must be well formed; the
+        object may be open, non-manifold or in pieces.
     control : pyvista.PolyData or vtkPolyData
         The control mesh at rest, usually a coarse polygonal mesh around the object (for
-        instance ``pyvista.Box(obj.bounds, level=2, quads=True)``). It must be manifold with
-        shared vertices: see :func:`control_surface`. It is copied.
+        instance ``pyvista.Box(obj.bounds, level=2, quads=True).clean()``): triangles, quads or
+        n-gons, any genus, boundaries allowed, every edge in one or two faces, shared vertices
+        (``clean()`` merges the duplicated corners of meshes such as ``pyvista.Cube()``). See
+        :func:`control_surface`. It is copied.
     scheme : str, default: "loop"
-        ``"loop"``, ``"catmull-clark"``, ``"doo-sabin"`` or ``"modified-butterfly"``,
-        see :func:`control_surface`. Catmull-Clark suits quad control meshes.
+        The subdivision scheme, one of :data:`SCHEMES`: ``"loop"`` (triangles; other polygons
+        are split into fans first), ``"catmull-clark"`` (any polygons, suits quad control
+        meshes), ``"doo-sabin"`` or ``"modified-butterfly"`` (interpolating: the surface passes
+        through the control points). ``"catmullclark"``, ``"catmull_clark"`` and
+        ``"butterfly"`` are accepted too.
     level : int, default: 3
-        Subdivision level (0 to 10). Higher levels follow the limit surface more closely; the
-        paper uses 2 to 4.
+        Subdivision level, 0 to 10. Higher levels follow the limit surface more closely and
+        cost more triangles (about 4 times per level); the paper uses 2 to 4. Level 0 binds to
+        the triangulated control mesh itself, piecewise flat.
     limit : bool, default: False
-        Use the exact limit surface.
+        Use the exact limit surface (positions and normals; Loop and Catmull-Clark only).
     influence : int, optional
         A control point id (0 to ``control.n_points - 1``). The bound object then also holds
         the point array ``FFDInfluence``: the weight of that control point in each point's
         anchor on the surface, zero where it has none (colour by it to see the region the
         control point moves). :meth:`Binding.influence` gives it for any control point
         without binding again.
+    progress_bar : bool, default: False
+        Show the progress of the subdivision and of the binding (pyvista's tqdm progress bar,
+        as its own filters show with ``progress_bar=True``; a plain progress line on stderr
+        when tqdm is absent).
 
     Returns
     -------
     Binding
-        Call ``binding.deform(moved_control)`` with a moved control mesh (same connectivity)
-        or an ``(n, 3)`` array of new control point positions to get the deformed object.
-        ``binding.bound`` is the object with the binding arrays ``FFDTriangle`` (triangle
-        id), ``FFDBarycentric`` (2 components) and ``FFDLocal`` (3 components), and
-        ``binding.surface`` the rest subdivision surface.
+        Keep it: call ``binding.deform(moved_control)`` with a moved control mesh (same
+        connectivity) or an ``(n, 3)`` array of new control point positions, as often as you
+        like, to get the deformed object, a new pyvista mesh of the object's type with its
+        cells and arrays. ``binding.bound`` is the object with the binding arrays
+        ``FFDTriangle`` (triangle id), ``FFDBarycentric`` (2 components) and ``FFDLocal`` (3
+        components), which can be saved and deformed later with vtkFFDDeform or ParaView's
+        FFD Deform; ``binding.surface`` is the rest subdivision surface;
+        ``binding.refine()`` continues with a finer control mesh (multiresolution editing).
 
     Raises
     ------
@@ -691,7 +783,19 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None):
         Unknown scheme, level out of range, or ``influence`` not a control point id (the
         message names the control point count).
     RuntimeError
-        The filters refused the input (bad control mesh, NaN object coordinates, ...).
+        The filters refused the input; the message is the filter's and names the problem: a
+        control mesh without polygons, an edge in three or more faces (its points are named),
+        a bow-tie vertex, faces with repeated points, NaN or infinite coordinates in the
+        control mesh or the object, a level too big for memory, ``limit`` with Doo-Sabin or
+        Butterfly. Warnings of the filters (lines in the control mesh, flipped faces) become
+        Python ``RuntimeWarning``.
+
+    See Also
+    --------
+    Binding.deform : Move the bound object with a moved control mesh.
+    Binding.refine : Bind the deformed object to the refined control mesh, for local edits.
+    control_surface : The subdivision surface alone.
+    FFDAccessor : The same as methods of every pyvista dataset, ``mesh.ffd.bind(control)``.
 
     Notes
     -----
@@ -699,7 +803,10 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None):
     once. It stores 48 bytes per point, whatever the size of the control mesh. Each
     :meth:`Binding.deform` reuses the binding and the cached refinement of the control
     connectivity; no edit gives back the object to rounding, and a rigid motion of the control
-    mesh moves the object rigidly.
+    mesh moves the object rigidly. Each point is bound to its nearest surface point (the
+    paper's rule): points as far from two parts of the surface (its medial axis, e.g. the
+    middle of a box) may go to either, and a strong non-rigid edit can tear the object there;
+    keep the control mesh close around the object.
 
     Examples
     --------
@@ -713,12 +820,16 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None):
     >>> moved = box.points.copy()
     >>> moved[moved[:, 2] > 0.9, 2] += 0.5  # lift the top face
     >>> stretched = binding.deform(moved)
+    >>> bool(stretched.points[:, 2].max() > sphere.points[:, 2].max() + 0.2)
+    True
 
     Any point set works, for instance a volume mesh:
 
     >>> grid = pv.ImageData(dimensions=(5, 5, 5), spacing=(0.3, 0.3, 0.3),
     ...                     origin=(-0.6, -0.6, -0.6)).cast_to_unstructured_grid()
     >>> moved_grid = subdivffd.bind(grid, box, "catmull-clark").deform(moved)
+    >>> type(moved_grid).__name__
+    'UnstructuredGrid'
 
     The region a control point moves, and multiresolution editing (see
     :meth:`Binding.refine`):
@@ -727,5 +838,15 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None):
     >>> binding = subdivffd.bind(sphere, box, "catmull-clark", influence=top)
     >>> weights = binding.bound["FFDInfluence"]
     >>> finer = subdivffd.bind(sphere, box, "catmull-clark").refine(moved)
+
+    A bad control mesh raises the filter's message:
+
+    >>> import numpy as np
+    >>> fan = pv.PolyData(np.eye(4, 3), faces=[3, 0, 1, 2, 3, 0, 1, 3, 3, 0, 1, 2])
+    >>> subdivffd.bind(sphere, fan)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    RuntimeError: subdividing the control mesh failed: ...
     """
-    return Binding(obj, control, scheme=scheme, level=level, limit=limit, influence=influence)
+    return Binding(obj, control, scheme=scheme, level=level, limit=limit, influence=influence,
+                   progress_bar=progress_bar)
