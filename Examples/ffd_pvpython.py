@@ -142,8 +142,12 @@ def main():
     os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
     SaveScreenshot(args.output, view, ImageResolution=[800, 600])
     data = servermanager.Fetch(deform)
-    print("deformed %d points with %s level %d; screenshot %s"
-          % (data.GetNumberOfPoints(), args.scheme, args.level, args.output))
+    rest = servermanager.Fetch(sphere)
+    largest = max(
+        sum((a - b) ** 2 for a, b in zip(data.GetPoint(i), rest.GetPoint(i))) ** 0.5
+        for i in range(data.GetNumberOfPoints()))
+    print("deformed %d points with %s level %d, the largest move is %.3f; screenshot %s"
+          % (data.GetNumberOfPoints(), args.scheme, args.level, largest, args.output))
     return 0
 
 

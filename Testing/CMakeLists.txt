@@ -4,5 +4,7 @@ add_subdirectory(Cxx)
 add_subdirectory(Python)
 # pvpython and pvbatch tests of the ParaView plugin.
 add_subdirectory(ParaView)
+# Every example in Examples/, run end to end, one test each (Example.<script>).
+add_subdirectory(Examples)
 # The benchmark of issue 8 (ctest runs its --quick configuration, label long).
 add_subdirectory(Benchmarks)

@@ -1,0 +1,168 @@
+"""Drag the control points of a subdivision-surface FFD with the mouse, in pyvista.
+
+A quad box around the object (pyvista's airplane, or any mesh pyvista reads) is the control
+mesh; the object is bound once to its Catmull-Clark surface (a kept ``subdivffd.Binding``).
+Every control vertex gets a sphere widget (``Plotter.add_sphere_widget``): drag one and, when
+you let go, the callback moves that control vertex and deforms the object through the kept
+binding (nothing is bound again), and the control mesh's wireframe follows. Press ``q`` to quit.
+
+With ``--screenshot out.png`` nothing waits for the mouse: the script moves a few control
+vertices itself (lifts the box's two x ends, which bend the wings up, and pulls the centre of
+its front face forward, which stretches the nose) by calling the same callback,
+writes the picture and exits; it prints how far the object moved. The tests run it that way.
+
+Run from the repository root, after ``Scripts/setup.sh``::
+
+    .venv/bin/python Examples/interactive_control.py
+    .venv/bin/python Examples/interactive_control.py --screenshot Examples/output/interactive.png
+
+The interactive mode needs a display; ``--screenshot`` re-runs itself under ``xvfb-run`` when
+there is none.
+"""
+
+import argparse
+import os
+import shutil
+import sys
+
+import numpy as np
+import pyvista as pv
+from pyvista import examples
+
+import subdivffd
+
+
+def parse_arguments():
+    """Return the command-line arguments."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("mesh", nargs="?", help="mesh file to edit (default: pyvista's airplane)")
+    parser.add_argument("--screenshot", type=os.path.abspath, default=None, metavar="PNG",
+                        help="move a few control points by program, write this picture, exit")
+    parser.add_argument("--scheme", default="catmull-clark", help="subdivision scheme")
+    parser.add_argument("--level", type=int, default=3, help="subdivision level")
+    parser.add_argument("--divisions", type=int, default=2,
+                        help="control faces per box edge (default 2: 26 control points)")
+    return parser.parse_args()
+
+
+def rerun_under_xvfb_without_display(arguments):
+    """In --screenshot mode without an X display, re-run this script under xvfb-run."""
+    if os.environ.get("DISPLAY") or os.environ.get("FFD_NO_XVFB"):
+        return
+    xvfb_run = shutil.which("xvfb-run")
+    if arguments.screenshot is None or xvfb_run is None:
+        sys.exit("no X display: run under `xvfb-run -a` with --screenshot, or on a desktop")
+    os.environ["FFD_NO_XVFB"] = "1"  # never loop
+    os.execv(xvfb_run, [xvfb_run, "-a", "-s", "-screen 0 1024x768x24", sys.executable,
+                        *sys.argv])
+
+
+def load_object(path):
+    """Read ``path`` with pyvista, or load pyvista's airplane when no path is given."""
+    if path is None:
+        return examples.load_airplane()
+    mesh = pv.read(path)
+    return mesh.combine() if isinstance(mesh, pv.MultiBlock) else mesh
+
+
+def box_control_mesh(mesh, divisions):
+    """A closed quad box around ``mesh``, padded by a tenth of its largest size."""
+    bounds = np.array(mesh.bounds).reshape(3, 2)
+    padding = 0.1 * np.max(bounds[:, 1] - bounds[:, 0])
+    return pv.Box((bounds + [-padding, padding]).ravel(), level=divisions - 1, quads=True).clean()
+
+
+class ControlEditor:
+    """The scene and the callback: a kept binding, the shown object and control mesh.
+
+    Parameters
+    ----------
+    mesh : pyvista.DataSet
+        The object.
+    control : pyvista.PolyData
+        The control mesh at rest.
+    scheme, level
+        The subdivision scheme and level of the binding.
+    """
+
+    def __init__(self, mesh, control, scheme, level):
+        self.binding = subdivffd.bind(mesh, control, scheme, level)
+        self.moved = control.points.copy()
+        self.shown = mesh.copy()               # the deformed object on screen
+        self.shown_control = control.copy()    # the moved control mesh on screen
+        self.widgets = []
+
+    def move_control_point(self, center, index):
+        """The sphere widget callback: control vertex ``index`` moves to ``center``."""
+        self.moved[index] = center
+        self.shown.points = self.binding.deform(self.moved).points
+        self.shown_control.points = self.moved
+
+    def add_to(self, plotter, radius):
+        """Show the object, the control wireframe and one sphere widget per control vertex."""
+        plotter.add_mesh(self.shown, color="lightsteelblue", smooth_shading=True)
+        plotter.add_mesh(self.shown_control, style="wireframe", color="black", line_width=1.5)
+        widgets = plotter.add_sphere_widget(
+            self.move_control_point, center=self.moved.copy(), radius=radius, color="crimson",
+            selected_color="gold", test_callback=False,
+        )
+        self.widgets = widgets if isinstance(widgets, list) else [widgets]
+
+    def drag(self, index, center):
+        """Move widget ``index`` to ``center`` as a mouse drag would, and call the callback."""
+        self.widgets[index].SetCenter(center)
+        self.move_control_point(np.asarray(self.widgets[index].GetCenter()), index)
+
+
+def scripted_edit(editor, control):
+    """Drag control vertices by program: lift both x ends (the wing tips), pull the front out.
+
+    Returns the ids of the moved control vertices.
+    """
+    points = control.points
+    low, high = points.min(axis=0), points.max(axis=0)
+    size = high - low
+    x_ends = np.abs(points[:, 0] - 0.5 * (low[0] + high[0])) > 0.49 * size[0]
+    moves = {int(index): points[index] + [0.0, 0.0, 0.5 * size[2]]
+             for index in np.flatnonzero(x_ends)}
+    front_center = [0.5 * (low[0] + high[0]), low[1], 0.5 * (low[2] + high[2])]
+    front = int(np.argmin(np.linalg.norm(points - front_center, axis=1)))
+    moves[front] = points[front] + [0.0, -0.3 * size[1], 0.0]
+    for index, center in moves.items():
+        editor.drag(index, center)
+    return sorted(moves)
+
+
+def main():
+    """Bind, show, and either wait for the mouse or edit by program and save a picture."""
+    arguments = parse_arguments()
+    rerun_under_xvfb_without_display(arguments)
+    mesh = load_object(arguments.mesh)
+    control = box_control_mesh(mesh, arguments.divisions)
+    editor = ControlEditor(mesh, control, arguments.scheme, arguments.level)
+
+    plotter = pv.Plotter(window_size=(1000, 800), title="SubdivisionFFD: drag a red sphere")
+    editor.add_to(plotter, radius=0.012 * control.length)
+    plotter.add_text("drag a red control point, release to deform", font_size=12)
+    center = np.array(control.center)
+    plotter.camera_position = [tuple(center + [0.4, -1.3, 0.6]), tuple(center), (0, 0, 1)]
+    plotter.reset_camera()
+
+    if arguments.screenshot is None:
+        plotter.show()
+        return
+    moved_ids = scripted_edit(editor, control)
+    distance = np.linalg.norm(editor.shown.points - mesh.points, axis=1)
+    os.makedirs(os.path.dirname(arguments.screenshot), exist_ok=True)
+    plotter.show(interactive=False, auto_close=False)
+    plotter.screenshot(arguments.screenshot)
+    plotter.close()
+    print(f"object:          {mesh.n_points} points; control mesh {control.n_points} points")
+    print(f"moved control points {moved_ids}")
+    print(f"the object moved by up to {distance.max() / mesh.length:.4f} of its diagonal, "
+          f"{int((distance > 1e-9 * mesh.length).sum())} of {mesh.n_points} points moved")
+    print(f"wrote {arguments.screenshot}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,36 @@
+# Every script in Examples/ runs end to end as a CTest test of its own, named Example.<script>,
+# so none rots: each test runs the example as a user would (its command line, into a scratch
+# folder) and checks what it wrote (pictures not blank, the object really moved). The checks are
+# the pytest functions of test_examples.py, one per example; the C++ example is Cxx.InstalledExample
+# (Testing/Cxx). They render: under `xvfb-run -a` with a 24-bit screen when that exists.
+# SUBDIVFFD_VENV_PYTHON and SUBDIVFFD_XVFB_RUN_EXECUTABLE come from Testing/Python,
+# SUBDIVFFD_PVPYTHON_EXECUTABLE from Testing/ParaView.
+
+set(_ffd_example_launcher)
+if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+  set(_ffd_example_launcher
+    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -s "-screen 0 1024x768x24")
+endif ()
+
+set(_ffd_examples
+  bend_airplane
+  animate_bend
+  interactive_control
+  multiresolution
+  compare_schemes)
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  list(APPEND _ffd_examples ffd_pvpython)
+endif ()
+
+foreach (example IN LISTS _ffd_examples)
+  add_test(
+    NAME    Example.${example}
+    COMMAND ${_ffd_example_launcher} "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q
+            -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py::test_${example}"
+    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(Example.${example}
+    PROPERTIES
+      LABELS      "Examples"
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;SUBDIVFFD_PLUGIN_FILE=${SUBDIVFFD_PLUGIN_FILE};SUBDIVFFD_PVPYTHON=${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+      TIMEOUT     600)
+endforeach ()

@@ -1,0 +1,137 @@
+"""Each script in Examples/ runs as a user runs it and writes what it says it writes.
+
+One test per example; CTest runs each as ``Example.<script>`` (see CMakeLists.txt here). Every
+test runs the script in a subprocess with its own command line, into a scratch folder, then
+checks its outputs: the pictures exist and are not blank (many colours), the animation has its
+frames and they differ, and the printed figures say the object really moved.
+"""
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = REPO_ROOT / "Examples"
+
+
+def run_example(command, timeout=300):
+    """Run ``command`` from the repository root; fail with its stderr if it fails."""
+    completed = subprocess.run([str(part) for part in command], cwd=REPO_ROOT,
+                               capture_output=True, text=True, timeout=timeout)
+    assert completed.returncode == 0, f"{command} failed:\n{completed.stdout}\n{completed.stderr}"
+    return completed.stdout
+
+
+def python_example(name, *arguments):
+    """Run Examples/<name>.py with the test's Python (the venv with pyvista)."""
+    return run_example([sys.executable, EXAMPLES / f"{name}.py", *arguments])
+
+
+def assert_picture(path, min_width=400, min_colours=50):
+    """``path`` is a PNG at least ``min_width`` wide with more than ``min_colours`` colours."""
+    assert path.is_file(), f"{path.name} not written"
+    with Image.open(path) as image:
+        assert image.width >= min_width, f"{path.name} is {image.width} pixels wide"
+        colours = image.convert("RGB").getcolors(maxcolors=1 << 20)
+    assert colours is not None and len(colours) > min_colours, f"{path.name} is blank"
+
+
+def figure(pattern, text):
+    """The float captured by ``pattern`` in ``text``; fail naming the pattern if absent."""
+    match = re.search(pattern, text)
+    assert match, f"no {pattern!r} in the output:\n{text}"
+    return float(match.group(1))
+
+
+def test_bend_airplane(tmp_path):
+    output = python_example("bend_airplane", "--output-dir", tmp_path, "--off-screen",
+                            "--level", "2")
+    for label in ("object:", "control mesh:", "bind:", "deform:"):
+        assert label in output
+    for name in ("bend_before.png", "bend_after.png", "bend_airplane.png"):
+        assert_picture(tmp_path / name, min_width=800)
+    # The bent picture differs from the rest one: the object and its box moved.
+    with Image.open(tmp_path / "bend_before.png") as before, \
+         Image.open(tmp_path / "bend_after.png") as after:
+        difference = np.abs(np.asarray(before.convert("L"), dtype=float)
+                            - np.asarray(after.convert("L"), dtype=float))
+    assert (difference > 30).mean() > 0.01
+
+
+def test_animate_bend(tmp_path):
+    gif = tmp_path / "flap.gif"
+    output = python_example("animate_bend", "--output", gif, "--frames", "8", "--level", "2",
+                            "--size", "320", "240")
+    assert "8 frames" in output and figure(r"deform:\s+([0-9.]+) ms per frame", output) > 0
+    assert gif.is_file(), "the GIF was not written"
+    with Image.open(gif) as animation:
+        assert animation.n_frames == 8
+        frames = []
+        for index in range(animation.n_frames):
+            animation.seek(index)
+            frames.append(np.asarray(animation.convert("RGB"), dtype=float))
+    assert frames[0].shape == (240, 320, 3)
+    for frame in frames:
+        assert len(np.unique(frame.reshape(-1, 3), axis=0)) > 20, "a blank frame"
+    # Frame 4 is the top of the flap: the wings and the box are elsewhere than in frame 0.
+    assert (np.abs(frames[4] - frames[0]).max(axis=2) > 30).mean() > 0.01
+
+
+def test_interactive_control(tmp_path):
+    picture = tmp_path / "interactive.png"
+    output = python_example("interactive_control", "--screenshot", picture, "--level", "2")
+    assert_picture(picture, min_width=800)
+    moved_ids = re.search(r"moved control points \[([0-9, ]+)\]", output)
+    assert moved_ids and len(moved_ids.group(1).split(",")) >= 3, output
+    assert figure(r"moved by up to ([0-9.]+) of its diagonal", output) > 0.05
+    moved, total = map(int, re.search(r"(\d+) of (\d+) points moved", output).groups())
+    assert 0 < moved <= total
+
+
+def test_multiresolution(tmp_path):
+    output = python_example("multiresolution", "--output-dir", tmp_path, "--off-screen",
+                            "--level", "2")
+    for label in ("object:", "coarse control:", "1 bend:", "2 refine:", "3 edit:"):
+        assert label in output
+    regions = re.search(r"coarse control point \d+: (\d+) points.*refined control point \d+: "
+                        r"(\d+) points", output)
+    assert regions, output
+    coarse, refined = map(int, regions.groups())
+    assert 0 < refined < coarse
+    assert figure(r"the object moved by ([0-9.e+-]+) of the diagonal", output) <= 1e-9
+    for name in ("multires_0_rest.png", "multires_1_bend.png", "multires_2_refine.png",
+                 "multires_3_edit.png", "multires_influence.png", "multiresolution.png"):
+        assert_picture(tmp_path / name)
+
+
+SCHEME_ROWS = ("Doo-Sabin", "Loop", "Modified Butterfly", "Catmull-Clark", "Loop, limit",
+               "Catmull-Clark, limit")
+
+
+def test_compare_schemes(tmp_path):
+    output = python_example("compare_schemes", "--output-dir", tmp_path, "--off-screen",
+                            "--level", "2")
+    assert_picture(tmp_path / "compare_schemes.png", min_width=800)
+    # One row per scheme: label, surface triangles, bind ms, deform ms, max displacement, ...
+    for label in SCHEME_ROWS:
+        row = re.compile(rf"^{re.escape(label)}\s+\d+(\s+[0-9.]+){{4,}}\s*$", re.MULTILINE)
+        assert row.search(output), f"no table row for {label}:\n{output}"
+
+
+def test_ffd_pvpython(tmp_path):
+    pvpython = os.environ.get("SUBDIVFFD_PVPYTHON") or "pvpython"
+    plugin = os.environ.get("SUBDIVFFD_PLUGIN_FILE")
+    if not plugin:
+        pytest.fail("SUBDIVFFD_PLUGIN_FILE is not set: run this test through CTest")
+    picture = tmp_path / "ffd_pvpython.png"
+    output = run_example([pvpython, EXAMPLES / "ffd_pvpython.py", "--plugin-file", plugin,
+                          "--output", picture])
+    assert_picture(picture)
+    assert figure(r"the largest move is ([0-9.]+)", output) > 0.3
+    assert int(re.search(r"deformed (\d+) points", output).group(1)) > 1000
