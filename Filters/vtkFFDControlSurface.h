@@ -48,7 +48,44 @@
  *
  * The output's field data carries `FFDSignature`, a string naming the scheme, level, limit
  * setting, control point count and a hash of the control connectivity. vtkFFDBind copies it to
- * the bound object and vtkFFDDeform refuses a surface whose signature differs.
+ * the bound object and vtkFFDDeform refuses a surface whose signature differs. It also carries
+ * the stencil table of the surface (`FFDStencilOffsets`, `FFDStencilIndices`,
+ * `FFDStencilWeights`, `FFDControlPointCount`: row i gives output point i as weights of control
+ * points), which vtkFFDBind reads for `FFDInfluence`.
+ *
+ * Properties (ParaView proxy `FFDControlSurface`, pvpython function `FFDControlSurface`):
+ * - `Scheme` (default LOOP): LOOP, CATMULL_CLARK, DOO_SABIN or MODIFIED_BUTTERFLY
+ *   (`SetSchemeToLoop()` and so on);
+ * - `Level` (default 3, 0 to 10): subdivision steps; each multiplies the triangles by about 4;
+ * - `Limit` (default off): exact limit positions and normals, Loop and Catmull-Clark only;
+ * - `OutputTriangles` (default on): off gives the level's polygons, a refined control mesh for
+ *   multiresolution editing (paper section 3.5: `Level` 1, then bind to the result one level
+ *   lower).
+ *
+ * Example: the deformation pipeline, rest and moved control mesh through two instances with the
+ * same settings (the second one is what a drag of control points re-runs):
+ *
+ * @code
+ * vtkNew< vtkFFDControlSurface > surface;   // control -> ControlSurface -> Bind(object)
+ * surface->SetInputData(control);           // vtkPolyData, e.g. a cleaned box around the object
+ * surface->SetSchemeToCatmullClark();
+ * surface->SetLevel(3);
+ * vtkNew< vtkFFDBind > bind;
+ * bind->SetInputData(object);               // any vtkPointSet
+ * bind->SetSurfaceConnection(surface->GetOutputPort());
+ *
+ * vtkNew< vtkFFDControlSurface > moved;     // moved control -> ControlSurface -> Deform
+ * moved->SetInputData(movedControl);        // same connectivity as control
+ * moved->SetSchemeToCatmullClark();
+ * moved->SetLevel(3);
+ * vtkNew< vtkFFDDeform > deform;
+ * deform->SetInputConnection(bind->GetOutputPort());
+ * deform->SetSurfaceConnection(moved->GetOutputPort());
+ * deform->Update();                         // deform->GetOutput(): the deformed object
+ * @endcode
+ *
+ * In Python the same class is `subdivffd.vtkFFDControlSurface`; the pyvista helper
+ * `subdivffd.control_surface(control, "catmull-clark", 3)` runs it and returns a pyvista mesh.
  *
  * @sa vtkFFDBind vtkFFDDeform vtkLoopSubdivisionFilter vtkButterflySubdivisionFilter
  */

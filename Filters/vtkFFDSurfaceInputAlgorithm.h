@@ -8,6 +8,22 @@
  * surface port asks for the whole surface (piece 0 of 1, no ghost levels), so under MPI every
  * rank binds and deforms its points against the same, complete surface.
  *
+ * It is abstract: use vtkFFDBind or vtkFFDDeform. Inputs, not properties, are its interface:
+ * - port 0 (`SetInputConnection`, `SetInputData`; ParaView's `Input`): the object, any
+ *   vtkPointSet (vtkPolyData, vtkUnstructuredGrid, vtkStructuredGrid, vtkPointSet, ...);
+ *   vtkImageData and vtkRectilinearGrid are not point sets (cast them first);
+ * - port 1 (`SetSurfaceConnection`, `SetSurfaceData`; ParaView's `Surface`): the triangulated
+ *   output of vtkFFDControlSurface, with its `Normals` and field data. No default: both ports
+ *   are required.
+ *
+ * Example:
+ *
+ * @code
+ * vtkNew< vtkFFDBind > bind;                                // a vtkFFDSurfaceInputAlgorithm
+ * bind->SetInputConnection(reader->GetOutputPort());        // port 0: the object
+ * bind->SetSurfaceConnection(surface->GetOutputPort());     // port 1: a vtkFFDControlSurface
+ * @endcode
+ *
  * @sa vtkFFDBind vtkFFDDeform vtkFFDControlSurface
  */
 
