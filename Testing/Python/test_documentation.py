@@ -1,6 +1,7 @@
 """The package documents itself: docstrings with runnable examples, warnings as Python warnings."""
 
 import doctest
+import inspect
 
 import pytest
 import pyvista as pv
@@ -17,6 +18,19 @@ PUBLIC = [
     subdivffd.Binding.refine,
     subdivffd.Binding.influence,
     subdivffd.FFDAccessor,
+    subdivffd.FFDAccessor.bind,
+    subdivffd.FFDAccessor.deform,
+    subdivffd.FFDAccessor.control_surface,
+    subdivffd.FFDAccessor.refine_control,
+]
+
+#: The long steps take ``progress_bar`` (keyword only, default off), as pyvista's filters do.
+WITH_PROGRESS_BAR = [
+    subdivffd.bind,
+    subdivffd.control_surface,
+    subdivffd.refine_control,
+    subdivffd.Binding.deform,
+    subdivffd.Binding.refine,
     subdivffd.FFDAccessor.bind,
     subdivffd.FFDAccessor.deform,
     subdivffd.FFDAccessor.control_surface,
@@ -40,10 +54,19 @@ def test_public_docstrings_have_parameters_and_examples(function):
         assert section in text, f"{function.__qualname__} has no {section} section"
 
 
+@pytest.mark.parametrize("function", WITH_PROGRESS_BAR, ids=lambda function: function.__qualname__)
+def test_long_steps_take_a_documented_progress_bar(function):
+    parameter = inspect.signature(function).parameters["progress_bar"]
+    assert parameter.kind is inspect.Parameter.KEYWORD_ONLY and parameter.default is False
+    assert "progress_bar : bool, default: False" in function.__doc__
+
+
 def test_bind_help_answers_the_usual_questions():
     text = subdivffd.bind.__doc__
-    for topic in ("UnstructuredGrid", "FFDTriangle", "FFDBarycentric", "FFDLocal", "deform",
-                  "(n, 3)", "catmull-clark", "once", "bytes per point"):
+    for topic in ("UnstructuredGrid", "point cloud", "FFDTriangle", "FFDBarycentric", "FFDLocal",
+                  "deform", "(n, 3)", "loop", "catmull-clark", "doo-sabin", "modified-butterfly",
+                  "0 to 10", "once", "bytes per point", "Raises", "RuntimeError", "TypeError",
+                  "progress_bar", "Binding.refine", "Traceback"):
         assert topic in text, f"help(subdivffd.bind) does not mention {topic!r}"
 
 
