@@ -28,6 +28,7 @@ import sys
 import numpy as np
 import pyvista as pv
 from pyvista import examples
+from vtkmodules.vtkCommonCore import vtkCommand
 
 import subdivffd
 
@@ -109,9 +110,13 @@ class ControlEditor:
         self.widgets = widgets if isinstance(widgets, list) else [widgets]
 
     def drag(self, index, center):
-        """Move widget ``index`` to ``center`` as a mouse drag would, and call the callback."""
+        """Move widget ``index`` to ``center`` and release it, as the mouse would.
+
+        The widget fires the event a mouse release fires (``EndInteractionEvent``), so the
+        callback runs through pyvista's own observer, with the arguments a drag gives it.
+        """
         self.widgets[index].SetCenter(center)
-        self.move_control_point(np.asarray(self.widgets[index].GetCenter()), index)
+        self.widgets[index].InvokeEvent(vtkCommand.EndInteractionEvent)
 
 
 def scripted_edit(editor, control):
