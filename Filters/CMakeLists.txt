@@ -1,14 +1,20 @@
 set(classes
   vtkFFDBind
+  vtkFFDCheckControlMesh
   vtkFFDControlSurface
   vtkFFDDeform
-  vtkFFDSurfaceInputAlgorithm)
+  vtkFFDExtrudeFaces
+  vtkFFDPrimitiveControlMesh
+  vtkFFDRevolutionControlMesh
+  vtkFFDSurfaceInputAlgorithm
+  vtkFFDSweepControlMesh)
 
 # Private helpers: plain C++ (OpenSubdiv, Embree and CGAL types stay in here,
 # never in the public, wrapped headers).
 set(private_sources
   vtkFFDBindingArrays.cxx
   vtkFFDButterflyRefinement.cxx
+  vtkFFDControlMeshBuilder.cxx
   vtkFFDControlMeshTopology.cxx
   vtkFFDDooSabinRefinement.cxx
   vtkFFDLocalFrame.cxx
@@ -19,6 +25,7 @@ set(private_sources
 set(private_headers
   vtkFFDBindingArrays.h
   vtkFFDButterflyRefinement.h
+  vtkFFDControlMeshBuilder.h
   vtkFFDControlMeshTopology.h
   vtkFFDDooSabinRefinement.h
   vtkFFDLocalFrame.h

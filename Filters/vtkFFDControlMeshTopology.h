@@ -16,11 +16,55 @@
 
 #include "vtkType.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 class vtkPolyData;
+
+/**
+ * Everything wrong with a control mesh, found at once (where Build() stops at the first fault),
+ * for vtkFFDCheckControlMesh and the tools' own output checks. Face ids are cell ids of the
+ * vtkPolyData (vertices and lines come first there); only its polygons are read.
+ */
+struct vtkFFDControlMeshDiagnosis
+{
+  vtkIdType NumberOfPoints = 0;
+  vtkIdType NumberOfUsedPoints = 0;
+  vtkIdType NumberOfFaces = 0;
+  vtkIdType NumberOfEdges = 0;
+  vtkIdType NumberOfBoundaryEdges = 0;
+  vtkIdType NumberOfPieces = 0;
+  vtkIdType NumberOfNonPolygonCells = 0;
+  vtkIdType EulerCharacteristic = 0;
+  /** No boundary edge, no non-manifold edge, at least one face. */
+  bool Closed = false;
+  /** Edges in three or more faces, as (low, high) point ids. */
+  std::vector<std::array<vtkIdType, 2>> NonManifoldEdges;
+  /** Points where separate fans of faces meet. */
+  std::vector<vtkIdType> BowTieVertices;
+  /**
+   * Faces walking a shared edge the same way as their neighbour: in each piece the faces of the
+   * smaller orientation class, plus, in a piece that cannot be oriented, the faces where the
+   * contradiction shows.
+   */
+  std::vector<vtkIdType> InconsistentFaces;
+  /** Faces with fewer than 3 points, a repeated point, a point id out of range or zero area. */
+  std::vector<vtkIdType> DegenerateFaces;
+  /** Points with a NaN or infinite coordinate. */
+  std::vector<vtkIdType> NonFinitePoints;
+  /** Used points at the position of a lower-numbered used point (unshared copies). */
+  std::vector<vtkIdType> DuplicatePoints;
+  /** Faces of closed, orientable pieces that enclose a negative volume (normals inward). */
+  std::vector<vtkIdType> InwardFaces;
+  vtkIdType NumberOfInwardPieces = 0;
+
+  /** True when there is no problem at all (and at least one face). */
+  bool Ok() const;
+  /** A readable, multi-line account: the counts, then every problem with the ids involved. */
+  std::string Report() const;
+};
 
 class vtkFFDControlMeshTopology
 {
@@ -52,6 +96,9 @@ public:
   {
     return static_cast<vtkIdType>(this->FaceOffsets.size()) - 1;
   }
+
+  /** Look for every problem of `control` at once; never fails. */
+  static vtkFFDControlMeshDiagnosis Diagnose(vtkPolyData* control);
 
   /** FNV-1a hash of the point count and the input polygons, as given. */
   std::uint64_t GetConnectivityHash() const { return this->ConnectivityHash; }
