@@ -19,6 +19,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkFFDExtrudeFaces);
@@ -401,7 +402,25 @@ int vtkFFDExtrudeFaces::RequestData(
   if (!vtkFFDControlMeshBuilder::CheckOutput(output, error))
   {
     output->Initialize();
-    vtkErrorMacro("extruding the chosen faces by " << this->Distance << ": " << error);
+    // Chosen faces that touch only at a vertex and move the same way put their copies of it
+    // in one place.
+    vtkIdType touching = -1;
+    for (std::size_t i = 1; i < fans.size() && touching < 0; ++i)
+    {
+      if (fans[i].Vertex == fans[i - 1].Vertex)
+      {
+        touching = fans[i].Vertex;
+      }
+    }
+    std::ostringstream hint;
+    if (touching >= 0 && error.find("duplicate") != std::string::npos)
+    {
+      hint << " (chosen faces touch only at point " << touching
+           << "; when they move the same way their copies of it coincide: choose faces that "
+           << "share edges)";
+    }
+    vtkErrorMacro("extruding the chosen faces by " << this->Distance << ": " << error
+                                                   << hint.str());
     return 0;
   }
   return 1;

@@ -2,6 +2,9 @@
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
   TestFFDBadInput
+  TestFFDCheckControlMesh
+  TestFFDControlMeshTools
+  TestFFDControlMeshToolsBadInput
   TestFFDFigure11
   TestFFDIdentity
   TestFFDLimit
@@ -11,7 +14,8 @@ set(cxx_tests
   TestFFDReferenceSurfaces
   TestFFDReExecution
   TestFFDRender
-  TestFFDRigidMotion)
+  TestFFDRigidMotion
+  TestFFDSweepFrames)
 
 set(cxx_test_sources)
 foreach (test IN LISTS cxx_tests)
