@@ -303,18 +303,24 @@ int vtkFFDSweepControlMesh::RequestData(
                   "closed planar polygon");
     return 0;
   }
+  std::size_t farthest = 0;
+  double worst = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    const double off = vtkMath::Dot(Minus(profile.Points[i], centre).data(), normal.data());
-    if (std::abs(off) > this->PlanarityTolerance * size)
+    const double off =
+      std::abs(vtkMath::Dot(Minus(profile.Points[i], centre).data(), normal.data()));
+    if (off > worst)
     {
-      vtkErrorMacro("the profile is not planar: its point " << i << " is " << std::abs(off)
-                                                            << " from its plane (tolerance "
-                                                            << this->PlanarityTolerance * size
-                                                            << ", PlanarityTolerance times its "
-                                                            << "size)");
-      return 0;
+      worst = off;
+      farthest = i;
     }
+  }
+  if (worst > this->PlanarityTolerance * size)
+  {
+    vtkErrorMacro("the profile is not planar: its point "
+      << farthest << " is " << worst << " from its plane (tolerance "
+      << this->PlanarityTolerance * size << ", PlanarityTolerance times its size)");
+    return 0;
   }
 
   std::vector<Vector> tangents, normals;
