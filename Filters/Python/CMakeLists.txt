@@ -6,6 +6,7 @@ file(WRITE "${CMAKE_BINARY_DIR}/subdivffd-python-dir.txt" "${SUBDIVFFD_PYTHON_DI
 set(python_files
   __init__.py
   _accessor.py
+  _check.py
   _pyvista.py)
 
 # configure_file makes each copy a configure dependency: editing a file re-copies it.

@@ -10,6 +10,11 @@ Two levels of interface live here:
 
 - the wrapped VTK filters ``vtkFFDControlSurface``, ``vtkFFDBind`` and ``vtkFFDDeform``, for
   VTK pipelines (the same classes serve the ParaView plugin);
+- control-mesh tools (paper 3.1) ``vtkFFDPrimitiveControlMesh``, ``vtkFFDRevolutionControlMesh``,
+  ``vtkFFDSweepControlMesh``, ``vtkFFDExtrudeFaces`` and the check ``vtkFFDCheckControlMesh``,
+  with :func:`check_control_mesh` (plain VTK) and the pyvista helpers
+  :func:`primitive_control_mesh`, :func:`revolution_control_mesh`, :func:`sweep_control_mesh`,
+  :func:`extrude_faces`;
 - pyvista helpers: :func:`control_surface`, :func:`refine_control`, :func:`bind` and
   :class:`Binding` (with :meth:`Binding.refine` for multiresolution editing and
   :meth:`Binding.influence` for the region a control point moves), which take and return
@@ -27,12 +32,23 @@ Examples
 >>> stretched = binding.deform(moved)
 """
 
-from .SubdivisionFFDFilters import vtkFFDBind, vtkFFDControlSurface, vtkFFDDeform
+from .SubdivisionFFDFilters import (
+    vtkFFDBind,
+    vtkFFDCheckControlMesh,
+    vtkFFDControlSurface,
+    vtkFFDDeform,
+    vtkFFDExtrudeFaces,
+    vtkFFDPrimitiveControlMesh,
+    vtkFFDRevolutionControlMesh,
+    vtkFFDSweepControlMesh,
+)
+from ._check import ControlMeshReport, check_control_mesh
 
 __version__ = "0.1.0"
 
 _PYVISTA_HELPERS = (
-    "SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control"
+    "SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control",
+    "primitive_control_mesh", "revolution_control_mesh", "sweep_control_mesh", "extrude_faces",
 )
 
 try:
@@ -49,17 +65,38 @@ except ImportError:
         raise AttributeError(f"module 'subdivffd' has no attribute '{name}'")
 
 else:
-    from ._pyvista import SCHEMES, Binding, bind, control_surface, refine_control
+    from ._pyvista import (
+        SCHEMES,
+        Binding,
+        bind,
+        control_surface,
+        extrude_faces,
+        primitive_control_mesh,
+        refine_control,
+        revolution_control_mesh,
+        sweep_control_mesh,
+    )
     from ._accessor import FFDAccessor
 
 __all__ = [
     "SCHEMES",
     "Binding",
+    "ControlMeshReport",
     "FFDAccessor",
     "bind",
+    "check_control_mesh",
     "control_surface",
+    "extrude_faces",
+    "primitive_control_mesh",
     "refine_control",
+    "revolution_control_mesh",
+    "sweep_control_mesh",
     "vtkFFDBind",
+    "vtkFFDCheckControlMesh",
     "vtkFFDControlSurface",
     "vtkFFDDeform",
+    "vtkFFDExtrudeFaces",
+    "vtkFFDPrimitiveControlMesh",
+    "vtkFFDRevolutionControlMesh",
+    "vtkFFDSweepControlMesh",
 ]
