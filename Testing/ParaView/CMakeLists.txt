@@ -46,6 +46,14 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
 endif ()
 
 if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  # The control-mesh tools' proxies, each output checked by FFD Check Control Mesh.
+  add_test(
+    NAME    ParaView.ControlMeshTools
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDControlMeshTools.py" ${_ffd_plugin_args})
+endif ()
+
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
   # Multiresolution chain of proxies (refine, rebind, local edit) and InfluenceControlPoint.
   add_test(
     NAME    ParaView.Multiresolution
