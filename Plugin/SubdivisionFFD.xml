@@ -512,7 +512,6 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <InputArrayDomain name="cell_arrays" attribute_type="cell" optional="1" />
         <Documentation>
           The control mesh whose faces to extrude.
         </Documentation>
