@@ -30,7 +30,8 @@ void Fill(vtkIdTypeArray* array, const std::vector<vtkIdType>& ids)
 }
 
 /// A 0/1 array of `size` tuples with 1 at `ids` (ids outside the range are skipped).
-vtkNew<vtkUnsignedCharArray> Flags(const char* name, vtkIdType size, const std::vector<vtkIdType>& ids)
+vtkNew<vtkUnsignedCharArray> Flags(
+  const char* name, vtkIdType size, const std::vector<vtkIdType>& ids)
 {
   vtkNew<vtkUnsignedCharArray> flags;
   flags->SetName(name);

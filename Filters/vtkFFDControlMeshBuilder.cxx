@@ -77,8 +77,8 @@ void vtkFFDBuiltMesh::ToPolyData(vtkPolyData* output) const
   output->SetPolys(polys);
 }
 
-bool vtkFFDControlMeshBuilder::ReadPolyline(vtkPolyData* input, const char* role,
-  bool allowPolygon, vtkFFDPolyline& line, std::string& error)
+bool vtkFFDControlMeshBuilder::ReadPolyline(
+  vtkPolyData* input, const char* role, bool allowPolygon, vtkFFDPolyline& line, std::string& error)
 {
   line = vtkFFDPolyline();
   std::ostringstream why;
@@ -162,8 +162,8 @@ bool vtkFFDControlMeshBuilder::ReadPolyline(vtkPolyData* input, const char* role
   const double tolerance = 1e-9 * std::sqrt(diagonal);
   line.Closed = closedById;
   if (!closedById && line.Points.size() > 2 &&
-    std::sqrt(vtkMath::Distance2BetweenPoints(line.Points.front().data(),
-      line.Points.back().data())) <= tolerance)
+    std::sqrt(vtkMath::Distance2BetweenPoints(
+      line.Points.front().data(), line.Points.back().data())) <= tolerance)
   {
     line.Points.pop_back();
     ids.pop_back();

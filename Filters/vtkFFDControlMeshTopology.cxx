@@ -526,8 +526,7 @@ vtkFFDControlMeshDiagnosis vtkFFDControlMeshTopology::Diagnose(vtkPolyData* cont
     i = j;
   }
   result.EulerCharacteristic = result.NumberOfUsedPoints - result.NumberOfEdges + faces;
-  result.Closed =
-    faces > 0 && result.NumberOfBoundaryEdges == 0 && result.NonManifoldEdges.empty();
+  result.Closed = faces > 0 && result.NumberOfBoundaryEdges == 0 && result.NonManifoldEdges.empty();
 
   // Orientation, piece by piece, as in CheckEdgesAndOrient but collecting every disagreement.
   std::vector<signed char> flip(faces, -1);
@@ -650,7 +649,8 @@ vtkFFDControlMeshDiagnosis vtkFFDControlMeshTopology::Diagnose(vtkPolyData* cont
       }
     }
     const double tolerance = 1e-9 * std::sqrt(vtkMath::Distance2BetweenPoints(low, high));
-    std::sort(order.begin(), order.end(), [&](vtkIdType a, vtkIdType b)
+    std::sort(order.begin(), order.end(),
+      [&](vtkIdType a, vtkIdType b)
       { return xyz[a][0] != xyz[b][0] ? xyz[a][0] < xyz[b][0] : a < b; });
     std::vector<char> duplicate(numberOfPoints, 0);
     for (std::size_t i = 0; i < order.size(); ++i)

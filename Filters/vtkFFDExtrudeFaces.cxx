@@ -149,7 +149,7 @@ int vtkFFDExtrudeFaces::RequestData(
     if (!array)
     {
       vtkErrorMacro("the input has no cell array named \"" << this->SelectionArrayName
-                                                         << "\" to choose faces by");
+                                                           << "\" to choose faces by");
       return 0;
     }
     for (vtkIdType f = 0; f < faces; ++f)
@@ -189,7 +189,8 @@ int vtkFFDExtrudeFaces::RequestData(
     return corners[offsets[f] + ((k % size) + size) % size];
   };
   std::map<std::pair<vtkIdType, vtkIdType>, int> regionUses;
-  auto key = [](vtkIdType a, vtkIdType b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  auto key = [](vtkIdType a, vtkIdType b)
+  { return std::make_pair(std::min(a, b), std::max(a, b)); };
   for (vtkIdType f = 0; f < faces; ++f)
   {
     if (selected[f])
@@ -304,7 +305,8 @@ int vtkFFDExtrudeFaces::RequestData(
     }
     for (vtkIdType k = 0; k < size; ++k)
     {
-      vtkMath::Add(fans[cornerFan[offsets[f] + k]].Normal, area, fans[cornerFan[offsets[f] + k]].Normal);
+      vtkMath::Add(
+        fans[cornerFan[offsets[f] + k]].Normal, area, fans[cornerFan[offsets[f] + k]].Normal);
     }
   }
 
@@ -371,7 +373,8 @@ int vtkFFDExtrudeFaces::RequestData(
         face[k] = fans[cornerFan[offsets[f] + k]].Layers[segments];
       }
     }
-    outCD->CopyData(inCD, firstFace + f, polys->InsertNextCell(static_cast<vtkIdType>(face.size()), face.data()));
+    outCD->CopyData(
+      inCD, firstFace + f, polys->InsertNextCell(static_cast<vtkIdType>(face.size()), face.data()));
   }
   for (vtkIdType f = 0; f < faces; ++f)
   {
@@ -419,8 +422,8 @@ int vtkFFDExtrudeFaces::RequestData(
            << "; when they move the same way their copies of it coincide: choose faces that "
            << "share edges)";
     }
-    vtkErrorMacro("extruding the chosen faces by " << this->Distance << ": " << error
-                                                   << hint.str());
+    vtkErrorMacro(
+      "extruding the chosen faces by " << this->Distance << ": " << error << hint.str());
     return 0;
   }
   return 1;
@@ -430,8 +433,9 @@ void vtkFFDExtrudeFaces::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FaceIds: " << this->FaceIds->GetNumberOfIds() << " ids\n";
-  os << indent << "SelectionArrayName: "
-     << (this->SelectionArrayName ? this->SelectionArrayName : "(none)") << "\n";
+  os << indent
+     << "SelectionArrayName: " << (this->SelectionArrayName ? this->SelectionArrayName : "(none)")
+     << "\n";
   os << indent << "DirectionMode: " << (this->DirectionMode == NORMAL ? "Normal" : "Direction")
      << "\n";
   os << indent << "Direction: (" << this->Direction[0] << ", " << this->Direction[1] << ", "

@@ -244,9 +244,9 @@ int vtkFFDPrimitiveControlMesh::RequestData(
     case CYLINDER:
       if (this->CircumferentialResolution < 3 || this->AxialResolution < 1)
       {
-        vtkErrorMacro("cylinder resolutions are "
-          << this->CircumferentialResolution << " (around) and " << this->AxialResolution
-          << " (along); they must be at least 3 and 1");
+        vtkErrorMacro("cylinder resolutions are " << this->CircumferentialResolution
+                                                  << " (around) and " << this->AxialResolution
+                                                  << " (along); they must be at least 3 and 1");
         return 0;
       }
       BuildCylinder(this->CircumferentialResolution, this->AxialResolution, mesh);

@@ -35,11 +35,10 @@ int vtkFFDRevolutionControlMesh::RequestData(
     !vtkMath::IsFinite(this->AxisPoint[0]) || !vtkMath::IsFinite(this->AxisPoint[1]) ||
     !vtkMath::IsFinite(this->AxisPoint[2]))
   {
-    vtkErrorMacro("the axis (point (" << this->AxisPoint[0] << ", " << this->AxisPoint[1] << ", "
-                                      << this->AxisPoint[2] << "), direction ("
-                                      << this->AxisDirection[0] << ", " << this->AxisDirection[1]
-                                      << ", " << this->AxisDirection[2]
-                                      << ")) needs a finite point and a non-zero direction");
+    vtkErrorMacro("the axis (point ("
+      << this->AxisPoint[0] << ", " << this->AxisPoint[1] << ", " << this->AxisPoint[2]
+      << "), direction (" << this->AxisDirection[0] << ", " << this->AxisDirection[1] << ", "
+      << this->AxisDirection[2] << ")) needs a finite point and a non-zero direction");
     return 0;
   }
   const bool fullTurn = this->Angle >= 360.0;
@@ -51,8 +50,9 @@ int vtkFFDRevolutionControlMesh::RequestData(
   if (this->Resolution < (fullTurn ? 3 : 1))
   {
     vtkErrorMacro("Resolution is " << this->Resolution << " sections; a "
-                                   << (fullTurn ? "full turn needs at least 3" : "partial turn "
-                                                                                 "needs at least 1"));
+                                   << (fullTurn ? "full turn needs at least 3"
+                                                : "partial turn "
+                                                  "needs at least 1"));
     return 0;
   }
   if (!vtkMath::IsFinite(this->PoleTolerance) || this->PoleTolerance < 0.0)
@@ -71,9 +71,9 @@ int vtkFFDRevolutionControlMesh::RequestData(
   const int n = static_cast<int>(generatrix.Points.size());
   if (n < (generatrix.Closed ? 3 : 2))
   {
-    vtkErrorMacro("the generatrix has " << n << " distinct points; "
-                                        << (generatrix.Closed ? "a closed one needs at least 3"
-                                                              : "it needs at least 2"));
+    vtkErrorMacro("the generatrix has "
+      << n << " distinct points; "
+      << (generatrix.Closed ? "a closed one needs at least 3" : "it needs at least 2"));
     return 0;
   }
 
@@ -136,7 +136,8 @@ int vtkFFDRevolutionControlMesh::RequestData(
   // Points: one per pole, one per section for the other generatrix points.
   const int sections = this->Resolution;
   const int copies = fullTurn ? sections : sections + 1;
-  const double step = vtkMath::RadiansFromDegrees(fullTurn ? 360.0 / sections : this->Angle / sections);
+  const double step =
+    vtkMath::RadiansFromDegrees(fullTurn ? 360.0 / sections : this->Angle / sections);
   vtkFFDBuiltMesh mesh;
   std::vector<std::vector<vtkIdType>> ring(n);
   for (int i = 0; i < n; ++i)

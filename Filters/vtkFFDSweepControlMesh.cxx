@@ -191,7 +191,8 @@ void ToArray(const std::vector<Vector>& vectors, vtkDoubleArray* array)
   }
 }
 
-std::vector<Vector> Binormals(const std::vector<Vector>& tangents, const std::vector<Vector>& normals)
+std::vector<Vector> Binormals(
+  const std::vector<Vector>& tangents, const std::vector<Vector>& normals)
 {
   std::vector<Vector> binormals(tangents.size());
   for (std::size_t k = 0; k < tangents.size(); ++k)

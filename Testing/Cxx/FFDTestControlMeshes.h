@@ -84,8 +84,9 @@ inline vtkIdType CountFeatureEdges(vtkPolyData* mesh, bool boundary)
 inline bool CheckControlMesh(vtkPolyData* mesh, const std::string& name, bool closed, int euler,
   const double* bounds = nullptr, double tolerance = 1e-9)
 {
-  bool ok = Check(mesh->GetNumberOfPolys() > 0 && mesh->GetNumberOfPolys() == mesh->GetNumberOfCells(),
-    name + ": the output holds polygons only (" + std::to_string(mesh->GetNumberOfPolys()) + ")");
+  bool ok =
+    Check(mesh->GetNumberOfPolys() > 0 && mesh->GetNumberOfPolys() == mesh->GetNumberOfCells(),
+      name + ": the output holds polygons only (" + std::to_string(mesh->GetNumberOfPolys()) + ")");
 
   vtkNew<vtkFFDCheckControlMesh> check;
   check->SetInputData(mesh);
@@ -103,7 +104,8 @@ inline bool CheckControlMesh(vtkPolyData* mesh, const std::string& name, bool cl
 
   // Independent: vtkFeatureEdges.
   const vtkIdType boundaryEdges = CountFeatureEdges(mesh, true);
-  ok &= Check(CountFeatureEdges(mesh, false) == 0, name + ": vtkFeatureEdges finds no non-manifold edge");
+  ok &= Check(
+    CountFeatureEdges(mesh, false) == 0, name + ": vtkFeatureEdges finds no non-manifold edge");
   ok &= Check((boundaryEdges == 0) == closed,
     name + ": vtkFeatureEdges finds " + std::to_string(boundaryEdges) + " boundary edges");
   ok &= Check(boundaryEdges == check->GetNumberOfBoundaryEdges(),
@@ -123,7 +125,8 @@ inline bool CheckControlMesh(vtkPolyData* mesh, const std::string& name, bool cl
     CGALMesh triangles = ToCGAL(FanTriangulated(mesh));
     ok &= Check(CGAL::Polygon_mesh_processing::is_outward_oriented(triangles),
       name + ": CGAL is_outward_oriented");
-    ok &= Check(SignedVolume(mesh) > 0.0, name + ": positive enclosed volume " + Format(SignedVolume(mesh)));
+    ok &= Check(
+      SignedVolume(mesh) > 0.0, name + ": positive enclosed volume " + Format(SignedVolume(mesh)));
   }
 
   if (bounds)

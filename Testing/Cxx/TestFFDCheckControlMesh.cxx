@@ -126,14 +126,16 @@ int TestFFDCheckControlMesh(int, char*[])
     "cube turned inside out: its 6 faces flagged inward");
 
   // One face missing: open, a boundary of 4 edges, still valid.
-  auto open = MakePolyData({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1 },
-    { { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } });
+  auto open =
+    MakePolyData({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1 },
+      { { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } });
   Expected cup;
   cup.Closed = false;
   cup.Euler = 1;
   cup.Boundary = 4;
   ok &= Expect(open, "cube without its bottom", cup);
-  ok &= Check(Flag(Run(open), "FFDBoundary", 0, false) == 1 && Flag(Run(open), "FFDBoundary", 4, false) == 0,
+  ok &= Check(
+    Flag(Run(open), "FFDBoundary", 0, false) == 1 && Flag(Run(open), "FFDBoundary", 4, false) == 0,
     "cube without its bottom: bottom points flagged as boundary, top ones not");
 
   // Three triangles on one edge.
@@ -150,7 +152,8 @@ int TestFFDCheckControlMesh(int, char*[])
     "three faces on edge (0, 1): the report names it");
 
   // Two triangles sharing only point 0.
-  auto bowTie = MakePolyData({ 0, 0, 0, 1, 0, 0, 1, 1, 0, -1, 0, 0, -1, -1, 0 }, { { 0, 1, 2 }, { 0, 3, 4 } });
+  auto bowTie =
+    MakePolyData({ 0, 0, 0, 1, 0, 0, 1, 1, 0, -1, 0, 0, -1, -1, 0 }, { { 0, 1, 2 }, { 0, 3, 4 } });
   check = Run(bowTie);
   ok &= Check(!check->GetValid() && check->GetNumberOfBowTieVertices() == 1 &&
       check->GetBowTieVertices()->GetValue(0) == 0 && Flag(check, "FFDBowTie", 0, false) == 1,
@@ -161,7 +164,8 @@ int TestFFDCheckControlMesh(int, char*[])
     { { 0, 1, 3 }, { 0, 1, 1, 3 }, { 0, 1, 2 }, { 0, 1, 9 } });
   check = Run(degenerate);
   ok &= Check(!check->GetValid() && check->GetNumberOfDegenerateFaces() == 3 &&
-      check->GetDegenerateFaces()->GetValue(0) == 1 && check->GetDegenerateFaces()->GetValue(1) == 2 &&
+      check->GetDegenerateFaces()->GetValue(0) == 1 &&
+      check->GetDegenerateFaces()->GetValue(1) == 2 &&
       check->GetDegenerateFaces()->GetValue(2) == 3 && Flag(check, "FFDDegenerate", 0, true) == 0,
     "repeated point, zero area, id out of range: faces 1, 2, 3 degenerate, face 0 not");
 

@@ -89,8 +89,8 @@ bool TestPrimitives()
     fitted->SetLongitudeResolution(7); // odd: the scaling still meets the bounds
     fitted->SetLatitudeResolution(5);
     fitted->SetAxis(0);
-    const std::string name = std::string("fitted ") +
-      (shape == 0 ? "box" : (shape == 1 ? "sphere 7x5" : "cylinder"));
+    const std::string name =
+      std::string("fitted ") + (shape == 0 ? "box" : (shape == 1 ? "sphere 7x5" : "cylinder"));
     mesh = Run(fitted, name);
     ok &= CheckControlMesh(mesh, name, true, 2, target, 1e-12);
   }
@@ -107,7 +107,8 @@ bool TestRevolution()
   bool ok = true;
   const double pi = vtkMath::Pi();
   // A half circle in the xz plane from pole to pole: a sphere of radius 1.
-  auto meridian = MakePolyline(Circle(7, 1.0, { 0, 0, 0 }, { 0, 0, -1 }, { 1, 0, 0 }, 0.0, pi, true));
+  auto meridian =
+    MakePolyline(Circle(7, 1.0, { 0, 0, 0 }, { 0, 0, -1 }, { 1, 0, 0 }, 0.0, pi, true));
   vtkNew<vtkFFDRevolutionControlMesh> revolve;
   revolve->SetInputData(meridian);
   revolve->SetResolution(8);
@@ -115,12 +116,15 @@ bool TestRevolution()
   const double unit[6] = { -1, 1, -1, 1, -1, 1 };
   ok &= CheckControlMesh(mesh, "revolved half circle", true, 2, unit, 1e-12);
   ok &= Check(mesh->GetNumberOfPoints() == 5 * 8 + 2, "revolved half circle: 2 shared pole points");
-  ok &= Check(mesh->GetNumberOfPolys() == 4 * 8 + 2 * 8, "revolved half circle: 32 quads, 16 triangles");
+  ok &= Check(
+    mesh->GetNumberOfPolys() == 4 * 8 + 2 * 8, "revolved half circle: 32 quads, 16 triangles");
 
   // The same generatrix walked the other way: still outward.
-  auto reversed = MakePolyline(Circle(7, 1.0, { 0, 0, 0 }, { 0, 0, 1 }, { 1, 0, 0 }, 0.0, pi, true));
+  auto reversed =
+    MakePolyline(Circle(7, 1.0, { 0, 0, 0 }, { 0, 0, 1 }, { 1, 0, 0 }, 0.0, pi, true));
   revolve->SetInputData(reversed);
-  ok &= CheckControlMesh(Run(revolve, "reversed"), "generatrix walked top to bottom", true, 2, unit, 1e-12);
+  ok &= CheckControlMesh(
+    Run(revolve, "reversed"), "generatrix walked top to bottom", true, 2, unit, 1e-12);
 
   // A tilted axis through (1, 2, 3): the pole points lie on it.
   const std::array<double, 3> origin = { 1, 2, 3 };
@@ -135,7 +139,8 @@ bool TestRevolution()
     std::array<double, 3> p;
     for (int k = 0; k < 3; ++k)
     {
-      p[k] = origin[k] + h * axis[k] + (i == 0 || i == 6 ? 0.0 : radius * std::sin(angle)) * side[k];
+      p[k] =
+        origin[k] + h * axis[k] + (i == 0 || i == 6 ? 0.0 : radius * std::sin(angle)) * side[k];
     }
     tilted.push_back(p);
   }
@@ -157,7 +162,8 @@ bool TestRevolution()
     vtkMath::Cross(d, axis.data(), cross);
     worst = std::max(worst, vtkMath::Norm(cross));
   }
-  ok &= Check(worst < 1e-12, "tilted axis: the pole points are on the axis (" + ffdtest::Format(worst) + ")");
+  ok &= Check(
+    worst < 1e-12, "tilted axis: the pole points are on the axis (" + ffdtest::Format(worst) + ")");
 
   // A closed generatrix: a torus-like ring.
   revolve->SetAxisPoint(0, 0, 0);
@@ -172,7 +178,8 @@ bool TestRevolution()
   auto backwards = Circle(6, 0.5, { 2, 0, 0 }, { 1, 0, 0 }, { 0, 0, 1 });
   std::reverse(backwards.begin(), backwards.end());
   revolve->SetInputData(MakePolyline(backwards, true));
-  ok &= CheckControlMesh(Run(revolve, "ring reversed"), "ring walked the other way", true, 0, ring, 1e-12);
+  ok &= CheckControlMesh(
+    Run(revolve, "ring reversed"), "ring walked the other way", true, 0, ring, 1e-12);
 
   // Ends off the axis: an open tube, two boundary circles.
   revolve->SetInputData(MakePolyline({ { 1, 0, 0 }, { 1.2, 0, 1 }, { 1, 0, 2 } }));
@@ -195,16 +202,19 @@ bool TestSweep()
 {
   bool ok = true;
   // A square profile at the origin in the xy plane, swept up a straight path: a box.
-  auto square = MakePolyline({ { 0.5, 0.5, 0 }, { -0.5, 0.5, 0 }, { -0.5, -0.5, 0 }, { 0.5, -0.5, 0 } }, true);
+  auto square =
+    MakePolyline({ { 0.5, 0.5, 0 }, { -0.5, 0.5, 0 }, { -0.5, -0.5, 0 }, { 0.5, -0.5, 0 } }, true);
   vtkNew<vtkFFDSweepControlMesh> sweep;
   sweep->SetInputData(square);
   sweep->SetPathData(MakePolyline({ { 0, 0, 0 }, { 0, 0, 1 }, { 0, 0, 2 } }));
   auto mesh = Run(sweep, "straight sweep");
   const double prism[6] = { -0.5, 0.5, -0.5, 0.5, 0, 2 };
   ok &= CheckControlMesh(mesh, "capped straight sweep", true, 2, prism, 1e-12);
-  ok &= Check(mesh->GetNumberOfPolys() == 2 * 4 + 2 * 4, "capped straight sweep: 8 quads, 8 cap triangles");
+  ok &= Check(
+    mesh->GetNumberOfPolys() == 2 * 4 + 2 * 4, "capped straight sweep: 8 quads, 8 cap triangles");
   // The same profile walked clockwise: still outward.
-  sweep->SetInputData(MakePolyline({ { 0.5, -0.5, 0 }, { -0.5, -0.5, 0 }, { -0.5, 0.5, 0 }, { 0.5, 0.5, 0 } }, true));
+  sweep->SetInputData(
+    MakePolyline({ { 0.5, -0.5, 0 }, { -0.5, -0.5, 0 }, { -0.5, 0.5, 0 }, { 0.5, 0.5, 0 } }, true));
   ok &= CheckControlMesh(Run(sweep, "clockwise"), "clockwise profile", true, 2, prism, 1e-12);
 
   // A circle swept along a bent path (a teapot-handle arc), capped and open.
@@ -339,7 +349,8 @@ bool TestExtrusion()
   fromSphere->AddFaceId(0);
   fromSphere->AddFaceId(5);
   fromSphere->SetNumberOfSegments(3);
-  ok &= CheckControlMesh(Run(fromSphere, "sphere faces"), "sphere faces extruded (figure 7)", true, 2);
+  ok &=
+    CheckControlMesh(Run(fromSphere, "sphere faces"), "sphere faces extruded (figure 7)", true, 2);
 
   vtkNew<vtkFFDRevolutionControlMesh> tube;
   tube->SetInputData(MakePolyline({ { 1, 0, 0 }, { 1, 0, 1 }, { 1, 0, 2 } }));

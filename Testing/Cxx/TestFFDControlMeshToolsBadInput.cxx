@@ -61,25 +61,32 @@ bool TestPrimitive()
   bool ok = true;
   vtkNew<vtkFFDPrimitiveControlMesh> tool;
   auto none = [] {};
-  ok &= Case(tool, "box resolution 0", [&] { tool->SetResolution(2, 0, 2); },
+  ok &= Case(
+    tool, "box resolution 0", [&] { tool->SetResolution(2, 0, 2); },
     [&] { tool->SetResolution(2, 2, 2); }, { "box resolution", "(2, 0, 2)", "at least 1" });
   tool->SetShapeToSphere();
-  ok &= Case(tool, "sphere latitude 1", [&] { tool->SetLatitudeResolution(1); },
+  ok &= Case(
+    tool, "sphere latitude 1", [&] { tool->SetLatitudeResolution(1); },
     [&] { tool->SetLatitudeResolution(4); }, { "sphere resolutions", "at least 3 and 2" });
   tool->SetShapeToCylinder();
-  ok &= Case(tool, "cylinder around 2", [&] { tool->SetCircumferentialResolution(2); },
+  ok &= Case(
+    tool, "cylinder around 2", [&] { tool->SetCircumferentialResolution(2); },
     [&] { tool->SetCircumferentialResolution(8); }, { "cylinder resolutions", "2 (around)" });
-  ok &= Case(tool, "inverted bounds", [&] { tool->SetBounds(0, 1, 1, 0, 0, 1); },
+  ok &= Case(
+    tool, "inverted bounds", [&] { tool->SetBounds(0, 1, 1, 0, 0, 1); },
     [&] { tool->SetBounds(-1, 1, -1, 1, -1, 1); }, { "bounds along y", "[1, 0]" });
-  ok &= Case(tool, "NaN bounds", [&] { tool->SetBounds(0, 1, 0, 1, NaN, 1); },
+  ok &= Case(
+    tool, "NaN bounds", [&] { tool->SetBounds(0, 1, 0, 1, NaN, 1); },
     [&] { tool->SetBounds(-1, 1, -1, 1, -1, 1); }, { "bounds along z", "finite" });
   // A flat object without margin: zero extent.
   vtkNew<vtkPlaneSource> plane;
   tool->SetInputConnection(plane->GetOutputPort());
-  ok &= Case(tool, "flat object, no margin", [&] { tool->SetMargin(0.0); },
-    [&] { tool->SetMargin(0.05); }, { "bounds along z", "Margin > 0" });
-  ok &= Case(tool, "negative margin", [&] { tool->SetMargin(-1.0); },
-    [&] { tool->SetMargin(0.05); }, { "Margin is -1" });
+  ok &= Case(
+    tool, "flat object, no margin", [&] { tool->SetMargin(0.0); }, [&] { tool->SetMargin(0.05); },
+    { "bounds along z", "Margin > 0" });
+  ok &= Case(
+    tool, "negative margin", [&] { tool->SetMargin(-1.0); }, [&] { tool->SetMargin(0.05); },
+    { "Margin is -1" });
   (void)none;
   return ok;
 }
@@ -92,30 +99,47 @@ bool TestRevolution()
   vtkNew<vtkFFDRevolutionControlMesh> tool;
   tool->SetInputData(good);
   auto restoreInput = [&] { tool->SetInputData(good); };
-  ok &= Case(tool, "generatrix of 1 point", [&] { tool->SetInputData(MakePolyline({ { 1, 0, 0 } })); },
+  ok &= Case(tool, "generatrix of 1 point",
+    [&] {
+      tool->SetInputData(MakePolyline({ { 1, 0, 0 } }));
+    },
     restoreInput, { "generatrix has 1 distinct points", "at least 2" });
-  ok &= Case(tool, "zero sections", [&] { tool->SetResolution(0); }, [&] { tool->SetResolution(8); },
+  ok &= Case(
+    tool, "zero sections", [&] { tool->SetResolution(0); }, [&] { tool->SetResolution(8); },
     { "Resolution is 0", "at least 3" });
-  ok &= Case(tool, "two sections, full turn", [&] { tool->SetResolution(2); },
+  ok &= Case(
+    tool, "two sections, full turn", [&] { tool->SetResolution(2); },
     [&] { tool->SetResolution(8); }, { "Resolution is 2" });
-  ok &= Case(tool, "angle 400", [&] { tool->SetAngle(400); }, [&] { tool->SetAngle(360); },
+  ok &= Case(
+    tool, "angle 400", [&] { tool->SetAngle(400); }, [&] { tool->SetAngle(360); },
     { "Angle is 400", "(0, 360]" });
-  ok &= Case(tool, "zero axis", [&] { tool->SetAxisDirection(0, 0, 0); },
+  ok &= Case(
+    tool, "zero axis", [&] { tool->SetAxisDirection(0, 0, 0); },
     [&] { tool->SetAxisDirection(0, 0, 1); }, { "non-zero direction" });
   ok &= Case(tool, "NaN point",
-    [&] { tool->SetInputData(MakePolyline({ { 0, 0, -1 }, { 1, NaN, 0 }, { 0, 0, 1 } })); },
+    [&] {
+      tool->SetInputData(MakePolyline({ { 0, 0, -1 }, { 1, NaN, 0 }, { 0, 0, 1 } }));
+    },
     restoreInput, { "point 1 of the generatrix", "non-finite" });
   ok &= Case(tool, "interior point on the axis",
-    [&] { tool->SetInputData(MakePolyline({ { 1, 0, -1 }, { 0, 0, 0 }, { 1, 0, 1 } })); },
+    [&] {
+      tool->SetInputData(MakePolyline({ { 1, 0, -1 }, { 0, 0, 0 }, { 1, 0, 1 } }));
+    },
     restoreInput, { "point 1 of the generatrix lies on the axis", "pinch" });
   ok &= Case(tool, "closed generatrix on the axis",
-    [&] { tool->SetInputData(MakePolyline({ { 1, 0, 0 }, { 2, 0, 0 }, { 0, 0, 1 } }, true)); },
+    [&] {
+      tool->SetInputData(MakePolyline({ { 1, 0, 0 }, { 2, 0, 0 }, { 0, 0, 1 } }, true));
+    },
     restoreInput, { "point 2 of the closed generatrix lies on the axis" });
   ok &= Case(tool, "same circle",
-    [&] { tool->SetInputData(MakePolyline({ { 0, 0, -1 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } })); },
+    [&] {
+      tool->SetInputData(MakePolyline({ { 0, 0, -1 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }));
+    },
     restoreInput, { "points 1 and 2", "same circle" });
   ok &= Case(tool, "repeated point",
-    [&] { tool->SetInputData(MakePolyline({ { 0, 0, -1 }, { 1, 0, 0 }, { 1, 0, 0 }, { 0, 0, 1 } })); },
+    [&] {
+      tool->SetInputData(MakePolyline({ { 0, 0, -1 }, { 1, 0, 0 }, { 1, 0, 0 }, { 0, 0, 1 } }));
+    },
     restoreInput, { "points 1 and 2 of the generatrix coincide" });
   ok &= Case(tool, "two polylines",
     [&]
@@ -143,8 +167,8 @@ bool TestSweep()
     tool->SetInputData(profile);
     tool->SetPathData(path);
   };
-  ok &= Case(tool, "open profile", [&] { tool->SetInputData(MakePolyline(Circle(6, 0.3))); }, restore,
-    { "profile is an open polyline" });
+  ok &= Case(tool, "open profile", [&] { tool->SetInputData(MakePolyline(Circle(6, 0.3))); },
+    restore, { "profile is an open polyline" });
   ok &= Case(tool, "non-planar profile",
     [&]
     {
@@ -154,22 +178,31 @@ bool TestSweep()
     },
     restore, { "profile is not planar", "point 2" });
   ok &= Case(tool, "profile of 2 points",
-    [&] { tool->SetInputData(MakePolyline({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 0, 0 } })); }, restore,
-    { "profile" });
-  ok &= Case(tool, "path of 1 point", [&] { tool->SetPathData(MakePolyline({ { 0, 0, 0 } })); },
+    [&] {
+      tool->SetInputData(MakePolyline({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 0, 0 } }));
+    },
+    restore, { "profile" });
+  ok &= Case(tool, "path of 1 point",
+    [&] {
+      tool->SetPathData(MakePolyline({ { 0, 0, 0 } }));
+    },
     restore, { "path has 1 distinct points" });
   ok &= Case(tool, "path turning back",
-    [&] { tool->SetPathData(MakePolyline({ { 0, 0, 0 }, { 0, 0, 1 }, { 0, 0, 0.5 } })); }, restore,
-    { "turns back on itself at point 1" });
+    [&] {
+      tool->SetPathData(MakePolyline({ { 0, 0, 0 }, { 0, 0, 1 }, { 0, 0, 0.5 } }));
+    },
+    restore, { "turns back on itself at point 1" });
   ok &= Case(tool, "NaN path",
-    [&] { tool->SetPathData(MakePolyline({ { 0, 0, 0 }, { 0, NaN, 1 } })); }, restore,
-    { "point 1 of the path", "non-finite" });
+    [&] {
+      tool->SetPathData(MakePolyline({ { 0, 0, 0 }, { 0, NaN, 1 } }));
+    },
+    restore, { "point 1 of the path", "non-finite" });
   ok &= Case(tool, "star-shaped cap",
     [&]
     {
       // An L-shaped profile: its centre is outside one notch's view, so the fan folds.
-      tool->SetInputData(MakePolyline({ { 0, 0, 0 }, { 3, 0, 0 }, { 3, 0.2, 0 }, { 0.2, 0.2, 0 },
-                                        { 0.2, 3, 0 }, { 0, 3, 0 } },
+      tool->SetInputData(MakePolyline(
+        { { 0, 0, 0 }, { 3, 0, 0 }, { 3, 0.2, 0 }, { 0.2, 0.2, 0 }, { 0.2, 3, 0 }, { 0, 3, 0 } },
         true));
     },
     restore, { "cap fan would fold", "Capping off" });
@@ -184,36 +217,44 @@ bool TestExtrusion()
   vtkNew<vtkFFDExtrudeFaces> tool;
   tool->SetInputConnection(box->GetOutputPort());
   tool->AddFaceId(4);
-  ok &= Case(tool, "face id out of range", [&] { tool->AddFaceId(99); },
+  ok &= Case(
+    tool, "face id out of range", [&] { tool->AddFaceId(99); },
     [&]
     {
       tool->RemoveAllFaceIds();
       tool->AddFaceId(4);
     },
     { "face id 99 is out of range", "24 cells" });
-  ok &= Case(tool, "zero distance", [&] { tool->SetDistance(0.0); }, [&] { tool->SetDistance(0.5); },
+  ok &= Case(
+    tool, "zero distance", [&] { tool->SetDistance(0.0); }, [&] { tool->SetDistance(0.5); },
     { "Distance is 0" });
-  ok &= Case(tool, "NaN distance", [&] { tool->SetDistance(NaN); }, [&] { tool->SetDistance(0.5); },
+  ok &= Case(
+    tool, "NaN distance", [&] { tool->SetDistance(NaN); }, [&] { tool->SetDistance(0.5); },
     { "Distance is nan" });
-  ok &= Case(tool, "zero segments", [&] { tool->SetNumberOfSegments(0); },
+  ok &= Case(
+    tool, "zero segments", [&] { tool->SetNumberOfSegments(0); },
     [&] { tool->SetNumberOfSegments(1); }, { "NumberOfSegments is 0" });
-  ok &= Case(tool, "zero direction",
+  ok &= Case(
+    tool, "zero direction",
     [&]
     {
       tool->SetDirectionModeToDirection();
       tool->SetDirection(0, 0, 0);
     },
     [&] { tool->SetDirectionModeToNormal(); }, { "Direction is (0, 0, 0)" });
-  ok &= Case(tool, "direction along a border edge",
+  ok &= Case(
+    tool, "direction along a border edge",
     [&]
     {
       tool->SetDirectionModeToDirection();
       tool->SetDirection(0, 1, 0); // face 4 lies in the plane x = 1: its walls would be flat
     },
     [&] { tool->SetDirectionModeToNormal(); }, { "degenerate faces" });
-  ok &= Case(tool, "missing selection array", [&] { tool->SetSelectionArrayName("Nope"); },
+  ok &= Case(
+    tool, "missing selection array", [&] { tool->SetSelectionArrayName("Nope"); },
     [&] { tool->SetSelectionArrayName(nullptr); }, { "no cell array named \"Nope\"" });
-  ok &= Case(tool, "faces touching at a vertex, same motion",
+  ok &= Case(
+    tool, "faces touching at a vertex, same motion",
     [&]
     {
       tool->AddFaceId(7); // faces 4 and 7 meet at the centre of the side x = +1
@@ -224,7 +265,8 @@ bool TestExtrusion()
       tool->AddFaceId(4);
     },
     { "duplicate points", "touch only at point" });
-  ok &= Case(tool, "invalid input",
+  ok &= Case(
+    tool, "invalid input",
     [&]
     {
       auto bad = vtkSmartPointer<vtkPolyData>::New();
@@ -251,7 +293,8 @@ bool TestEmptyInput()
   sweep->SetPathData(empty);
   vtkNew<vtkFFDExtrudeFaces> extrude;
   extrude->SetInputData(empty);
-  for (vtkAlgorithm* tool : std::initializer_list<vtkAlgorithm*>{ primitive, revolve, sweep, extrude })
+  for (vtkAlgorithm* tool :
+    std::initializer_list<vtkAlgorithm*>{ primitive, revolve, sweep, extrude })
   {
     vtkNew<MessageObserver> observer;
     observer->Watch(tool);

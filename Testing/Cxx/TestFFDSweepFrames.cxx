@@ -52,7 +52,8 @@ double Twist(const Vector& t0, const Vector& r0, const Vector& t1, const Vector&
 
 /// One double-reflection step (Wang et al. 2008, written again here): r0 at (x0, t0) carried
 /// to (x1, t1).
-Vector Reflect(const double x0[3], const Vector& t0, const Vector& r0, const double x1[3], const Vector& t1)
+Vector Reflect(
+  const double x0[3], const Vector& t0, const Vector& r0, const double x1[3], const Vector& t1)
 {
   Vector v1 = { x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2] };
   const double c1 = vtkMath::Dot(v1.data(), v1.data());
@@ -131,7 +132,8 @@ bool TestHelix()
   for (int k = 1; k + 2 < samples; ++k) // interior steps: the end tangents are one-sided
   {
     rmfTwist = std::max(rmfTwist,
-      std::abs(Twist(Get(tangents, k), Get(normals, k), Get(tangents, k + 1), Get(normals, k + 1))));
+      std::abs(
+        Twist(Get(tangents, k), Get(normals, k), Get(tangents, k + 1), Get(normals, k + 1))));
     frenetTwist = std::max(frenetTwist,
       std::abs(Twist(Get(tangents, k), frenet(k), Get(tangents, k + 1), frenet(k + 1))));
   }
@@ -192,7 +194,8 @@ bool TestClosedPath()
     knot->GetPoint(k, a);
     knot->GetPoint(l, b);
     const Vector carried = Reflect(a, Get(t, k), Get(r, k), b, Get(t, l));
-    return AngleAbout(Get(t, l), carried, Get(r, l)) / std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    return AngleAbout(Get(t, l), carried, Get(r, l)) /
+      std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
   };
   double low = VTK_DOUBLE_MAX, high = -VTK_DOUBLE_MAX, closing = 0.0, length = 0.0;
   for (int k = 0; k < samples; ++k)
@@ -206,9 +209,9 @@ bool TestClosedPath()
     high = std::max(high, closing);
   }
   const double mean = 0.5 * (low + high);
-  std::cout << "knot: residual twist at closure " << Format(mean * length)
-            << " rad, spread as " << Format(mean) << " rad per unit length, varying by "
-            << Format(high - low) << ", closing segment " << Format(closing) << std::endl;
+  std::cout << "knot: residual twist at closure " << Format(mean * length) << " rad, spread as "
+            << Format(mean) << " rad per unit length, varying by " << Format(high - low)
+            << ", closing segment " << Format(closing) << std::endl;
   ok &= Check(std::abs(mean * length) > 1e-3, "knot: there is a residual twist to spread");
   ok &= Check(high - low < 1e-9,
     "knot: the twist per unit length is even along the closed path (spread " + Format(high - low) +
@@ -229,14 +232,17 @@ bool TestClosedPath()
   sweep->SetInputData(ffdtest::MakePolyline(ffdtest::Circle(6, 0.2), true));
   sweep->SetPathData(path);
   sweep->Update();
-  auto* tangentOutput = vtkDoubleArray::SafeDownCast(sweep->GetOutput(1)->GetPointData()->GetArray("Tangent"));
-  auto* normalOutput = vtkDoubleArray::SafeDownCast(sweep->GetOutput(1)->GetPointData()->GetArray("Normal"));
+  auto* tangentOutput =
+    vtkDoubleArray::SafeDownCast(sweep->GetOutput(1)->GetPointData()->GetArray("Tangent"));
+  auto* normalOutput =
+    vtkDoubleArray::SafeDownCast(sweep->GetOutput(1)->GetPointData()->GetArray("Normal"));
   double worst = tangentOutput && normalOutput ? 0.0 : 1.0;
   for (int k = 0; k < samples && worst < 1.0; ++k)
   {
     worst = std::max(worst, std::abs(rate(tangentOutput, normalOutput, k) - mean));
   }
-  ok &= Check(worst < 1e-9, "knot: the sweep's Tangent and Normal outputs twist evenly too (" + Format(worst) + ")");
+  ok &= Check(worst < 1e-9,
+    "knot: the sweep's Tangent and Normal outputs twist evenly too (" + Format(worst) + ")");
   return ok;
 }
 }
