@@ -4,29 +4,10 @@
 
 #include <cmath>
 
-void vtkFFDLocalFrame::Set(const double* v1, const double* v2, const double* v3, const double* n1,
-  const double* n2, const double* n3, double uq, double vq)
+void vtkFFDLocalFrame::TriangleNormal(double normal[3], double& length2) const
 {
-  const double wq = 1.0 - uq - vq;
-  double nq[3];
-  for (int i = 0; i < 3; ++i)
-  {
-    this->Q[i] = uq * v1[i] + vq * v2[i] + wq * v3[i];
-    this->U[i] = v2[i] - v1[i];
-    this->V[i] = v3[i] - v1[i];
-    nq[i] = uq * n1[i] + vq * n2[i] + wq * n3[i];
-  }
-  double length = vtkMath::Norm(nq);
-  if (!(length > 0.0))
-  {
-    vtkMath::Cross(this->U, this->V, nq);
-    length = vtkMath::Norm(nq);
-  }
-  const double scale = length > 0.0 ? 1.0 / length : 0.0;
-  for (int i = 0; i < 3; ++i)
-  {
-    this->W[i] = nq[i] * scale;
-  }
+  vtkMath::Cross(this->U, this->V, normal);
+  length2 = vtkMath::Dot(normal, normal);
 }
 
 bool vtkFFDLocalFrame::ToLocal(const double p[3], double local[3]) const

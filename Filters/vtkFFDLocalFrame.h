@@ -13,6 +13,8 @@
 #ifndef vtkFFDLocalFrame_h
 #define vtkFFDLocalFrame_h
 
+#include <cmath> // for std::sqrt
+
 struct vtkFFDLocalFrame
 {
   double Q[3];
@@ -20,9 +22,33 @@ struct vtkFFDLocalFrame
   double V[3];
   double W[3];
 
-  /** Build the frame from the triangle's corners and vertex normals. */
+  /**
+   * Build the frame from the triangle's corners and vertex normals. Inline: the deformation
+   * loop calls it once per point and most of its time is this arithmetic.
+   */
   void Set(const double* v1, const double* v2, const double* v3, const double* n1, const double* n2,
-    const double* n3, double uq, double vq);
+    const double* n3, double uq, double vq)
+  {
+    const double wq = 1.0 - uq - vq;
+    double nq[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      this->Q[i] = uq * v1[i] + vq * v2[i] + wq * v3[i];
+      this->U[i] = v2[i] - v1[i];
+      this->V[i] = v3[i] - v1[i];
+      nq[i] = uq * n1[i] + vq * n2[i] + wq * n3[i];
+    }
+    double length2 = nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2];
+    if (!(length2 > 0.0))
+    {
+      this->TriangleNormal(nq, length2);
+    }
+    const double scale = length2 > 0.0 ? 1.0 / std::sqrt(length2) : 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      this->W[i] = nq[i] * scale;
+    }
+  }
 
   /** p = q + uU + vV + wW. */
   void ToWorld(const double local[3], double p[3]) const
@@ -38,6 +64,10 @@ struct vtkFFDLocalFrame
    * nearly in the triangle's plane, or a triangle without area).
    */
   bool ToLocal(const double p[3], double local[3]) const;
+
+private:
+  /** U x V, where the interpolated normal vanishes (opposite vertex normals). */
+  void TriangleNormal(double normal[3], double& length2) const;
 };
 
 #endif
