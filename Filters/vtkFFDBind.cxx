@@ -19,7 +19,11 @@
 #include "vtkPolyData.h"
 #include "vtkWeakPointer.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <numeric>
+#include <vector>
 
 vtkStandardNewMacro(vtkFFDBind);
 
@@ -28,6 +32,7 @@ namespace
 /// Binds a range of object points; records the lowest point id it could not bind.
 struct BindPoints
 {
+  const vtkIdType* Order; // the points, nearby points next to each other
   vtkDataArray* Coordinates;
   const vtkFFDSurfaceLocator* Locator;
   const double* Normals;
@@ -39,9 +44,10 @@ struct BindPoints
 
   void operator()(vtkIdType first, vtkIdType last)
   {
-    vtkIdType hint = -1; // the previous point's triangle: object points are mostly coherent
-    for (vtkIdType i = first; i < last; ++i)
+    vtkIdType hint = -1; // the previous point's triangle, near in space
+    for (vtkIdType k = first; k < last; ++k)
     {
+      const vtkIdType i = this->Order[k];
       double p[3];
       this->Coordinates->GetTuple(i, p);
       if (this->BindPoint(i, p, hint))
@@ -78,6 +84,54 @@ struct BindPoints
     return frame.ToLocal(p, this->Local + 3 * i);
   }
 };
+
+/**
+ * The point ids in the order of the cells of a grid over their bounds (about 8 points a cell),
+ * cell by cell, by a counting sort. Neighbours in this order are near in space, whatever the
+ * order of the input (a shuffled point cloud), so each point's nearest triangle is a tight
+ * bound for the next point's search.
+ */
+std::vector<vtkIdType> SpatialOrder(vtkDataArray* coordinates)
+{
+  const vtkIdType n = coordinates->GetNumberOfTuples();
+  double bounds[6];
+  coordinates->GetRange(bounds, 0);
+  coordinates->GetRange(bounds + 2, 1);
+  coordinates->GetRange(bounds + 4, 2);
+  const double cells = std::max(1.0, std::cbrt(static_cast<double>(n) / 8.0));
+  vtkIdType divisions[3];
+  double scale[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    divisions[a] = static_cast<vtkIdType>(std::min(1024.0, cells));
+    const double extent = bounds[2 * a + 1] - bounds[2 * a];
+    scale[a] = extent > 0.0 ? (divisions[a] - 1e-9) / extent : 0.0;
+  }
+  std::vector<vtkIdType> cellOf(n), start(divisions[0] * divisions[1] * divisions[2] + 1, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    coordinates->GetTuple(i, p);
+    vtkIdType index[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      index[a] = std::min(divisions[a] - 1,
+        std::max<vtkIdType>(0, static_cast<vtkIdType>((p[a] - bounds[2 * a]) * scale[a])));
+    }
+    // Rows along x alternate direction, so consecutive cells stay adjacent.
+    const vtkIdType row = index[1] + divisions[1] * index[2];
+    const vtkIdType x = row % 2 == 0 ? index[0] : divisions[0] - 1 - index[0];
+    cellOf[i] = x + divisions[0] * row;
+    ++start[cellOf[i] + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<vtkIdType> order(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    order[start[cellOf[i]]++] = i;
+  }
+  return order;
+}
 
 template <typename ArrayType>
 vtkNew<ArrayType> MakeArray(const char* name, int components, vtkIdType tuples)
@@ -165,10 +219,24 @@ struct vtkFFDBind::vtkInternals
   vtkMTimeType ObjectTime = 0;
   vtkMTimeType SurfaceTime = 0;
 
+  // The closest-point structure of the last surface, kept while that surface is unchanged, so
+  // a new or modified object (a time series of objects, another object on the same control
+  // mesh) does not build it again.
+  std::unique_ptr<vtkFFDSurfaceLocator> Locator;
+  vtkNew<vtkDoubleArray> Normals;
+  vtkWeakPointer<vtkPolyData> LocatorSurface;
+  vtkMTimeType LocatorSurfaceTime = 0;
+
   bool Holds(vtkPointSet* object, vtkPolyData* surface) const
   {
     return this->Triangle && this->Object == object && this->Surface == surface &&
       this->ObjectTime == object->GetMTime() && this->SurfaceTime == surface->GetMTime();
+  }
+
+  bool HoldsLocator(vtkPolyData* surface) const
+  {
+    return this->Locator && this->LocatorSurface == surface &&
+      this->LocatorSurfaceTime == surface->GetMTime();
   }
 };
 
@@ -178,6 +246,29 @@ vtkFFDBind::vtkFFDBind()
 }
 
 vtkFFDBind::~vtkFFDBind() = default;
+
+bool vtkFFDBind::PrepareLocator(vtkPolyData* surface)
+{
+  vtkInternals& internals = *this->Internals;
+  if (internals.HoldsLocator(surface))
+  {
+    return true;
+  }
+  internals.Locator.reset(new vtkFFDSurfaceLocator);
+  internals.LocatorSurface = nullptr;
+  if (!internals.Locator->Build(surface))
+  {
+    vtkErrorMacro(<< internals.Locator->Error());
+    internals.Locator.reset();
+    return false;
+  }
+  internals.Normals->DeepCopy(
+    surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
+  internals.LocatorSurface = surface;
+  internals.LocatorSurfaceTime = surface->GetMTime();
+  ++this->NumberOfLocatorBuilds;
+  return true;
+}
 
 bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
 {
@@ -194,17 +285,14 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
   auto local = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::LocalName, 3, numberOfPoints);
   if (numberOfPoints > 0)
   {
-    vtkFFDSurfaceLocator locator;
-    if (!locator.Build(surface))
+    if (!this->PrepareLocator(surface))
     {
-      vtkErrorMacro(<< locator.Error());
       return false;
     }
-    vtkNew<vtkDoubleArray> normals;
-    normals->DeepCopy(surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
-
     vtkFFDThreading::UseThreadsUnlessChosen();
-    BindPoints bind{ object->GetPoints()->GetData(), &locator, normals->GetPointer(0),
+    const std::vector<vtkIdType> order = SpatialOrder(object->GetPoints()->GetData());
+    BindPoints bind{ order.data(), object->GetPoints()->GetData(), internals.Locator.get(),
+      internals.Normals->GetPointer(0),
       triangle->GetPointer(0), barycentric->GetPointer(0), local->GetPointer(0) };
     vtkFFDThreading::ForInBlocks(this, numberOfPoints, bind);
     if (bind.Failures > 0)
@@ -263,4 +351,5 @@ void vtkFFDBind::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "InfluenceControlPoint: " << this->InfluenceControlPoint << "\n";
   os << indent << "NumberOfBindings: " << this->NumberOfBindings << "\n";
+  os << indent << "NumberOfLocatorBuilds: " << this->NumberOfLocatorBuilds << "\n";
 }

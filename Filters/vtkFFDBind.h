@@ -68,6 +68,13 @@ public:
    */
   vtkGetMacro(NumberOfBindings, vtkIdType);
 
+  /**
+   * How many times this filter has built the closest-point structure (Embree's BVH) of a
+   * surface. It is kept while the surface on port 1 is unchanged, so binding another or a
+   * modified object to the same surface does not build it again.
+   */
+  vtkGetMacro(NumberOfLocatorBuilds, vtkIdType);
+
 protected:
   vtkFFDBind();
   ~vtkFFDBind() override;
@@ -76,12 +83,14 @@ protected:
 
   vtkIdType InfluenceControlPoint = -1;
   vtkIdType NumberOfBindings = 0;
+  vtkIdType NumberOfLocatorBuilds = 0;
 
 private:
   vtkFFDBind(const vtkFFDBind&) = delete;
   void operator=(const vtkFFDBind&) = delete;
 
   bool CheckObjectPoints(vtkPointSet* object);
+  bool PrepareLocator(vtkPolyData* surface);
   bool BindObject(vtkPointSet* object, vtkPolyData* surface);
   bool AddInfluence(vtkPolyData* surface, vtkPointSet* output);
 

@@ -298,6 +298,36 @@ bool TestSettingChanges(Pipeline& live)
   ok &= live.Counts(before, before, "an edit after all that");
   return ok;
 }
+
+/// A modified object binds anew on the kept closest-point structure, exactly as a fresh bind; a
+/// new rest surface builds the structure again.
+bool TestObjectChanges()
+{
+  Pipeline live;
+  bool ok = MatchesFresh(live, "first run");
+  vtkPoints* points = live.Object->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); i += 3)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    points->SetPoint(i, 0.9 * p[0], 1.1 * p[1], p[2] + 0.05);
+  }
+  points->Modified();
+  ok &= MatchesFresh(live, "object points moved");
+  ok &= Check(live.Bind->GetNumberOfBindings() == 2,
+    "object points moved: " + Count("bindings", live.Bind->GetNumberOfBindings(), "2"));
+  ok &= Check(live.Bind->GetNumberOfLocatorBuilds() == 1,
+    "object points moved: " +
+      Count("closest-point structures built", live.Bind->GetNumberOfLocatorBuilds(), "1"));
+
+  MoveControlPoints(live.Control, 3);
+  MoveControlPoints(live.MovedControl, 3);
+  ok &= MatchesFresh(live, "rest control mesh moved");
+  ok &= Check(live.Bind->GetNumberOfLocatorBuilds() == 2,
+    "rest control mesh moved: " +
+      Count("closest-point structures built", live.Bind->GetNumberOfLocatorBuilds(), "2"));
+  return ok;
+}
 }
 
 int TestFFDReExecution(int, char*[])
@@ -306,6 +336,7 @@ int TestFFDReExecution(int, char*[])
   bool ok = TestMovingPoints(live);
   ok &= TestConnectivityChanges(live);
   ok &= TestSettingChanges(live);
+  ok &= TestObjectChanges();
   std::cout << (ok ? "TestFFDReExecution passed" : "TestFFDReExecution FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
