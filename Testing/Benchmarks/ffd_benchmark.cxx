@@ -32,7 +32,11 @@
 // What is timed (std::chrono::steady_clock around Update(), milliseconds, medians):
 //   build     first execution of the control surface for the rest control mesh (stencil table
 //             and first refinement: the part of binding that depends on the control mesh only)
-//   bind      vtkFFDBind re-executed on that surface (median of 3 to 11)
+//   bind1     the first vtkFFDBind execution on that surface: builds the closest-point
+//             structure (Embree's BVH) of the surface, then binds
+//   bind      vtkFFDBind re-executed on that surface after the object was marked modified
+//             (median of 3 to 11): the BVH is kept while the surface is unchanged, so this is
+//             the binding alone (an unmodified object keeps its binding)
 //   surf upd  vtkFFDControlSurface of the moved control mesh after one control point moved
 //             (re-uses the cached stencil table)
 //   deform    vtkFFDDeform after that surface update
@@ -443,7 +447,7 @@ struct Row
   Config Setup;
   int Threads = 1;
   vtkIdType Points = 0, ControlPoints = 0, Triangles = 0;
-  double Build = NAN, Bind = NAN, SurfaceUpdate = NAN, Deform = NAN, UpdateTotal = NAN;
+  double Build = NAN, FirstBind = NAN, Bind = NAN, SurfaceUpdate = NAN, Deform = NAN, UpdateTotal = NAN;
   double Floor = NAN, Stream = NAN, BytesPerPoint = NAN;
   double IdentityError = NAN;
   DPSFigures DPS;
@@ -724,9 +728,11 @@ Row MeasureOurs(const Config& setup, int threads, vtkPolyData* object, vtkPolyDa
   const int bindRuns = binds[0] < 100.0 ? 11 : (binds[0] < 1000.0 ? 5 : 3);
   for (int r = 1; r < bindRuns; ++r)
   {
-    bind->Modified();
+    // A modified object binds anew (a re-run on unchanged inputs keeps the last binding).
+    object->Modified();
     binds.push_back(TimeMs([&] { bind->Update(); }));
   }
+  row.FirstBind = binds[0];
   row.Bind = Median(binds);
   vtkPointSet* bound = vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0));
   row.BytesPerPoint = BindingBytes(bound) / static_cast<double>(row.Points);
@@ -841,7 +847,7 @@ std::string Fmt(double value, bool estimated = false)
 
 const std::vector<std::pair<std::string, int>> Columns = { { "case", -9 }, { "scheme", -13 },
   { "L", 2 }, { "points", 8 }, { "ctrl", 6 }, { "tris", 8 }, { "thr", 3 }, { "build ms", 9 },
-  { "bind ms", 9 }, { "ns/pt", 6 }, { "surf upd", 9 }, { "deform", 8 }, { "upd total", 9 },
+  { "bind1 ms", 9 }, { "bind ms", 9 }, { "ns/pt", 6 }, { "surf upd", 9 }, { "deform", 8 }, { "upd total", 9 },
   { "floor", 8 }, { "stream", 7 }, { "def/flr", 7 }, { "DPS bind", 10 }, { "DPS def", 9 },
   { "bind x", 7 }, { "def x", 7 }, { "B/pt", 4 }, { "DPS B/pt", 9 } };
 
@@ -900,7 +906,7 @@ void PrintRow(const Row& row)
   const double bindX = haveDPS ? d.Bind / (row.Build + row.Bind) : NAN;
   const double defX = haveDPS ? d.Deform / row.UpdateTotal : NAN;
   cells.insert(cells.end(),
-    { std::to_string(row.Triangles), std::to_string(row.Threads), Fmt(row.Build), Fmt(row.Bind),
+    { std::to_string(row.Triangles), std::to_string(row.Threads), Fmt(row.Build), Fmt(row.FirstBind), Fmt(row.Bind),
       Fmt(1e6 * row.Bind / static_cast<double>(row.Points)), Fmt(row.SurfaceUpdate),
       Fmt(row.Deform), Fmt(row.UpdateTotal), Fmt(row.Floor), Fmt(row.Stream),
       Fmt(row.Deform / row.Floor), haveDPS ? Fmt(d.Bind, d.Estimated) : "-",
@@ -1201,7 +1207,8 @@ struct Benchmark
           const double sizeRatio = double(r->ControlPoints) / double(first->ControlPoints);
           growth << "\n          " << first->ControlPoints << " -> " << r->ControlPoints
                  << " control points (x" << Fmt(sizeRatio) << ", log x" << Fmt(logRatio)
-                 << "): bind x" << Fmt(bindOnly) << ", build + bind x" << Fmt(ratio);
+                 << "): bind x" << Fmt(bindOnly) << ", first bind (builds the BVH) x"
+                 << Fmt(r->FirstBind / first->FirstBind) << ", build + bind x" << Fmt(ratio);
           // "about log": allow 2x the log ratio.
           logLike &= bindOnly <= 2.0 * logRatio;
         }
@@ -1265,7 +1272,8 @@ void PrintUsage()
        "  --dps-cap   skip vtkDeformPointSet above this many seconds (default 120), estimate\n"
        "  --dps-mem   skip it above this many GB of weights (default 4)\n"
        "  --data      directory of stanford-bunny.obj (default " SUBDIVFFD_SHARED_DATA ")\n"
-       "Columns (ms are medians): build = first control-surface execution, bind = vtkFFDBind,\n"
+       "Columns (ms are medians): build = first control-surface execution, bind1 = first\n"
+       "vtkFFDBind (builds the surface's BVH), bind = vtkFFDBind of a modified object (BVH kept),\n"
        "surf upd / deform / upd total = one update after a control point moved, floor = plain\n"
        "pass over the deform's bytes, stream = contiguous 48 B read + 24 B write per point,\n"
        "DPS = vtkDeformPointSet (~ = estimated from a subsample, not run), bind x = DPS bind /\n"
