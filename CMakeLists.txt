@@ -20,7 +20,7 @@ include(CTest)
 # development package its VTK was built with (HDF5, NetCDF, ...), which Debian does not install.
 find_package(ParaView REQUIRED COMPONENTS RemotingServerManager RemotingApplication)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath vtksys
+  CommonCore CommonDataModel CommonExecutionModel CommonMath vtksys FiltersGeometry
   FiltersCore FiltersGeneral FiltersModeling FiltersSources IOGeometry IOXML IOLegacy
   RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering
   Python WrappingPythonCore)

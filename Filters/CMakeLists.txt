@@ -1,5 +1,7 @@
 set(classes
+  vtkFFDAutoControlMesh
   vtkFFDBind
+  vtkFFDBooleanUnion
   vtkFFDControlSurface
   vtkFFDDeform
   vtkFFDSurfaceInputAlgorithm)
@@ -9,6 +11,9 @@ set(classes
 set(private_sources
   vtkFFDBindingArrays.cxx
   vtkFFDButterflyRefinement.cxx
+  vtkFFDCGALMeshing.cxx
+  vtkFFDCGALUnion.cxx
+  vtkFFDCGALWrap.cxx
   vtkFFDControlMeshTopology.cxx
   vtkFFDDooSabinRefinement.cxx
   vtkFFDLocalFrame.cxx
@@ -19,6 +24,7 @@ set(private_sources
 set(private_headers
   vtkFFDBindingArrays.h
   vtkFFDButterflyRefinement.h
+  vtkFFDCGALMeshing.h
   vtkFFDControlMeshTopology.h
   vtkFFDDooSabinRefinement.h
   vtkFFDLocalFrame.h
@@ -35,4 +41,14 @@ vtk_module_add_module(SubdivisionFFD::Filters
 vtk_module_link(SubdivisionFFD::Filters
   PRIVATE
     OpenSubdiv::osdCPU
-    embree)
+    embree
+    CGAL::CGAL)
+
+# The control-mesh tools (vtkFFDBooleanUnion, vtkFFDAutoControlMesh) use CGAL (found by the top
+# CMakeLists.txt). Its Garland-Heckbert simplification needs Eigen; without Eigen the automatic
+# control mesh falls back to Lindstrom-Turk.
+find_package(Eigen3 3.1.0 QUIET)
+include(CGAL_Eigen3_support)
+if (TARGET CGAL::Eigen3_support)
+  vtk_module_link(SubdivisionFFD::Filters PRIVATE CGAL::Eigen3_support)
+endif ()
