@@ -165,6 +165,7 @@ int vtkFFDAutoControlMesh::RequestData(
   settings.Offset = this->RelativeOffset * diagonal;
   settings.TargetVertexCount = this->TargetVertexCount;
   settings.MaximumAttempts = this->MaximumAttempts;
+  settings.SingleComponent = this->SingleComponent;
   vtkFFDCGALMeshing::WrapReport report;
   vtkFFDCGALMeshing::Mesh result;
   const bool ok = vtkFFDCGALMeshing::Wrap(wrapInput, settings, result, report);
@@ -195,6 +196,7 @@ void vtkFFDAutoControlMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelativeAlpha: " << this->RelativeAlpha << "\n";
   os << indent << "RelativeOffset: " << this->RelativeOffset << "\n";
   os << indent << "MaximumAttempts: " << this->MaximumAttempts << "\n";
+  os << indent << "SingleComponent: " << (this->SingleComponent ? "On" : "Off") << "\n";
   os << indent << "AlphaUsed: " << this->AlphaUsed << "\n";
   os << indent << "NumberOfAttempts: " << this->NumberOfAttempts << "\n";
   os << indent << "WrapVertexCount: " << this->WrapVertexCount << "\n";

@@ -25,7 +25,8 @@
  * RelativeOffset x that diagonal. The result is checked (closed, manifold, no degenerate
  * triangle, no self-intersection, oriented outward). If the wrap cannot be simplified to the
  * target (each handle and each component needs vertices) or the result is invalid, the wrap is
- * retried with a doubled alpha, up to `MaximumAttempts` times; a self-intersecting result is
+ * retried with a doubled alpha, up to `MaximumAttempts` times (also while the wrap has several
+ * components, when `SingleComponent` is on); a self-intersecting result is
  * output with a warning only when no attempt gives a clean one. Because simplification cuts
  * corners, the coarse mesh no longer strictly encloses the object: `GetObjectDistance()` is the
  * largest distance from an object point to the output surface and
@@ -103,6 +104,18 @@ public:
 
   ///@{
   /**
+   * When on, retry (doubling alpha) until the wrap is one connected surface, so that separate
+   * pieces of the object share one control mesh and move together. When off (default), pieces
+   * farther apart than about alpha get control meshes of their own (components of the output).
+   * Sparse point clouds need an alpha above their point spacing, or this option.
+   */
+  vtkSetMacro(SingleComponent, bool);
+  vtkGetMacro(SingleComponent, bool);
+  vtkBooleanMacro(SingleComponent, bool);
+  ///@}
+
+  ///@{
+  /**
    * About the last output: the absolute alpha of the wrap kept, the number of wraps computed,
    * the vertex count of the wrap before simplification, the largest distance from an object
    * point to the output surface, the number of object points outside the output's volume.
@@ -125,6 +138,7 @@ protected:
   double RelativeAlpha = 0.05;
   double RelativeOffset = 0.02;
   int MaximumAttempts = 4;
+  bool SingleComponent = false;
 
   double AlphaUsed = 0.0;
   int NumberOfAttempts = 0;

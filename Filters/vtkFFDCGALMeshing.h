@@ -73,6 +73,7 @@ struct WrapSettings
   double Offset = 0.0; // absolute offset
   vtkIdType TargetVertexCount = 200;
   int MaximumAttempts = 4; // each retry doubles alpha
+  bool SingleComponent = false; // retry until the wrap is one connected surface
 };
 
 struct WrapReport : Messages

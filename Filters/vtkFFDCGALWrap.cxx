@@ -206,6 +206,20 @@ bool vtkFFDCGALMeshing::Wrap(
         lastProblem = text.str();
         continue;
       }
+      if (settings.SingleComponent)
+      {
+        std::vector<std::size_t> component(mesh.number_of_faces());
+        const std::size_t components =
+          PMP::connected_components(mesh, CGAL::make_property_map(component));
+        if (components > 1)
+        {
+          std::ostringstream text;
+          text << "the alpha wrap (alpha " << alpha << ") has " << components
+               << " components, not one";
+          lastProblem = text.str();
+          continue;
+        }
+      }
       Simplify(mesh, static_cast<std::size_t>(settings.TargetVertexCount));
       const vtkIdType vertices = static_cast<vtkIdType>(mesh.number_of_vertices());
       problem = Defects(mesh, selfIntersecting);

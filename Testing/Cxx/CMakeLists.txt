@@ -1,7 +1,9 @@
 # C++ tests of the filters, VTK style: each TestX.cxx defines int TestX(int, char*[]); one
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
+  TestFFDAutoControlMesh
   TestFFDBadInput
+  TestFFDBooleanUnion
   TestFFDFigure11
   TestFFDIdentity
   TestFFDLimit

@@ -53,6 +53,14 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMultiresolution.py" ${_ffd_plugin_args})
 endif ()
 
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  # The CGAL control-mesh tools: FFDBooleanUnion and FFDAutoControlMesh.
+  add_test(
+    NAME    ParaView.ControlMeshTools
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDControlMeshTools.py" ${_ffd_plugin_args})
+endif ()
+
 if (SUBDIVFFD_PVBATCH_EXECUTABLE)
   # The same checks in pvbatch: LoadPlugin and the proxies work there too.
   add_test(

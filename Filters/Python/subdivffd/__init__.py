@@ -28,6 +28,7 @@ Examples
 """
 
 from .SubdivisionFFDFilters import vtkFFDBind, vtkFFDControlSurface, vtkFFDDeform
+from .SubdivisionFFDFilters import vtkFFDAutoControlMesh, vtkFFDBooleanUnion  # noqa: F401
 
 __version__ = "0.1.0"
 
