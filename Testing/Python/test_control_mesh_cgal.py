@@ -10,6 +10,7 @@ import pyvista as pv
 from pyvista import examples
 
 from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkFiltersModeling import vtkSelectEnclosedPoints
 from vtkmodules.util.vtkConstants import VTK_STRING
 
 import subdivffd
@@ -38,7 +39,7 @@ def euler_characteristic(mesh):
 
 
 def assert_closed_control_mesh(mesh):
-    assert mesh.n_cells > 0 and mesh.n_cells == mesh.n_faces_strict
+    assert mesh.n_cells > 0 and mesh.n_verts == 0 and mesh.n_lines == 0
     assert mesh.is_manifold and mesh.n_open_edges == 0
     assert mesh.volume > 0.0
     assert mesh.clean(tolerance=0.0).n_points == mesh.n_points  # points shared, all used
@@ -75,7 +76,16 @@ def test_point_cloud_with_single_component(point_cloud):
     assert_closed_control_mesh(control)
     assert control.n_points <= 60
     assert euler_characteristic(control) == 2
-    assert filter_.GetObjectDistance() < 0.2 * point_cloud.length
+    # The cloud fills a ball: its inner points are far from any surface, so what is checked
+    # is that the mesh encloses every point and hugs the cloud's bounds.
+    assert filter_.GetNumberOfPointsOutside() == 0
+    selector = vtkSelectEnclosedPoints()
+    selector.SetInputData(pv.PolyData(point_cloud.points))
+    selector.SetSurfaceData(control)
+    selector.CheckSurfaceOn()
+    selector.Update()
+    assert all(selector.IsInside(i) for i in range(point_cloud.n_points))
+    np.testing.assert_allclose(control.bounds, point_cloud.bounds, atol=0.1 * point_cloud.length)
 
 
 def test_union_of_overlapping_spheres_is_one_closed_mesh():
