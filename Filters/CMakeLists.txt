@@ -1,5 +1,7 @@
 set(classes
+  vtkFFDAutoControlMesh
   vtkFFDBind
+  vtkFFDBooleanUnion
   vtkFFDCheckControlMesh
   vtkFFDControlSurface
   vtkFFDDeform
@@ -14,6 +16,9 @@ set(classes
 set(private_sources
   vtkFFDBindingArrays.cxx
   vtkFFDButterflyRefinement.cxx
+  vtkFFDCGALMeshing.cxx
+  vtkFFDCGALUnion.cxx
+  vtkFFDCGALWrap.cxx
   vtkFFDControlMeshBuilder.cxx
   vtkFFDControlMeshTopology.cxx
   vtkFFDDooSabinRefinement.cxx
@@ -25,6 +30,7 @@ set(private_sources
 set(private_headers
   vtkFFDBindingArrays.h
   vtkFFDButterflyRefinement.h
+  vtkFFDCGALMeshing.h
   vtkFFDControlMeshBuilder.h
   vtkFFDControlMeshTopology.h
   vtkFFDDooSabinRefinement.h
@@ -42,4 +48,14 @@ vtk_module_add_module(SubdivisionFFD::Filters
 vtk_module_link(SubdivisionFFD::Filters
   PRIVATE
     OpenSubdiv::osdCPU
-    embree)
+    embree
+    CGAL::CGAL)
+
+# The control-mesh tools (vtkFFDBooleanUnion, vtkFFDAutoControlMesh) use CGAL (found by the top
+# CMakeLists.txt). Its Garland-Heckbert simplification needs Eigen; without Eigen the automatic
+# control mesh falls back to Lindstrom-Turk.
+find_package(Eigen3 3.1.0 QUIET)
+include(CGAL_Eigen3_support)
+if (TARGET CGAL::Eigen3_support)
+  vtk_module_link(SubdivisionFFD::Filters PRIVATE CGAL::Eigen3_support)
+endif ()

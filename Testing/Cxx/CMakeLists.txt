@@ -1,7 +1,9 @@
 # C++ tests of the filters, VTK style: each TestX.cxx defines int TestX(int, char*[]); one
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
+  TestFFDAutoControlMesh
   TestFFDBadInput
+  TestFFDBooleanUnion
   TestFFDCheckControlMesh
   TestFFDControlMeshTools
   TestFFDControlMeshToolsBadInput
@@ -10,9 +12,9 @@ set(cxx_tests
   TestFFDLimit
   TestFFDLocality
   TestFFDMultiresolution
+  TestFFDReExecution
   TestFFDReferenceSchemes
   TestFFDReferenceSurfaces
-  TestFFDReExecution
   TestFFDRender
   TestFFDRigidMotion
   TestFFDSweepFrames)

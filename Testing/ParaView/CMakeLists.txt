@@ -61,6 +61,14 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMultiresolution.py" ${_ffd_plugin_args})
 endif ()
 
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  # The CGAL control-mesh tools: FFDBooleanUnion and FFDAutoControlMesh.
+  add_test(
+    NAME    ParaView.CGALControlMeshTools
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDCGALControlMeshTools.py" ${_ffd_plugin_args})
+endif ()
+
 if (SUBDIVFFD_PVBATCH_EXECUTABLE)
   # The same checks in pvbatch: LoadPlugin and the proxies work there too.
   add_test(

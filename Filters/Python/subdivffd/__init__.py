@@ -33,7 +33,9 @@ Examples
 """
 
 from .SubdivisionFFDFilters import (
+    vtkFFDAutoControlMesh,
     vtkFFDBind,
+    vtkFFDBooleanUnion,
     vtkFFDCheckControlMesh,
     vtkFFDControlSurface,
     vtkFFDDeform,
