@@ -18,12 +18,20 @@ include(CTest)
 
 # Only the components we use: without COMPONENTS, ParaView's package asks for every third-party
 # development package its VTK was built with (HDF5, NetCDF, ...), which Debian does not install.
+# The Python wrapping and the plugin can be left out, e.g. for the sanitizer build of
+# Scripts/sanitize.sh, which instruments only the module and its C++ tests.
+option(SUBDIVFFD_WRAP_PYTHON "Wrap the filters for Python (package subdivffd)" ON)
+option(SUBDIVFFD_BUILD_PLUGIN "Build the ParaView plugin SubdivisionFFD" ON)
+set(_ffd_python_components)
+if (SUBDIVFFD_WRAP_PYTHON)
+  set(_ffd_python_components Python WrappingPythonCore)
+endif ()
 find_package(ParaView REQUIRED COMPONENTS RemotingServerManager RemotingApplication)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath vtksys
   FiltersCore FiltersGeneral FiltersModeling FiltersSources IOGeometry IOXML IOLegacy
   RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering
-  Python WrappingPythonCore)
+  ${_ffd_python_components})
 find_package(OpenSubdiv REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(CGAL REQUIRED)
@@ -58,29 +66,33 @@ install(FILES
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SubdivisionFFD")
 
 # Python package `subdivffd`: the wrapped classes plus our pyvista helpers.
-vtk_module_python_default_destination(SUBDIVFFD_PYTHON_DESTINATION)
-vtk_module_wrap_python(
-  MODULES             ${ffd_modules}
-  INSTALL_HEADERS     OFF
-  PYTHON_PACKAGE      "subdivffd"
-  MODULE_DESTINATION  "${SUBDIVFFD_PYTHON_DESTINATION}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  TARGET              SubdivisionFFD::FiltersPython
-  BUILD_STATIC        OFF)
-set(SUBDIVFFD_PYTHON_DIR "${CMAKE_BINARY_DIR}/${SUBDIVFFD_PYTHON_DESTINATION}")
-add_subdirectory(Filters/Python)
+if (SUBDIVFFD_WRAP_PYTHON)
+  vtk_module_python_default_destination(SUBDIVFFD_PYTHON_DESTINATION)
+  vtk_module_wrap_python(
+    MODULES             ${ffd_modules}
+    INSTALL_HEADERS     OFF
+    PYTHON_PACKAGE      "subdivffd"
+    MODULE_DESTINATION  "${SUBDIVFFD_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    TARGET              SubdivisionFFD::FiltersPython
+    BUILD_STATIC        OFF)
+  set(SUBDIVFFD_PYTHON_DIR "${CMAKE_BINARY_DIR}/${SUBDIVFFD_PYTHON_DESTINATION}")
+  add_subdirectory(Filters/Python)
+endif ()
 
-paraview_plugin_scan(
-  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
-  ENABLE_BY_DEFAULT ON
-  PROVIDES_PLUGINS  ffd_plugins)
-paraview_plugin_build(
-  RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
-  LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
-  PLUGINS ${ffd_plugins})
-set(SUBDIVFFD_PLUGIN_FILE
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/SubdivisionFFD/SubdivisionFFD.so")
+if (SUBDIVFFD_BUILD_PLUGIN)
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    ENABLE_BY_DEFAULT ON
+    PROVIDES_PLUGINS  ffd_plugins)
+  paraview_plugin_build(
+    RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+    PLUGINS ${ffd_plugins})
+  set(SUBDIVFFD_PLUGIN_FILE
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/SubdivisionFFD/SubdivisionFFD.so")
+endif ()
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

@@ -1,8 +1,12 @@
 # C++ tests of the filters (VTK style, one TestX(int, char*[]) per file).
 add_subdirectory(Cxx)
 # pytest tests of the Python package and its pyvista helpers.
-add_subdirectory(Python)
+if (SUBDIVFFD_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()
 # pvpython and pvbatch tests of the ParaView plugin.
-add_subdirectory(ParaView)
+if (SUBDIVFFD_BUILD_PLUGIN AND SUBDIVFFD_WRAP_PYTHON)
+  add_subdirectory(ParaView)
+endif ()
 # The benchmark of issue 8 (ctest runs its --quick configuration, label long).
 add_subdirectory(Benchmarks)
