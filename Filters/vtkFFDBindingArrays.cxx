@@ -5,12 +5,16 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 
 const char* const vtkFFDBindingArrays::SignatureName = "FFDSignature";
@@ -40,6 +44,63 @@ void vtkFFDBindingArrays::SetSignature(vtkDataObject* data, const std::string& s
   data->GetFieldData()->AddArray(array);
 }
 
+vtkIdType vtkFFDBindingArrays::FirstNonFinite(vtkDataArray* array)
+{
+  const vtkIdType values = array->GetNumberOfValues();
+  const int components = std::max(1, array->GetNumberOfComponents());
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
+  {
+    const double* data = doubles->GetPointer(0);
+    std::uint64_t bad = 0;
+    for (vtkIdType i = 0; i < values; ++i)
+    {
+      std::uint64_t bits;
+      std::memcpy(&bits, data + i, sizeof(bits));
+      bad |= static_cast<std::uint64_t>((bits & 0x7ff0000000000000ull) == 0x7ff0000000000000ull);
+    }
+    if (!bad)
+    {
+      return -1;
+    }
+  }
+  for (vtkIdType i = 0; i < values; ++i)
+  {
+    if (!vtkMath::IsFinite(array->GetComponent(i / components, static_cast<int>(i % components))))
+    {
+      return i / components;
+    }
+  }
+  return -1;
+}
+
+namespace
+{
+/// The first cell of `cells` with a point id outside [0, points), or -1.
+vtkIdType FirstCellOutOfRange(vtkCellArray* cells, vtkIdType points)
+{
+  vtkDataArray* connectivity = cells->GetConnectivityArray();
+  double range[2];
+  connectivity->GetRange(range, 0);
+  if (connectivity->GetNumberOfTuples() == 0 ||
+    (range[0] >= 0.0 && range[1] < static_cast<double>(points)))
+  {
+    return -1;
+  }
+  for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
+  {
+    for (vtkIdType k = cells->GetOffset(c); k < cells->GetOffset(c + 1); ++k)
+    {
+      const double id = connectivity->GetComponent(k, 0);
+      if (id < 0.0 || id >= static_cast<double>(points))
+      {
+        return c;
+      }
+    }
+  }
+  return -1;
+}
+}
+
 std::string vtkFFDBindingArrays::CheckSurface(vtkPolyData* surface)
 {
   std::ostringstream why;
@@ -47,15 +108,24 @@ std::string vtkFFDBindingArrays::CheckSurface(vtkPolyData* surface)
   {
     return "no control surface is connected to port 1 (SetSurfaceConnection)";
   }
-  const vtkIdType triangles = surface->GetPolys()->GetNumberOfCells();
+  vtkCellArray* polys = surface->GetPolys();
+  const vtkIdType triangles = polys ? polys->GetNumberOfCells() : 0;
   if (triangles == 0)
   {
     return "the control surface on port 1 has no triangles";
   }
-  if (surface->GetPolys()->IsHomogeneous() != 3)
+  if (polys->IsHomogeneous() != 3)
   {
     return "the control surface on port 1 has polygons that are not triangles; turn "
            "OutputTriangles on in vtkFFDControlSurface";
+  }
+  const vtkIdType points = surface->GetNumberOfPoints();
+  const vtkIdType outside = FirstCellOutOfRange(polys, points);
+  if (outside >= 0)
+  {
+    why << "triangle " << outside << " of the control surface on port 1 refers to a point id "
+        << "outside the surface's " << points << " points";
+    return why.str();
   }
   vtkDataArray* normals = surface->GetPointData()->GetArray(NormalsName);
   if (!normals || normals->GetNumberOfComponents() != 3 ||
@@ -63,6 +133,20 @@ std::string vtkFFDBindingArrays::CheckSurface(vtkPolyData* surface)
   {
     why << "the control surface on port 1 has no 3-component point array '" << NormalsName
         << "' with one tuple per point (" << surface->GetNumberOfPoints() << ")";
+    return why.str();
+  }
+  const vtkIdType badPoint = FirstNonFinite(surface->GetPoints()->GetData());
+  if (badPoint >= 0)
+  {
+    why << "point " << badPoint << " of the control surface on port 1 has a NaN or infinite "
+        << "coordinate";
+    return why.str();
+  }
+  const vtkIdType badNormal = FirstNonFinite(normals);
+  if (badNormal >= 0)
+  {
+    why << "point " << badNormal << " of the control surface on port 1 has a NaN or infinite '"
+        << NormalsName << "' value";
     return why.str();
   }
   if (GetSignature(surface).empty())
@@ -178,12 +262,32 @@ std::string vtkFFDBindingArrays::GetStencils(vtkPolyData* surface, Stencils& ste
   }
   const vtkIdType rows = stencils.Offsets->GetNumberOfValues() - 1;
   const vtkIdType entries = stencils.Indices->GetNumberOfValues();
+  const vtkIdType controlPoints = stencils.ControlPointCount->GetValue(0);
   if (rows != surface->GetNumberOfPoints() || stencils.Weights->GetNumberOfValues() != entries ||
-    stencils.Offsets->GetValue(rows) != entries)
+    stencils.Offsets->GetValue(0) != 0 || stencils.Offsets->GetValue(rows) != entries)
   {
-    why << "the stencil arrays of the control surface describe " << rows
-        << " vertices, but the surface has " << surface->GetNumberOfPoints() << " points";
+    why << "the stencil arrays of the control surface describe " << rows << " vertices and "
+        << entries << " entries, but the surface has " << surface->GetNumberOfPoints()
+        << " points";
     return why.str();
+  }
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    if (stencils.Offsets->GetValue(r + 1) < stencils.Offsets->GetValue(r))
+    {
+      why << "the stencil offsets of the control surface decrease at vertex " << r;
+      return why.str();
+    }
+  }
+  for (vtkIdType e = 0; e < entries; ++e)
+  {
+    const vtkIdType index = stencils.Indices->GetValue(e);
+    if (index < 0 || index >= controlPoints)
+    {
+      why << "stencil entry " << e << " of the control surface names control point " << index
+          << ", but '" << ControlPointCountName << "' is " << controlPoints;
+      return why.str();
+    }
   }
   return "";
 }

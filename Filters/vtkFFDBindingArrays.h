@@ -42,8 +42,15 @@ std::string GetSignature(vtkDataObject* data);
 void SetSignature(vtkDataObject* data, const std::string& signature);
 
 /**
- * Check that `surface` can anchor a binding: triangles only, at least one, a 3-component
- * `Normals` point array covering every point, and a signature.
+ * The first tuple of `array` with a NaN or infinite component, or -1. Quick for doubles (a
+ * vectorized test of the exponent bits): it runs on every update.
+ */
+vtkIdType FirstNonFinite(vtkDataArray* array);
+
+/**
+ * Check that `surface` can anchor a binding: triangles only, at least one, point ids in range,
+ * finite coordinates, a finite 3-component `Normals` point array covering every point, and a
+ * signature.
  */
 std::string CheckSurface(vtkPolyData* surface);
 

@@ -19,6 +19,8 @@
 
 #include <vtksys/SystemInformation.hxx>
 
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -218,7 +220,7 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
   return true;
 }
 
-void vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
+bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
 {
   vtkInternals& internals = *this->Internals;
   const vtkIdType numberOfControlPoints = control->GetNumberOfPoints();
@@ -238,6 +240,24 @@ void vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   normals->SetNumberOfTuples(numberOfVertices);
   internals.Stencils.Evaluate(
     controlPoints.data(), surfacePoints->GetPointer(0), normals->GetPointer(0));
+  // Finite control points can still overflow: coordinates near 1e154 square to infinity in the
+  // normals. Such a surface is refused, never passed on.
+  const vtkIdType badPoint = vtkFFDBindingArrays::FirstNonFinite(surfacePoints);
+  const vtkIdType badNormal = vtkFFDBindingArrays::FirstNonFinite(normals);
+  if (badPoint >= 0 || badNormal >= 0)
+  {
+    double largest = 0.0;
+    for (double c : controlPoints)
+    {
+      largest = std::max(largest, std::abs(c));
+    }
+    vtkErrorMacro("the surface " << (badPoint >= 0 ? "point " : "normal ")
+                                 << (badPoint >= 0 ? badPoint : badNormal)
+                                 << " overflows to NaN or infinity: the control coordinates "
+                                    "(up to "
+                                 << largest << " in magnitude) are too large to compute with");
+    return false;
+  }
 
   vtkNew<vtkPoints> points;
   points->SetData(surfacePoints);
@@ -246,6 +266,7 @@ void vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   output->GetPointData()->SetNormals(normals);
   vtkFFDBindingArrays::SetSignature(output, internals.Signature);
   vtkFFDBindingArrays::SetStencils(output, internals.StencilArrays);
+  return true;
 }
 
 int vtkFFDControlSurface::RequestData(
@@ -263,7 +284,11 @@ int vtkFFDControlSurface::RequestData(
   {
     return 0;
   }
-  this->FillOutput(control, output);
+  if (!this->FillOutput(control, output))
+  {
+    output->Initialize();
+    return 0;
+  }
   return 1;
 }
 

@@ -151,7 +151,7 @@ private:
 
   bool CheckSettings();
   bool UpdateTopology(vtkPolyData* control);
-  void FillOutput(vtkPolyData* control, vtkPolyData* output);
+  bool FillOutput(vtkPolyData* control, vtkPolyData* output);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -16,6 +16,7 @@
 #include "vtkPolyData.h"
 
 #include <atomic>
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkFFDDeform);
@@ -87,6 +88,7 @@ struct MovePoints
   const double* Local;
   double* Moved;
   std::atomic<vtkIdType> BadTriangles{ 0 };
+  std::atomic<vtkIdType> NonFinite{ 0 }; // points moved to NaN or infinity (bad binding values)
 
   void operator()(vtkIdType first, vtkIdType last)
   {
@@ -106,7 +108,12 @@ struct MovePoints
       frame.Set(points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2],
         normals + 3 * corner[0], normals + 3 * corner[1], normals + 3 * corner[2],
         this->Barycentric[2 * i], this->Barycentric[2 * i + 1]);
-      frame.ToWorld(this->Local + 3 * i, this->Moved + 3 * i);
+      double* moved = this->Moved + 3 * i;
+      frame.ToWorld(this->Local + 3 * i, moved);
+      if (!std::isfinite(moved[0] + moved[1] + moved[2]))
+      {
+        ++this->NonFinite;
+      }
     }
   }
 };
@@ -164,6 +171,13 @@ int vtkFFDDeform::RequestData(
     vtkErrorMacro(<< move.BadTriangles << " points of '" << vtkFFDBindingArrays::TriangleName
                   << "' name a triangle outside the surface's "
                   << movedSurface.GetNumberOfTriangles() << " triangles");
+    return 0;
+  }
+  if (move.NonFinite > 0)
+  {
+    vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
+                  << vtkFFDBindingArrays::BarycentricName << "' or '"
+                  << vtkFFDBindingArrays::LocalName << "' values are not finite or too large");
     return 0;
   }
 

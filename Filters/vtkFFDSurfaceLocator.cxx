@@ -12,9 +12,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace
 {
+/// Farthest distance from the surface's centre, in each axis, at which a point or a surface
+/// vertex is searched: squared distances and float coordinates stay well inside their ranges.
+constexpr double MaximumExtent = 1e30;
+
 /**
  * Closest point of triangle (a, b, c) to p, as barycentric weights of a, b, c (Voronoi regions
  * of the corners, edges and face, in the manner of Ericson's Real-Time Collision Detection).
@@ -100,21 +105,49 @@ vtkFFDSurfaceLocator::~vtkFFDSurfaceLocator()
 
 bool vtkFFDSurfaceLocator::Build(vtkPolyData* surface)
 {
+  // The gate before Embree, which reads whatever the indices point at and builds nothing
+  // sensible from NaN: every check is made here, whatever the caller checked already.
+  std::ostringstream why;
   const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
   this->Points.resize(3 * numberOfPoints);
-  vtkDataArray* coordinates = surface->GetPoints()->GetData();
   for (vtkIdType i = 0; i < numberOfPoints; ++i)
   {
-    coordinates->GetTuple(i, &this->Points[3 * i]);
+    double* p = &this->Points[3 * i];
+    surface->GetPoints()->GetData()->GetTuple(i, p);
+    if (!vtkMath::IsFinite(p[0]) || !vtkMath::IsFinite(p[1]) || !vtkMath::IsFinite(p[2]))
+    {
+      why << "surface point " << i << " has a NaN or infinite coordinate";
+      this->ErrorMessage = why.str();
+      return false;
+    }
   }
   this->Triangles.clear();
-  this->Triangles.reserve(3 * surface->GetPolys()->GetNumberOfCells());
-  auto iter = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  vtkCellArray* polys = surface->GetPolys();
+  const vtkIdType cells = polys ? polys->GetNumberOfCells() : 0;
+  if (cells == 0 || cells > static_cast<vtkIdType>(std::numeric_limits<unsigned int>::max()) ||
+    numberOfPoints > static_cast<vtkIdType>(std::numeric_limits<unsigned int>::max()))
+  {
+    why << "the surface has " << cells << " triangles and " << numberOfPoints
+        << " points; Embree needs at least one triangle and at most 2^32 of each";
+    this->ErrorMessage = why.str();
+    return false;
+  }
+  this->Triangles.reserve(3 * cells);
+  auto iter = vtk::TakeSmartPointer(polys->NewIterator());
   for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
   {
     vtkIdType size;
     const vtkIdType* ids;
     iter->GetCurrentCell(size, ids);
+    const bool inRange = std::all_of(
+      ids, ids + size, [numberOfPoints](vtkIdType id) { return id >= 0 && id < numberOfPoints; });
+    if (size != 3 || !inRange)
+    {
+      why << "surface cell " << iter->GetCurrentCellId()
+          << (size != 3 ? " is not a triangle" : " refers to a point id out of range");
+      this->ErrorMessage = why.str();
+      return false;
+    }
     this->Triangles.insert(this->Triangles.end(), ids, ids + 3);
   }
   const vtkIdType numberOfTriangles = static_cast<vtkIdType>(this->Triangles.size() / 3);
@@ -129,6 +162,13 @@ bool vtkFFDSurfaceLocator::Build(vtkPolyData* surface)
   }
   // Float rounding of recentred coordinates is below 2^-23 of the extent; pad well above it.
   this->RadiusPadding = 1e-5 * extent + std::numeric_limits<double>::min();
+  if (!(extent < MaximumExtent))
+  {
+    why << "the surface spans " << extent << ", more than the single precision of Embree "
+        << "can search (" << MaximumExtent << ")";
+    this->ErrorMessage = why.str();
+    return false;
+  }
 
   this->Device = rtcNewDevice(nullptr);
   if (!this->Device)
@@ -231,6 +271,15 @@ double vtkFFDSurfaceLocator::Distance2ToTriangle(
 
 bool vtkFFDSurfaceLocator::FindNearest(const double p[3], vtkIdType hint, Nearest& nearest) const
 {
+  // A point Embree cannot place in single precision (or NaN) is refused, never guessed at.
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!(std::abs(p[i] - this->Center[i]) < MaximumExtent))
+    {
+      nearest = Nearest();
+      return false;
+    }
+  }
   // Any surface point bounds the distance to the surface: the hint triangle (the answer for a
   // nearby point) usually bounds it tightly. The answer does not depend on the bound: every
   // triangle within it is visited and ties go to the lowest id.
@@ -256,5 +305,6 @@ bool vtkFFDSurfaceLocator::Search(const double p[3], float radius, Nearest& near
   rtcInitPointQueryContext(&context);
   rtcPointQuery(this->Scene, &embreeQuery, &context, &vtkFFDSurfaceLocator::VisitTriangle, &query);
   nearest = query.Best;
-  return nearest.Triangle >= 0;
+  return nearest.Triangle >= 0 && vtkMath::IsFinite(nearest.Distance2) &&
+    vtkMath::IsFinite(nearest.Weights[0]) && vtkMath::IsFinite(nearest.Weights[1]);
 }
