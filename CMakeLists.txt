@@ -94,6 +94,10 @@ if (SUBDIVFFD_BUILD_PLUGIN)
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/SubdivisionFFD/SubdivisionFFD.so")
 endif ()
 
+# The libFuzzer target of Testing/Fuzz (clang only; Scripts/fuzz.sh configures it).
+option(SUBDIVFFD_BUILD_FUZZER "Build the libFuzzer target ffd_fuzz (needs clang)" OFF)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+elseif (SUBDIVFFD_BUILD_FUZZER)
+  add_subdirectory(Testing/Fuzz)
 endif ()

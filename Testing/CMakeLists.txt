@@ -8,5 +8,7 @@ endif ()
 if (SUBDIVFFD_BUILD_PLUGIN AND SUBDIVFFD_WRAP_PYTHON)
   add_subdirectory(ParaView)
 endif ()
+# Fuzzing: the replay of the fuzzer's regression inputs, and the libFuzzer target (option).
+add_subdirectory(Fuzz)
 # The benchmark of issue 8 (ctest runs its --quick configuration, label long).
 add_subdirectory(Benchmarks)

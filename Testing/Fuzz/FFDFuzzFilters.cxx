@@ -1,0 +1,702 @@
+#include "FFDFuzzFilters.h"
+
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFFDBind.h"
+#include "vtkFFDControlSurface.h"
+#include "vtkFFDDeform.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+FFDFuzzCounts Counts;
+
+/// Reads the fuzz bytes; past the end every byte is 0, so any input is a complete case.
+class Reader
+{
+public:
+  Reader(const std::uint8_t* data, std::size_t size)
+    : Data(data)
+    , Size(size)
+  {
+  }
+  std::uint8_t Byte() { return this->At < this->Size ? this->Data[this->At++] : 0; }
+  /// An integer in [low, high].
+  int Int(int low, int high) { return low + this->Byte() % (high - low + 1); }
+  bool Chance(int outOf) { return this->Byte() % outOf == 0; }
+  /// A coordinate: mostly on a fine grid of [-5, 5], sometimes NaN, infinite, huge or tiny.
+  double Coordinate()
+  {
+    const std::uint8_t code = this->Byte();
+    switch (code)
+    {
+      case 255:
+        return std::numeric_limits<double>::quiet_NaN();
+      case 254:
+        return std::numeric_limits<double>::infinity();
+      case 253:
+        return -std::numeric_limits<double>::infinity();
+      case 252:
+        return 1e300;
+      case 251:
+        return -1e160;
+      case 250:
+        return 1e-300;
+      default:
+        return (code - 125) / 25.0 + (this->Byte() - 128) / 6400.0;
+    }
+  }
+  /// A point id for a mesh of `points` points: mostly in range, sometimes -1, n, n + 1 or far.
+  vtkIdType Id(vtkIdType points)
+  {
+    const std::uint8_t code = this->Byte();
+    if (code == 255)
+    {
+      return vtkIdType(1) << 40;
+    }
+    if (code == 254)
+    {
+      return -1000;
+    }
+    return static_cast<vtkIdType>(code % (points + 3)) - 1;
+  }
+
+private:
+  const std::uint8_t* Data;
+  std::size_t Size;
+  std::size_t At = 0;
+};
+
+[[noreturn]] void Broken(const std::string& what)
+{
+  std::fprintf(stderr, "FFD fuzz: contract broken: %s\n", what.c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+/// Collects errors and warnings, so nothing prints and the contract can be checked.
+class Messages : public vtkCommand
+{
+public:
+  static Messages* New() { return new Messages; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) +=
+      data ? static_cast<const char*>(data) : "(null message)";
+  }
+  void Watch(vtkAlgorithm* algorithm)
+  {
+    algorithm->AddObserver(vtkCommand::ErrorEvent, this);
+    algorithm->AddObserver(vtkCommand::WarningEvent, this);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  std::string Errors, Warnings;
+};
+
+struct Mesh
+{
+  std::vector<double> Points;
+  std::vector<std::vector<vtkIdType>> Faces;
+  vtkIdType NumberOfPoints() const { return static_cast<vtkIdType>(this->Points.size() / 3); }
+};
+
+/// Small well-formed control meshes to start from: closed, open, triangles, quads, n-gons.
+Mesh BaseMesh(int which)
+{
+  Mesh mesh;
+  switch (which)
+  {
+    case 0: // tetrahedron
+      mesh.Points = { 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1 };
+      mesh.Faces = { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } };
+      break;
+    case 1: // cube of quads
+      for (int i = 0; i < 8; ++i)
+      {
+        mesh.Points.insert(mesh.Points.end(),
+          { (i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0 });
+      }
+      mesh.Faces = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+        { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+      break;
+    case 2: // octahedron
+      mesh.Points = { 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1 };
+      mesh.Faces = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 },
+        { 3, 1, 5 }, { 0, 3, 5 } };
+      break;
+    case 3: // open 2 x 2 grid of quads (a boundary everywhere)
+      for (int j = 0; j < 3; ++j)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          mesh.Points.insert(mesh.Points.end(), { double(i), double(j), 0.0 });
+        }
+      }
+      mesh.Faces = { { 0, 1, 4, 3 }, { 1, 2, 5, 4 }, { 3, 4, 7, 6 }, { 4, 5, 8, 7 } };
+      break;
+    case 4: // one triangle
+      mesh.Points = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+      mesh.Faces = { { 0, 1, 2 } };
+      break;
+    case 5: // pentagonal prism: two pentagons and five quads
+      for (int k = 0; k < 2; ++k)
+      {
+        for (int i = 0; i < 5; ++i)
+        {
+          const double t = 2.0 * vtkMath::Pi() * i / 5.0;
+          mesh.Points.insert(mesh.Points.end(), { std::cos(t), std::sin(t), k ? 1.0 : -1.0 });
+        }
+      }
+      mesh.Faces = { { 4, 3, 2, 1, 0 }, { 5, 6, 7, 8, 9 } };
+      for (vtkIdType i = 0; i < 5; ++i)
+      {
+        mesh.Faces.push_back({ i, (i + 1) % 5, (i + 1) % 5 + 5, i + 5 });
+      }
+      break;
+    default: // two triangles sharing an edge, folded
+      mesh.Points = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 1 };
+      mesh.Faces = { { 0, 1, 2 }, { 1, 3, 2 } };
+      break;
+  }
+  return mesh;
+}
+
+/// A control mesh from the bytes: raw faces, or a base mesh with a few mutations.
+Mesh MakeControl(Reader& in)
+{
+  Mesh mesh;
+  if (in.Chance(4))
+  {
+    const int points = in.Int(0, 12);
+    for (int i = 0; i < 3 * points; ++i)
+    {
+      mesh.Points.push_back(in.Coordinate());
+    }
+    const int faces = in.Int(0, 12);
+    for (int f = 0; f < faces; ++f)
+    {
+      std::vector<vtkIdType> face(in.Int(0, 6));
+      for (auto& id : face)
+      {
+        id = in.Id(points);
+      }
+      mesh.Faces.push_back(face);
+    }
+    return mesh;
+  }
+  mesh = BaseMesh(in.Int(0, 6));
+  for (double& c : mesh.Points)
+  {
+    c += (in.Byte() - 128) / 1024.0;
+  }
+  const int mutations = in.Int(0, 3);
+  for (int m = 0; m < mutations; ++m)
+  {
+    const vtkIdType n = mesh.NumberOfPoints();
+    const std::size_t face = mesh.Faces.empty() ? 0 : in.Byte() % mesh.Faces.size();
+    switch (in.Int(0, 7))
+    {
+      case 0: // one corner renumbered
+        if (!mesh.Faces.empty())
+        {
+          auto& corners = mesh.Faces[face];
+          corners[in.Byte() % corners.size()] = in.Id(n);
+        }
+        break;
+      case 1: // a new face
+      {
+        std::vector<vtkIdType> corners(in.Int(1, 5));
+        for (auto& id : corners)
+        {
+          id = in.Id(n);
+        }
+        mesh.Faces.push_back(corners);
+        break;
+      }
+      case 2: // a face removed
+        if (!mesh.Faces.empty())
+        {
+          mesh.Faces.erase(mesh.Faces.begin() + static_cast<std::ptrdiff_t>(face));
+        }
+        break;
+      case 3: // a face reversed
+        if (!mesh.Faces.empty())
+        {
+          std::reverse(mesh.Faces[face].begin(), mesh.Faces[face].end());
+        }
+        break;
+      case 4: // a coordinate replaced
+        if (n > 0)
+        {
+          mesh.Points[in.Byte() % mesh.Points.size()] = in.Coordinate();
+        }
+        break;
+      case 5: // an unused point
+        for (int c = 0; c < 3; ++c)
+        {
+          mesh.Points.push_back(in.Coordinate());
+        }
+        break;
+      case 6: // a face repeated
+        if (!mesh.Faces.empty())
+        {
+          mesh.Faces.push_back(mesh.Faces[face]);
+        }
+        break;
+      default: // a face with a corner repeated
+        if (!mesh.Faces.empty())
+        {
+          auto& corners = mesh.Faces[face];
+          corners.insert(corners.begin() + in.Byte() % corners.size(), corners[0]);
+        }
+        break;
+    }
+  }
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> ToPolyData(const Mesh& mesh, double scale, Reader& in)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (vtkIdType i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    points->InsertNextPoint(
+      scale * mesh.Points[3 * i], scale * mesh.Points[3 * i + 1], scale * mesh.Points[3 * i + 2]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& face : mesh.Faces)
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(face.size()), face.data());
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  if (in.Chance(8) && mesh.NumberOfPoints() >= 2)
+  {
+    // Stray lines and vertices, which the filter ignores with a warning.
+    vtkNew<vtkCellArray> lines, verts;
+    const vtkIdType line[2] = { 0, 1 };
+    lines->InsertNextCell(2, line);
+    verts->InsertNextCell(1, line);
+    data->SetLines(lines);
+    data->SetVerts(verts);
+  }
+  return data;
+}
+
+/// The object: points near the control mesh (sometimes NaN, far or huge), as polydata
+/// vertices or an unstructured grid.
+vtkSmartPointer<vtkPointSet> MakeObject(Reader& in, double scale)
+{
+  const int kind = in.Int(0, 3);
+  const int count = kind == 3 ? 0 : in.Int(0, 40);
+  vtkNew<vtkPoints> points;
+  if (in.Chance(4))
+  {
+    points->SetDataTypeToFloat();
+  }
+  else
+  {
+    points->SetDataTypeToDouble();
+  }
+  const double far = in.Chance(8) ? 1e6 : 0.0;
+  for (int i = 0; i < count; ++i)
+  {
+    const double x = in.Coordinate(), y = in.Coordinate(), z = in.Coordinate();
+    points->InsertNextPoint(scale * (x + far), scale * y, scale * z);
+  }
+  vtkSmartPointer<vtkPointSet> object;
+  if (kind == 1)
+  {
+    auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    grid->SetPoints(points);
+    grid->Allocate(count);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      grid->InsertNextCell(VTK_VERTEX, 1, &i);
+    }
+    object = grid;
+  }
+  else
+  {
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    if (kind != 3 || in.Chance(2))
+    {
+      poly->SetPoints(points);
+    }
+    vtkNew<vtkCellArray> verts;
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      verts->InsertNextCell(1, &i);
+    }
+    poly->SetVerts(verts);
+    object = poly;
+  }
+  vtkNew<vtkIntArray> label; // an array that must pass through untouched
+  label->SetName("Label");
+  label->SetNumberOfTuples(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    label->SetValue(i, static_cast<int>(i));
+  }
+  object->GetPointData()->AddArray(label);
+  return object;
+}
+
+bool IsEmpty(vtkDataObject* data)
+{
+  auto* set = vtkDataSet::SafeDownCast(data);
+  return !set || (set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0);
+}
+
+bool AllFinite(vtkDataArray* array)
+{
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      if (!vtkMath::IsFinite(array->GetComponent(i, c)))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// Update `filter` and check the contract; returns whether it succeeded.
+bool Run(vtkAlgorithm* filter, Messages* messages, const char* name)
+{
+  messages->Errors.clear();
+  messages->Warnings.clear();
+  const int status = filter->GetExecutive()->Update();
+  vtkDataObject* output = filter->GetOutputDataObject(0);
+  if (std::getenv("FFD_FUZZ_VERBOSE"))
+  {
+    std::fprintf(stderr, "%s: status %d, errors: %s\n  warnings: %s\n", name, status,
+      messages->Errors.c_str(), messages->Warnings.c_str());
+  }
+  if (status == 0)
+  {
+    if (messages->Errors.empty())
+    {
+      Broken(std::string(name) + " failed without an error message");
+    }
+    if (!IsEmpty(output))
+    {
+      Broken(std::string(name) + " failed but left a non-empty output");
+    }
+    return false;
+  }
+  if (!messages->Errors.empty())
+  {
+    Broken(std::string(name) + " succeeded but reported: " + messages->Errors);
+  }
+  return true;
+}
+
+void CheckSurface(vtkPolyData* surface, bool triangles)
+{
+  vtkDataArray* normals = surface->GetPointData()->GetArray("Normals");
+  if (!normals || normals->GetNumberOfTuples() != surface->GetNumberOfPoints() ||
+    normals->GetNumberOfComponents() != 3)
+  {
+    Broken("the control surface has no Normals covering its points");
+  }
+  if (surface->GetNumberOfPoints() > 0 &&
+    (!AllFinite(surface->GetPoints()->GetData()) || !AllFinite(normals)))
+  {
+    Broken("the control surface has non-finite points or normals");
+  }
+  if (surface->GetNumberOfPolys() == 0)
+  {
+    Broken("the control surface has no polygons");
+  }
+  if (triangles && surface->GetPolys()->IsHomogeneous() != 3)
+  {
+    Broken("the control surface has polygons that are not triangles");
+  }
+  double range[2];
+  surface->GetPolys()->GetConnectivityArray()->GetRange(range, 0);
+  if (range[0] < 0 || range[1] >= surface->GetNumberOfPoints())
+  {
+    Broken("the control surface has point ids out of range");
+  }
+}
+
+void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
+{
+  const vtkIdType n = object->GetNumberOfPoints();
+  if (bound->GetNumberOfPoints() != n)
+  {
+    Broken("the bound object has another number of points");
+  }
+  vtkDataArray* triangle = bound->GetPointData()->GetArray("FFDTriangle");
+  vtkDataArray* barycentric = bound->GetPointData()->GetArray("FFDBarycentric");
+  vtkDataArray* local = bound->GetPointData()->GetArray("FFDLocal");
+  if (!triangle || !barycentric || !local || triangle->GetNumberOfTuples() != n ||
+    barycentric->GetNumberOfTuples() != n || local->GetNumberOfTuples() != n)
+  {
+    Broken("the bound object lacks binding arrays covering its points");
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double t = triangle->GetComponent(i, 0);
+    if (t < 0 || t >= triangles)
+    {
+      Broken("a bound point names a triangle outside the surface");
+    }
+  }
+  if (!AllFinite(barycentric) || !AllFinite(local))
+  {
+    Broken("the binding holds non-finite numbers");
+  }
+}
+
+/// Damage a copy of the bound object or of the moved surface the way a bad file could.
+void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
+{
+  vtkPointData* pd = bound->GetPointData();
+  const char* names[] = { "FFDTriangle", "FFDBarycentric", "FFDLocal" };
+  const char* name = names[in.Int(0, 2)];
+  vtkDataArray* array = pd->GetArray(name);
+  switch (in.Int(0, 9))
+  {
+    case 0:
+      pd->RemoveArray(name);
+      break;
+    case 1:
+      if (array && array->GetNumberOfTuples() > 0)
+      {
+        vtkSmartPointer<vtkDataArray> copy;
+        copy.TakeReference(array->NewInstance());
+        copy->DeepCopy(array);
+        copy->SetNumberOfTuples(array->GetNumberOfTuples() - 1);
+        pd->AddArray(copy);
+      }
+      break;
+    case 2:
+      if (array && array->GetNumberOfTuples() > 0)
+      {
+        array->SetComponent(in.Byte() % array->GetNumberOfTuples(), 0, in.Coordinate() * 1e3);
+      }
+      break;
+    case 3:
+      if (array)
+      {
+        vtkNew<vtkFloatArray> floats; // a type other than the filters write
+        floats->DeepCopy(array);
+        pd->AddArray(floats);
+      }
+      break;
+    case 4:
+      if (array)
+      {
+        vtkNew<vtkDoubleArray> wrong;
+        wrong->SetName(name);
+        wrong->SetNumberOfComponents(in.Int(1, 4));
+        wrong->SetNumberOfTuples(array->GetNumberOfTuples());
+        wrong->Fill(0.25);
+        pd->AddArray(wrong);
+      }
+      break;
+    case 5:
+      bound->GetFieldData()->RemoveArray("FFDSignature");
+      break;
+    case 6:
+      if (surface->GetNumberOfPoints() > 0)
+      {
+        surface->GetPointData()->GetArray("Normals")->SetComponent(
+          in.Byte() % surface->GetNumberOfPoints(), 0, in.Coordinate());
+        surface->GetPoints()->GetData()->SetComponent(
+          in.Byte() % surface->GetNumberOfPoints(), 1, in.Coordinate());
+      }
+      break;
+    case 7:
+      if (surface->GetPolys()->GetNumberOfConnectivityIds() > 0)
+      {
+        vtkDataArray* connectivity = surface->GetPolys()->GetConnectivityArray();
+        connectivity->SetComponent(in.Byte() % connectivity->GetNumberOfTuples(), 0,
+          static_cast<double>(in.Id(surface->GetNumberOfPoints())));
+      }
+      break;
+    case 8:
+      surface->GetPointData()->RemoveArray("Normals");
+      break;
+    default:
+      surface->GetFieldData()->RemoveArray(in.Chance(2) ? "FFDSignature" : "FFDStencilOffsets");
+      break;
+  }
+}
+}
+
+const FFDFuzzCounts& FFDFuzzGetCounts()
+{
+  return Counts;
+}
+
+int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
+{
+  ++Counts.Runs;
+  Reader in(data, size);
+  const double scales[] = { 1.0, 1.0, 1.0, 1e-8, 1e8, 1e-150, 1e150, 1.0 };
+  const double scale = scales[in.Int(0, 7)];
+  const Mesh mesh = MakeControl(in);
+  auto control = ToPolyData(mesh, scale, in);
+
+  vtkNew<Messages> messages;
+  vtkNew<vtkFFDControlSurface> surface;
+  messages->Watch(surface);
+  surface->SetInputData(control);
+  surface->SetScheme(in.Int(0, 3));
+  surface->SetLimit(in.Chance(3));
+  const bool triangles = !in.Chance(8);
+  surface->SetOutputTriangles(triangles);
+  // Levels 0 to 4, lowered for big meshes so one input stays quick and small.
+  std::size_t corners = 0;
+  for (const auto& face : mesh.Faces)
+  {
+    corners += face.size();
+  }
+  int level = in.Int(0, 4);
+  while (level > 0 && corners * (std::size_t(1) << (2 * level)) > 20000)
+  {
+    --level;
+  }
+  surface->SetLevel(level);
+  const bool surfaceMade = Run(surface, messages, "vtkFFDControlSurface");
+  if (surfaceMade)
+  {
+    ++Counts.SurfacesMade;
+    CheckSurface(surface->GetOutput(), triangles);
+  }
+
+  auto object = MakeObject(in, scale);
+  vtkNew<vtkFFDBind> bind;
+  messages->Watch(bind);
+  bind->SetInputData(object);
+  bind->SetSurfaceConnection(surface->GetOutputPort());
+  if (in.Chance(4))
+  {
+    bind->SetInfluenceControlPoint(in.Int(0, static_cast<int>(mesh.NumberOfPoints()) + 1));
+  }
+  const bool bound = Run(bind, messages, "vtkFFDBind");
+  if (bound)
+  {
+    ++Counts.Bound;
+    CheckBound(vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0)), object,
+      surface->GetOutput()->GetNumberOfPolys());
+  }
+
+  // The moved control mesh: the same connectivity with moved points, or other settings.
+  Mesh movedMesh = mesh;
+  for (double& c : movedMesh.Points)
+  {
+    c += (in.Byte() - 128) / 256.0;
+  }
+  if (in.Chance(16) && !movedMesh.Points.empty())
+  {
+    movedMesh.Points[in.Byte() % movedMesh.Points.size()] = in.Coordinate();
+  }
+  if (in.Chance(16) && !movedMesh.Faces.empty())
+  {
+    std::rotate(movedMesh.Faces[0].begin(), movedMesh.Faces[0].begin() + 1, movedMesh.Faces[0].end());
+  }
+  vtkNew<vtkFFDControlSurface> movedSurface;
+  messages->Watch(movedSurface);
+  movedSurface->SetInputData(ToPolyData(movedMesh, scale, in));
+  movedSurface->SetScheme(in.Chance(8) ? in.Int(0, 3) : surface->GetScheme());
+  movedSurface->SetLevel(in.Chance(8) ? std::max(0, level - 1) : level);
+  movedSurface->SetLimit(surface->GetLimit());
+  movedSurface->SetOutputTriangles(triangles);
+
+  vtkNew<vtkFFDDeform> deform;
+  messages->Watch(deform);
+  const bool corrupt = bound && in.Chance(3);
+  if (corrupt)
+  {
+    // Through copies, the way a saved and damaged file arrives.
+    vtkSmartPointer<vtkPointSet> copy;
+    copy.TakeReference(vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0)->NewInstance()));
+    copy->DeepCopy(bind->GetOutputDataObject(0));
+    if (!Run(movedSurface, messages, "vtkFFDControlSurface (moved)"))
+    {
+      return 0;
+    }
+    vtkNew<vtkPolyData> moved;
+    moved->DeepCopy(movedSurface->GetOutput());
+    Corrupt(in, copy, moved);
+    deform->SetInputData(copy);
+    deform->SetSurfaceData(moved);
+  }
+  else
+  {
+    deform->SetInputConnection(bind->GetOutputPort());
+    deform->SetSurfaceConnection(movedSurface->GetOutputPort());
+  }
+  if (Run(deform, messages, "vtkFFDDeform"))
+  {
+    ++Counts.Deformed;
+    auto* output = vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0));
+    // After a failed bind the deformation sees the bind's empty output: it must stay empty.
+    vtkPointSet* input = bound ? object.Get() : vtkPointSet::SafeDownCast(deform->GetInputDataObject(0, 0));
+    if (output->GetNumberOfPoints() != input->GetNumberOfPoints())
+    {
+      Broken("the deformed object has " + std::to_string(output->GetNumberOfPoints()) +
+        " points instead of " + std::to_string(input->GetNumberOfPoints()));
+    }
+    if (!bound && !IsEmpty(output))
+    {
+      Broken("the deformation of an object whose binding failed is not empty");
+    }
+    if (output->GetNumberOfPoints() > 0 && !AllFinite(output->GetPoints()->GetData()))
+    {
+      Broken("the deformed object has non-finite points");
+    }
+    if (output->GetNumberOfCells() != input->GetNumberOfCells())
+    {
+      Broken("the deformed object lost cells");
+    }
+  }
+
+  // A second round on the same pipeline: only control points move (the cached-topology path).
+  if (surfaceMade && in.Chance(2) && control->GetNumberOfPoints() > 0)
+  {
+    control->GetPoints()->SetPoint(in.Byte() % control->GetNumberOfPoints(),
+      scale * in.Coordinate(), scale * in.Coordinate(), scale * in.Coordinate());
+    control->Modified();
+    if (Run(surface, messages, "vtkFFDControlSurface (points moved)"))
+    {
+      CheckSurface(surface->GetOutput(), triangles);
+    }
+    if (!corrupt)
+    {
+      Run(deform, messages, "vtkFFDDeform (after the control points moved)");
+    }
+  }
+  return 0;
+}
