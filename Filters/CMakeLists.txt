@@ -11,6 +11,7 @@ set(private_sources
   vtkFFDButterflyRefinement.cxx
   vtkFFDControlMeshTopology.cxx
   vtkFFDDooSabinRefinement.cxx
+  vtkFFDEmptyOnFailurePipeline.cxx
   vtkFFDLocalFrame.cxx
   vtkFFDSparseRows.cxx
   vtkFFDSubdivisionStencils.cxx
@@ -21,6 +22,7 @@ set(private_headers
   vtkFFDButterflyRefinement.h
   vtkFFDControlMeshTopology.h
   vtkFFDDooSabinRefinement.h
+  vtkFFDEmptyOnFailurePipeline.h
   vtkFFDLocalFrame.h
   vtkFFDPolygons.h
   vtkFFDSparseRows.h

@@ -2,6 +2,7 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDControlMeshTopology.h"
+#include "vtkFFDEmptyOnFailurePipeline.h"
 #include "vtkFFDSubdivisionStencils.h"
 #include "vtkFFDThreading.h"
 
@@ -122,6 +123,8 @@ struct vtkFFDControlSurface::vtkInternals
 vtkFFDControlSurface::vtkFFDControlSurface()
   : Internals(new vtkInternals)
 {
+  // A failed update, here or upstream, leaves an empty output rather than a stale one.
+  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
 }
 
 vtkFFDControlSurface::~vtkFFDControlSurface() = default;

@@ -1,13 +1,17 @@
 #include "vtkFFDSurfaceInputAlgorithm.h"
 
+#include "vtkFFDEmptyOnFailurePipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 vtkFFDSurfaceInputAlgorithm::vtkFFDSurfaceInputAlgorithm()
 {
   this->SetNumberOfInputPorts(2);
+  // A failed update, here or upstream, leaves an empty output rather than a stale one.
+  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
 }
 
 void vtkFFDSurfaceInputAlgorithm::SetSurfaceConnection(vtkAlgorithmOutput* output)

@@ -20,6 +20,14 @@ namespace
 /// vertex is searched: squared distances and float coordinates stay well inside their ranges.
 constexpr double MaximumExtent = 1e30;
 
+/// One Embree device for the process: making one starts a thread pool, which costs more than
+/// binding a small object. Each locator holds a reference; this one is never released.
+RTCDevice SharedDevice()
+{
+  static RTCDevice device = rtcNewDevice(nullptr);
+  return device;
+}
+
 /**
  * Closest point of triangle (a, b, c) to p, as barycentric weights of a, b, c (Voronoi regions
  * of the corners, edges and face, in the manner of Ericson's Real-Time Collision Detection).
@@ -170,7 +178,11 @@ bool vtkFFDSurfaceLocator::Build(vtkPolyData* surface)
     return false;
   }
 
-  this->Device = rtcNewDevice(nullptr);
+  this->Device = SharedDevice();
+  if (this->Device)
+  {
+    rtcRetainDevice(this->Device);
+  }
   if (!this->Device)
   {
     this->ErrorMessage = "Embree could not create a device";

@@ -622,7 +622,7 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
   {
     movedMesh.Points[in.Byte() % movedMesh.Points.size()] = in.Coordinate();
   }
-  if (in.Chance(16) && !movedMesh.Faces.empty())
+  if (in.Chance(16) && !movedMesh.Faces.empty() && !movedMesh.Faces[0].empty())
   {
     std::rotate(movedMesh.Faces[0].begin(), movedMesh.Faces[0].begin() + 1, movedMesh.Faces[0].end());
   }
