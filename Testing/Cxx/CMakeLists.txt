@@ -2,6 +2,8 @@
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
   TestFFDBadInput
+  TestFFDBadInputPipeline
+  TestFFDDeterminism
   TestFFDFigure11
   TestFFDIdentity
   TestFFDLimit
@@ -11,7 +13,9 @@ set(cxx_tests
   TestFFDReferenceSurfaces
   TestFFDReExecution
   TestFFDRender
-  TestFFDRigidMotion)
+  TestFFDRigidMotion
+  TestFFDSaveLoad
+  TestFFDScale)
 
 set(cxx_test_sources)
 foreach (test IN LISTS cxx_tests)
@@ -32,6 +36,7 @@ target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   VTK::FiltersModeling
   VTK::FiltersSources
   VTK::IOGeometry
+  VTK::IOXML
   VTK::InteractionStyle
   VTK::RenderingCore
   VTK::RenderingOpenGL2
@@ -54,6 +59,10 @@ foreach (source IN LISTS cxx_test_sources)
   endif ()
   set_tests_properties(Cxx.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
 endforeach ()
+# 5 million points: not in the default run (-LE long); `ctest -L scale` runs it.
+if (TARGET SubdivisionFFDCxxTests AND TEST Cxx.TestFFDScale)
+  set_tests_properties(Cxx.TestFFDScale PROPERTIES LABELS "long;scale" TIMEOUT 900)
+endif ()
 
 # The C++ example, built against an installed copy of this build with find_package.
 add_test(NAME Cxx.InstalledExample
