@@ -267,8 +267,7 @@ std::string vtkFFDBindingArrays::GetStencils(vtkPolyData* surface, Stencils& ste
     stencils.Offsets->GetValue(0) != 0 || stencils.Offsets->GetValue(rows) != entries)
   {
     why << "the stencil arrays of the control surface describe " << rows << " vertices and "
-        << entries << " entries, but the surface has " << surface->GetNumberOfPoints()
-        << " points";
+        << entries << " entries, but the surface has " << surface->GetNumberOfPoints() << " points";
     return why.str();
   }
   for (vtkIdType r = 0; r < rows; ++r)

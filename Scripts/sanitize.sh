@@ -6,7 +6,10 @@
 #    C++ ctest test (the rendering one included) with any report fatal. LeakSanitizer is on
 #    when it works on this machine (it does not under ptrace); the script checks first.
 # 2. Valgrind memcheck over the non-rendering C++ tests of the normal build/, which also sees
-#    reads inside libraries built without ASan (OpenSubdiv, Embree, VTK).
+#    reads inside libraries built without ASan (OpenSubdiv, Embree, VTK). Left out: the
+#    rendering test, the 5M-point scale test and the determinism test (60 runs of the same
+#    code paths, 40 times slower under valgrind); ASan covers those.
+# SANITIZE_SKIP_ASAN=1 runs the valgrind part alone.
 # Run as root on Debian 12; installs valgrind when missing. Exits non-zero on any report.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -21,6 +24,7 @@ if ! dpkg-query -W -f='${Status}' valgrind 2>/dev/null | grep -q "install ok ins
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends valgrind
 fi
 
+if [ "${SANITIZE_SKIP_ASAN:-0}" != 1 ]; then
 # --- LeakSanitizer: does it work here? ---------------------------------------------------------
 probe=$(mktemp -d)
 printf '#include <stdlib.h>\nint main(void) { void* volatile p = malloc(77); p = 0; return 0; }\n' \
@@ -66,10 +70,11 @@ export LSAN_OPTIONS="suppressions=$build/lsan.supp:print_suppressions=0"
 ctest --test-dir "$build" --output-on-failure --no-tests=error -LE long \
   -E 'Cxx.InstalledExample' --timeout 900
 echo "== ASan + UBSan: all passed after $(($(date +%s) - start)) s"
+fi
 
 # --- Valgrind over the normal build ---------------------------------------------------------
 tests=$(sed -n '/^set(cxx_tests/,/)/p' "$root/Testing/Cxx/CMakeLists.txt" \
-  | grep -o 'TestFFD[A-Za-z0-9]*' | grep -v '^TestFFDRender$')
+  | grep -o 'TestFFD[A-Za-z0-9]*' | grep -vE '^TestFFD(Render|Determinism|Scale)$')
 logs="$root/build/valgrind"
 mkdir -p "$logs"
 run_valgrind() {

@@ -183,14 +183,25 @@ std::vector<ControlFault> ControlFaults()
     { "control point 0", "bow-tie" } });
   faults.push_back({ "non-orientable (Moebius strip)", [] { return Moebius(); },
     { "cannot be oriented consistently" } });
-  faults.push_back({ "face with a repeated vertex", [] { return CubeWithFace(3, { 2, 6, 6, 3 }); },
+  faults.push_back({ "face with a repeated vertex",
+    [] {
+      return CubeWithFace(3, { 2, 6, 6, 3 });
+    },
     { "control face 3", "repeats point 6" } });
   faults.push_back({ "face with two points",
-    [] { return CubePointsWith({ { 0, 2, 3, 1 }, { 4, 5 } }); },
+    [] {
+      return CubePointsWith({ { 0, 2, 3, 1 }, { 4, 5 } });
+    },
     { "control face 1", "has 2 points" } });
-  faults.push_back({ "point id past the end", [] { return CubeWithFace(2, { 0, 1, 8, 4 }); },
+  faults.push_back({ "point id past the end",
+    [] {
+      return CubeWithFace(2, { 0, 1, 8, 4 });
+    },
     { "control face 2", "point id 8", "has 8 points" } });
-  faults.push_back({ "negative point id", [] { return CubeWithFace(4, { 0, 4, -7, 2 }); },
+  faults.push_back({ "negative point id",
+    [] {
+      return CubeWithFace(4, { 0, 4, -7, 2 });
+    },
     { "control face 4", "point id -7" } });
   faults.push_back({ "NaN coordinate",
     [nan] { return CubeWith([nan](vtkPolyData* c) { c->GetPoints()->SetPoint(6, 0, nan, 0); }); },
@@ -199,13 +210,11 @@ std::vector<ControlFault> ControlFaults()
     [inf] { return CubeWith([inf](vtkPolyData* c) { c->GetPoints()->SetPoint(1, -inf, 0, 0); }); },
     { "control point 1", "non-finite" } });
   faults.push_back({ "coordinates too large to compute with",
-    [] {
-      return CubeWith([](vtkPolyData* c) { c->GetPoints()->SetPoint(3, 1e200, 1e200, -1e200); });
-    },
+    []
+    { return CubeWith([](vtkPolyData* c) { c->GetPoints()->SetPoint(3, 1e200, 1e200, -1e200); }); },
     { "overflows", "too large" } });
   ControlFault tooFine{ "level too large for memory",
-    [] { return ffdtest::MakeRegularTorus(200, 100); },
-    { "level 10", "choose a lower level" } };
+    [] { return ffdtest::MakeRegularTorus(200, 100); }, { "level 10", "choose a lower level" } };
   tooFine.Level = 10;
   faults.push_back(tooFine);
   return faults;
@@ -295,8 +304,8 @@ bool TestControlFaults()
       ok &= Says(pipeline.Observer, fault.Message, what);
       ok &= Check(IsEmpty(pipeline.Deform->GetOutputDataObject(0)),
         what + ": the output is empty (not the last deformation)");
-      ok &= Check(!IsEmpty(pipeline.Bind->GetOutputDataObject(0)),
-        what + ": the binding above is untouched");
+      ok &= Check(
+        !IsEmpty(pipeline.Bind->GetOutputDataObject(0)), what + ": the binding above is untouched");
       ++ErrorCases;
     }
   }
@@ -331,19 +340,22 @@ bool TestSurfaceFaults()
       SurfaceWith([nan](vtkPolyData* s) { s->GetPoints()->SetPoint(17, nan, 0, 0); }),
       { "point 17", "NaN or infinite coordinate" } },
     { "an infinite normal",
-      SurfaceWith([](vtkPolyData* s)
-        { s->GetPointData()->GetArray("Normals")->SetComponent(5, 2, std::numeric_limits<double>::infinity()); }),
+      SurfaceWith(
+        [](vtkPolyData* s)
+        {
+          s->GetPointData()->GetArray("Normals")->SetComponent(
+            5, 2, std::numeric_limits<double>::infinity());
+        }),
       { "point 5", "'Normals'" } },
     { "a triangle with a point id out of range",
       SurfaceWith([](vtkPolyData* s)
         { s->GetPolys()->GetConnectivityArray()->SetComponent(3 * 9 + 1, 0, 1e6); }),
       { "triangle 9", "outside the surface's" } },
     { "a triangle with a negative point id",
-      SurfaceWith([](vtkPolyData* s)
-        { s->GetPolys()->GetConnectivityArray()->SetComponent(3 * 4, 0, -2); }),
+      SurfaceWith(
+        [](vtkPolyData* s) { s->GetPolys()->GetConnectivityArray()->SetComponent(3 * 4, 0, -2); }),
       { "triangle 4", "outside" } },
-    { "no Normals",
-      SurfaceWith([](vtkPolyData* s) { s->GetPointData()->RemoveArray("Normals"); }),
+    { "no Normals", SurfaceWith([](vtkPolyData* s) { s->GetPointData()->RemoveArray("Normals"); }),
       { "'Normals'" } },
     { "no signature",
       SurfaceWith([](vtkPolyData* s) { s->GetFieldData()->RemoveArray("FFDSignature"); }),
@@ -379,8 +391,8 @@ bool TestSurfaceFaults()
 }
 
 /// A bound object (a copy), changed by `change`.
-vtkSmartPointer<vtkPointSet> BoundWith(Pipeline& pipeline,
-  const std::function<void(vtkPointSet*)>& change)
+vtkSmartPointer<vtkPointSet> BoundWith(
+  Pipeline& pipeline, const std::function<void(vtkPointSet*)>& change)
 {
   auto bound = vtkSmartPointer<vtkPolyData>::New();
   bound->DeepCopy(pipeline.Bind->GetOutputDataObject(0));
@@ -402,7 +414,8 @@ bool TestObjectFaults()
     object->GetPoints()->SetPoint(12, 0.0, bad, 0.0);
     pipeline.Bind->SetInputData(object);
     pipeline.Observer->Clear();
-    const std::string what = std::string("vtkFFDBind, object point 12 ") + (bad != bad ? "NaN" : "infinite");
+    const std::string what =
+      std::string("vtkFFDBind, object point 12 ") + (bad != bad ? "NaN" : "infinite");
     ok &= Check(pipeline.Deform->GetExecutive()->Update() == 0, what + ": fails");
     ok &= Says(pipeline.Observer, { "1 object points", "the first is point 12" }, what);
     ok &= Check(IsEmpty(pipeline.Bind->GetOutputDataObject(0)) &&
@@ -432,8 +445,7 @@ bool TestObjectFaults()
   const std::vector<BoundFault> faults = {
     { "no FFDTriangle", [](vtkPointSet* b) { b->GetPointData()->RemoveArray("FFDTriangle"); },
       { "no point array 'FFDTriangle'" } },
-    { "no FFDBarycentric",
-      [](vtkPointSet* b) { b->GetPointData()->RemoveArray("FFDBarycentric"); },
+    { "no FFDBarycentric", [](vtkPointSet* b) { b->GetPointData()->RemoveArray("FFDBarycentric"); },
       { "no point array 'FFDBarycentric'" } },
     { "no FFDLocal", [](vtkPointSet* b) { b->GetPointData()->RemoveArray("FFDLocal"); },
       { "no point array 'FFDLocal'" } },
@@ -460,8 +472,7 @@ bool TestObjectFaults()
       },
       { "'FFDTriangle' must hold integers" } },
     { "a triangle id past the surface",
-      [](vtkPointSet* b)
-      {
+      [](vtkPointSet* b) {
         vtkIdTypeArray::SafeDownCast(b->GetPointData()->GetArray("FFDTriangle"))
           ->SetValue(3, 1 << 20);
       },
@@ -473,8 +484,7 @@ bool TestObjectFaults()
       [inf](vtkPointSet* b)
       { b->GetPointData()->GetArray("FFDBarycentric")->SetComponent(9, 0, -inf); },
       { "1 points would move to NaN or infinite positions", "'FFDBarycentric'" } },
-    { "no signature",
-      [](vtkPointSet* b) { b->GetFieldData()->RemoveArray("FFDSignature"); },
+    { "no signature", [](vtkPointSet* b) { b->GetFieldData()->RemoveArray("FFDSignature"); },
       { "does not match", "(no FFDSignature)" } },
   };
   for (const auto& fault : faults)
@@ -501,7 +511,9 @@ bool TestObjectFaults()
     { "another scheme", [](vtkFFDControlSurface* s) { s->SetSchemeToCatmullClark(); } },
     { "Limit on", [](vtkFFDControlSurface* s) { s->LimitOn(); } },
     { "another connectivity",
-      [](vtkFFDControlSurface* s) { s->SetInputData(CubeWithFace(0, { 2, 3, 1, 0 })); } },
+      [](vtkFFDControlSurface* s) {
+        s->SetInputData(CubeWithFace(0, { 2, 3, 1, 0 }));
+      } },
     { "another point count",
       [](vtkFFDControlSurface* s)
       {
@@ -555,15 +567,15 @@ bool AcceptedThroughPipeline(vtkPolyData* control, vtkPointSet* object, int sche
     std::cout << "  the errors were: " << observer->Errors << std::endl;
   }
   auto* moved = vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0));
-  ok &= Check(moved->GetNumberOfPoints() == object->GetNumberOfPoints(),
-    what + ": every point comes out");
+  ok &= Check(
+    moved->GetNumberOfPoints() == object->GetNumberOfPoints(), what + ": every point comes out");
   const double error = object->GetNumberOfPoints() > 0 ? ffdtest::MaxDistance(object, moved) : 0.0;
   ok &= Check(error <= tolerance,
     what + ": identity within " + ffdtest::Format(tolerance) + " (" + ffdtest::Format(error) + ")");
   if (!warning.empty())
   {
-    ok &= Check(observer->Warnings.find(warning) != std::string::npos,
-      what + ": warns '" + warning + "'");
+    ok &= Check(
+      observer->Warnings.find(warning) != std::string::npos, what + ": warns '" + warning + "'");
   }
   ++AcceptedCases;
   return ok;
@@ -597,8 +609,8 @@ bool TestAccepted()
   mixed->SetVerts(verts);
   ok &= AcceptedThroughPipeline(mixed, object, vtkFFDControlSurface::LOOP, tolerance,
     "control mesh with a line and a vertex", "ignoring 2 vertices, lines");
-  ok &= AcceptedThroughPipeline(ffdtest::MakeCube(), object, vtkFFDControlSurface::LOOP,
-    tolerance, "quads given to Loop");
+  ok &= AcceptedThroughPipeline(
+    ffdtest::MakeCube(), object, vtkFFDControlSurface::LOOP, tolerance, "quads given to Loop");
   ok &= AcceptedThroughPipeline(ffdtest::MakeCube(), object,
     vtkFFDControlSurface::MODIFIED_BUTTERFLY, tolerance, "quads given to Modified Butterfly");
   auto unused = ffdtest::MakeCube();
@@ -607,14 +619,14 @@ bool TestAccepted()
   ok &= AcceptedThroughPipeline(unused, object, vtkFFDControlSurface::CATMULL_CLARK, tolerance,
     "unused control points (one of them huge)");
   vtkNew<vtkPolyData> empty;
-  ok &= AcceptedThroughPipeline(ffdtest::MakeCube(), empty, vtkFFDControlSurface::LOOP, 0.0,
-    "an empty object");
+  ok &= AcceptedThroughPipeline(
+    ffdtest::MakeCube(), empty, vtkFFDControlSurface::LOOP, 0.0, "an empty object");
   vtkNew<vtkUnstructuredGrid> emptyGrid;
   ok &= AcceptedThroughPipeline(ffdtest::MakeCube(), emptyGrid, vtkFFDControlSurface::DOO_SABIN,
     0.0, "an empty unstructured grid");
   auto far = Scaled(object.Get(), 1.0, 1e4);
-  ok &= AcceptedThroughPipeline(ffdtest::MakeCube(), far, vtkFFDControlSurface::LOOP,
-    1e-9 * 1e4, "an object 1e4 away");
+  ok &= AcceptedThroughPipeline(
+    ffdtest::MakeCube(), far, vtkFFDControlSurface::LOOP, 1e-9 * 1e4, "an object 1e4 away");
   for (double scale : { 1e-8, 1e8 })
   {
     auto control = Scaled(ffdtest::MakeCube().Get(), scale);

@@ -83,9 +83,8 @@ Result Run(const ffdtest::Setting& setting, vtkPolyData* object, int level)
   vtkPointData* pd = vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0))->GetPointData();
   result.Arrays = { Bytes(surface->GetOutput()->GetPoints()->GetData()),
     Bytes(surface->GetOutput()->GetPointData()->GetArray("Normals")),
-    Bytes(movedSurface->GetOutput()->GetPoints()->GetData()),
-    Bytes(pd->GetArray("FFDTriangle")), Bytes(pd->GetArray("FFDBarycentric")),
-    Bytes(pd->GetArray("FFDLocal")),
+    Bytes(movedSurface->GetOutput()->GetPoints()->GetData()), Bytes(pd->GetArray("FFDTriangle")),
+    Bytes(pd->GetArray("FFDBarycentric")), Bytes(pd->GetArray("FFDLocal")),
     Bytes(vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0))->GetPoints()->GetData()) };
   return result;
 }

@@ -71,8 +71,8 @@ vtkSmartPointer<vtkPointSet> Deformed(vtkPointSet* bound, vtkPolyData* surface, 
 }
 
 template <typename Writer, typename Reader>
-bool RoundTrip(vtkPointSet* bound, vtkPolyData* moved, const std::filesystem::path& file,
-  int mode, const std::string& what)
+bool RoundTrip(vtkPointSet* bound, vtkPolyData* moved, const std::filesystem::path& file, int mode,
+  const std::string& what)
 {
   vtkNew<Writer> writer;
   writer->SetInputData(bound);
@@ -95,9 +95,9 @@ bool RoundTrip(vtkPointSet* bound, vtkPolyData* moved, const std::filesystem::pa
     what + ": read back with as many points and cells");
   for (const char* name : { "FFDTriangle", "FFDBarycentric", "FFDLocal", "Label" })
   {
-    ok &= Check(SameBytes(read->GetPointData()->GetArray(name),
-                  bound->GetPointData()->GetArray(name)),
-      what + ": " + name + " read back bitwise");
+    ok &=
+      Check(SameBytes(read->GetPointData()->GetArray(name), bound->GetPointData()->GetArray(name)),
+        what + ": " + name + " read back bitwise");
   }
   ok &= Check(Signature(read) == Signature(bound) && !Signature(read).empty(),
     what + ": the signature read back");
@@ -178,8 +178,9 @@ int TestFFDSaveLoad(int, char*[])
       const std::string what = std::string(kind == 0 ? ".vtp" : ".vtu") + " " + modes[mode];
       if (kind == 0)
       {
-        ok &= RoundTrip<vtkXMLPolyDataWriter, vtkXMLPolyDataReader>(bound, movedSurface->GetOutput(),
-          folder / ("bound-" + std::string(modes[mode]) + ".vtp"), mode, what);
+        ok &=
+          RoundTrip<vtkXMLPolyDataWriter, vtkXMLPolyDataReader>(bound, movedSurface->GetOutput(),
+            folder / ("bound-" + std::string(modes[mode]) + ".vtp"), mode, what);
       }
       else
       {

@@ -14,8 +14,8 @@
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
-#include "vtkSMPTools.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <chrono>
 #include <cmath>

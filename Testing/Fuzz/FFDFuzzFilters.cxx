@@ -136,11 +136,11 @@ Mesh BaseMesh(int which)
     case 1: // cube of quads
       for (int i = 0; i < 8; ++i)
       {
-        mesh.Points.insert(mesh.Points.end(),
-          { (i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0 });
+        mesh.Points.insert(
+          mesh.Points.end(), { (i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0 });
       }
-      mesh.Faces = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
-        { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+      mesh.Faces = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 },
+        { 1, 3, 7, 5 } };
       break;
     case 2: // octahedron
       mesh.Points = { 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1 };
@@ -624,7 +624,8 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
   }
   if (in.Chance(16) && !movedMesh.Faces.empty() && !movedMesh.Faces[0].empty())
   {
-    std::rotate(movedMesh.Faces[0].begin(), movedMesh.Faces[0].begin() + 1, movedMesh.Faces[0].end());
+    std::rotate(
+      movedMesh.Faces[0].begin(), movedMesh.Faces[0].begin() + 1, movedMesh.Faces[0].end());
   }
   vtkNew<vtkFFDControlSurface> movedSurface;
   messages->Watch(movedSurface);
@@ -663,7 +664,8 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     ++Counts.Deformed;
     auto* output = vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0));
     // After a failed bind the deformation sees the bind's empty output: it must stay empty.
-    vtkPointSet* input = bound ? object.Get() : vtkPointSet::SafeDownCast(deform->GetInputDataObject(0, 0));
+    vtkPointSet* input =
+      bound ? object.Get() : vtkPointSet::SafeDownCast(deform->GetInputDataObject(0, 0));
     if (output->GetNumberOfPoints() != input->GetNumberOfPoints())
     {
       Broken("the deformed object has " + std::to_string(output->GetNumberOfPoints()) +
