@@ -75,6 +75,9 @@ fi
 # --- Valgrind over the normal build ---------------------------------------------------------
 tests=$(sed -n '/^set(cxx_tests/,/)/p' "$root/Testing/Cxx/CMakeLists.txt" \
   | grep -o 'TestFFD[A-Za-z0-9]*' | grep -vE '^TestFFD(Render|Determinism|Scale)$')
+# The slowest first, so that the two workers finish together.
+slow="TestFFDMultiresolution TestFFDLimit TestFFDIdentity"
+tests="$(for t in $slow; do grep -qx "$t" <<< "$tests" && echo "$t"; done) $(grep -vxF -f <(tr ' ' '\n' <<< "$slow") <<< "$tests")"
 logs="$root/build/valgrind"
 mkdir -p "$logs"
 run_valgrind() {

@@ -423,6 +423,38 @@ bool TestObjectFaults()
       what + ": the outputs of vtkFFDBind and vtkFFDDeform are empty");
     ++ErrorCases;
   }
+  // Points Embree cannot place: beyond single precision around the surface, or a surface
+  // without a triangle of any area (every control point in one place).
+  {
+    Pipeline pipeline;
+    ok &= pipeline.Good("object point beyond single precision");
+    auto object = ffdtest::MakePointShells({ 0.5, 1.0 }, 30, 1.0);
+    object->GetPoints()->SetPoint(3, 1e35, 0.0, 0.0);
+    pipeline.Bind->SetInputData(object);
+    pipeline.Observer->Clear();
+    const std::string what = "vtkFFDBind, object point 3 at 1e35";
+    ok &= Check(pipeline.Bind->GetExecutive()->Update() == 0, what + ": fails");
+    ok &= Says(pipeline.Observer, { "1 object points could not be bound", "the first is point 3" },
+      what);
+    ok &= Check(IsEmpty(pipeline.Bind->GetOutputDataObject(0)), what + ": the output is empty");
+    ++ErrorCases;
+  }
+  {
+    Pipeline pipeline;
+    ok &= pipeline.Good("a surface of zero area");
+    auto collapsed = ffdtest::MakeCube();
+    for (vtkIdType i = 0; i < collapsed->GetNumberOfPoints(); ++i)
+    {
+      collapsed->GetPoints()->SetPoint(i, 0.5, 0.5, 0.5);
+    }
+    pipeline.Surface->SetInputData(collapsed);
+    pipeline.Observer->Clear();
+    const std::string what = "vtkFFDBind to a surface of zero area";
+    ok &= Check(pipeline.Bind->GetExecutive()->Update() == 0, what + ": fails");
+    ok &= Says(pipeline.Observer, { "120 object points could not be bound" }, what);
+    ok &= Check(IsEmpty(pipeline.Bind->GetOutputDataObject(0)), what + ": the output is empty");
+    ++ErrorCases;
+  }
   {
     Pipeline pipeline;
     ok &= pipeline.Good("influence point outside the control mesh");
