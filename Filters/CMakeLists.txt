@@ -22,6 +22,7 @@ set(private_sources
   vtkFFDControlMeshBuilder.cxx
   vtkFFDControlMeshTopology.cxx
   vtkFFDDooSabinRefinement.cxx
+  vtkFFDEmptyOnFailurePipeline.cxx
   vtkFFDLocalFrame.cxx
   vtkFFDSparseRows.cxx
   vtkFFDSubdivisionStencils.cxx
@@ -34,6 +35,7 @@ set(private_headers
   vtkFFDControlMeshBuilder.h
   vtkFFDControlMeshTopology.h
   vtkFFDDooSabinRefinement.h
+  vtkFFDEmptyOnFailurePipeline.h
   vtkFFDLocalFrame.h
   vtkFFDPolygons.h
   vtkFFDSparseRows.h

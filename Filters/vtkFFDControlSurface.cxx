@@ -2,6 +2,7 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDControlMeshTopology.h"
+#include "vtkFFDEmptyOnFailurePipeline.h"
 #include "vtkFFDSubdivisionStencils.h"
 #include "vtkFFDThreading.h"
 
@@ -19,6 +20,8 @@
 
 #include <vtksys/SystemInformation.hxx>
 
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -120,6 +123,8 @@ struct vtkFFDControlSurface::vtkInternals
 vtkFFDControlSurface::vtkFFDControlSurface()
   : Internals(new vtkInternals)
 {
+  // A failed update, here or upstream, leaves an empty output rather than a stale one.
+  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
 }
 
 vtkFFDControlSurface::~vtkFFDControlSurface() = default;
@@ -218,7 +223,7 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
   return true;
 }
 
-void vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
+bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
 {
   vtkInternals& internals = *this->Internals;
   const vtkIdType numberOfControlPoints = control->GetNumberOfPoints();
@@ -238,6 +243,24 @@ void vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   normals->SetNumberOfTuples(numberOfVertices);
   internals.Stencils.Evaluate(
     controlPoints.data(), surfacePoints->GetPointer(0), normals->GetPointer(0));
+  // Finite control points can still overflow: coordinates near 1e154 square to infinity in the
+  // normals. Such a surface is refused, never passed on.
+  const vtkIdType badPoint = vtkFFDBindingArrays::FirstNonFinite(surfacePoints);
+  const vtkIdType badNormal = vtkFFDBindingArrays::FirstNonFinite(normals);
+  if (badPoint >= 0 || badNormal >= 0)
+  {
+    double largest = 0.0;
+    for (double c : controlPoints)
+    {
+      largest = std::max(largest, std::abs(c));
+    }
+    vtkErrorMacro("the surface " << (badPoint >= 0 ? "point " : "normal ")
+                                 << (badPoint >= 0 ? badPoint : badNormal)
+                                 << " overflows to NaN or infinity: the control coordinates "
+                                    "(up to "
+                                 << largest << " in magnitude) are too large to compute with");
+    return false;
+  }
 
   vtkNew<vtkPoints> points;
   points->SetData(surfacePoints);
@@ -246,6 +269,7 @@ void vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   output->GetPointData()->SetNormals(normals);
   vtkFFDBindingArrays::SetSignature(output, internals.Signature);
   vtkFFDBindingArrays::SetStencils(output, internals.StencilArrays);
+  return true;
 }
 
 int vtkFFDControlSurface::RequestData(
@@ -263,7 +287,11 @@ int vtkFFDControlSurface::RequestData(
   {
     return 0;
   }
-  this->FillOutput(control, output);
+  if (!this->FillOutput(control, output))
+  {
+    output->Initialize();
+    return 0;
+  }
   return 1;
 }
 

@@ -3,10 +3,12 @@
 set(cxx_tests
   TestFFDAutoControlMesh
   TestFFDBadInput
+  TestFFDBadInputPipeline
   TestFFDBooleanUnion
   TestFFDCheckControlMesh
   TestFFDControlMeshTools
   TestFFDControlMeshToolsBadInput
+  TestFFDDeterminism
   TestFFDFigure11
   TestFFDIdentity
   TestFFDLimit
@@ -17,6 +19,8 @@ set(cxx_tests
   TestFFDReferenceSurfaces
   TestFFDRender
   TestFFDRigidMotion
+  TestFFDSaveLoad
+  TestFFDScale
   TestFFDSweepFrames)
 
 set(cxx_test_sources)
@@ -38,6 +42,7 @@ target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   VTK::FiltersModeling
   VTK::FiltersSources
   VTK::IOGeometry
+  VTK::IOXML
   VTK::InteractionStyle
   VTK::RenderingCore
   VTK::RenderingOpenGL2
@@ -60,6 +65,10 @@ foreach (source IN LISTS cxx_test_sources)
   endif ()
   set_tests_properties(Cxx.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
 endforeach ()
+# 5 million points: not in the default run (-LE long); `ctest -L scale` runs it.
+if (TARGET SubdivisionFFDCxxTests AND TEST Cxx.TestFFDScale)
+  set_tests_properties(Cxx.TestFFDScale PROPERTIES LABELS "long;scale" TIMEOUT 900)
+endif ()
 
 # The C++ example, built against an installed copy of this build with find_package.
 add_test(NAME Cxx.InstalledExample
