@@ -2,6 +2,7 @@ set(classes
   vtkFFDBind
   vtkFFDControlSurface
   vtkFFDDeform
+  vtkFFDMoveControlPoints
   vtkFFDSurfaceInputAlgorithm)
 
 # Private helpers: plain C++ (OpenSubdiv, Embree and CGAL types stay in here,

@@ -2,10 +2,12 @@
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
   TestFFDBadInput
+  TestFFDBindProgress
   TestFFDFigure11
   TestFFDIdentity
   TestFFDLimit
   TestFFDLocality
+  TestFFDMoveControlPoints
   TestFFDMultiresolution
   TestFFDReferenceSchemes
   TestFFDReferenceSurfaces
