@@ -8,6 +8,12 @@
  * surface port asks for the whole surface (piece 0 of 1, no ghost levels), so under MPI every
  * rank binds and deforms its points against the same, complete surface.
  *
+ * Time: either input may vary in time (a control mesh read as a file series, an animated
+ * source). The output reports the union of both inputs' TIME_STEPS and TIME_RANGE, so a
+ * deformation driven by a time-varying control mesh of a static object is itself time-varying
+ * and ParaView's animation plays it. The requested UPDATE_TIME_STEP goes upstream on both
+ * ports, and the output's DATA_TIME_STEP is the one of whichever input has one (port 0 first).
+ *
  * @sa vtkFFDBind vtkFFDDeform vtkFFDControlSurface
  */
 
@@ -38,6 +44,10 @@ protected:
   ~vtkFFDSurfaceInputAlgorithm() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int ExecuteInformation(
+    vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;
+  int ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int ComputeInputUpdateExtent(
     vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;
 

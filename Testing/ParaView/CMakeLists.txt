@@ -53,6 +53,16 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMultiresolution.py" ${_ffd_plugin_args})
 endif ()
 
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  # A control mesh read as a file series (three frames) drives a static bound object: time
+  # steps reach FFDDeform's output and each animation frame equals a direct deformation.
+  add_test(
+    NAME    ParaView.Time
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDTime.py" ${_ffd_plugin_args}
+            --temp-dir "${_ffd_temp_dir}/Time")
+endif ()
+
 if (SUBDIVFFD_PVBATCH_EXECUTABLE)
   # The same checks in pvbatch: LoadPlugin and the proxies work there too.
   add_test(
