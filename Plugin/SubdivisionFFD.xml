@@ -4,11 +4,12 @@
     subdivision surface of a control mesh (Feng, Shao, Jin, Peng and Forrest, 2005).
 
     Pipeline:   control mesh       -> FFD Control Surface -> FFD Bind (Input = object)
-                moved control mesh -> FFD Control Surface -> FFD Deform (Input = FFD Bind)
+                control mesh -> FFD Move Control Points (drag the handle)
+                             -> FFD Control Surface -> FFD Deform (Input = FFD Bind)
 
-    The labels are the pvpython function names (FFDControlSurface, FFDBind, FFDDeform). The
-    ShowInMenu hints put the three filters together in the "Subdivision FFD" category of the
-    Filters menu.
+    The labels are the pvpython function names (FFDControlSurface, FFDBind, FFDDeform,
+    FFDMoveControlPoints). The ShowInMenu hints put every proxy of the plugin together in the
+    "Subdivision FFD" category of the Filters menu.
   -->
   <ProxyGroup name="filters">
 
@@ -229,6 +230,139 @@
 
       <Hints>
         <ShowInMenu category="Subdivision FFD" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================================== -->
+    <SourceProxy name="FFDMoveControlPoints"
+                 class="vtkFFDMoveControlPoints"
+                 label="FFD Move Control Points">
+      <Documentation
+          short_help="Move chosen control points with a 3D handle, with an optional smooth falloff."
+          long_help="Moves chosen points of a control mesh by the distance a 3D handle is dragged (plus an optional typed translation); neighbours within a falloff radius follow smoothly.">
+        FFD Move Control Points edits a control mesh: the points listed in Point Ids move by
+        Translation + (Handle Position - Handle Origin). Handle Position is the interactive
+        handle in the render view: drag it (or type its coordinates) and the chosen points
+        follow by exactly the distance it moved; with FFD Control Surface and FFD Deform
+        downstream, the bound object follows live. Handle Position and Handle Origin both
+        start at the centre of the control mesh's bounds, so the first Apply moves nothing.
+        With a Falloff Radius r above 0, the other points move too, by the same displacement
+        times (1 - (d/r)^2)^2, d being their distance to the nearest chosen point at rest: a
+        smooth (C1) bump instead of a single moved vertex. Connectivity and every array pass
+        through unchanged. Point ids are shown by the spreadsheet view, or by hovering over
+        points (Hover Points On toolbar button). Undo and redo cover every change.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control mesh to edit (the same one the object was bound to, through FFD Control
+          Surface and FFD Bind).
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="PointIds"
+                         label="Point Ids"
+                         command="AddPointId"
+                         clean_command="RemoveAllPointIds"
+                         repeat_command="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          The ids of the control points to move (0 to the number of control points minus one;
+          default: none, the mesh passes unchanged). An id out of range is reported as an
+          error naming it, with an empty output.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="HandlePosition"
+                            label="Handle Position"
+                            command="SetHandlePosition"
+                            number_of_elements="3"
+                            default_values="0.0 0.0 0.0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          Where the 3D handle is. The chosen points move by Handle Position - Handle Origin
+          (plus Translation). Default: the centre of the control mesh's bounds, the same as
+          Handle Origin, so nothing moves until the handle is dragged.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="HandleOrigin"
+                            label="Handle Origin"
+                            command="SetHandleOrigin"
+                            number_of_elements="3"
+                            default_values="0.0 0.0 0.0"
+                            panel_visibility="advanced">
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          Where the handle was when nothing had moved: the reference of the handle's
+          displacement. Default: the centre of the control mesh's bounds. To start the handle
+          at the chosen points, set both Handle Origin and Handle Position to Chosen Center.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Handle" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="HandlePosition" />
+        <Property function="Input" name="Input" />
+      </PropertyGroup>
+
+      <DoubleVectorProperty name="Translation"
+                            command="SetTranslation"
+                            number_of_elements="3"
+                            default_values="0.0 0.0 0.0">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          A typed translation of the chosen points, added to the handle's displacement
+          (default 0, 0, 0). NaN or infinite values are reported as errors.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="FalloffRadius"
+                            label="Falloff Radius"
+                            command="SetFalloffRadius"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" />
+        <Documentation>
+          Radius of the smooth falloff, in the units of the control mesh (default 0: only the
+          chosen points move). Points closer than this to a chosen point (at rest) move by the
+          displacement times (1 - (d/r)^2)^2, which is 1 at the chosen points and falls to 0,
+          with zero slope, at distance r.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ChosenCenter"
+                            label="Chosen Center"
+                            command="GetChosenCenter"
+                            information_only="1"
+                            number_of_elements="3"
+                            default_values="0.0 0.0 0.0">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Read only: the centroid of the chosen points at rest, after the last Apply.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+        <RepresentationType view="RenderView" type="Wireframe" />
       </Hints>
     </SourceProxy>
 

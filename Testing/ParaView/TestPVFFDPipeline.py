@@ -18,7 +18,13 @@ through the server manager and checks, on the fetched data:
 - a non-rigid edit moves the object, most near the moved control points, and editing the
   moved control mesh again re-runs the deformation but not the binding;
 - a control mesh from a piece-aware source (split across ranks under mpiexec) deforms the
-  object exactly like the same mesh made whole on every rank.
+  object exactly like the same mesh made whole on every rank;
+- FFDMoveControlPoints: documented, in the menu, its handle group is ParaView's
+  InteractiveHandle widget bound to HandlePosition, the handle starts at the centre of the
+  control mesh (nothing moves on a first Apply); dragging the handle by (0, 0, 0.7) with the
+  two top corners at x > 0 chosen deforms the object exactly (1e-12) like lifting those corners
+  with a Calculator; a falloff radius moves the neighbours too; an id out of range empties the
+  output.
 Every check runs and prints ok or FAIL; the exit status is 1 if any failed, 0 otherwise.
 """
 
@@ -80,8 +86,10 @@ def make_control_mesh():
 
 def check_proxies(checker):
     checker.check(
-        all(name in globals() for name in ("FFDControlSurface", "FFDBind", "FFDDeform")),
-        "LoadPlugin(ns=globals()) defines FFDControlSurface, FFDBind and FFDDeform",
+        all(name in globals() for name in ("FFDControlSurface", "FFDBind", "FFDDeform",
+                                           "FFDMoveControlPoints")),
+        "LoadPlugin(ns=globals()) defines FFDControlSurface, FFDBind, FFDDeform and "
+        "FFDMoveControlPoints",
     )
     source = Sphere()
     surface = FFDControlSurface(Input=source)
@@ -103,8 +111,9 @@ def check_proxies(checker):
     )
     bind = FFDBind(Input=source, Surface=surface)
     deform = FFDDeform(Input=bind, Surface=surface)
+    move = FFDMoveControlPoints(Input=source)
     for proxy, label in ((surface, "FFD Control Surface"), (bind, "FFD Bind"),
-                         (deform, "FFD Deform")):
+                         (deform, "FFD Deform"), (move, "FFD Move Control Points")):
         hints = proxy.SMProxy.GetHints()
         menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
         checker.check(
@@ -140,7 +149,89 @@ def check_proxies(checker):
         empty.GetNumberOfPoints() == 0,
         "Scheme Doo-Sabin with Limit gives an empty output, no crash",
     )
-    for proxy in (pending, cube, deform, bind, surface, source):
+    for proxy in (pending, cube, move, deform, bind, surface, source):
+        Delete(proxy)
+
+
+def check_move(checker):
+    """FFDMoveControlPoints: its handle, its defaults and the deformation it drives."""
+    # A cube away from the origin, so that "the centre of the bounds" is a real value.
+    center = [1.0, 2.0, 3.0]
+    control = Clean(Input=Box(XLength=2.0, YLength=2.0, ZLength=2.0, Center=center))
+    control_data = servermanager.Fetch(control, 0)
+    rest = get_points(control_data)
+    lifted = [i for i, p in enumerate(rest) if p[2] > center[2] and p[0] > center[0]]
+
+    move = FFDMoveControlPoints(Input=control)
+    checker.check(list(move.PointIds) == [] and move.FalloffRadius == 0.0
+                  and list(move.Translation) == [0.0, 0.0, 0.0],
+                  "FFDMoveControlPoints defaults: no point ids, no falloff, no translation")
+    checker.check(list(move.HandlePosition) == center and list(move.HandleOrigin) == center,
+                  "the handle starts at the centre of the control mesh's bounds (got %s, %s)"
+                  % (list(move.HandlePosition), list(move.HandleOrigin)))
+    groups = [move.SMProxy.GetPropertyGroup(i)
+              for i in range(move.SMProxy.GetNumberOfPropertyGroups())]
+    handles = [g for g in groups if g.GetPanelWidget() == "InteractiveHandle"]
+    checker.check(
+        len(handles) == 1
+        and handles[0].GetProperty("WorldPosition") is move.GetProperty("HandlePosition").SMProperty,
+        "the property group 'InteractiveHandle' binds ParaView's handle widget to HandlePosition",
+    )
+    for name, domain_class in (("PointIds", "vtkSMIntRangeDomain"),
+                               ("FalloffRadius", "vtkSMDoubleRangeDomain"),
+                               ("HandlePosition", "vtkSMBoundsDomain"),
+                               ("Translation", "vtkSMDoubleRangeDomain")):
+        checker.check(move.GetProperty(name).SMProperty.FindDomain(domain_class) is not None,
+                      "FFDMoveControlPoints.%s has a %s" % (name, domain_class))
+    first_apply = get_points(servermanager.Fetch(move, 0))
+    checker.check(max_distance(first_apply, rest) == 0.0 and len(first_apply) == len(rest),
+                  "a first Apply with the default handle moves nothing")
+
+    sphere = Sphere(Radius=0.6, ThetaResolution=24, PhiResolution=24, Center=center)
+    bind = FFDBind(Input=sphere, Surface=FFDControlSurface(Input=control))
+
+    # Drag the handle up by 0.7 with the two top corners at x > centre chosen.
+    move.PointIds = lifted
+    move.HandlePosition = [center[0], center[1], center[2] + 0.7]
+    moved_data = servermanager.Fetch(move, 0)
+    expected = [[p[0], p[1], p[2] + (0.7 if i in lifted else 0.0)] for i, p in enumerate(rest)]
+    checker.check(len(lifted) == 2 and max_distance(get_points(moved_data), expected) <= 1e-15,
+                  "dragging the handle by (0, 0, 0.7) lifts control points %s by 0.7, nothing else"
+                  % lifted)
+    chosen_center = move.GetProperty("ChosenCenter")
+    move.UpdatePropertyInformation()
+    want_center = [math.fsum(rest[i][k] for i in lifted) / len(lifted) for k in range(3)]
+    checker.check(max_distance([list(chosen_center)], [want_center]) <= 1e-15,
+                  "ChosenCenter is the centroid of the chosen points (%s)" % list(chosen_center))
+    deform = FFDDeform(Input=bind, Surface=FFDControlSurface(Input=move))
+    got = get_points(servermanager.Fetch(deform))
+
+    reference_mesh = Calculator(Input=control, CoordinateResults=1,
+                                Function="coords + 0.7*kHat*(coordsZ>%r)*(coordsX>%r)"
+                                % (center[2], center[0]))
+    reference = FFDDeform(Input=bind, Surface=FFDControlSurface(Input=reference_mesh))
+    want = get_points(servermanager.Fetch(reference))
+    error = max_distance(got, want) if len(got) == len(want) else float("inf")
+    moved_most = max_distance(got, get_points(servermanager.Fetch(sphere)))
+    checker.check(error <= 1e-12 and moved_most > 0.1,
+                  "the object follows the handle exactly like the Calculator edit (max "
+                  "difference %.3g; the object moved up to %.3g)" % (error, moved_most))
+
+    # Falloff: a neighbour of the chosen corners follows partly.
+    move.FalloffRadius = 2.5
+    falloff = get_points(servermanager.Fetch(move, 0))
+    partly = [i for i in range(len(rest)) if i not in lifted and 0.0 < falloff[i][2] - rest[i][2]
+              < 0.7]
+    checker.check(len(partly) >= 2,
+                  "with FalloffRadius 2.5, %d unchosen control points follow partly" % len(partly))
+
+    move.PointIds = lifted + [len(rest)]
+    print("---- an error from vtkFFDMoveControlPoints about point id %d is expected here:"
+          % len(rest))
+    bad = servermanager.Fetch(move, 0)
+    checker.check(bad.GetNumberOfPoints() == 0,
+                  "a point id out of range gives an empty output, no crash")
+    for proxy in (reference, reference_mesh, deform, bind, sphere, move, control):
         Delete(proxy)
 
 
@@ -330,6 +421,7 @@ def main():
     for scheme in ("Loop", "Catmull-Clark", "Doo-Sabin", "Modified Butterfly"):
         check_scheme(checker, scheme)
     check_distributed_control(checker)
+    check_move(checker)
 
     if checker.failures:
         print("\n%d check(s) failed:" % len(checker.failures))
