@@ -31,6 +31,7 @@ endif ()
 
 set(_ffd_plugin_args --plugin-file "${SUBDIVFFD_PLUGIN_FILE}")
 set(_ffd_temp_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${_ffd_temp_dir}")
 set(_ffd_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 # OpenMPI refuses to start as root (containers, CI) unless told it may.
 set(_ffd_mpi_environment
@@ -89,6 +90,28 @@ if (SUBDIVFFD_PVBATCH_EXECUTABLE)
       PROPERTIES
         ENVIRONMENT "${_ffd_mpi_environment}"
         PROCESSORS  2)
+
+    # One rank writes the reference, two ranks (the object split between them) must give the
+    # same points: bitwise where the rest positions agree bitwise.
+    set(_ffd_mpi_reference "${_ffd_temp_dir}/TestPVFFDMPI-serial.vtp")
+    add_test(
+      NAME    ParaView.MPISerialReference
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMPI.py" ${_ffd_plugin_args}
+              --write "${_ffd_mpi_reference}")
+    add_test(
+      NAME    ParaView.MPITwoRanks
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_MPIEXEC_EXECUTABLE}" -n 2
+              "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMPI.py" ${_ffd_plugin_args}
+              --compare "${_ffd_mpi_reference}" --ranks 2)
+    set_tests_properties(ParaView.MPISerialReference
+      PROPERTIES FIXTURES_SETUP ffd_mpi_reference)
+    set_tests_properties(ParaView.MPITwoRanks
+      PROPERTIES
+        FIXTURES_REQUIRED ffd_mpi_reference
+        ENVIRONMENT       "${_ffd_mpi_environment}"
+        PROCESSORS        2)
   endif ()
 endif ()
 
