@@ -115,6 +115,58 @@ if (SUBDIVFFD_PVBATCH_EXECUTABLE)
   endif ()
 endif ()
 
+# The GUI test: ParaView's own test driver starts the paraview client with the plugin loaded
+# and plays TestPVFFDGUI.xml (this Debian build plays XML event scripts only), which builds
+# the whole pipeline from the menus, drags the handle of FFD Move Control Points with the mouse
+# and saves a state; the view is compared with the baseline at the end. The X server writes
+# its screen to a file (-fbdir) from which ffd_gui_driver.py keeps a screenshot of the whole
+# window (the picture in Documentation/). ParaView.GUIState then checks the saved state.
+find_program(SUBDIVFFD_SMTESTDRIVER_EXECUTABLE NAMES smTestDriver-pv5.11 smTestDriver
+  HINTS "${_ffd_paraview_bindir}"
+  DOC   "ParaView's test driver, for the GUI test")
+find_program(SUBDIVFFD_PARAVIEW_EXECUTABLE paraview
+  HINTS "${_ffd_paraview_bindir}"
+  DOC   "the ParaView GUI, for the GUI test")
+mark_as_advanced(SUBDIVFFD_SMTESTDRIVER_EXECUTABLE SUBDIVFFD_PARAVIEW_EXECUTABLE)
+if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
+    AND SUBDIVFFD_XVFB_RUN_EXECUTABLE AND SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  set(_ffd_gui_dir "${_ffd_temp_dir}/GUI")
+  set(_ffd_gui_framebuffer "${_ffd_temp_dir}/GUIScreen")
+  file(MAKE_DIRECTORY "${_ffd_gui_dir}" "${_ffd_gui_framebuffer}")
+  get_filename_component(_ffd_plugin_dir "${SUBDIVFFD_PLUGIN_FILE}" DIRECTORY)
+  if (Python3_EXECUTABLE)
+    set(_ffd_python "${Python3_EXECUTABLE}")
+  else ()
+    set(_ffd_python python3)
+  endif ()
+  add_test(
+    NAME    ParaView.GUI
+    COMMAND "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a
+            -s "-screen 0 1024x768x24 -fbdir ${_ffd_gui_framebuffer}"
+            "${_ffd_python}" "${CMAKE_CURRENT_SOURCE_DIR}/ffd_gui_driver.py"
+            --framebuffer "${_ffd_gui_framebuffer}/Xvfb_screen0"
+            --screenshot "${_ffd_gui_dir}/TestPVFFDGUI-window.png"
+            --
+            "${SUBDIVFFD_SMTESTDRIVER_EXECUTABLE}" --enable-bt
+            --client "${SUBDIVFFD_PARAVIEW_EXECUTABLE}" --enable-bt
+            "--plugin-search-paths=${_ffd_plugin_dir}"
+            --plugins=SubdivisionFFD
+            "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUI.xml"
+            "--test-directory=${_ffd_gui_dir}"
+            "--test-baseline=${_ffd_baseline_dir}/TestPVFFDGUI.png"
+            --dr --exit)
+  add_test(
+    NAME    ParaView.GUIState
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUIState.py" ${_ffd_plugin_args}
+            --state "${_ffd_gui_dir}/state.pvsm")
+  set_tests_properties(ParaView.GUI PROPERTIES
+    FIXTURES_SETUP ffd_gui_state
+    # One X server writes this framebuffer file: never two of these at once.
+    RESOURCE_LOCK  ffd_gui_framebuffer)
+  set_tests_properties(ParaView.GUIState PROPERTIES FIXTURES_REQUIRED ffd_gui_state)
+endif ()
+
 get_property(_ffd_tests DIRECTORY PROPERTY TESTS)
 if (_ffd_tests)
   set_tests_properties(${_ffd_tests}
