@@ -11,13 +11,22 @@ Without --plugin-file the plugin is looked for in the build trees next to this s
 1. makes a control mesh: a cube, cleaned so that its six quads share eight corners;
 2. makes an object: a finely tessellated sphere inside the cube;
 3. binds the object to the Catmull-Clark subdivision surface of the control mesh;
-4. moves control points: lifts two top corners and pulls one bottom corner out;
+4. moves control points with FFD Move Control Points: the two top corners at x > 0 follow
+   its handle, dragged here by setting HandlePosition (in the GUI: drag the handle), and a
+   falloff radius lets the other corners follow a little;
 5. deforms the object with the surface of the moved control mesh;
-6. saves a screenshot, Examples/output/ffd_pvpython.png (or --output).
+6. saves a screenshot, Examples/output/ffd_pvpython.png (or --output);
+7. animates: three frames of the moved control mesh are saved as control_0.vtp,
+   control_1.vtp, control_2.vtp next to the screenshot, read back as one file series (time
+   steps 0, 1, 2) and deform the same bound object frame by frame, as ParaView's animation
+   toolbar plays it; a screenshot per frame (ffd_pvpython_t<k>.png).
 
 In the ParaView GUI the same pipeline is Filters > Subdivision FFD > FFD Control Surface,
-FFD Bind (Input: the object, Surface: the control surface) and FFD Deform (Input: FFD
-Bind, Surface: the control surface of the moved control mesh).
+FFD Bind (Input: the object, Surface: the control surface), FFD Move Control Points (drag the
+handle) and FFD Deform (Input: FFD Bind, Surface: the control surface of the moved control
+mesh). Examples/ffd_workflow.pvsm is that pipeline as a ParaView state
+(paraview --plugins=SubdivisionFFD --state=Examples/ffd_workflow.pvsm, with the plugin's
+directory in PV_PLUGIN_PATH); Examples/make_ffd_state.py writes it.
 """
 
 import argparse
@@ -96,14 +105,16 @@ def main():
     surface.Level = args.level
     bind = FFDBind(registrationName="Bind", Input=sphere, Surface=surface)
 
-    # 4. Move control points: a Calculator writing the coordinates. Any filter that keeps
-    #    the connectivity will do (Transform, a ProgrammableFilter, a saved and edited file).
-    moved = Calculator(registrationName="MovedControlMesh", Input=control)
-    moved.CoordinateResults = 1
-    moved.Function = (
-        "coords + 1.4*kHat*(coordsZ>0)*(coordsX>0)"
-        " - 1.0*(iHat+jHat)*(coordsX<0)*(coordsY<0)*(coordsZ<0)"
-    )
+    # 4. Move control points: the two top corners at x > 0 follow the handle, lifted by 1.4;
+    #    with a falloff radius the other corners follow a little. The handle starts at the
+    #    centre of the control mesh (HandleOrigin), so only its displacement counts.
+    moved = FFDMoveControlPoints(registrationName="MovedControlMesh", Input=control)
+    control_points = servermanager.Fetch(control)
+    moved.PointIds = [i for i in range(control_points.GetNumberOfPoints())
+                      if control_points.GetPoint(i)[0] > 0 and control_points.GetPoint(i)[2] > 0]
+    origin = list(moved.HandleOrigin)
+    moved.HandlePosition = [origin[0], origin[1], origin[2] + 1.4]
+    moved.FalloffRadius = 2.5
 
     # 5. Deform: the surface of the moved control mesh, same scheme and level.
     moved_surface = FFDControlSurface(registrationName="MovedControlSurface", Input=moved)
@@ -144,6 +155,32 @@ def main():
     data = servermanager.Fetch(deform)
     print("deformed %d points with %s level %d; screenshot %s"
           % (data.GetNumberOfPoints(), args.scheme, args.level, args.output))
+
+    # 7. Time: three poses of the handle saved as a file series, read back, played.
+    base = os.path.splitext(os.path.abspath(args.output))[0]
+    frames = []
+    for k, lift in enumerate((0.0, 0.7, 1.4)):
+        moved.HandlePosition = [origin[0], origin[1], origin[2] + lift]
+        frames.append(os.path.join(os.path.dirname(base), "control_%d.vtp" % k))
+        SaveData(frames[-1], proxy=moved)
+    series = XMLPolyDataReader(registrationName="ControlSeries", FileName=frames)
+    series_surface = FFDControlSurface(registrationName="SeriesSurface", Input=series)
+    series_surface.Scheme = args.scheme
+    series_surface.Level = args.level
+    animated = FFDDeform(registrationName="Animated", Input=bind, Surface=series_surface)
+    Hide(deform, view)
+    Hide(moved, view)
+    shown = Show(animated, view)
+    shown.ColorArrayName = ["POINTS", ""]
+    shown.DiffuseColor = [0.85, 0.55, 0.25]
+    scene = GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    for k, time in enumerate(GetTimeKeeper().TimestepValues):
+        scene.AnimationTime = time
+        Render(view)
+        SaveScreenshot("%s_t%d.png" % (base, k), view, ImageResolution=[800, 600])
+        bounds = animated.GetDataInformation().GetBounds()
+        print("time %g: deformed object's top at z = %.3f" % (time, bounds[5]))
     return 0
 
 

@@ -64,6 +64,25 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
             --temp-dir "${_ffd_temp_dir}/Time")
 endif ()
 
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  # The pvpython example of the whole workflow (move filter and a time series included) runs.
+  add_test(
+    NAME    ParaView.Example
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_SOURCE_DIR}/Examples/ffd_pvpython.py" ${_ffd_plugin_args}
+            --output "${_ffd_temp_dir}/Example/ffd_pvpython.png")
+endif ()
+
+if (SUBDIVFFD_PVBATCH_EXECUTABLE)
+  # The checked-in example state loads in pvbatch and renders the deformed object.
+  add_test(
+    NAME    ParaView.ExampleState
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDExampleState.py" ${_ffd_plugin_args}
+            --state "${CMAKE_SOURCE_DIR}/Examples/ffd_workflow.pvsm"
+            --temp-dir "${_ffd_temp_dir}")
+endif ()
+
 if (SUBDIVFFD_PVBATCH_EXECUTABLE)
   # The same checks in pvbatch: LoadPlugin and the proxies work there too.
   add_test(
@@ -165,6 +184,20 @@ if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
     # One X server writes this framebuffer file: never two of these at once.
     RESOURCE_LOCK  ffd_gui_framebuffer)
   set_tests_properties(ParaView.GUIState PROPERTIES FIXTURES_REQUIRED ffd_gui_state)
+
+  # paraview opens the example state (paraview's state option) and shows the deformed object.
+  add_test(
+    NAME    ParaView.GUILoadState
+    COMMAND ${_ffd_launcher}
+            "${SUBDIVFFD_SMTESTDRIVER_EXECUTABLE}" --enable-bt
+            --client "${SUBDIVFFD_PARAVIEW_EXECUTABLE}" --enable-bt
+            "--plugin-search-paths=${_ffd_plugin_dir}"
+            --plugins=SubdivisionFFD
+            "--state=${CMAKE_SOURCE_DIR}/Examples/ffd_workflow.pvsm"
+            "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUILoadState.xml"
+            "--test-directory=${_ffd_gui_dir}"
+            "--test-baseline=${_ffd_baseline_dir}/TestPVFFDGUILoadState.png"
+            --dr --exit)
 endif ()
 
 get_property(_ffd_tests DIRECTORY PROPERTY TESTS)
