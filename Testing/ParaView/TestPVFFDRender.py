@@ -4,7 +4,8 @@ Usage: pvbatch TestPVFFDRender.py --plugin-file <SubdivisionFFD.so> --baseline <
                                 [--temp-dir <dir>] [--threshold <t>]
 
 A sphere is bound to the Loop surface (level 3) of a cube control mesh; two top corners of
-the cube are lifted (a non-rigid edit) and the deformed sphere is rendered, with the moved
+the cube are lifted with the handle of FFD Move Control Points and a bottom corner pulled out
+with a second one (a non-rigid edit), and the deformed sphere is rendered, with the moved
 control mesh as a wireframe, from a fixed camera. The screenshot is compared with the
 baseline by VTK's vtkTesting (ParaView's default threshold, 10). On failure the test image
 and the difference image are left in the temporary directory; when the baseline does not
@@ -43,13 +44,13 @@ def build_scene(view):
     surface = FFDControlSurface(Input=control)  # defaults: Loop, level 3
     bind = FFDBind(Input=sphere, Surface=surface)
 
-    # Lift the two top corners at x > 0 and pull the bottom corner (-1,-1,-1) outwards.
-    moved = Calculator(Input=control)
-    moved.CoordinateResults = 1
-    moved.Function = (
-        "coords + 1.4*kHat*(coordsZ>0)*(coordsX>0)"
-        " - 1.0*(iHat+jHat)*(coordsX<0)*(coordsY<0)*(coordsZ<0)"
-    )
+    # Lift the two top corners at x > 0 by dragging the handle of FFD Move Control Points up
+    # by 1.4, and pull the bottom corner (-1,-1,-1) outwards with a second one's Translation.
+    # Point ids of the cleaned box: 6 = (1, 1, 1), 7 = (1, -1, 1), 0 = (-1, -1, -1).
+    lifted = FFDMoveControlPoints(Input=control, PointIds=[6, 7])
+    origin = list(lifted.HandleOrigin)
+    lifted.HandlePosition = [origin[0], origin[1], origin[2] + 1.4]
+    moved = FFDMoveControlPoints(Input=lifted, PointIds=[0], Translation=[-1.0, -1.0, 0.0])
     moved_surface = FFDControlSurface(Input=moved)
     deform = FFDDeform(Input=bind, Surface=moved_surface)
 
