@@ -23,10 +23,17 @@ mark_as_advanced(
   SUBDIVFFD_XVFB_RUN_EXECUTABLE
   SUBDIVFFD_MPIEXEC_EXECUTABLE)
 
+# xvfb-run -a takes the first free display from :99 on, and two xvfb-run started at the same
+# moment (other builds on the same machine) can both take :99: the loser's test then talks to
+# a server that goes away ("bad X server connection"). Each build tree starts its search at
+# its own number instead, from a hash of its path.
+string(MD5 _ffd_build_hash "${CMAKE_BINARY_DIR}")
+string(SUBSTRING "${_ffd_build_hash}" 0 3 _ffd_build_hash)
+math(EXPR _ffd_display "200 + 0x${_ffd_build_hash} % 700")
 set(_ffd_launcher)
 if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
   set(_ffd_launcher
-    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -s "-screen 0 1024x768x24")
+    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -n ${_ffd_display} -s "-screen 0 1024x768x24")
 endif ()
 
 set(_ffd_plugin_args --plugin-file "${SUBDIVFFD_PLUGIN_FILE}")
@@ -160,7 +167,7 @@ if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
   endif ()
   add_test(
     NAME    ParaView.GUI
-    COMMAND "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a
+    COMMAND "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -n ${_ffd_display}
             -s "-screen 0 1024x768x24 -fbdir ${_ffd_gui_framebuffer}"
             "${_ffd_python}" "${CMAKE_CURRENT_SOURCE_DIR}/ffd_gui_driver.py"
             --framebuffer "${_ffd_gui_framebuffer}/Xvfb_screen0"
