@@ -6,6 +6,7 @@ set(classes
   vtkFFDControlSurface
   vtkFFDDeform
   vtkFFDExtrudeFaces
+  vtkFFDMoveControlPoints
   vtkFFDPrimitiveControlMesh
   vtkFFDRevolutionControlMesh
   vtkFFDSurfaceInputAlgorithm

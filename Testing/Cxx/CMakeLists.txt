@@ -4,6 +4,7 @@ set(cxx_tests
   TestFFDAutoControlMesh
   TestFFDBadInput
   TestFFDBadInputPipeline
+  TestFFDBindProgress
   TestFFDBooleanUnion
   TestFFDCheckControlMesh
   TestFFDControlMeshTools
@@ -13,6 +14,7 @@ set(cxx_tests
   TestFFDIdentity
   TestFFDLimit
   TestFFDLocality
+  TestFFDMoveControlPoints
   TestFFDMultiresolution
   TestFFDReExecution
   TestFFDReferenceSchemes

@@ -19,7 +19,7 @@ set(_ffd_examples
   multiresolution
   compare_schemes)
 if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
-  list(APPEND _ffd_examples ffd_pvpython)
+  list(APPEND _ffd_examples ffd_pvpython make_ffd_state)
 endif ()
 
 foreach (example IN LISTS _ffd_examples)

@@ -135,3 +135,18 @@ def test_ffd_pvpython(tmp_path):
     assert_picture(picture)
     assert figure(r"the largest move is ([0-9.]+)", output) > 0.3
     assert int(re.search(r"deformed (\d+) points", output).group(1)) > 1000
+
+
+def test_make_ffd_state(tmp_path):
+    pvpython = os.environ.get("SUBDIVFFD_PVPYTHON") or "pvpython"
+    plugin = os.environ.get("SUBDIVFFD_PLUGIN_FILE")
+    if not plugin:
+        pytest.fail("SUBDIVFFD_PLUGIN_FILE is not set: run this test through CTest")
+    state = tmp_path / "ffd_workflow.pvsm"
+    run_example([pvpython, EXAMPLES / "make_ffd_state.py", "--plugin-file", plugin,
+                 "--output", state])
+    assert state.is_file() and state.stat().st_size > 10000, "no state written"
+    # The written state loads and deforms as the checked-in one does (the same checker).
+    checker = REPO_ROOT / "Testing" / "ParaView" / "TestPVFFDExampleState.py"
+    run_example([pvpython, checker, "--plugin-file", plugin, "--state", state,
+                 "--temp-dir", tmp_path])

@@ -23,14 +23,22 @@ mark_as_advanced(
   SUBDIVFFD_XVFB_RUN_EXECUTABLE
   SUBDIVFFD_MPIEXEC_EXECUTABLE)
 
+# xvfb-run -a takes the first free display from :99 on, and two xvfb-run started at the same
+# moment (other builds on the same machine) can both take :99: the loser's test then talks to
+# a server that goes away ("bad X server connection"). Each build tree starts its search at
+# its own number instead, from a hash of its path.
+string(MD5 _ffd_build_hash "${CMAKE_BINARY_DIR}")
+string(SUBSTRING "${_ffd_build_hash}" 0 3 _ffd_build_hash)
+math(EXPR _ffd_display "200 + 0x${_ffd_build_hash} % 700")
 set(_ffd_launcher)
 if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
   set(_ffd_launcher
-    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -s "-screen 0 1024x768x24")
+    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -n ${_ffd_display} -s "-screen 0 1024x768x24")
 endif ()
 
 set(_ffd_plugin_args --plugin-file "${SUBDIVFFD_PLUGIN_FILE}")
 set(_ffd_temp_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${_ffd_temp_dir}")
 set(_ffd_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 # OpenMPI refuses to start as root (containers, CI) unless told it may.
 set(_ffd_mpi_environment
@@ -69,6 +77,26 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDCGALControlMeshTools.py" ${_ffd_plugin_args})
 endif ()
 
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  # A control mesh read as a file series (three frames) drives a static bound object: time
+  # steps reach FFDDeform's output and each animation frame equals a direct deformation.
+  add_test(
+    NAME    ParaView.Time
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDTime.py" ${_ffd_plugin_args}
+            --temp-dir "${_ffd_temp_dir}/Time")
+endif ()
+
+if (SUBDIVFFD_PVBATCH_EXECUTABLE)
+  # The checked-in example state loads in pvbatch and renders the deformed object.
+  add_test(
+    NAME    ParaView.ExampleState
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDExampleState.py" ${_ffd_plugin_args}
+            --state "${CMAKE_SOURCE_DIR}/Examples/ffd_workflow.pvsm"
+            --temp-dir "${_ffd_temp_dir}")
+endif ()
+
 if (SUBDIVFFD_PVBATCH_EXECUTABLE)
   # The same checks in pvbatch: LoadPlugin and the proxies work there too.
   add_test(
@@ -95,7 +123,95 @@ if (SUBDIVFFD_PVBATCH_EXECUTABLE)
       PROPERTIES
         ENVIRONMENT "${_ffd_mpi_environment}"
         PROCESSORS  2)
+
+    # One rank writes the reference, two ranks (the object split between them) must give the
+    # same points: bitwise where the rest positions agree bitwise.
+    set(_ffd_mpi_reference "${_ffd_temp_dir}/TestPVFFDMPI-serial.vtp")
+    add_test(
+      NAME    ParaView.MPISerialReference
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMPI.py" ${_ffd_plugin_args}
+              --write "${_ffd_mpi_reference}")
+    add_test(
+      NAME    ParaView.MPITwoRanks
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_MPIEXEC_EXECUTABLE}" -n 2
+              "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMPI.py" ${_ffd_plugin_args}
+              --compare "${_ffd_mpi_reference}" --ranks 2)
+    set_tests_properties(ParaView.MPISerialReference
+      PROPERTIES FIXTURES_SETUP ffd_mpi_reference)
+    set_tests_properties(ParaView.MPITwoRanks
+      PROPERTIES
+        FIXTURES_REQUIRED ffd_mpi_reference
+        ENVIRONMENT       "${_ffd_mpi_environment}"
+        PROCESSORS        2)
   endif ()
+endif ()
+
+# The GUI test: ParaView's own test driver starts the paraview client with the plugin loaded
+# and plays TestPVFFDGUI.xml (this Debian build plays XML event scripts only), which builds
+# the whole pipeline from the menus, drags the handle of FFD Move Control Points with the mouse
+# and saves a state; the view is compared with the baseline at the end. The X server writes
+# its screen to a file (-fbdir) from which ffd_gui_driver.py keeps a screenshot of the whole
+# window (the picture in Documentation/). ParaView.GUIState then checks the saved state.
+find_program(SUBDIVFFD_SMTESTDRIVER_EXECUTABLE NAMES smTestDriver-pv5.11 smTestDriver
+  HINTS "${_ffd_paraview_bindir}"
+  DOC   "ParaView's test driver, for the GUI test")
+find_program(SUBDIVFFD_PARAVIEW_EXECUTABLE paraview
+  HINTS "${_ffd_paraview_bindir}"
+  DOC   "the ParaView GUI, for the GUI test")
+mark_as_advanced(SUBDIVFFD_SMTESTDRIVER_EXECUTABLE SUBDIVFFD_PARAVIEW_EXECUTABLE)
+if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
+    AND SUBDIVFFD_XVFB_RUN_EXECUTABLE AND SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  set(_ffd_gui_dir "${_ffd_temp_dir}/GUI")
+  set(_ffd_gui_framebuffer "${_ffd_temp_dir}/GUIScreen")
+  file(MAKE_DIRECTORY "${_ffd_gui_dir}" "${_ffd_gui_framebuffer}")
+  get_filename_component(_ffd_plugin_dir "${SUBDIVFFD_PLUGIN_FILE}" DIRECTORY)
+  if (Python3_EXECUTABLE)
+    set(_ffd_python "${Python3_EXECUTABLE}")
+  else ()
+    set(_ffd_python python3)
+  endif ()
+  add_test(
+    NAME    ParaView.GUI
+    COMMAND "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -n ${_ffd_display}
+            -s "-screen 0 1024x768x24 -fbdir ${_ffd_gui_framebuffer}"
+            "${_ffd_python}" "${CMAKE_CURRENT_SOURCE_DIR}/ffd_gui_driver.py"
+            --framebuffer "${_ffd_gui_framebuffer}/Xvfb_screen0"
+            --screenshot "${_ffd_gui_dir}/TestPVFFDGUI-window.png"
+            --
+            "${SUBDIVFFD_SMTESTDRIVER_EXECUTABLE}" --enable-bt
+            --client "${SUBDIVFFD_PARAVIEW_EXECUTABLE}" --enable-bt
+            "--plugin-search-paths=${_ffd_plugin_dir}"
+            --plugins=SubdivisionFFD
+            "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUI.xml"
+            "--test-directory=${_ffd_gui_dir}"
+            "--test-baseline=${_ffd_baseline_dir}/TestPVFFDGUI.png"
+            --dr --exit)
+  add_test(
+    NAME    ParaView.GUIState
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUIState.py" ${_ffd_plugin_args}
+            --state "${_ffd_gui_dir}/state.pvsm")
+  set_tests_properties(ParaView.GUI PROPERTIES
+    FIXTURES_SETUP ffd_gui_state
+    # One X server writes this framebuffer file: never two of these at once.
+    RESOURCE_LOCK  ffd_gui_framebuffer)
+  set_tests_properties(ParaView.GUIState PROPERTIES FIXTURES_REQUIRED ffd_gui_state)
+
+  # paraview opens the example state (paraview's state option) and shows the deformed object.
+  add_test(
+    NAME    ParaView.GUILoadState
+    COMMAND ${_ffd_launcher}
+            "${SUBDIVFFD_SMTESTDRIVER_EXECUTABLE}" --enable-bt
+            --client "${SUBDIVFFD_PARAVIEW_EXECUTABLE}" --enable-bt
+            "--plugin-search-paths=${_ffd_plugin_dir}"
+            --plugins=SubdivisionFFD
+            "--state=${CMAKE_SOURCE_DIR}/Examples/ffd_workflow.pvsm"
+            "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUILoadState.xml"
+            "--test-directory=${_ffd_gui_dir}"
+            "--test-baseline=${_ffd_baseline_dir}/TestPVFFDGUILoadState.png"
+            --dr --exit)
 endif ()
 
 get_property(_ffd_tests DIRECTORY PROPERTY TESTS)
