@@ -10,7 +10,9 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -20,11 +22,27 @@ namespace
 /// vertex is searched: squared distances and float coordinates stay well inside their ranges.
 constexpr double MaximumExtent = 1e30;
 
+/// Set when the process exits. vtkFFDBind keeps its last locator, and ParaView destroys its
+/// filters during the exit, after Embree's own static objects (its mutexes): releasing a scene
+/// then aborts the process. Locators destroyed after this is set leave their scenes to the exit.
+std::atomic<bool> ProcessExiting{ false };
+
+void MarkProcessExiting()
+{
+  ProcessExiting = true;
+}
+
 /// One Embree device for the process: making one starts a thread pool, which costs more than
-/// binding a small object. Each locator holds a reference; this one is never released.
+/// binding a small object. Each locator holds a reference; this one is never released. The exit
+/// handler is registered after Embree's static objects exist, so it runs before they are gone.
 RTCDevice SharedDevice()
 {
-  static RTCDevice device = rtcNewDevice(nullptr);
+  static RTCDevice device = []
+  {
+    RTCDevice created = rtcNewDevice(nullptr);
+    std::atexit(MarkProcessExiting);
+    return created;
+  }();
   return device;
 }
 
@@ -101,6 +119,10 @@ vtkFFDSurfaceLocator::vtkFFDSurfaceLocator() = default;
 
 vtkFFDSurfaceLocator::~vtkFFDSurfaceLocator()
 {
+  if (ProcessExiting)
+  {
+    return; // Embree may be gone already (see ProcessExiting); the exit frees the memory
+  }
   if (this->Scene)
   {
     rtcReleaseScene(this->Scene);

@@ -18,7 +18,8 @@ def test_every_example_script_is_a_ctest_test(repo_root):
     listed = (repo_root / "Testing" / "Examples" / "CMakeLists.txt").read_text()
     tested = set(re.findall(r"^\s+(\w+)$", listed.split("set(_ffd_examples", 1)[1].split(")")[0],
                             re.MULTILINE))
-    tested |= set(re.findall(r"list\(APPEND _ffd_examples (\w+)\)", listed))
+    for names in re.findall(r"list\(APPEND _ffd_examples ([\w ]+)\)", listed):
+        tested |= set(names.split())
     assert scripts, "no example scripts found"
     assert scripts <= tested, f"examples without a CTest test: {sorted(scripts - tested)}"
     checks = (repo_root / "Testing" / "Examples" / "test_examples.py").read_text()
