@@ -25,9 +25,38 @@
  * loop over points runs through vtkSMPTools (the STDThread backend is selected when the user
  * has chosen none) and reports progress.
  *
- * Errors, each with an empty output: a surface without triangles, `Normals` or `FFDSignature`;
- * object points with NaN or infinite coordinates (the first is named); a point whose frame is
- * degenerate. An empty object gives an empty output and no error.
+ * Properties (defaults): InfluenceControlPoint (-1, off). Read-only counters for tests:
+ * NumberOfBindings, NumberOfLocatorBuilds. Ports: see vtkFFDSurfaceInputAlgorithm (port 1 is a
+ * vtkFFDControlSurface output; InfluenceControlPoint also reads its stencil arrays
+ * `FFDStencilOffsets`, `FFDStencilIndices`, `FFDStencilWeights`, `FFDControlPointCount`).
+ *
+ * The last binding is kept while the object and the surface are unchanged (changing only
+ * InfluenceControlPoint binds nothing anew), and the surface's closest-point structure while the
+ * surface is unchanged, so a modified or another object binds without building it again. Points
+ * are visited in a spatial order (a counting sort into a grid), so each search is seeded by a
+ * nearby point's answer even for a shuffled point cloud.
+ *
+ * A limit of the nearest-point rule (the paper's): where a point has two nearly equidistant
+ * surface points (the medial axis of the surface, e.g. the middle of a box-shaped control mesh)
+ * its neighbours may bind to different sheets, and a non-rigid edit tears the object there.
+ * Prefer control meshes that follow the object (vtkFFDAutoControlMesh, the primitive, revolution
+ * and sweep tools) to loose boxes for such edits.
+ *
+ * Errors, each with an empty output: a surface without triangles, `Normals` or `FFDSignature`,
+ * or with non-finite points or normals or point ids out of range; object points with NaN or
+ * infinite coordinates (the first is named); points Embree cannot place; a point whose frame
+ * is degenerate. An empty object gives an empty output and no error.
+ *
+ * Example (`object` any vtkPointSet, `control` its control mesh):
+ *
+ * @code
+ * vtkNew< vtkFFDControlSurface > surface; // Loop, level 3
+ * surface->SetInputData(control);
+ * vtkNew< vtkFFDBind > bind;
+ * bind->SetInputData(object);
+ * bind->SetSurfaceConnection(surface->GetOutputPort());
+ * bind->Update(); // the object with FFDTriangle, FFDBarycentric, FFDLocal and FFDSignature
+ * @endcode
  *
  * @sa vtkFFDControlSurface vtkFFDDeform
  */

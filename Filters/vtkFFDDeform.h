@@ -10,13 +10,30 @@
  * p' = q' + uU' + vV' + wW'. Every cell and every array of the object passes through; the
  * output points are double precision.
  *
+ * It has no properties: its interface is its two ports. Port 1 needs what vtkFFDControlSurface
+ * writes: triangles, the point array `Normals` and the field-data `FFDSignature`.
+ *
  * The work per point is a handful of multiply-adds on three surface vertices, threaded through
- * vtkSMPTools. Nothing is searched: the surface is never re-bound.
+ * vtkSMPTools in one loop (a million points move in a few milliseconds, so progress is reported
+ * once, at the end). Nothing is searched: the surface is never re-bound.
  *
  * Errors, each with an empty output and a message that names the problem: a missing binding
  * array, one with the wrong number of components or of tuples (both counts are given), a
- * triangle id outside the surface, and a surface whose `FFDSignature` differs from the one the
- * object was bound to (both are given). An empty object gives an empty output and no error.
+ * triangle id outside the surface, a surface whose `FFDSignature` differs from the one the
+ * object was bound to (both are given), and points that would move to NaN or infinity. An
+ * empty object gives an empty output and no error. In a VTK pipeline the outputs of the filters
+ * below a failed one are emptied too (see vtkFFDSurfaceInputAlgorithm).
+ *
+ * Example (the moved control mesh `moved`, the bound object from vtkFFDBind `bind`):
+ *
+ * @code
+ * vtkNew< vtkFFDControlSurface > movedSurface; // same scheme and level as the bound one
+ * movedSurface->SetInputData(moved);
+ * vtkNew< vtkFFDDeform > deform;
+ * deform->SetInputConnection(bind->GetOutputPort());
+ * deform->SetSurfaceConnection(movedSurface->GetOutputPort());
+ * deform->Update(); // edit `moved`'s points, call Modified() on them, Update() again
+ * @endcode
  *
  * @sa vtkFFDControlSurface vtkFFDBind
  */
