@@ -8,7 +8,10 @@
 # 2. Valgrind memcheck over the non-rendering C++ tests of the normal build/, which also sees
 #    reads inside libraries built without ASan (OpenSubdiv, Embree, VTK). Left out: the
 #    rendering test, the 5M-point scale test and the determinism test (60 runs of the same
-#    code paths, 40 times slower under valgrind); ASan covers those.
+#    code paths, 40 times slower under valgrind), and the two CGAL tools' tests: CGAL's
+#    interval arithmetic switches the FPU's rounding mode, which valgrind does not emulate, so
+#    its filtered predicates give wrong answers there (the alpha wrap then divides by zero in
+#    GMP, SIGFPE). ASan covers those.
 # SANITIZE_SKIP_ASAN=1 runs the valgrind part alone.
 # Run as root on Debian 12; installs valgrind when missing. Exits non-zero on any report.
 set -euo pipefail
@@ -74,7 +77,7 @@ fi
 
 # --- Valgrind over the normal build ---------------------------------------------------------
 tests=$(sed -n '/^set(cxx_tests/,/)/p' "$root/Testing/Cxx/CMakeLists.txt" \
-  | grep -o 'TestFFD[A-Za-z0-9]*' | grep -vE '^TestFFD(Render|Determinism|Scale)$')
+  | grep -o 'TestFFD[A-Za-z0-9]*' | grep -vE '^TestFFD(Render|Determinism|Scale|AutoControlMesh|BooleanUnion)$')
 # The slowest first, so that the two workers finish together.
 slow="TestFFDMultiresolution TestFFDLimit TestFFDIdentity"
 tests="$(for t in $slow; do grep -qx "$t" <<< "$tests" && echo "$t"; done) $(grep -vxF -f <(tr ' ' '\n' <<< "$slow") <<< "$tests")"
