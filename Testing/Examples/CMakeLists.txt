@@ -17,7 +17,8 @@ set(_ffd_examples
   animate_bend
   interactive_control
   multiresolution
-  compare_schemes)
+  compare_schemes
+  teapot_control_mesh)
 if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
   list(APPEND _ffd_examples ffd_pvpython make_ffd_state)
 endif ()

@@ -124,6 +124,44 @@ def test_compare_schemes(tmp_path):
         assert row.search(output), f"no table row for {label}:\n{output}"
 
 
+TEAPOT_PICTURES = ("teapot_pieces.png", "teapot_deform.png", "teapot_recipe.png")
+
+
+@pytest.mark.parametrize("teapot", ["utah", "stand-in"])
+def test_teapot_control_mesh(tmp_path, teapot):
+    # "stand-in": a teapot path that does not exist, so the script builds its pyvista teapot.
+    utah = REPO_ROOT.parent / "shared" / "data" / "teapot.obj"
+    if teapot == "utah" and not utah.is_file():
+        pytest.skip(f"{utah} is absent: the Utah case needs the shared data folder")
+    path = utah if teapot == "utah" else tmp_path / "no-teapot.obj"
+    output = python_example("teapot_control_mesh", "--output-dir", tmp_path, "--off-screen",
+                            "--teapot", path)
+    expected_name = "teapot.obj" if teapot == "utah" else "stand-in"
+    assert re.search(rf"^teapot:\s+{re.escape(expected_name)}", output, re.MULTILINE), output
+    # The union of body + spout and handle is one closed, valid control mesh; the handle joins
+    # the body at both ends, so it has one hole through it: genus 1, Euler characteristic 0.
+    assert "valid True, closed True, 1 piece(s)" in output, output
+    assert figure(r"Euler characteristic (-?\d+)", output) == 0
+    assert figure(r"(\d+) edges on the intersection curve", output) > 0
+    # A coarse mesh that follows the teapot: a hundred-odd vertices, every teapot point within a
+    # tenth of the diagonal of its surface.
+    vertices = figure(r"control mesh:\s+(\d+) vertices", output)
+    assert 60 <= vertices <= 300, output
+    assert figure(r"at most [0-9.]+ \(([0-9.]+) of the diagonal\)", output) < 0.1
+    # The edits move the teapot, locally: the bottom of the body stays where it was.
+    assert figure(r"largest displacement: ([0-9.]+)", output) > 0
+    assert figure(r"largest displacement: [0-9.]+ \(([0-9.]+) of the diagonal\)", output) > 0.05
+    still, total = map(int, re.search(r"(\d+) of (\d+) points did not move", output).groups())
+    assert 0 < still < total, output
+    for name in TEAPOT_PICTURES:
+        assert_picture(tmp_path / name, min_width=1000)
+    # The deformed half of the before/after picture differs from the rest half.
+    with Image.open(tmp_path / "teapot_deform.png") as picture:
+        grey = np.asarray(picture.convert("L"), dtype=float)
+    half = grey.shape[1] // 2
+    assert (np.abs(grey[:, :half] - grey[:, half:2 * half]) > 30).mean() > 0.02
+
+
 def test_ffd_pvpython(tmp_path):
     pvpython = os.environ.get("SUBDIVFFD_PVPYTHON") or "pvpython"
     plugin = os.environ.get("SUBDIVFFD_PLUGIN_FILE")
