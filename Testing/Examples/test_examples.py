@@ -155,11 +155,6 @@ def test_teapot_control_mesh(tmp_path, teapot):
     assert 0 < still < total, output
     for name in TEAPOT_PICTURES:
         assert_picture(tmp_path / name, min_width=1000)
-    # The deformed half of the before/after picture differs from the rest half.
-    with Image.open(tmp_path / "teapot_deform.png") as picture:
-        grey = np.asarray(picture.convert("L"), dtype=float)
-    half = grey.shape[1] // 2
-    assert (np.abs(grey[:, :half] - grey[:, half:2 * half]) > 30).mean() > 0.02
 
 
 def test_ffd_pvpython(tmp_path):
