@@ -524,7 +524,8 @@ def write_pictures(output_dir, teapot, parts, deformed, moved_control):
     plotter.close()
 
     displacement = np.linalg.norm(deformed.points - teapot.points, axis=1)
-    scenes = [(teapot, union, f"5 bound to its {SCHEME} surface, level {LEVEL}", None),
+    bound_title = f"5 bound to its {SCHEME.capitalize()} surface, level {LEVEL}"
+    scenes = [(teapot, union, bound_title, None),
               (deformed, moved_control, "6 spout bent up, shoulder widened, handle raised",
                displacement)]
     plotter = pv.Plotter(shape=(1, 2), off_screen=True, window_size=(1600, 700), border=False)
@@ -536,7 +537,7 @@ def write_pictures(output_dir, teapot, parts, deformed, moved_control):
     plotter.close()
 
     plotter = pv.Plotter(shape=(2, 4), groups=[(1, slice(0, 2)), (1, slice(2, 4))],
-                         row_weights=(0.4, 0.6), off_screen=True, window_size=(2000, 1200),
+                         row_weights=(0.4, 0.6), off_screen=True, window_size=(2000, 1100),
                          border=False)
     for column in range(4):
         draw_piece(plotter, 0, column, teapot, parts, bounds)
