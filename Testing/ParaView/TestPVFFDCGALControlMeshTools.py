@@ -91,13 +91,7 @@ def main():
     error = max_distance(get_points(original), get_points(moved)) / diagonal(original)
     checker.check(error < 1e-9, "FFDAutoControlMesh -> bind -> deform: identity (%.2e)" % error)
 
-    if checker.failures:
-        print("\n%d check(s) failed:" % len(checker.failures))
-        for message in checker.failures:
-            print("  " + message)
-        return 1
-    print("\nall checks passed")
-    return 0
+    return checker.summary()
 
 
 if __name__ == "__main__":

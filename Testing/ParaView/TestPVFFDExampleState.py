@@ -88,13 +88,7 @@ def main():
                   "image %s)" % (count, image))
     for proxy in list(GetSources().values()):
         Hide(proxy, view)
-    if checker.failures:
-        print("\n%d check(s) failed:" % len(checker.failures))
-        for message in checker.failures:
-            print("  " + message)
-        return 1
-    print("\nall checks passed")
-    return 0
+    return checker.summary()
 
 
 if __name__ == "__main__":

@@ -76,13 +76,7 @@ def main():
                   "the GUI's deformed object equals the scripted one (max difference %.3g over "
                   "%d points; it moved up to %.3g)" % (error, len(got), moved))
 
-    if checker.failures:
-        print("\n%d check(s) failed:" % len(checker.failures))
-        for message in checker.failures:
-            print("  " + message)
-        return 1
-    print("\nall checks passed")
-    return 0
+    return checker.summary()
 
 
 if __name__ == "__main__":

@@ -135,13 +135,7 @@ def main():
                          "the serial reference %s has %d points"
                          % (args.compare, reference.GetNumberOfPoints())):
             compare(checker, data, reference, args.ranks)
-    if checker.failures:
-        print("\n%d check(s) failed:" % len(checker.failures))
-        for message in checker.failures:
-            print("  " + message)
-        return 1
-    print("\nall checks passed")
-    return 0
+    return checker.summary()
 
 
 if __name__ == "__main__":

@@ -210,13 +210,7 @@ def main():
     checker.check(empty == 0, "InfluenceControlPoint beyond the control points gives an "
                   "empty output")
 
-    if checker.failures:
-        print("\n%d check(s) failed:" % len(checker.failures))
-        for message in checker.failures:
-            print("  " + message)
-        return 1
-    print("\nall checks passed")
-    return 0
+    return checker.summary()
 
 
 def vtk_id_list():

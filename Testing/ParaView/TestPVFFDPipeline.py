@@ -423,13 +423,7 @@ def main():
     check_distributed_control(checker)
     check_move(checker)
 
-    if checker.failures:
-        print("\n%d check(s) failed:" % len(checker.failures))
-        for message in checker.failures:
-            print("  " + message)
-        return 1
-    print("\nall checks passed")
-    return 0
+    return checker.summary()
 
 
 if __name__ == "__main__":

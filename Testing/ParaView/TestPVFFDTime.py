@@ -162,13 +162,7 @@ def main():
 
     Delete(view)
     del view
-    if checker.failures:
-        print("\n%d check(s) failed:" % len(checker.failures))
-        for message in checker.failures:
-            print("  " + message)
-        return 1
-    print("\nall checks passed")
-    return 0
+    return checker.summary()
 
 
 def builtin_min(values):

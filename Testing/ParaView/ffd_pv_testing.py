@@ -31,6 +31,16 @@ class Checker:
             self.failures.append(message)
         return condition
 
+    def summary(self):
+        """Print the failed checks (or that all passed); the exit status: 1 if any failed."""
+        if self.failures:
+            print("\n%d check(s) failed:" % len(self.failures))
+            for message in self.failures:
+                print("  " + message)
+            return 1
+        print("\nall checks passed")
+        return 0
+
 
 def get_points(data):
     """The points of a fetched data set, as a list of (x, y, z)."""
