@@ -1,3 +1,16 @@
+# Tests that start an X server (xvfb-run -a) take one lock: two xvfb-run started at the same
+# moment can pick the same display, and the loser's test fails with "bad X server connection".
+# Under `ctest -j` they run one at a time, the others beside them. Each folder below calls
+# this at its end (the property can only be set where a test is made).
+function (ffd_lock_x_display_tests)
+  get_property(_ffd_tests DIRECTORY PROPERTY TESTS)
+  foreach (_ffd_test IN LISTS _ffd_tests)
+    if (_ffd_test MATCHES "^(Cxx\\.TestFFDRender|Python\\.pytest|ParaView\\.|Example\\.)")
+      set_property(TEST "${_ffd_test}" APPEND PROPERTY RESOURCE_LOCK ffd_x_display)
+    endif ()
+  endforeach ()
+endfunction ()
+
 # C++ tests of the filters (VTK style, one TestX(int, char*[]) per file).
 add_subdirectory(Cxx)
 # pytest tests of the Python package and its pyvista helpers.
@@ -15,3 +28,4 @@ endif ()
 add_subdirectory(Fuzz)
 # The benchmark of issue 8 (ctest runs its --quick configuration, label long).
 add_subdirectory(Benchmarks)
+

@@ -77,3 +77,5 @@ add_test(NAME Cxx.InstalledExample
   COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/InstalledExample
     -P "${CMAKE_SOURCE_DIR}/Examples/Cxx/RunInstalledExample.cmake")
+
+ffd_lock_x_display_tests()

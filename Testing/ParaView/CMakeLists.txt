@@ -221,3 +221,5 @@ if (_ffd_tests)
       LABELS  "ParaView"
       TIMEOUT 300)
 endif ()
+
+ffd_lock_x_display_tests()

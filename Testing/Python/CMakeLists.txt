@@ -53,3 +53,5 @@ set_tests_properties(Python.ImportWithoutPyvista
     LABELS      "Python"
     ENVIRONMENT "PYTHONPATH=${SUBDIVFFD_PYTHON_DIR}"
     PASS_REGULAR_EXPRESSION "filters without pyvista: ok")
+
+ffd_lock_x_display_tests()
