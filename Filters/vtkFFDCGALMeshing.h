@@ -9,7 +9,9 @@
 #include "vtkType.h"
 
 #include <array>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkPoints;
@@ -23,6 +25,31 @@ struct Mesh
   std::vector<std::array<double, 3>> Points;
   std::vector<std::vector<vtkIdType>> Faces;
 };
+
+/// A CGAL::Surface_mesh (any kernel with x(), y(), z() points) as a Mesh. A template, so that
+/// this header includes no CGAL: only the .cxx files that have the mesh type instantiate it.
+template <typename SurfaceMesh>
+void FromSurfaceMesh(const SurfaceMesh& mesh, Mesh& result)
+{
+  result.Points.clear();
+  result.Faces.clear();
+  std::map<typename SurfaceMesh::Vertex_index, vtkIdType> ids;
+  for (auto v : mesh.vertices())
+  {
+    const auto& p = mesh.point(v);
+    ids[v] = static_cast<vtkIdType>(result.Points.size());
+    result.Points.push_back({ p.x(), p.y(), p.z() });
+  }
+  for (auto f : mesh.faces())
+  {
+    std::vector<vtkIdType> face;
+    for (auto v : mesh.vertices_around_face(mesh.halfedge(f)))
+    {
+      face.push_back(ids[v]);
+    }
+    result.Faces.push_back(std::move(face));
+  }
+}
 
 /// What a helper reports besides its result: an error (empty when it succeeded) and warnings.
 struct Messages

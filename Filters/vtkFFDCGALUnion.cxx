@@ -377,28 +377,6 @@ std::string Defects(const DoubleMesh& mesh)
   return std::string();
 }
 
-void ToResult(const DoubleMesh& mesh, vtkFFDCGALMeshing::Mesh& result)
-{
-  result.Points.clear();
-  result.Faces.clear();
-  std::map<DoubleMesh::Vertex_index, vtkIdType> ids;
-  for (auto v : mesh.vertices())
-  {
-    const auto& p = mesh.point(v);
-    ids[v] = static_cast<vtkIdType>(result.Points.size());
-    result.Points.push_back({ p.x(), p.y(), p.z() });
-  }
-  for (auto f : mesh.faces())
-  {
-    std::vector<vtkIdType> face;
-    for (auto v : mesh.vertices_around_face(mesh.halfedge(f)))
-    {
-      face.push_back(ids[v]);
-    }
-    result.Faces.push_back(std::move(face));
-  }
-}
-
 using VertexMap = std::map<ExactMesh::Vertex_index, DoubleMesh::Vertex_index>;
 
 /// `exact` rounded to doubles (each coordinate the double nearest the exact value);
@@ -443,7 +421,7 @@ bool vtkFFDCGALMeshing::CheckClosed(
       report.Error = name + " rounded to double coordinates " + defects;
       return false;
     }
-    ToResult(mesh, result);
+    vtkFFDCGALMeshing::FromSurfaceMesh(mesh, result);
     return true;
   }
   catch (const std::exception& exception)
@@ -509,7 +487,7 @@ bool vtkFFDCGALMeshing::Union(const Mesh& first, const Mesh& second,
         report.Error = "the union rounded to double coordinates " + defects;
         return false;
       }
-      ToResult(mesh, result);
+      vtkFFDCGALMeshing::FromSurfaceMesh(mesh, result);
       return true;
     }
 
@@ -526,7 +504,7 @@ bool vtkFFDCGALMeshing::Union(const Mesh& first, const Mesh& second,
     {
       report.CollapsedVertices = static_cast<vtkIdType>(mesh.number_of_vertices()) -
         static_cast<vtkIdType>(cleaned.number_of_vertices());
-      ToResult(cleaned, result);
+      vtkFFDCGALMeshing::FromSurfaceMesh(cleaned, result);
       return true;
     }
     if (!defects.empty())
@@ -536,7 +514,7 @@ bool vtkFFDCGALMeshing::Union(const Mesh& first, const Mesh& second,
     }
     report.Warnings.push_back(
       "the union without slivers " + cleanedDefects + "; kept the union with its slivers");
-    ToResult(mesh, result);
+    vtkFFDCGALMeshing::FromSurfaceMesh(mesh, result);
     return true;
   }
   catch (const std::exception& exception)

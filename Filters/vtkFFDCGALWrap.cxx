@@ -134,27 +134,6 @@ void MeasureObject(
   report.PointsOutside = outside;
 }
 
-void ToResult(const SurfaceMesh& mesh, vtkFFDCGALMeshing::Mesh& result)
-{
-  result.Points.clear();
-  result.Faces.clear();
-  std::map<SurfaceMesh::Vertex_index, vtkIdType> ids;
-  for (auto v : mesh.vertices())
-  {
-    const auto& p = mesh.point(v);
-    ids[v] = static_cast<vtkIdType>(result.Points.size());
-    result.Points.push_back({ p.x(), p.y(), p.z() });
-  }
-  for (auto f : mesh.faces())
-  {
-    std::vector<vtkIdType> face;
-    for (auto v : mesh.vertices_around_face(mesh.halfedge(f)))
-    {
-      face.push_back(ids[v]);
-    }
-    result.Faces.push_back(std::move(face));
-  }
-}
 }
 
 bool vtkFFDCGALMeshing::Wrap(
@@ -286,7 +265,7 @@ bool vtkFFDCGALMeshing::Wrap(
         bestReport.Warnings.front() + "); raise TargetVertexCount or RelativeAlpha");
     }
     MeasureObject(input, best, report);
-    ToResult(best, result);
+    vtkFFDCGALMeshing::FromSurfaceMesh(best, result);
     return true;
   }
   catch (const std::exception& exception)
