@@ -10,6 +10,7 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFFDControlSurface.h"
+#include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
@@ -92,6 +93,29 @@ inline vtkSmartPointer<vtkPolyData> MakeCube(double half = 1.0)
   return MakePolyData(xyz,
     { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 },
       { 1, 3, 7, 5 } });
+}
+
+/// The cube of MakeCube() with face `face` replaced by `points` (bad ids, repeated points, a
+/// flipped or rotated face: the bad-input tests' control meshes).
+inline vtkSmartPointer<vtkPolyData> CubeWithFace(vtkIdType face, const std::vector<vtkIdType>& points)
+{
+  auto cube = MakeCube();
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType f = 0; f < cube->GetNumberOfPolys(); ++f)
+  {
+    vtkNew<vtkIdList> ids;
+    cube->GetCellPoints(f, ids);
+    if (f == face)
+    {
+      polys->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
+    }
+    else
+    {
+      polys->InsertNextCell(ids);
+    }
+  }
+  cube->SetPolys(polys);
+  return cube;
 }
 
 /// A box of n x n quads per side around [-half, half]^3, closed, outward (extraordinary

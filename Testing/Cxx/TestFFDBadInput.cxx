@@ -120,28 +120,6 @@ vtkSmartPointer<vtkPolyData> WithFaces(
   return copy;
 }
 
-/// The cube with face `face` replaced by `points`.
-vtkSmartPointer<vtkPolyData> CubeWithFace(vtkIdType face, const std::vector<vtkIdType>& points)
-{
-  auto cube = ffdtest::MakeCube();
-  vtkNew<vtkCellArray> polys;
-  for (vtkIdType f = 0; f < cube->GetNumberOfPolys(); ++f)
-  {
-    vtkNew<vtkIdList> ids;
-    cube->GetCellPoints(f, ids);
-    if (f == face)
-    {
-      polys->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
-    }
-    else
-    {
-      polys->InsertNextCell(ids);
-    }
-  }
-  cube->SetPolys(polys);
-  return cube;
-}
-
 /// A closed Moebius strip of `n` quads (or 2n triangles): the last quad joins the first with a
 /// half twist.
 vtkSmartPointer<vtkPolyData> MakeMoebiusStrip(int n, bool triangles)
@@ -313,11 +291,11 @@ bool TestControlWithoutPolygons()
 
 bool TestControlFaceFaults()
 {
-  bool ok = ControlMeshRejected(CubeWithFace(2, { 0, 1, 99, 4 }),
+  bool ok = ControlMeshRejected(ffdtest::CubeWithFace(2, { 0, 1, 99, 4 }),
     { "control face 2", "point id 99", "has 8 points" }, "face with point id 99 of 8");
-  ok &= ControlMeshRejected(CubeWithFace(1, { 4, -1, 7, 6 }),
+  ok &= ControlMeshRejected(ffdtest::CubeWithFace(1, { 4, -1, 7, 6 }),
     { "control face 1", "point id -1", "has 8 points" }, "face with point id -1");
-  ok &= ControlMeshRejected(CubeWithFace(3, { 2, 6, 6, 3 }),
+  ok &= ControlMeshRejected(ffdtest::CubeWithFace(3, { 2, 6, 6, 3 }),
     { "control face 3", "repeats point 6" }, "face with a repeated vertex");
   ok &= ControlMeshRejected(WithFaces(ffdtest::MakeCube(), { { 0, 7 } }),
     { "control face 6", "has 2 points" }, "face with 2 points");
@@ -704,7 +682,7 @@ bool TestControlUnusedPoints()
 bool TestControlFlippedFace()
 {
   // Face 3 of the cube, { 2, 6, 7, 3 }, given reversed: the filter flips it back exactly.
-  auto flipped = CubeWithFace(3, { 3, 7, 6, 2 });
+  auto flipped = ffdtest::CubeWithFace(3, { 3, 7, 6, 2 });
   auto got = AcceptedSurface(flipped, "flipped 1 control faces", "cube with face 3 flipped");
   auto expected = AcceptedSurface(ffdtest::MakeCube(), "", "plain cube");
   return SameSurface(got, expected, "a flipped face is turned back");
@@ -935,7 +913,7 @@ bool TestDeformSignatureMismatch()
   const BoundCube scene = MakeBoundCube(2);
   auto level3 = MakeSurface(ffdtest::MakeCube(), 3);
   // Same 8 points, face 0 starting at another vertex: another connectivity, another fan.
-  auto rotated = MakeSurface(CubeWithFace(0, { 2, 3, 1, 0 }), 2);
+  auto rotated = MakeSurface(ffdtest::CubeWithFace(0, { 2, 3, 1, 0 }), 2);
   if (!scene.Bound || !level3 || !rotated)
   {
     return false;

@@ -78,28 +78,6 @@ vtkSmartPointer<vtkPolyData> CubeWith(const std::function<void(vtkPolyData*)>& c
   return cube;
 }
 
-/// The cube with face `face` replaced by `points` (a copy).
-vtkSmartPointer<vtkPolyData> CubeWithFace(vtkIdType face, const std::vector<vtkIdType>& points)
-{
-  auto cube = ffdtest::MakeCube();
-  vtkNew<vtkCellArray> polys;
-  for (vtkIdType f = 0; f < cube->GetNumberOfPolys(); ++f)
-  {
-    vtkNew<vtkIdList> ids;
-    cube->GetCellPoints(f, ids);
-    if (f == face)
-    {
-      polys->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
-    }
-    else
-    {
-      polys->InsertNextCell(ids);
-    }
-  }
-  cube->SetPolys(polys);
-  return cube;
-}
-
 /// The cube with its 8 points and `faces` as its polygons.
 vtkSmartPointer<vtkPolyData> CubePointsWith(const std::vector<std::vector<vtkIdType>>& faces)
 {
@@ -185,7 +163,7 @@ std::vector<ControlFault> ControlFaults()
     { "cannot be oriented consistently" } });
   faults.push_back({ "face with a repeated vertex",
     [] {
-      return CubeWithFace(3, { 2, 6, 6, 3 });
+      return ffdtest::CubeWithFace(3, { 2, 6, 6, 3 });
     },
     { "control face 3", "repeats point 6" } });
   faults.push_back({ "face with two points",
@@ -195,12 +173,12 @@ std::vector<ControlFault> ControlFaults()
     { "control face 1", "has 2 points" } });
   faults.push_back({ "point id past the end",
     [] {
-      return CubeWithFace(2, { 0, 1, 8, 4 });
+      return ffdtest::CubeWithFace(2, { 0, 1, 8, 4 });
     },
     { "control face 2", "point id 8", "has 8 points" } });
   faults.push_back({ "negative point id",
     [] {
-      return CubeWithFace(4, { 0, 4, -7, 2 });
+      return ffdtest::CubeWithFace(4, { 0, 4, -7, 2 });
     },
     { "control face 4", "point id -7" } });
   faults.push_back({ "NaN coordinate",
@@ -544,7 +522,7 @@ bool TestObjectFaults()
     { "Limit on", [](vtkFFDControlSurface* s) { s->LimitOn(); } },
     { "another connectivity",
       [](vtkFFDControlSurface* s) {
-        s->SetInputData(CubeWithFace(0, { 2, 3, 1, 0 }));
+        s->SetInputData(ffdtest::CubeWithFace(0, { 2, 3, 1, 0 }));
       } },
     { "another point count",
       [](vtkFFDControlSurface* s)
