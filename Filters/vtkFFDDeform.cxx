@@ -92,29 +92,38 @@ struct MovePoints
 
   void operator()(vtkIdType first, vtkIdType last)
   {
+    // Everything in locals: the compiler cannot know that writing `moved` leaves this functor's
+    // members alone, and would reload them for every point.
     const double* points = this->Surface.Points->GetPointer(0);
     const double* normals = this->Surface.Normals->GetPointer(0);
+    const vtkIdType* corners = this->Surface.Corners;
     const vtkIdType triangles = this->Surface.GetNumberOfTriangles();
+    const vtkIdType* triangle = this->Triangle;
+    const double* barycentric = this->Barycentric;
+    const double* local = this->Local;
+    double* moved = this->Moved;
+    vtkIdType badTriangles = 0;
+    vtkIdType nonFinite = 0;
     for (vtkIdType i = first; i < last; ++i)
     {
-      const vtkIdType t = this->Triangle[i];
+      const vtkIdType t = triangle[i];
       if (t < 0 || t >= triangles)
       {
-        ++this->BadTriangles;
+        ++badTriangles;
         continue;
       }
-      const vtkIdType* corner = this->Surface.Corners + 3 * t;
-      vtkFFDLocalFrame frame;
-      frame.Set(points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2],
-        normals + 3 * corner[0], normals + 3 * corner[1], normals + 3 * corner[2],
-        this->Barycentric[2 * i], this->Barycentric[2 * i + 1]);
-      double* moved = this->Moved + 3 * i;
-      frame.ToWorld(this->Local + 3 * i, moved);
-      if (!std::isfinite(moved[0] + moved[1] + moved[2]))
+      const vtkIdType* corner = corners + 3 * t;
+      double* p = moved + 3 * i;
+      vtkFFDLocalFrame::Place(points + 3 * corner[0], points + 3 * corner[1],
+        points + 3 * corner[2], normals + 3 * corner[0], normals + 3 * corner[1],
+        normals + 3 * corner[2], barycentric[2 * i], barycentric[2 * i + 1], local + 3 * i, p);
+      if (!std::isfinite(p[0] + p[1] + p[2]))
       {
-        ++this->NonFinite;
+        ++nonFinite;
       }
     }
+    this->BadTriangles += badTriangles;
+    this->NonFinite += nonFinite;
   }
 };
 }

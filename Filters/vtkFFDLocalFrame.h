@@ -50,6 +50,38 @@ struct vtkFFDLocalFrame
     }
   }
 
+  /**
+   * Set() then ToWorld() in one step with fewer operations, for the deformation loop: since
+   * q, U and V are linear in the corners, p = (uq - u - v) v1 + (vq + u) v2 + (wq + v) v3 + w W,
+   * and w / |nq| is one division. Equal to the two-step result to rounding.
+   */
+  static void Place(const double* v1, const double* v2, const double* v3, const double* n1,
+    const double* n2, const double* n3, double uq, double vq, const double local[3], double p[3])
+  {
+    const double wq = 1.0 - uq - vq;
+    double nq[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      nq[i] = uq * n1[i] + vq * n2[i] + wq * n3[i];
+    }
+    const double length2 = nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2];
+    if (!(length2 > 0.0))
+    {
+      vtkFFDLocalFrame frame;
+      frame.Set(v1, v2, v3, n1, n2, n3, uq, vq);
+      frame.ToWorld(local, p);
+      return;
+    }
+    const double a1 = uq - local[0] - local[1];
+    const double a2 = vq + local[0];
+    const double a3 = wq + local[1];
+    const double along = local[2] / std::sqrt(length2);
+    for (int i = 0; i < 3; ++i)
+    {
+      p[i] = a1 * v1[i] + a2 * v2[i] + a3 * v3[i] + along * nq[i];
+    }
+  }
+
   /** p = q + uU + vV + wW. */
   void ToWorld(const double local[3], double p[3]) const
   {
