@@ -342,17 +342,59 @@ void vtkFFDSubdivisionStencils::Evaluate(
   const double* controlPoints, double* surfacePoints, double* normals) const
 {
   this->Positions.Apply(controlPoints, surfacePoints);
-  this->AverageTriangleNormals(surfacePoints, normals);
   if (this->UseLimitNormals)
   {
-    this->LimitNormals(controlPoints, normals);
+    this->LimitNormals(controlPoints, surfacePoints, normals);
   }
+  else
+  {
+    this->AverageTriangleNormals(surfacePoints, normals);
+  }
+}
+
+namespace
+{
+/// Twice the area-weighted normal of triangle (a, b, c): (b - a) x (c - a).
+void TriangleCross(const double* a, const double* b, const double* c, double cross[3])
+{
+  const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  cross[0] = e1[1] * e2[2] - e1[2] * e2[1];
+  cross[1] = e1[2] * e2[0] - e1[0] * e2[2];
+  cross[2] = e1[0] * e2[1] - e1[1] * e2[0];
+}
+
+/// `sum` scaled to unit length (zero stays zero).
+void Normalize(const double sum[3], double* normal)
+{
+  const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+  const double scale = length > 0.0 ? 1.0 / length : 0.0;
+  normal[0] = sum[0] * scale;
+  normal[1] = sum[1] * scale;
+  normal[2] = sum[2] * scale;
+}
 }
 
 void vtkFFDSubdivisionStencils::AverageTriangleNormals(const double* points, double* normals) const
 {
-  // Each vertex sums the (area-weighted) normals of its triangles: a gather, so threads never
-  // write to the same vertex and the result does not depend on the number of threads.
+  // Each triangle's cross product once, then each vertex sums those of its triangles: a gather,
+  // so threads never write to the same vertex and the result does not depend on the number of
+  // threads. The sum runs in the order AverageNormalAt uses, so both give the same bits.
+  const vtkIdType numberOfTriangles = static_cast<vtkIdType>(this->Triangles.size() / 3);
+  std::vector<double>& crosses = this->TriangleCrosses;
+  crosses.resize(3 * numberOfTriangles);
+  vtkFFDThreading::For(0, numberOfTriangles,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType t = first; t < last; ++t)
+      {
+        const vtkIdType* corner = &this->Triangles[3 * t];
+        TriangleCross(points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2],
+          &crosses[3 * t]);
+      }
+    },
+    // A cross product is a fraction of a vertex's sum: thread when the vertex loop does.
+    2 * vtkFFDThreading::Grain);
   vtkFFDThreading::For(0, this->GetNumberOfVertices(),
     [&](vtkIdType first, vtkIdType last)
     {
@@ -362,29 +404,41 @@ void vtkFFDSubdivisionStencils::AverageTriangleNormals(const double* points, dou
         for (vtkIdType k = this->VertexTriangleOffsets[v]; k < this->VertexTriangleOffsets[v + 1];
              ++k)
         {
-          const vtkIdType* corner = &this->Triangles[3 * this->VertexTriangles[k]];
-          const double* a = points + 3 * corner[0];
-          const double* b = points + 3 * corner[1];
-          const double* c = points + 3 * corner[2];
-          const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-          const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-          sum[0] += e1[1] * e2[2] - e1[2] * e2[1];
-          sum[1] += e1[2] * e2[0] - e1[0] * e2[2];
-          sum[2] += e1[0] * e2[1] - e1[1] * e2[0];
+          const double* cross = &crosses[3 * this->VertexTriangles[k]];
+          sum[0] += cross[0];
+          sum[1] += cross[1];
+          sum[2] += cross[2];
         }
-        const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
-        const double scale = length > 0.0 ? 1.0 / length : 0.0;
-        normals[3 * v] = sum[0] * scale;
-        normals[3 * v + 1] = sum[1] * scale;
-        normals[3 * v + 2] = sum[2] * scale;
+        Normalize(sum, normals + 3 * v);
       }
     });
 }
 
-void vtkFFDSubdivisionStencils::LimitNormals(const double* controlPoints, double* normals) const
+void vtkFFDSubdivisionStencils::AverageNormalAt(
+  const double* points, vtkIdType vertex, double normal[3]) const
+{
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  for (vtkIdType k = this->VertexTriangleOffsets[vertex];
+       k < this->VertexTriangleOffsets[vertex + 1]; ++k)
+  {
+    const vtkIdType* corner = &this->Triangles[3 * this->VertexTriangles[k]];
+    double cross[3];
+    TriangleCross(points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2], cross);
+    sum[0] += cross[0];
+    sum[1] += cross[1];
+    sum[2] += cross[2];
+  }
+  Normalize(sum, normal);
+}
+
+void vtkFFDSubdivisionStencils::LimitNormals(
+  const double* controlPoints, const double* surfacePoints, double* normals) const
 {
   const vtkIdType n = this->GetNumberOfVertices();
-  std::vector<double> first(3 * n), second(3 * n);
+  std::vector<double>& first = this->FirstTangentValues;
+  std::vector<double>& second = this->SecondTangentValues;
+  first.resize(3 * n);
+  second.resize(3 * n);
   this->FirstTangents.Apply(controlPoints, first.data());
   this->SecondTangents.Apply(controlPoints, second.data());
   vtkFFDThreading::For(0, n,
@@ -398,12 +452,16 @@ void vtkFFDSubdivisionStencils::LimitNormals(const double* controlPoints, double
           t1[0] * t2[1] - t1[1] * t2[0] };
         const double length =
           std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-        if (length > 0.0) // else keep the triangle average (degenerate tangents)
+        if (length > 0.0)
         {
           for (int c = 0; c < 3; ++c)
           {
             normals[3 * v + c] = cross[c] / length;
           }
+        }
+        else // degenerate tangents: the average of the triangle normals around the vertex
+        {
+          this->AverageNormalAt(surfacePoints, v, normals + 3 * v);
         }
       }
     });

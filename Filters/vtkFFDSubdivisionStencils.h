@@ -49,6 +49,7 @@ public:
 
   /**
    * Surface points (3 per vertex) and unit normals from control points given as 3 doubles each.
+   * Not for concurrent calls on one object (it reuses its scratch space).
    */
   void Evaluate(const double* controlPoints, double* surfacePoints, double* normals) const;
 
@@ -69,7 +70,8 @@ private:
   void Triangulate();
   void BuildVertexTriangles();
   void AverageTriangleNormals(const double* surfacePoints, double* normals) const;
-  void LimitNormals(const double* controlPoints, double* normals) const;
+  void AverageNormalAt(const double* surfacePoints, vtkIdType vertex, double normal[3]) const;
+  void LimitNormals(const double* controlPoints, const double* surfacePoints, double* normals) const;
 
   vtkFFDSparseRows Positions;
   // With Limit: the two limit tangents, whose cross product is the limit normal.
@@ -82,6 +84,11 @@ private:
   // Triangles around each vertex, compressed rows.
   std::vector<vtkIdType> VertexTriangleOffsets;
   std::vector<vtkIdType> VertexTriangles;
+  // Scratch space of Evaluate(), kept between updates so an edit does not allocate (and the
+  // kernel does not zero) fresh pages: triangle cross products, limit tangents.
+  mutable std::vector<double> TriangleCrosses;
+  mutable std::vector<double> FirstTangentValues;
+  mutable std::vector<double> SecondTangentValues;
 
   std::string ErrorMessage;
 };
