@@ -6,7 +6,8 @@
  * STDThread once, unless the user chose a backend (VTK_SMP_BACKEND_IN_USE). For() is
  * vtkSMPTools::For with a grain: this VTK's STDThread backend starts its threads anew for every
  * loop (about 60-85 microseconds, as much as a whole small update), so ranges of up to Grain
- * items run in the calling thread and larger ones in chunks of at least Grain. ForInBlocks()
+ * items, and every loop when one thread is set, run in the calling thread, and larger ones in
+ * chunks of at least Grain. ForInBlocks()
  * runs For() in a few sequential blocks and reports progress after each, so ParaView shows a
  * progress bar and the work can be followed.
  */
@@ -28,10 +29,23 @@ void UseThreadsUnlessChosen();
 /** Smallest chunk of a threaded loop; shorter loops run in the calling thread. */
 constexpr vtkIdType Grain = 16384;
 
+/**
+ * vtkSMPTools::For in chunks of at least `grain` items (pass a larger one for loops whose items
+ * are cheap). With one thread to run on, the loop runs in the calling thread: the backend would
+ * still start one.
+ */
 template <typename Functor>
-void For(vtkIdType first, vtkIdType last, Functor&& functor)
+void For(vtkIdType first, vtkIdType last, Functor&& functor, vtkIdType grain = Grain)
 {
-  vtkSMPTools::For(first, last, Grain, functor);
+  if (last - first <= grain || vtkSMPTools::GetEstimatedNumberOfThreads() <= 1)
+  {
+    if (first < last)
+    {
+      functor(first, last);
+    }
+    return;
+  }
+  vtkSMPTools::For(first, last, grain, functor);
 }
 
 template <typename Functor>
