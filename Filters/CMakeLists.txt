@@ -39,6 +39,7 @@ set(private_headers
   vtkFFDEmptyOnFailurePipeline.h
   vtkFFDLocalFrame.h
   vtkFFDPolygons.h
+  vtkFFDRecycledArray.h
   vtkFFDSparseRows.h
   vtkFFDSubdivisionStencils.h
   vtkFFDSurfaceLocator.h

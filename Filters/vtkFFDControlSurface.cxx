@@ -3,6 +3,7 @@
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDControlMeshTopology.h"
 #include "vtkFFDEmptyOnFailurePipeline.h"
+#include "vtkFFDRecycledArray.h"
 #include "vtkFFDSubdivisionStencils.h"
 #include "vtkFFDThreading.h"
 
@@ -99,6 +100,8 @@ struct vtkFFDControlSurface::vtkInternals
   vtkSmartPointer<vtkCellArray> Polygons;
   vtkFFDBindingArrays::Stencils StencilArrays;
   std::string Signature; // what the cache was built for (the output's FFDSignature); empty: none
+  vtkFFDRecycledArray SurfacePoints;
+  vtkFFDRecycledArray SurfaceNormals;
 
   // The polygons Topology was last built from: when the same cell array comes back unmodified
   // with as many points, only the coordinates need checking.
@@ -235,12 +238,9 @@ bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   }
 
   const vtkIdType numberOfVertices = internals.Stencils.GetNumberOfVertices();
-  vtkNew<vtkDoubleArray> surfacePoints, normals;
-  surfacePoints->SetNumberOfComponents(3);
-  surfacePoints->SetNumberOfTuples(numberOfVertices);
-  normals->SetName(vtkFFDBindingArrays::NormalsName);
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(numberOfVertices);
+  vtkDoubleArray* surfacePoints = internals.SurfacePoints.Get(numberOfVertices, 3);
+  vtkDoubleArray* normals =
+    internals.SurfaceNormals.Get(numberOfVertices, 3, vtkFFDBindingArrays::NormalsName);
   internals.Stencils.Evaluate(
     controlPoints.data(), surfacePoints->GetPointer(0), normals->GetPointer(0));
   // Finite control points can still overflow: coordinates near 1e154 square to infinity in the

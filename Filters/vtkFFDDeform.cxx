@@ -2,6 +2,7 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDLocalFrame.h"
+#include "vtkFFDRecycledArray.h"
 #include "vtkFFDThreading.h"
 
 #include "vtkCellArray.h"
@@ -20,6 +21,13 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkFFDDeform);
+
+vtkFFDDeform::vtkFFDDeform()
+  : MovedPoints(new vtkFFDRecycledArray)
+{
+}
+
+vtkFFDDeform::~vtkFFDDeform() = default;
 
 namespace
 {
@@ -165,9 +173,7 @@ int vtkFFDDeform::RequestData(
   }
 
   MovedSurface movedSurface(surface);
-  vtkNew<vtkDoubleArray> movedPoints;
-  movedPoints->SetNumberOfComponents(3);
-  movedPoints->SetNumberOfTuples(numberOfPoints);
+  vtkDoubleArray* movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   vtkFFDThreading::UseThreadsUnlessChosen();
   MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
     binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };

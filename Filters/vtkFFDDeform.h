@@ -44,6 +44,10 @@
 #include "SubdivisionFFDFiltersModule.h" // for export macro
 #include "vtkFFDSurfaceInputAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
+class vtkFFDRecycledArray;
+
 class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDDeform : public vtkFFDSurfaceInputAlgorithm
 {
 public:
@@ -52,14 +56,16 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
 protected:
-  vtkFFDDeform() = default;
-  ~vtkFFDDeform() override = default;
+  vtkFFDDeform();
+  ~vtkFFDDeform() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
   vtkFFDDeform(const vtkFFDDeform&) = delete;
   void operator=(const vtkFFDDeform&) = delete;
+
+  std::unique_ptr<vtkFFDRecycledArray> MovedPoints;
 };
 
 #endif

@@ -6,10 +6,15 @@
 // pipeline built from scratch on the same moved control mesh (to 1e-12). A change of the moved
 // mesh's connectivity, point count, level or scheme makes B rebuild and the deform fail with the
 // signature error naming both signatures and an empty output; restoring it makes it work again.
+// The surface and the deform fill their last output arrays in place when nothing else holds them
+// (vtkFFDRecycledArray): an array someone kept (here a smart pointer, as a ParaView
+// representation or a Python variable would) keeps its values through later edits, and an array
+// nobody kept is reused.
 
 #include "FFDTestUtilities.h"
 
 #include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
@@ -17,10 +22,13 @@
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -215,6 +223,63 @@ bool TestMovingPoints(Pipeline& live)
   return ok;
 }
 
+/// The point and normal arrays of the surface and the deformed points, as handed out.
+struct HeldArrays
+{
+  vtkSmartPointer<vtkDataArray> SurfacePoints, SurfaceNormals, DeformedPoints;
+  explicit HeldArrays(Pipeline& live)
+    : SurfacePoints(live.SurfaceB->GetOutput()->GetPoints()->GetData())
+    , SurfaceNormals(live.SurfaceB->GetOutput()->GetPointData()->GetArray("Normals"))
+    , DeformedPoints(live.Output()->GetPoints()->GetData())
+  {
+  }
+};
+
+/// The largest difference between two arrays of the same shape.
+double MaxDifference(vtkDataArray* a, vtkDataArray* b)
+{
+  double largest = a->GetNumberOfValues() == b->GetNumberOfValues() ? 0.0 : VTK_DOUBLE_MAX;
+  for (vtkIdType i = 0; largest < VTK_DOUBLE_MAX && i < a->GetNumberOfValues(); ++i)
+  {
+    const int components = a->GetNumberOfComponents();
+    largest = std::max(largest,
+      std::abs(a->GetComponent(i / components, i % components) -
+        b->GetComponent(i / components, i % components)));
+  }
+  return largest;
+}
+
+/// Arrays kept across an edit keep their values; arrays let go of are filled in place.
+bool TestRecycledArrays(Pipeline& live)
+{
+  HeldArrays held(live);
+  vtkNew<vtkDoubleArray> surfaceCopy, normalsCopy, deformedCopy;
+  surfaceCopy->DeepCopy(held.SurfacePoints);
+  normalsCopy->DeepCopy(held.SurfaceNormals);
+  deformedCopy->DeepCopy(held.DeformedPoints);
+  MoveControlPoints(live.MovedControl, 5);
+  bool ok = MatchesFresh(live, "edit with the outputs' arrays held");
+  HeldArrays now(live);
+  ok &= Check(now.SurfacePoints != held.SurfacePoints && now.SurfaceNormals != held.SurfaceNormals &&
+      now.DeformedPoints != held.DeformedPoints,
+    "held arrays: the edit handed out new surface points, normals and deformed points");
+  ok &= Check(MaxDifference(held.SurfacePoints, surfaceCopy) == 0.0 &&
+      MaxDifference(held.SurfaceNormals, normalsCopy) == 0.0 &&
+      MaxDifference(held.DeformedPoints, deformedCopy) == 0.0,
+    "held arrays: their values did not change (bitwise)");
+
+  const void* lastSurface = now.SurfacePoints->GetVoidPointer(0);
+  const void* lastDeformed = now.DeformedPoints->GetVoidPointer(0);
+  now.SurfacePoints = now.SurfaceNormals = now.DeformedPoints = nullptr;
+  MoveControlPoints(live.MovedControl, 6);
+  ok &= MatchesFresh(live, "edit with the outputs' arrays let go of");
+  HeldArrays reused(live);
+  ok &= Check(reused.SurfacePoints->GetVoidPointer(0) == lastSurface &&
+      reused.DeformedPoints->GetVoidPointer(0) == lastDeformed,
+    "arrays let go of: the edit filled the same surface and deformed-point memory");
+  return ok;
+}
+
 /// The polygons of `mesh` with quad 0 split into two triangles.
 vtkSmartPointer<vtkCellArray> SplitFirstQuad(vtkPolyData* mesh)
 {
@@ -334,6 +399,7 @@ int TestFFDReExecution(int, char*[])
 {
   Pipeline live;
   bool ok = TestMovingPoints(live);
+  ok &= TestRecycledArrays(live);
   ok &= TestConnectivityChanges(live);
   ok &= TestSettingChanges(live);
   ok &= TestObjectChanges();
