@@ -297,10 +297,46 @@ bool vtkFFDSubdivisionStencils::RefineWithOpenSubdiv(
     second(vertices.size());
   Far::PrimvarRefinerReal<double>(*refiner).Limit(vertices, position, first, second);
   this->Positions.Compose(ToRows(position), levelRows);
-  this->FirstTangents.Compose(ToRows(first), levelRows);
-  this->SecondTangents.Compose(ToRows(second), levelRows);
+  vtkFFDSparseRows firstTangents, secondTangents;
+  firstTangents.Compose(ToRows(first), levelRows);
+  secondTangents.Compose(ToRows(second), levelRows);
+  this->MergeLimitRows(firstTangents, secondTangents);
   this->UseLimitNormals = true;
   return true;
+}
+
+void vtkFFDSubdivisionStencils::MergeLimitRows(
+  const vtkFFDSparseRows& first, const vtkFFDSparseRows& second)
+{
+  // Compose() lists each row's sources in ascending order, so one merge pass takes the union.
+  const vtkFFDSparseRows* tables[3] = { &this->Positions, &first, &second };
+  this->LimitOffsets.assign(1, 0);
+  this->LimitIndices.clear();
+  this->LimitEntryWeights.clear();
+  for (vtkIdType r = 0; r < this->Positions.GetNumberOfRows(); ++r)
+  {
+    vtkIdType at[3], end[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      at[k] = tables[k]->GetRowBegin(r);
+      end[k] = tables[k]->GetRowEnd(r);
+    }
+    while (at[0] < end[0] || at[1] < end[1] || at[2] < end[2])
+    {
+      vtkIdType next = VTK_ID_MAX;
+      for (int k = 0; k < 3; ++k)
+      {
+        next = at[k] < end[k] ? std::min(next, tables[k]->GetIndex(at[k])) : next;
+      }
+      this->LimitIndices.push_back(next);
+      for (int k = 0; k < 3; ++k)
+      {
+        const bool here = at[k] < end[k] && tables[k]->GetIndex(at[k]) == next;
+        this->LimitEntryWeights.push_back(here ? tables[k]->GetWeight(at[k]++) : 0.0);
+      }
+    }
+    this->LimitOffsets.push_back(static_cast<vtkIdType>(this->LimitIndices.size()));
+  }
 }
 
 void vtkFFDSubdivisionStencils::Triangulate()
@@ -341,13 +377,13 @@ void vtkFFDSubdivisionStencils::BuildVertexTriangles()
 void vtkFFDSubdivisionStencils::Evaluate(
   const double* controlPoints, double* surfacePoints, double* normals) const
 {
-  this->Positions.Apply(controlPoints, surfacePoints);
   if (this->UseLimitNormals)
   {
-    this->LimitNormals(controlPoints, surfacePoints, normals);
+    this->EvaluateAtLimit(controlPoints, surfacePoints, normals);
   }
   else
   {
+    this->Positions.Apply(controlPoints, surfacePoints);
     this->AverageTriangleNormals(surfacePoints, normals);
   }
 }
@@ -431,38 +467,53 @@ void vtkFFDSubdivisionStencils::AverageNormalAt(
   Normalize(sum, normal);
 }
 
-void vtkFFDSubdivisionStencils::LimitNormals(
-  const double* controlPoints, const double* surfacePoints, double* normals) const
+void vtkFFDSubdivisionStencils::EvaluateAtLimit(
+  const double* controlPoints, double* surfacePoints, double* normals) const
 {
-  const vtkIdType n = this->GetNumberOfVertices();
-  std::vector<double>& first = this->FirstTangentValues;
-  std::vector<double>& second = this->SecondTangentValues;
-  first.resize(3 * n);
-  second.resize(3 * n);
-  this->FirstTangents.Apply(controlPoints, first.data());
-  this->SecondTangents.Apply(controlPoints, second.data());
-  vtkFFDThreading::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
+  const vtkIdType* offsets = this->LimitOffsets.data();
+  const vtkIdType* indices = this->LimitIndices.data();
+  const double* weights = this->LimitEntryWeights.data();
+  // The position sums run over the position rows' entries in their order (the others add
+  // 0 x p = 0), so the points have the bits Positions.Apply() would give them.
+  vtkFFDThreading::For(0, this->GetNumberOfVertices(),
+    [=](vtkIdType first, vtkIdType last)
     {
-      for (vtkIdType v = begin; v < end; ++v)
+      for (vtkIdType v = first; v < last; ++v)
       {
-        const double* t1 = &first[3 * v];
-        const double* t2 = &second[3 * v];
+        double position[3] = { 0.0, 0.0, 0.0 };
+        double t1[3] = { 0.0, 0.0, 0.0 };
+        double t2[3] = { 0.0, 0.0, 0.0 };
+        for (vtkIdType e = offsets[v]; e < offsets[v + 1]; ++e)
+        {
+          const double* p = controlPoints + 3 * indices[e];
+          const double* w = weights + 3 * e;
+          for (int c = 0; c < 3; ++c)
+          {
+            position[c] += w[0] * p[c];
+            t1[c] += w[1] * p[c];
+            t2[c] += w[2] * p[c];
+          }
+        }
         const double cross[3] = { t1[1] * t2[2] - t1[2] * t2[1], t1[2] * t2[0] - t1[0] * t2[2],
           t1[0] * t2[1] - t1[1] * t2[0] };
         const double length =
           std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-        if (length > 0.0)
+        for (int c = 0; c < 3; ++c)
         {
-          for (int c = 0; c < 3; ++c)
-          {
-            normals[3 * v + c] = cross[c] / length;
-          }
-        }
-        else // degenerate tangents: the average of the triangle normals around the vertex
-        {
-          this->AverageNormalAt(surfacePoints, v, normals + 3 * v);
+          surfacePoints[3 * v + c] = position[c];
+          // Degenerate tangents leave a zero normal, replaced below.
+          normals[3 * v + c] = length > 0.0 ? cross[c] / length : 0.0;
         }
       }
     });
+  // Where the tangents are degenerate: the average of the triangle normals around the vertex,
+  // which needs the positions of its neighbours, all known now.
+  for (vtkIdType v = 0; v < this->GetNumberOfVertices(); ++v)
+  {
+    double* normal = normals + 3 * v;
+    if (normal[0] == 0.0 && normal[1] == 0.0 && normal[2] == 0.0)
+    {
+      this->AverageNormalAt(surfacePoints, v, normal);
+    }
+  }
 }

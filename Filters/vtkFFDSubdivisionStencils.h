@@ -71,12 +71,16 @@ private:
   void BuildVertexTriangles();
   void AverageTriangleNormals(const double* surfacePoints, double* normals) const;
   void AverageNormalAt(const double* surfacePoints, vtkIdType vertex, double normal[3]) const;
-  void LimitNormals(const double* controlPoints, const double* surfacePoints, double* normals) const;
+  void MergeLimitRows(const vtkFFDSparseRows& first, const vtkFFDSparseRows& second);
+  void EvaluateAtLimit(const double* controlPoints, double* surfacePoints, double* normals) const;
 
   vtkFFDSparseRows Positions;
-  // With Limit: the two limit tangents, whose cross product is the limit normal.
-  vtkFFDSparseRows FirstTangents;
-  vtkFFDSparseRows SecondTangents;
+  // With Limit: the rows of the limit position and of the two limit tangents (whose cross product
+  // is the limit normal) merged over the union of their control points, three weights an entry,
+  // so an update reads each control point once for all three.
+  std::vector<vtkIdType> LimitOffsets;
+  std::vector<vtkIdType> LimitIndices;
+  std::vector<double> LimitEntryWeights;
   bool UseLimitNormals = false;
 
   vtkFFDPolygons Polygons;
@@ -85,10 +89,8 @@ private:
   std::vector<vtkIdType> VertexTriangleOffsets;
   std::vector<vtkIdType> VertexTriangles;
   // Scratch space of Evaluate(), kept between updates so an edit does not allocate (and the
-  // kernel does not zero) fresh pages: triangle cross products, limit tangents.
+  // kernel does not zero) fresh pages: the triangle cross products.
   mutable std::vector<double> TriangleCrosses;
-  mutable std::vector<double> FirstTangentValues;
-  mutable std::vector<double> SecondTangentValues;
 
   std::string ErrorMessage;
 };
