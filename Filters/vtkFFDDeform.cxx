@@ -178,8 +178,9 @@ int vtkFFDDeform::RequestData(
   MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
     binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
   // One loop, no progress blocks: a million points move in a few milliseconds, and every block
-  // would start the threads anew.
-  vtkFFDThreading::For(0, numberOfPoints, move);
+  // would start the threads anew. A point takes about 10 ns, so threads (60-90 us to start)
+  // pay off from some 65,000 points: the bunny's 35,000 move faster in the calling thread.
+  vtkFFDThreading::For(0, numberOfPoints, move, 4 * vtkFFDThreading::Grain);
   this->UpdateProgress(1.0);
   if (move.BadTriangles > 0)
   {
