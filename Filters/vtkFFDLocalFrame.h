@@ -15,6 +15,14 @@
 
 #include <cmath> // for std::sqrt
 
+// Place() must inline into the deformation loop's clones for newer processors (see
+// vtkFFDDeform.cxx): GCC inlines a plain inline function only into code built for its own target.
+#if defined(__GNUC__)
+#define FFD_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define FFD_ALWAYS_INLINE inline
+#endif
+
 struct vtkFFDLocalFrame
 {
   double Q[3];
@@ -55,8 +63,9 @@ struct vtkFFDLocalFrame
    * q, U and V are linear in the corners, p = (uq - u - v) v1 + (vq + u) v2 + (wq + v) v3 + w W,
    * and w / |nq| is one division. Equal to the two-step result to rounding.
    */
-  static void Place(const double* v1, const double* v2, const double* v3, const double* n1,
-    const double* n2, const double* n3, double uq, double vq, const double local[3], double p[3])
+  FFD_ALWAYS_INLINE static void Place(const double* v1, const double* v2, const double* v3,
+    const double* n1, const double* n2, const double* n3, double uq, double vq,
+    const double local[3], double p[3])
   {
     const double wq = 1.0 - uq - vq;
     double nq[3];
