@@ -27,10 +27,12 @@
 //    C0 sphere-like (icosahedron for Loop and Butterfly, cube for Catmull-Clark and Doo-Sabin),
 //    C1, C2, C3 each the refinement of the previous; a dense, uniform (Fibonacci) sphere of points
 //    bound to the level-3 surface of each; in each C_l the control vertex nearest to a fixed
-//    direction near +z. The number of points with FFDInfluence > 0 (also printed: > 1e-12, so it
-//    is not a numerical tail) must at least halve at each step for the approximating schemes;
-//    Butterfly (wider support, negative weights, figure 12) is printed only. Values of -1e-19 or
-//    so appear where an anchor lies on an edge (1 - b0 - b1 rounds below 0): not counted as > 0.
+//    direction near +z. The number of points with FFDInfluence above rounding (> 1e-15) must at
+//    least halve at each step for the approximating schemes, and all of them must be > 1e-12 (no
+//    numerical tail); Butterfly (wider support, negative weights, figure 12) is printed only.
+//    Values of +-1e-19 or so appear where an anchor lies on an edge (1 - b0 - b1 rounds to either
+//    side of 0, depending on the last bits of the surface points): the rounding of a zero, so
+//    not counted.
 // 4. Rebinding after refinement is an identity: an object deformed with a non-rigid edit of C0,
 //    bound to C1' = refine(moved C0) at level L-1 and deformed with C1' unchanged stays where it
 //    was, to 1e-9 x diagonal. Then a local edit of one C1' vertex: every point with FFDInfluence
@@ -62,6 +64,8 @@
 
 namespace
 {
+/// Influences this small are the rounding of a zero weight (section 3).
+constexpr double RoundingOfZero = 1e-15;
 /// The output of vtkFFDControlSurface, detached from its pipeline; any error is a failure.
 vtkSmartPointer<vtkPolyData> Surface(
   vtkPolyData* control, const ffdtest::Setting& setting, int level, bool triangles = true)
@@ -432,14 +436,14 @@ bool CheckRegionShrinks(const std::string& name, vtkPolyData* c0, int scheme, bo
     for (vtkIdType i = 0; influence && i < bound->GetNumberOfPoints(); ++i)
     {
       const double value = influence->GetComponent(i, 0);
-      positive += value > 0.0 ? 1 : 0;
+      positive += value > RoundingOfZero ? 1 : 0;
       aboveTail += value > 1e-12 ? 1 : 0;
       nonzero += std::abs(value) > 1e-12 ? 1 : 0;
       smallest = std::min(smallest, value);
     }
     std::ostringstream text;
     text << "  C" << l << ": " << control->GetNumberOfPoints() << " control points, vertex " << k
-         << " " << PointText(control, k) << ": " << positive << " points with influence > 0, "
+         << " " << PointText(control, k) << ": " << positive << " points with influence > 1e-15, "
          << aboveTail << " > 1e-12, " << nonzero << " with |influence| > 1e-12 (smallest "
          << ffdtest::Format(smallest) << ")";
     if (previous >= 0)
