@@ -87,16 +87,6 @@ private:
   vtkSmartPointer<vtkIdTypeArray> CornerCopy;
 };
 
-// The deformation loop is built twice with GCC on x86-64: for the baseline and for x86-64-v3
-// (AVX2, FMA), chosen when the library loads. Fused multiply-adds take a sixth off the loop
-// (1M points, one thread: 10.7 -> 9.1 ms). The results can then differ from the baseline build's
-// by rounding, never between runs on one machine.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12
-#define FFD_DEFORM_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define FFD_DEFORM_CLONES
-#endif
-
 /// Moves a range of points: p' = q' + uU' + vV' + wW' (the paper's eqs. 5-8).
 struct MovePoints
 {
@@ -108,7 +98,7 @@ struct MovePoints
   std::atomic<vtkIdType> BadTriangles{ 0 };
   std::atomic<vtkIdType> NonFinite{ 0 }; // points moved to NaN or infinity (bad binding values)
 
-  FFD_DEFORM_CLONES void operator()(vtkIdType first, vtkIdType last)
+  FFD_HEAVY_LOOP void operator()(vtkIdType first, vtkIdType last)
   {
     // Everything in locals: the compiler cannot know that writing `moved` leaves this functor's
     // members alone, and would reload them for every point.

@@ -15,8 +15,9 @@
 
 #include <cmath> // for std::sqrt
 
-// Place() must inline into the deformation loop's clones for newer processors (see
-// vtkFFDDeform.cxx): GCC inlines a plain inline function only into code built for its own target.
+// Place() must inline into the deformation loop's clones for newer processors (FFD_HEAVY_LOOP
+// in vtkFFDThreading.h): GCC inlines a plain inline function only into code built for its own
+// target.
 #if defined(__GNUC__)
 #define FFD_ALWAYS_INLINE __attribute__((always_inline)) inline
 #else

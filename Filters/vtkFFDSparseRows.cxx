@@ -62,25 +62,36 @@ void vtkFFDSparseRows::Compose(const vtkFFDSparseRows& step, const vtkFFDSparseR
   }
 }
 
+namespace
+{
+/// Rows first .. last - 1 of the product (vtkFFDSparseRows::Apply).
+FFD_HEAVY_LOOP void ApplyRows(const vtkIdType* offsets, const vtkIdType* indices,
+  const double* weights, const double* in, double* out, vtkIdType first, vtkIdType last)
+{
+  for (vtkIdType r = first; r < last; ++r)
+  {
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType e = offsets[r]; e < offsets[r + 1]; ++e)
+    {
+      const double w = weights[e];
+      const double* p = in + 3 * indices[e];
+      sum[0] += w * p[0];
+      sum[1] += w * p[1];
+      sum[2] += w * p[2];
+    }
+    out[3 * r] = sum[0];
+    out[3 * r + 1] = sum[1];
+    out[3 * r + 2] = sum[2];
+  }
+}
+}
+
 void vtkFFDSparseRows::Apply(const double* in, double* out) const
 {
   vtkFFDThreading::For(0, this->GetNumberOfRows(),
     [&](vtkIdType first, vtkIdType last)
     {
-      for (vtkIdType r = first; r < last; ++r)
-      {
-        double sum[3] = { 0.0, 0.0, 0.0 };
-        for (vtkIdType e = this->Offsets[r]; e < this->Offsets[r + 1]; ++e)
-        {
-          const double w = this->Weights[e];
-          const double* p = in + 3 * this->Indices[e];
-          sum[0] += w * p[0];
-          sum[1] += w * p[1];
-          sum[2] += w * p[2];
-        }
-        out[3 * r] = sum[0];
-        out[3 * r + 1] = sum[1];
-        out[3 * r + 2] = sum[2];
-      }
+      ApplyRows(
+        this->Offsets.data(), this->Indices.data(), this->Weights.data(), in, out, first, last);
     });
 }

@@ -419,14 +419,15 @@ void vtkFFDSubdivisionStencils::AverageTriangleNormals(const double* points, dou
   const vtkIdType numberOfTriangles = static_cast<vtkIdType>(this->Triangles.size() / 3);
   std::vector<double>& crosses = this->TriangleCrosses;
   crosses.resize(3 * numberOfTriangles);
-  vtkFFDThreading::For(0, numberOfTriangles,
+  vtkFFDThreading::For(
+    0, numberOfTriangles,
     [&](vtkIdType first, vtkIdType last)
     {
       for (vtkIdType t = first; t < last; ++t)
       {
         const vtkIdType* corner = &this->Triangles[3 * t];
-        TriangleCross(points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2],
-          &crosses[3 * t]);
+        TriangleCross(
+          points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2], &crosses[3 * t]);
       }
     },
     // A cross product is a fraction of a vertex's sum: thread when the vertex loop does.
@@ -467,44 +468,53 @@ void vtkFFDSubdivisionStencils::AverageNormalAt(
   Normalize(sum, normal);
 }
 
+namespace
+{
+/// Limit points and normals of vertices first .. last - 1 from the merged rows (three weights
+/// an entry: position, first and second tangent); zero normals where the tangents degenerate.
+FFD_HEAVY_LOOP void EvaluateLimitRows(const vtkIdType* offsets, const vtkIdType* indices,
+  const double* weights, const double* controlPoints, double* surfacePoints, double* normals,
+  vtkIdType first, vtkIdType last)
+{
+  for (vtkIdType v = first; v < last; ++v)
+  {
+    double position[3] = { 0.0, 0.0, 0.0 };
+    double t1[3] = { 0.0, 0.0, 0.0 };
+    double t2[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType e = offsets[v]; e < offsets[v + 1]; ++e)
+    {
+      const double* p = controlPoints + 3 * indices[e];
+      const double* w = weights + 3 * e;
+      for (int c = 0; c < 3; ++c)
+      {
+        position[c] += w[0] * p[c];
+        t1[c] += w[1] * p[c];
+        t2[c] += w[2] * p[c];
+      }
+    }
+    const double cross[3] = { t1[1] * t2[2] - t1[2] * t2[1], t1[2] * t2[0] - t1[0] * t2[2],
+      t1[0] * t2[1] - t1[1] * t2[0] };
+    const double length =
+      std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+    for (int c = 0; c < 3; ++c)
+    {
+      surfacePoints[3 * v + c] = position[c];
+      normals[3 * v + c] = length > 0.0 ? cross[c] / length : 0.0;
+    }
+  }
+}
+}
+
 void vtkFFDSubdivisionStencils::EvaluateAtLimit(
   const double* controlPoints, double* surfacePoints, double* normals) const
 {
-  const vtkIdType* offsets = this->LimitOffsets.data();
-  const vtkIdType* indices = this->LimitIndices.data();
-  const double* weights = this->LimitEntryWeights.data();
   // The position sums run over the position rows' entries in their order (the others add
   // 0 x p = 0), so the points have the bits Positions.Apply() would give them.
   vtkFFDThreading::For(0, this->GetNumberOfVertices(),
-    [=](vtkIdType first, vtkIdType last)
+    [&](vtkIdType first, vtkIdType last)
     {
-      for (vtkIdType v = first; v < last; ++v)
-      {
-        double position[3] = { 0.0, 0.0, 0.0 };
-        double t1[3] = { 0.0, 0.0, 0.0 };
-        double t2[3] = { 0.0, 0.0, 0.0 };
-        for (vtkIdType e = offsets[v]; e < offsets[v + 1]; ++e)
-        {
-          const double* p = controlPoints + 3 * indices[e];
-          const double* w = weights + 3 * e;
-          for (int c = 0; c < 3; ++c)
-          {
-            position[c] += w[0] * p[c];
-            t1[c] += w[1] * p[c];
-            t2[c] += w[2] * p[c];
-          }
-        }
-        const double cross[3] = { t1[1] * t2[2] - t1[2] * t2[1], t1[2] * t2[0] - t1[0] * t2[2],
-          t1[0] * t2[1] - t1[1] * t2[0] };
-        const double length =
-          std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-        for (int c = 0; c < 3; ++c)
-        {
-          surfacePoints[3 * v + c] = position[c];
-          // Degenerate tangents leave a zero normal, replaced below.
-          normals[3 * v + c] = length > 0.0 ? cross[c] / length : 0.0;
-        }
-      }
+      EvaluateLimitRows(this->LimitOffsets.data(), this->LimitIndices.data(),
+        this->LimitEntryWeights.data(), controlPoints, surfacePoints, normals, first, last);
     });
   // Where the tangents are degenerate: the average of the triangle normals around the vertex,
   // which needs the positions of its neighbours, all known now.

@@ -22,6 +22,19 @@
 
 class vtkAlgorithm;
 
+/**
+ * Before a function that runs a heavy arithmetic loop: GCC 12+ on x86-64 builds it twice, for
+ * the baseline and for x86-64-v3 (AVX2, FMA), and the loader picks the one the processor runs.
+ * Fused multiply-adds take a sixth off the deformation loop. Results can then differ from a
+ * baseline build's by rounding, never between runs on one machine. Functions the loop calls
+ * must be FFD_ALWAYS_INLINE (vtkFFDLocalFrame.h) to inline into the clones.
+ */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12
+#define FFD_HEAVY_LOOP __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define FFD_HEAVY_LOOP
+#endif
+
 namespace vtkFFDThreading
 {
 void UseThreadsUnlessChosen();
