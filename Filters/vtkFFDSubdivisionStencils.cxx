@@ -73,13 +73,13 @@ struct CompactFaces
   }
 };
 
-/// What PrimvarRefiner::Limit reads: a last-level vertex, by index.
+/// What PrimvarRefiner::Limit and Interpolate read: a vertex of a level, by index.
 struct LevelVertex
 {
   int Index;
 };
 
-/// What it writes: the weights of the last-level vertices in one limit value.
+/// What it writes: the weights of a level's vertices in one limit value or finer vertex.
 struct LimitWeights
 {
   std::vector<std::pair<int, double>> Entries;
@@ -87,6 +87,15 @@ struct LimitWeights
   void AddWithWeight(const LevelVertex& vertex, double weight)
   {
     this->Entries.emplace_back(vertex.Index, weight);
+  }
+  /// Interpolate() builds some vertices of a level from others of the same level (Catmull-Clark
+  /// edge points from face points): their weights, scaled.
+  void AddWithWeight(const LimitWeights& other, double weight)
+  {
+    for (const auto& entry : other.Entries)
+    {
+      this->Entries.emplace_back(entry.first, weight * entry.second);
+    }
   }
 };
 
@@ -102,6 +111,66 @@ vtkFFDSparseRows ToRows(const std::vector<LimitWeights>& weights)
     }
   }
   return rows;
+}
+
+/// Vertices 0 .. count - 1 of a level, as PrimvarRefiner reads them.
+std::vector<LevelVertex> LevelVertices(int count)
+{
+  std::vector<LevelVertex> vertices(count);
+  for (int v = 0; v < count; ++v)
+  {
+    vertices[v].Index = v;
+  }
+  return vertices;
+}
+
+/// `rows` with each row's sources in ascending order, repeated ones merged (Compose over the
+/// identity).
+vtkFFDSparseRows Sorted(const vtkFFDSparseRows& rows)
+{
+  vtkIdType sources = 0;
+  for (vtkIdType e = 0; e < rows.GetNumberOfEntries(); ++e)
+  {
+    sources = std::max(sources, rows.GetIndex(e) + 1);
+  }
+  vtkFFDSparseRows identity, sorted;
+  for (vtkIdType i = 0; i < sources; ++i)
+  {
+    identity.AddIdentityRow(i);
+  }
+  sorted.Compose(rows, identity);
+  return sorted;
+}
+
+/// The steps between levels for an update at the limit: step k gives level k + 1's vertices
+/// from level k's; the first reads the control points by their ids (the refiner numbers only
+/// the points the faces use, `original`, in order of first use).
+std::vector<vtkFFDSparseRows> StepsBetweenLevels(
+  const Far::TopologyRefiner& refiner, const std::vector<vtkIdType>& original, int level)
+{
+  std::vector<vtkFFDSparseRows> steps(1);
+  for (vtkIdType id : original)
+  {
+    steps[0].AddIdentityRow(id);
+  }
+  Far::PrimvarRefinerReal<double> primvars(refiner);
+  for (int k = 1; k <= level; ++k)
+  {
+    std::vector<LimitWeights> finer(refiner.GetLevel(k).GetNumVertices());
+    primvars.Interpolate(k, LevelVertices(refiner.GetLevel(k - 1).GetNumVertices()), finer);
+    vtkFFDSparseRows step = Sorted(ToRows(finer));
+    if (k == 1)
+    {
+      vtkFFDSparseRows fromControl;
+      fromControl.Compose(step, steps[0]);
+      steps[0] = std::move(fromControl);
+    }
+    else
+    {
+      steps.push_back(std::move(step));
+    }
+  }
+  return steps;
 }
 
 double CountTriangles(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level)
@@ -200,6 +269,7 @@ void vtkFFDSubdivisionStencils::RefineLevelByLevel(
   {
     this->Positions.AddIdentityRow(i);
   }
+  this->LevelSteps.assign(level == 0 ? 1 : 0, this->Positions);
   for (int step = 0; step < level; ++step)
   {
     vtkFFDPolygons finer;
@@ -215,6 +285,7 @@ void vtkFFDSubdivisionStencils::RefineLevelByLevel(
     composed.Compose(weights, this->Positions);
     this->Positions = std::move(composed);
     this->Polygons = std::move(finer);
+    this->LevelSteps.push_back(std::move(weights));
   }
 }
 
@@ -282,38 +353,34 @@ bool vtkFFDSubdivisionStencils::RefineWithOpenSubdiv(
     this->Polygons.AddFace(std::vector<vtkIdType>(corners.begin(), corners.end()));
   }
 
+  this->LevelSteps = StepsBetweenLevels(*refiner, faces.Original, level);
   if (!limit)
   {
     this->Positions = std::move(levelRows);
     return true;
   }
-  // Limit masks over the last level's vertices, composed with that level's rows.
-  std::vector<LevelVertex> vertices(last.GetNumVertices());
-  for (int v = 0; v < last.GetNumVertices(); ++v)
-  {
-    vertices[v].Index = v;
-  }
-  std::vector<LimitWeights> position(vertices.size()), first(vertices.size()),
-    second(vertices.size());
-  Far::PrimvarRefinerReal<double>(*refiner).Limit(vertices, position, first, second);
-  this->Positions.Compose(ToRows(position), levelRows);
-  vtkFFDSparseRows firstTangents, secondTangents;
-  firstTangents.Compose(ToRows(first), levelRows);
-  secondTangents.Compose(ToRows(second), levelRows);
-  this->MergeLimitRows(firstTangents, secondTangents);
+  // Limit masks over the last level's vertices; composed with that level's rows they give the
+  // stencil table, and with the steps between levels they are what an update evaluates.
+  Far::PrimvarRefinerReal<double> primvars(*refiner);
+  std::vector<LimitWeights> position(last.GetNumVertices()), first(last.GetNumVertices()),
+    second(last.GetNumVertices());
+  primvars.Limit(LevelVertices(last.GetNumVertices()), position, first, second);
+  const vtkFFDSparseRows positionRows = ToRows(position);
+  this->Positions.Compose(positionRows, levelRows);
+  this->MergeLimitRows(Sorted(positionRows), Sorted(ToRows(first)), Sorted(ToRows(second)));
   this->UseLimitNormals = true;
   return true;
 }
 
 void vtkFFDSubdivisionStencils::MergeLimitRows(
-  const vtkFFDSparseRows& first, const vtkFFDSparseRows& second)
+  const vtkFFDSparseRows& position, const vtkFFDSparseRows& first, const vtkFFDSparseRows& second)
 {
-  // Compose() lists each row's sources in ascending order, so one merge pass takes the union.
-  const vtkFFDSparseRows* tables[3] = { &this->Positions, &first, &second };
+  // Each row lists its sources in ascending order, so one merge pass takes the union.
+  const vtkFFDSparseRows* tables[3] = { &position, &first, &second };
   this->LimitOffsets.assign(1, 0);
   this->LimitIndices.clear();
   this->LimitEntryWeights.clear();
-  for (vtkIdType r = 0; r < this->Positions.GetNumberOfRows(); ++r)
+  for (vtkIdType r = 0; r < position.GetNumberOfRows(); ++r)
   {
     vtkIdType at[3], end[3];
     for (int k = 0; k < 3; ++k)
@@ -379,13 +446,32 @@ void vtkFFDSubdivisionStencils::Evaluate(
 {
   if (this->UseLimitNormals)
   {
-    this->EvaluateAtLimit(controlPoints, surfacePoints, normals);
+    this->EvaluateAtLimit(this->RefinePoints(controlPoints, nullptr), surfacePoints, normals);
   }
   else
   {
-    this->Positions.Apply(controlPoints, surfacePoints);
+    this->RefinePoints(controlPoints, surfacePoints);
     this->AverageTriangleNormals(surfacePoints, normals);
   }
+}
+
+const double* vtkFFDSubdivisionStencils::RefinePoints(
+  const double* controlPoints, double* lastLevel) const
+{
+  const double* points = controlPoints;
+  for (std::size_t k = 0; k < this->LevelSteps.size(); ++k)
+  {
+    double* finer = lastLevel;
+    if (!lastLevel || k + 1 < this->LevelSteps.size())
+    {
+      std::vector<double>& scratch = this->LevelPoints[k % 2];
+      scratch.resize(3 * this->LevelSteps[k].GetNumberOfRows());
+      finer = scratch.data();
+    }
+    this->LevelSteps[k].Apply(points, finer);
+    points = finer;
+  }
+  return points;
 }
 
 namespace
@@ -506,15 +592,13 @@ FFD_HEAVY_LOOP void EvaluateLimitRows(const vtkIdType* offsets, const vtkIdType*
 }
 
 void vtkFFDSubdivisionStencils::EvaluateAtLimit(
-  const double* controlPoints, double* surfacePoints, double* normals) const
+  const double* points, double* surfacePoints, double* normals) const
 {
-  // The position sums run over the position rows' entries in their order (the others add
-  // 0 x p = 0), so the points have the bits Positions.Apply() would give them.
   vtkFFDThreading::For(0, this->GetNumberOfVertices(),
     [&](vtkIdType first, vtkIdType last)
     {
       EvaluateLimitRows(this->LimitOffsets.data(), this->LimitIndices.data(),
-        this->LimitEntryWeights.data(), controlPoints, surfacePoints, normals, first, last);
+        this->LimitEntryWeights.data(), points, surfacePoints, normals, first, last);
     });
   // Where the tangents are degenerate: the average of the triangle normals around the vertex,
   // which needs the positions of its neighbours, all known now.

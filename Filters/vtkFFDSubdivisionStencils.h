@@ -71,13 +71,25 @@ private:
   void BuildVertexTriangles();
   void AverageTriangleNormals(const double* surfacePoints, double* normals) const;
   void AverageNormalAt(const double* surfacePoints, vtkIdType vertex, double normal[3]) const;
-  void MergeLimitRows(const vtkFFDSparseRows& first, const vtkFFDSparseRows& second);
-  void EvaluateAtLimit(const double* controlPoints, double* surfacePoints, double* normals) const;
+  void MergeLimitRows(const vtkFFDSparseRows& position, const vtkFFDSparseRows& first,
+    const vtkFFDSparseRows& second);
+  /**
+   * Runs the steps between levels from the control points; the last one writes into
+   * `lastLevel`, or into scratch space when it is null. Returns the last level's points.
+   */
+  const double* RefinePoints(const double* controlPoints, double* lastLevel) const;
+  /** Limit points and normals from the last level's points. */
+  void EvaluateAtLimit(const double* lastLevel, double* surfacePoints, double* normals) const;
 
+  // The rows of the surface vertices over the control points: the stencil table the output
+  // carries. An update does not use them: it refines level by level (LevelSteps[k] gives level
+  // k + 1's vertices from level k's; LevelSteps[0] reads the control points by their ids), a
+  // third fewer multiply-adds at level 4 than the composed rows, which grow with the level.
   vtkFFDSparseRows Positions;
-  // With Limit: the rows of the limit position and of the two limit tangents (whose cross product
-  // is the limit normal) merged over the union of their control points, three weights an entry,
-  // so an update reads each control point once for all three.
+  std::vector<vtkFFDSparseRows> LevelSteps;
+  // With Limit: the rows of the limit position and of the two limit tangents (whose cross
+  // product is the limit normal) of each last-level vertex over its ring, merged over the union
+  // of their vertices, three weights an entry.
   std::vector<vtkIdType> LimitOffsets;
   std::vector<vtkIdType> LimitIndices;
   std::vector<double> LimitEntryWeights;
@@ -89,8 +101,9 @@ private:
   std::vector<vtkIdType> VertexTriangleOffsets;
   std::vector<vtkIdType> VertexTriangles;
   // Scratch space of Evaluate(), kept between updates so an edit does not allocate (and the
-  // kernel does not zero) fresh pages: the triangle cross products.
+  // kernel does not zero) fresh pages.
   mutable std::vector<double> TriangleCrosses;
+  mutable std::vector<double> LevelPoints[2]; // with Limit: two levels' points, in turns
 
   std::string ErrorMessage;
 };
