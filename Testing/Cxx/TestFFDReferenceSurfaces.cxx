@@ -8,16 +8,26 @@
 //   box, levels 1 to 3.
 // Orderings differ, so point sets are compared: same counts, and every point of each set has a
 // point of the other within the tolerance.
+// - The stencil table the surface carries (FFDStencilOffsets, -Indices, -Weights: each vertex
+//   over the control points) reproduces its points, to 1e-12 x the diagonal, for every scheme
+//   and Limit setting at levels 0 to 4 on a bent 2x2 box: an update refines level by level and
+//   does not read the table, which FFDInfluence and the Python helpers use.
 
 #include "FFDTestCGAL.h"
 #include "FFDTestUtilities.h"
 
 #include "vtkFFDControlSurface.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkLoopSubdivisionFilter.h"
+#include "vtkMath.h"
 
 #include <CGAL/subdivision_method_3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <sstream>
@@ -106,6 +116,69 @@ vtkSmartPointer<vtkPolyData> TriangulatedCube()
 }
 }
 
+/// The largest distance between the surface's points and its stencil table's product.
+double StencilTableError(vtkPolyData* control, vtkPolyData* surface)
+{
+  vtkFieldData* field = surface->GetFieldData();
+  auto* offsets = vtkIdTypeArray::SafeDownCast(field->GetAbstractArray("FFDStencilOffsets"));
+  auto* indices = vtkIdTypeArray::SafeDownCast(field->GetAbstractArray("FFDStencilIndices"));
+  auto* weights = vtkDoubleArray::SafeDownCast(field->GetAbstractArray("FFDStencilWeights"));
+  if (!offsets || !indices || !weights ||
+    offsets->GetNumberOfValues() != surface->GetNumberOfPoints() + 1)
+  {
+    return VTK_DOUBLE_MAX;
+  }
+  double largest = 0.0;
+  for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+  {
+    double sum[3] = { 0.0, 0.0, 0.0 }, p[3], q[3];
+    for (vtkIdType e = offsets->GetValue(v); e < offsets->GetValue(v + 1); ++e)
+    {
+      control->GetPoint(indices->GetValue(e), p);
+      for (int c = 0; c < 3; ++c)
+      {
+        sum[c] += weights->GetValue(e) * p[c];
+      }
+    }
+    surface->GetPoint(v, q);
+    largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(sum, q)));
+  }
+  return largest;
+}
+
+bool CheckStencilTables()
+{
+  auto control = ffdtest::MakeBox(2);
+  vtkPoints* points = control->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    points->SetPoint(i, p[0] + 0.3 * p[2] * p[2], p[1] * (1.0 + 0.2 * p[0]), p[2]);
+  }
+  const double tolerance = 1e-12 * ffdtest::Diagonal(control);
+  bool ok = true;
+  for (const ffdtest::Setting& setting : ffdtest::AllSettings)
+  {
+    for (int level = 0; level <= 4; ++level)
+    {
+      vtkNew<vtkFFDControlSurface> surface;
+      surface->SetInputData(control);
+      surface->SetScheme(setting.Scheme);
+      surface->SetLimit(setting.Limit);
+      surface->SetLevel(level);
+      surface->Update();
+      const double error = StencilTableError(control, surface->GetOutput());
+      std::ostringstream what;
+      what << setting.Name() << " level " << level << ": stencil table against the "
+           << surface->GetOutput()->GetNumberOfPoints() << " surface points, largest distance "
+           << error << " (tolerance " << tolerance << ")";
+      ok &= ffdtest::Check(error <= tolerance, what.str());
+    }
+  }
+  return ok;
+}
+
 int TestFFDReferenceSurfaces(int, char*[])
 {
   namespace Subdivision = CGAL::Subdivision_method_3;
@@ -121,5 +194,6 @@ int TestFFDReferenceSurfaces(int, char*[])
     CompareWithCGAL("cube", ffdtest::MakeCube(), vtkFFDControlSurface::CATMULL_CLARK, catmullClark);
   ok &= CompareWithCGAL(
     "3x3 box", ffdtest::MakeBox(3), vtkFFDControlSurface::CATMULL_CLARK, catmullClark);
+  ok &= CheckStencilTables();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
