@@ -201,9 +201,10 @@ double CountTriangles(const vtkFFDControlMeshTopology& topology, Scheme scheme, 
 double EstimateBytes(double triangles, vtkIdType controlPoints)
 {
   // Per triangle about half a vertex. Per vertex: a row of up to ~30 entries (index and
-  // weight), OpenSubdiv's refinement tables, points and normals here and in the output.
+  // weight), the steps between levels (~10 entries over all levels), OpenSubdiv's refinement
+  // tables, points and normals here and in the output.
   const double vertices = 0.5 * triangles + static_cast<double>(controlPoints);
-  return vertices * (30.0 * 16.0 + 200.0 + 4.0 * 24.0) + triangles * (3.0 * 8.0 * 3.0 + 16.0);
+  return vertices * (40.0 * 16.0 + 200.0 + 4.0 * 24.0) + triangles * (3.0 * 8.0 * 3.0 + 16.0);
 }
 }
 
