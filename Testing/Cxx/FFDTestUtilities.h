@@ -97,7 +97,8 @@ inline vtkSmartPointer<vtkPolyData> MakeCube(double half = 1.0)
 
 /// The cube of MakeCube() with face `face` replaced by `points` (bad ids, repeated points, a
 /// flipped or rotated face: the bad-input tests' control meshes).
-inline vtkSmartPointer<vtkPolyData> CubeWithFace(vtkIdType face, const std::vector<vtkIdType>& points)
+inline vtkSmartPointer<vtkPolyData> CubeWithFace(
+  vtkIdType face, const std::vector<vtkIdType>& points)
 {
   auto cube = MakeCube();
   vtkNew<vtkCellArray> polys;
@@ -256,6 +257,19 @@ const Setting AllSettings[] = { { vtkFFDControlSurface::LOOP, false },
   { vtkFFDControlSurface::CATMULL_CLARK, false }, { vtkFFDControlSurface::DOO_SABIN, false },
   { vtkFFDControlSurface::MODIFIED_BUTTERFLY, false }, { vtkFFDControlSurface::LOOP, true },
   { vtkFFDControlSurface::CATMULL_CLARK, true } };
+
+/// A vtkFFDControlSurface of `control` with `setting` at `level`, updated.
+inline vtkSmartPointer<vtkFFDControlSurface> MakeSurface(
+  vtkPolyData* control, const Setting& setting, int level)
+{
+  auto surface = vtkSmartPointer<vtkFFDControlSurface>::New();
+  surface->SetInputData(control);
+  surface->SetScheme(setting.Scheme);
+  surface->SetLimit(setting.Limit);
+  surface->SetLevel(level);
+  surface->Update();
+  return surface;
+}
 
 /// Report a check; returns whether it held.
 inline bool Check(bool ok, const std::string& what)

@@ -48,11 +48,7 @@ vtkSmartPointer<vtkPolyData> PointsOnSurface(vtkPolyData* surface)
 double IdentityError(
   vtkPolyData* control, vtkPointSet* object, const ffdtest::Setting& setting, int level)
 {
-  vtkNew<vtkFFDControlSurface> surface;
-  surface->SetInputData(control);
-  surface->SetScheme(setting.Scheme);
-  surface->SetLimit(setting.Limit);
-  surface->SetLevel(level);
+  auto surface = ffdtest::MakeSurface(control, setting, level);
   vtkNew<vtkFFDBind> bind;
   bind->SetInputData(object);
   bind->SetSurfaceConnection(surface->GetOutputPort());
@@ -70,12 +66,7 @@ bool CheckControlMesh(const char* name, vtkPolyData* control)
   {
     for (int level = 1; level <= 4; ++level)
     {
-      vtkNew<vtkFFDControlSurface> surface;
-      surface->SetInputData(control);
-      surface->SetScheme(setting.Scheme);
-      surface->SetLimit(setting.Limit);
-      surface->SetLevel(level);
-      surface->Update();
+      auto surface = ffdtest::MakeSurface(control, setting, level);
       auto onSurface = PointsOnSurface(surface->GetOutput());
       auto around = ffdtest::MakePointShells({ 0.3, 0.6, 0.95, 1.5, 3.0, 100.0 }, 200, 1.0);
       const bool made = surface->GetOutput()->GetNumberOfPolys() > 0;

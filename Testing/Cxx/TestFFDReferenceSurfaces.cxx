@@ -162,12 +162,7 @@ bool CheckStencilTables()
   {
     for (int level = 0; level <= 4; ++level)
     {
-      vtkNew<vtkFFDControlSurface> surface;
-      surface->SetInputData(control);
-      surface->SetScheme(setting.Scheme);
-      surface->SetLimit(setting.Limit);
-      surface->SetLevel(level);
-      surface->Update();
+      auto surface = ffdtest::MakeSurface(control, setting, level);
       const double error = StencilTableError(control, surface->GetOutput());
       std::ostringstream what;
       what << setting.Name() << " level " << level << ": stencil table against the "
