@@ -6,8 +6,6 @@
 #include "vtkFFDThreading.h"
 
 #include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/stencilTable.h>
-#include <opensubdiv/far/stencilTableFactory.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
@@ -173,6 +171,19 @@ std::vector<vtkFFDSparseRows> StepsBetweenLevels(
   return steps;
 }
 
+/// The rows of the last level's vertices over the control points: `steps` composed.
+vtkFFDSparseRows Composed(const std::vector<vtkFFDSparseRows>& steps)
+{
+  vtkFFDSparseRows rows = steps[0];
+  for (std::size_t k = 1; k < steps.size(); ++k)
+  {
+    vtkFFDSparseRows finer;
+    finer.Compose(steps[k], rows);
+    rows = std::move(finer);
+  }
+  return rows;
+}
+
 double CountTriangles(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level)
 {
   const auto& offsets = topology.GetFaceOffsets();
@@ -265,16 +276,20 @@ void vtkFFDSubdivisionStencils::RefineLevelByLevel(
 {
   const bool triangles = scheme == Scheme::Loop || scheme == Scheme::ModifiedButterfly;
   this->Polygons = ControlPolygons(topology, triangles);
-  this->Positions.Clear();
-  for (vtkIdType i = 0; i < this->Polygons.NumberOfPoints; ++i)
+  // Each step's rows are over the previous level's points; the first over the control points.
+  this->LevelSteps.clear();
+  if (level == 0)
   {
-    this->Positions.AddIdentityRow(i);
+    this->LevelSteps.emplace_back();
+    for (vtkIdType i = 0; i < this->Polygons.NumberOfPoints; ++i)
+    {
+      this->LevelSteps[0].AddIdentityRow(i);
+    }
   }
-  this->LevelSteps.assign(level == 0 ? 1 : 0, this->Positions);
   for (int step = 0; step < level; ++step)
   {
     vtkFFDPolygons finer;
-    vtkFFDSparseRows weights, composed;
+    vtkFFDSparseRows weights;
     if (scheme == Scheme::DooSabin)
     {
       vtkFFDDooSabinRefinement::Refine(this->Polygons, finer, weights);
@@ -283,11 +298,10 @@ void vtkFFDSubdivisionStencils::RefineLevelByLevel(
     {
       vtkFFDButterflyRefinement::Refine(this->Polygons, finer, weights);
     }
-    composed.Compose(weights, this->Positions);
-    this->Positions = std::move(composed);
     this->Polygons = std::move(finer);
     this->LevelSteps.push_back(std::move(weights));
   }
+  this->Positions = Composed(this->LevelSteps);
 }
 
 bool vtkFFDSubdivisionStencils::RefineWithOpenSubdiv(
@@ -313,37 +327,15 @@ bool vtkFFDSubdivisionStencils::RefineWithOpenSubdiv(
     return false;
   }
 
-  // Rows of the level-k vertices over the control points (original ids).
-  vtkFFDSparseRows levelRows;
   if (level > 0)
   {
     Far::TopologyRefiner::UniformOptions uniform(level);
     uniform.fullTopologyInLastLevel = limit; // the limit masks need the last level's rings
     refiner->RefineUniform(uniform);
-    Far::StencilTableFactoryReal<double>::Options stencilOptions;
-    stencilOptions.generateIntermediateLevels = false;
-    stencilOptions.generateOffsets = true;
-    stencilOptions.maxLevel = static_cast<unsigned int>(level);
-    std::unique_ptr<const Far::StencilTableReal<double>> table(
-      Far::StencilTableFactoryReal<double>::Create(*refiner, stencilOptions));
-    for (int i = 0; i < table->GetNumStencils(); ++i)
-    {
-      levelRows.BeginRow();
-      for (int k = 0; k < table->GetSizes()[i]; ++k)
-      {
-        const int entry = table->GetOffsets()[i] + k;
-        levelRows.AddWeight(
-          faces.Original[table->GetControlIndices()[entry]], table->GetWeights()[entry]);
-      }
-    }
   }
-  else
-  {
-    for (vtkIdType original : faces.Original)
-    {
-      levelRows.AddIdentityRow(original);
-    }
-  }
+  this->LevelSteps = StepsBetweenLevels(*refiner, faces.Original, level);
+  // Rows of the last level's vertices over the control points (original ids).
+  const vtkFFDSparseRows levelRows = Composed(this->LevelSteps);
 
   const Far::TopologyLevel& last = refiner->GetLevel(level);
   this->Polygons = vtkFFDPolygons();
@@ -354,14 +346,13 @@ bool vtkFFDSubdivisionStencils::RefineWithOpenSubdiv(
     this->Polygons.AddFace(std::vector<vtkIdType>(corners.begin(), corners.end()));
   }
 
-  this->LevelSteps = StepsBetweenLevels(*refiner, faces.Original, level);
   if (!limit)
   {
-    this->Positions = std::move(levelRows);
+    this->Positions = levelRows;
     return true;
   }
-  // Limit masks over the last level's vertices; composed with that level's rows they give the
-  // stencil table, and with the steps between levels they are what an update evaluates.
+  // Limit masks over the last level's vertices: composed with that level's rows they give the
+  // stencil table; after the steps between levels they are what an update evaluates.
   Far::PrimvarRefinerReal<double> primvars(*refiner);
   std::vector<LimitWeights> position(last.GetNumVertices()), first(last.GetNumVertices()),
     second(last.GetNumVertices());

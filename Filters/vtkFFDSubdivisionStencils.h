@@ -2,17 +2,20 @@
  * @class   vtkFFDSubdivisionStencils
  * @brief   A subdivision surface as a fixed sparse matrix times the control points (private).
  *
- * Build() refines the checked control polygons once and keeps: the table of rows that give each
- * surface vertex as a weighted sum of control points (indices of the original, uncompacted
- * control points), the level-k polygons, their triangulation by connectivity (a fan from each
- * polygon's first vertex) and the triangles around each vertex. Evaluate() is then the whole
- * per-edit cost: the sparse product and the vertex normals, threaded with vtkSMPTools.
+ * Build() refines the checked control polygons once and keeps: the steps between levels (the
+ * rows that give each level's vertices as weighted sums of the previous level's), their
+ * composition, the table of rows that give each surface vertex over the control points (indices
+ * of the original, uncompacted control points), the level-k polygons, their triangulation by
+ * connectivity (a fan from each polygon's first vertex) and the triangles around each vertex.
+ * Evaluate() is then the whole per-edit cost: the steps, level by level (fewer operations than
+ * the composed table, whose rows widen with the level), and the vertex normals, threaded with
+ * vtkSMPTools.
  *
- * Loop and Catmull-Clark come from OpenSubdiv's stencil tables; with Limit, from its limit masks
- * (PrimvarRefiner::Limit) applied to them: exact limit positions, and exact limit normals from
- * the two limit tangents. Doo-Sabin and modified Butterfly refine level by level
- * (vtkFFDDooSabinRefinement, vtkFFDButterflyRefinement), each step composed into the table.
- * Without Limit the normals are the unit, area-weighted averages of the triangle normals.
+ * Loop and Catmull-Clark steps come from OpenSubdiv (PrimvarRefiner::Interpolate); with Limit,
+ * its limit masks (PrimvarRefiner::Limit) follow the last step: exact limit positions, and exact
+ * limit normals from the two limit tangents. Doo-Sabin and modified Butterfly steps come from
+ * vtkFFDDooSabinRefinement and vtkFFDButterflyRefinement. Without Limit the normals are the
+ * unit, area-weighted averages of the triangle normals.
  */
 
 #ifndef vtkFFDSubdivisionStencils_h
