@@ -5,11 +5,10 @@
  * VTK's SMP backend defaults to Sequential in this build. UseThreadsUnlessChosen() selects
  * STDThread once, unless the user chose a backend (VTK_SMP_BACKEND_IN_USE). For() is
  * vtkSMPTools::For with a grain: this VTK's STDThread backend starts its threads anew for every
- * loop (about 60-85 microseconds, as much as a whole small update), so ranges of up to Grain
- * items, and every loop when one thread is set, run in the calling thread, and larger ones in
- * chunks of at least Grain. ForInBlocks()
- * runs For() in a few sequential blocks and reports progress after each, so ParaView shows a
- * progress bar and the work can be followed.
+ * loop (about 60-105 microseconds, as much as a whole small update), so ranges of up to the
+ * grain, and every loop when one thread is set, run in the calling thread, and larger ones in
+ * chunks of at least the grain. ForInBlocks() runs For() in a few sequential blocks and reports
+ * progress after each, so ParaView shows a progress bar and the work can be followed.
  */
 
 #ifndef vtkFFDThreading_h
