@@ -157,11 +157,16 @@ def test_teapot_control_mesh(tmp_path, teapot):
         assert_picture(tmp_path / name, min_width=1000)
 
 
-def test_ffd_pvpython(tmp_path):
-    pvpython = os.environ.get("SUBDIVFFD_PVPYTHON") or "pvpython"
+def pvpython_and_plugin():
+    """pvpython and the plugin file CTest passes in the environment."""
     plugin = os.environ.get("SUBDIVFFD_PLUGIN_FILE")
     if not plugin:
         pytest.fail("SUBDIVFFD_PLUGIN_FILE is not set: run this test through CTest")
+    return os.environ.get("SUBDIVFFD_PVPYTHON") or "pvpython", plugin
+
+
+def test_ffd_pvpython(tmp_path):
+    pvpython, plugin = pvpython_and_plugin()
     picture = tmp_path / "ffd_pvpython.png"
     output = run_example([pvpython, EXAMPLES / "ffd_pvpython.py", "--plugin-file", plugin,
                           "--output", picture])
@@ -171,10 +176,7 @@ def test_ffd_pvpython(tmp_path):
 
 
 def test_make_ffd_state(tmp_path):
-    pvpython = os.environ.get("SUBDIVFFD_PVPYTHON") or "pvpython"
-    plugin = os.environ.get("SUBDIVFFD_PLUGIN_FILE")
-    if not plugin:
-        pytest.fail("SUBDIVFFD_PLUGIN_FILE is not set: run this test through CTest")
+    pvpython, plugin = pvpython_and_plugin()
     state = tmp_path / "ffd_workflow.pvsm"
     run_example([pvpython, EXAMPLES / "make_ffd_state.py", "--plugin-file", plugin,
                  "--output", state])
