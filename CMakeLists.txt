@@ -1,9 +1,11 @@
 cmake_minimum_required(VERSION 3.16)
 project(SubdivisionFFD VERSION 0.1.0 LANGUAGES C CXX)
 
-# SubdivisionFFD: free-form deformation through the subdivision surface of a
-# control mesh (Feng et al. 2005). One VTK module serves ParaView, pvpython,
-# plain VTK Python and pyvista; the ParaView plugin lists that module.
+# SubdivisionFFD: free-form deformation through the subdivision surface of a control mesh
+# (Feng et al. 2005). Three VTK modules, one per dependency: SubdivisionFFD::Filters (OpenSubdiv,
+# Embree), SubdivisionFFD::ControlMesh (VTK only) and, where CGAL is found,
+# SubdivisionFFD::ControlMeshCGAL. They serve ParaView (one plugin), pvpython, plain VTK Python
+# and pyvista (one package, subdivffd).
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -34,7 +36,19 @@ find_package(VTK REQUIRED COMPONENTS
   ${_ffd_python_components})
 find_package(OpenSubdiv REQUIRED)
 find_package(embree 3 REQUIRED)
-find_package(CGAL REQUIRED)
+# CGAL's corefinement, alpha wrap and simplification are GPL-3.0-or-later: with the CGAL module the
+# build is GPL-3.0-or-later as a whole, without it BSD-3-Clause (LICENSE).
+option(SUBDIVFFD_ENABLE_CGAL
+  "Build SubdivisionFFD::ControlMeshCGAL (Boolean union, automatic control mesh) when CGAL is found" ON)
+set(SUBDIVFFD_WITH_CGAL OFF)
+if (SUBDIVFFD_ENABLE_CGAL)
+  find_package(CGAL QUIET)
+  if (CGAL_FOUND)
+    set(SUBDIVFFD_WITH_CGAL ON)
+  else ()
+    message(WARNING "CGAL not found: building without SubdivisionFFD::ControlMeshCGAL")
+  endif ()
+endif ()
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 include(GNUInstallDirs)
@@ -42,9 +56,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
+set(ffd_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/ControlMesh/vtk.module")
+set(ffd_requested_modules SubdivisionFFD::Filters SubdivisionFFD::ControlMesh)
+if (SUBDIVFFD_WITH_CGAL)
+  list(APPEND ffd_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/ControlMeshCGAL/vtk.module")
+  list(APPEND ffd_requested_modules SubdivisionFFD::ControlMeshCGAL)
+endif ()
 vtk_module_scan(
-  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-  REQUEST_MODULES  SubdivisionFFD::Filters
+  MODULE_FILES     ${ffd_module_files}
+  REQUEST_MODULES  ${ffd_requested_modules}
   PROVIDES_MODULES ffd_modules
   ENABLE_TESTS     OFF)
 vtk_module_build(
@@ -74,7 +96,7 @@ if (SUBDIVFFD_WRAP_PYTHON)
     PYTHON_PACKAGE      "subdivffd"
     MODULE_DESTINATION  "${SUBDIVFFD_PYTHON_DESTINATION}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-    TARGET              SubdivisionFFD::FiltersPython
+    TARGET              SubdivisionFFD::Python
     BUILD_STATIC        OFF)
   set(SUBDIVFFD_PYTHON_DIR "${CMAKE_BINARY_DIR}/${SUBDIVFFD_PYTHON_DESTINATION}")
   add_subdirectory(Filters/Python)

@@ -1,12 +1,17 @@
-# The ParaView plugin `SubdivisionFFD`.
+# The ParaView plugin `SubdivisionFFD`: the three modules, one server-manager XML file each.
 #
-# The VTK module SubdivisionFFD::Filters is built (and wrapped for Python) by
-# the top-level CMakeLists.txt with vtk_module_build, so it is listed here by
-# name only: no MODULE_FILES, which would make paraview_add_plugin scan and
-# build the module a second time. paraview_add_plugin wraps the listed module
-# for ParaView's client-server layer itself (vtk_module_wrap_client_server) and
-# links the wrapping into the plugin library.
+# The VTK modules are built (and wrapped for Python) by the top-level CMakeLists.txt with
+# vtk_module_build, so they are listed here by name only: no MODULE_FILES, which would make
+# paraview_add_plugin scan and build them a second time. paraview_add_plugin wraps the listed
+# modules for ParaView's client-server layer itself (vtk_module_wrap_client_server) and links the
+# wrapping into the plugin library.
+set(ffd_plugin_modules SubdivisionFFD::Filters SubdivisionFFD::ControlMesh)
+set(ffd_plugin_xmls SubdivisionFFDFilters.xml SubdivisionFFDControlMesh.xml)
+if (SUBDIVFFD_WITH_CGAL)
+  list(APPEND ffd_plugin_modules SubdivisionFFD::ControlMeshCGAL)
+  list(APPEND ffd_plugin_xmls SubdivisionFFDControlMeshCGAL.xml)
+endif ()
 paraview_add_plugin(SubdivisionFFD
   VERSION            "${PROJECT_VERSION}"
-  MODULES            SubdivisionFFD::Filters
-  SERVER_MANAGER_XML SubdivisionFFD.xml)
+  MODULES            ${ffd_plugin_modules}
+  SERVER_MANAGER_XML ${ffd_plugin_xmls})

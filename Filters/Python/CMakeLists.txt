@@ -7,7 +7,9 @@ set(python_files
   __init__.py
   _accessor.py
   _check.py
-  _pyvista.py)
+  _control_mesh.py
+  _ffd.py
+  _vtk.py)
 
 # configure_file makes each copy a configure dependency: editing a file re-copies it.
 foreach (python_file IN LISTS python_files)

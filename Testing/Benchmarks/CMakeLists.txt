@@ -3,6 +3,7 @@
 add_executable(ffd_benchmark ffd_benchmark.cxx)
 target_link_libraries(ffd_benchmark PRIVATE
   SubdivisionFFD::Filters
+  SubdivisionFFD::ControlMesh
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel

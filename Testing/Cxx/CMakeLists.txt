@@ -1,36 +1,44 @@
 # C++ tests of the filters, VTK style: each TestX.cxx defines int TestX(int, char*[]); one
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
-  TestFFDAutoControlMesh
   TestFFDBadInput
   TestFFDBadInputPipeline
   TestFFDBindProgress
-  TestFFDBooleanUnion
   TestFFDCheckControlMesh
-  TestFFDControlMeshTools
   TestFFDControlMeshToolsBadInput
   TestFFDDeterminism
-  TestFFDFigure11
   TestFFDIdentity
   TestFFDLimit
   TestFFDLocality
   TestFFDMoveControlPoints
   TestFFDMultiresolution
   TestFFDReExecution
-  TestFFDReferenceSchemes
-  TestFFDReferenceSurfaces
   TestFFDRender
   TestFFDRigidMotion
   TestFFDSaveLoad
   TestFFDScale
   TestFFDSweepFrames)
+# Tests that need CGAL: the CGAL module's tools, or CGAL's own subdivision and mesh checks as an
+# independent reference. A build without CGAL reports them as skipped.
+set(cxx_cgal_tests
+  TestFFDAutoControlMesh
+  TestFFDBooleanUnion
+  TestFFDControlMeshTools
+  TestFFDFigure11
+  TestFFDReferenceSchemes
+  TestFFDReferenceSurfaces)
+if (SUBDIVFFD_WITH_CGAL)
+  list(APPEND cxx_tests ${cxx_cgal_tests})
+else ()
+  foreach (test IN LISTS cxx_cgal_tests)
+    add_test(NAME Cxx.${test} COMMAND "${CMAKE_COMMAND}" -E echo "${test} needs CGAL: skipped")
+    set_tests_properties(Cxx.${test} PROPERTIES SKIP_REGULAR_EXPRESSION "needs CGAL: skipped")
+  endforeach ()
+endif ()
+list(SORT cxx_tests)
 
-set(cxx_test_sources)
-foreach (test IN LISTS cxx_tests)
-  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${test}.cxx")
-    list(APPEND cxx_test_sources "${test}.cxx")
-  endif ()
-endforeach ()
+set(cxx_test_sources ${cxx_tests})
+list(TRANSFORM cxx_test_sources APPEND ".cxx")
 create_test_sourcelist(driver_sources SubdivisionFFDCxxTests.cxx ${cxx_test_sources})
 add_executable(SubdivisionFFDCxxTests ${driver_sources})
 target_include_directories(SubdivisionFFDCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -38,6 +46,7 @@ target_compile_definitions(SubdivisionFFDCxxTests PRIVATE
   SUBDIVFFD_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   SubdivisionFFD::Filters
+  SubdivisionFFD::ControlMesh
   VTK::CommonTransforms
   VTK::FiltersCore
   VTK::FiltersGeneral
@@ -48,8 +57,11 @@ target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   VTK::InteractionStyle
   VTK::RenderingCore
   VTK::RenderingOpenGL2
-  VTK::TestingRendering
-  CGAL::CGAL)
+  VTK::TestingRendering)
+if (SUBDIVFFD_WITH_CGAL)
+  target_link_libraries(SubdivisionFFDCxxTests PRIVATE SubdivisionFFD::ControlMeshCGAL CGAL::CGAL)
+  target_compile_definitions(SubdivisionFFDCxxTests PRIVATE FFD_TEST_WITH_CGAL)
+endif ()
 vtk_module_autoinit(TARGETS SubdivisionFFDCxxTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
@@ -68,7 +80,7 @@ foreach (source IN LISTS cxx_test_sources)
   set_tests_properties(Cxx.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
 endforeach ()
 # 5 million points: not in the default run (-LE long); `ctest -L scale` runs it.
-if (TARGET SubdivisionFFDCxxTests AND TEST Cxx.TestFFDScale)
+if (TEST Cxx.TestFFDScale)
   set_tests_properties(Cxx.TestFFDScale PROPERTIES LABELS "long;scale" TIMEOUT 900)
 endif ()
 

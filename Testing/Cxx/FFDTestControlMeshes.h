@@ -7,8 +7,10 @@
 #ifndef FFDTestControlMeshes_h
 #define FFDTestControlMeshes_h
 
-#include "FFDTestCGAL.h"
 #include "FFDTestUtilities.h"
+#ifdef FFD_TEST_WITH_CGAL
+#include "FFDTestCGAL.h"
+#endif
 
 #include "vtkCellArray.h"
 #include "vtkExecutive.h"
@@ -16,8 +18,10 @@
 #include "vtkFFDControlSurface.h"
 #include "vtkFeatureEdges.h"
 
+#ifdef FFD_TEST_WITH_CGAL
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/helpers.h>
+#endif
 
 #include <array>
 #include <string>
@@ -111,6 +115,7 @@ inline bool CheckControlMesh(vtkPolyData* mesh, const std::string& name, bool cl
   ok &= Check(boundaryEdges == check->GetNumberOfBoundaryEdges(),
     name + ": boundary edge counts agree (vtkFeatureEdges and the check filter)");
 
+#ifdef FFD_TEST_WITH_CGAL
   // Independent: CGAL refuses non-manifold or inconsistently oriented faces in add_face.
   CGALMesh cgal = ToCGAL(mesh);
   ok &= Check(cgal.number_of_faces() == static_cast<std::size_t>(mesh->GetNumberOfPolys()),
@@ -125,6 +130,10 @@ inline bool CheckControlMesh(vtkPolyData* mesh, const std::string& name, bool cl
     CGALMesh triangles = ToCGAL(FanTriangulated(mesh));
     ok &= Check(CGAL::Polygon_mesh_processing::is_outward_oriented(triangles),
       name + ": CGAL is_outward_oriented");
+  }
+#endif
+  if (closed)
+  {
     ok &= Check(
       SignedVolume(mesh) > 0.0, name + ": positive enclosed volume " + Format(SignedVolume(mesh)));
   }

@@ -6,7 +6,7 @@
 #   Scripts/fuzz.sh with -fsanitize=fuzzer-no-link,address,undefined for the module).
 if (BUILD_TESTING)
   add_executable(ffd_fuzz_replay FFDFuzzReplay.cxx FFDFuzzFilters.cxx)
-  target_link_libraries(ffd_fuzz_replay PRIVATE SubdivisionFFD::Filters VTK::CommonCore
+  target_link_libraries(ffd_fuzz_replay PRIVATE SubdivisionFFD::Filters SubdivisionFFD::ControlMesh VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel)
   add_test(NAME Fuzz.Regressions
     COMMAND ffd_fuzz_replay "${CMAKE_CURRENT_SOURCE_DIR}/regressions"
@@ -18,7 +18,7 @@ endif ()
 
 if (SUBDIVFFD_BUILD_FUZZER)
   add_executable(ffd_fuzz FFDFuzzTarget.cxx FFDFuzzFilters.cxx)
-  target_link_libraries(ffd_fuzz PRIVATE SubdivisionFFD::Filters VTK::CommonCore
+  target_link_libraries(ffd_fuzz PRIVATE SubdivisionFFD::Filters SubdivisionFFD::ControlMesh VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel)
   target_link_options(ffd_fuzz PRIVATE -fsanitize=fuzzer)
 endif ()

@@ -69,7 +69,7 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMultiresolution.py" ${_ffd_plugin_args})
 endif ()
 
-if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE AND SUBDIVFFD_WITH_CGAL)
   # The CGAL control-mesh tools: FFDBooleanUnion and FFDAutoControlMesh.
   add_test(
     NAME    ParaView.CGALControlMeshTools

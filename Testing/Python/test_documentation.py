@@ -7,7 +7,7 @@ import pytest
 import pyvista as pv
 
 import subdivffd
-from subdivffd import _accessor, _pyvista
+from subdivffd import _accessor, _control_mesh, _ffd
 
 PUBLIC = [
     subdivffd.bind,
@@ -39,7 +39,7 @@ WITH_PROGRESS_BAR = [
 
 
 @pytest.mark.parametrize(
-    "module", [subdivffd, _pyvista, _accessor], ids=lambda module: module.__name__
+    "module", [subdivffd, _ffd, _control_mesh, _accessor], ids=lambda module: module.__name__
 )
 def test_docstring_examples_run(module):
     result = doctest.testmod(module, optionflags=doctest.ELLIPSIS, raise_on_error=False)

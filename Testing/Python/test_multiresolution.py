@@ -199,7 +199,7 @@ def test_influence_id_out_of_range_names_the_counts(box, sphere):
 
 def test_filter_reports_an_influence_id_out_of_range(box, sphere):
     """vtkFFDBind itself names both numbers, and its output is empty."""
-    from subdivffd._pyvista import _run
+    from subdivffd._vtk import _run
 
     surface = subdivffd.control_surface(box, "catmull-clark", level=2)
     bind_filter = subdivffd.vtkFFDBind()

@@ -32,18 +32,14 @@ Examples
 >>> stretched = binding.deform(moved)
 """
 
-from .SubdivisionFFDFilters import (
-    vtkFFDAutoControlMesh,
-    vtkFFDBind,
-    vtkFFDBooleanUnion,
-    vtkFFDCheckControlMesh,
-    vtkFFDControlSurface,
-    vtkFFDDeform,
-    vtkFFDExtrudeFaces,
-    vtkFFDPrimitiveControlMesh,
-    vtkFFDRevolutionControlMesh,
-    vtkFFDSweepControlMesh,
-)
+from importlib.util import find_spec as _find_spec
+
+# The wrapped VTK classes of the three modules; the CGAL one is absent from a build without CGAL.
+from .SubdivisionFFDFilters import *  # noqa: F401,F403
+from .SubdivisionFFDControlMesh import *  # noqa: F401,F403
+
+if _find_spec(f"{__name__}.SubdivisionFFDControlMeshCGAL") is not None:
+    from .SubdivisionFFDControlMeshCGAL import *  # noqa: F401,F403
 from ._check import ControlMeshReport, check_control_mesh
 
 __version__ = "0.1.0"
@@ -67,38 +63,16 @@ except ImportError:
         raise AttributeError(f"module 'subdivffd' has no attribute '{name}'")
 
 else:
-    from ._pyvista import (
-        SCHEMES,
-        Binding,
-        bind,
-        control_surface,
+    from ._control_mesh import (
         extrude_faces,
         primitive_control_mesh,
-        refine_control,
         revolution_control_mesh,
         sweep_control_mesh,
     )
+    from ._ffd import SCHEMES, Binding, bind, control_surface, refine_control
     from ._accessor import FFDAccessor
 
-__all__ = [
-    "SCHEMES",
-    "Binding",
-    "ControlMeshReport",
-    "FFDAccessor",
-    "bind",
-    "check_control_mesh",
-    "control_surface",
-    "extrude_faces",
-    "primitive_control_mesh",
-    "refine_control",
-    "revolution_control_mesh",
-    "sweep_control_mesh",
-    "vtkFFDBind",
-    "vtkFFDCheckControlMesh",
-    "vtkFFDControlSurface",
-    "vtkFFDDeform",
-    "vtkFFDExtrudeFaces",
-    "vtkFFDPrimitiveControlMesh",
-    "vtkFFDRevolutionControlMesh",
-    "vtkFFDSweepControlMesh",
-]
+__all__ = sorted(
+    [name for name in globals() if name.startswith("vtkFFD")]
+    + ["ControlMeshReport", "check_control_mesh", *_PYVISTA_HELPERS]
+)

@@ -10,7 +10,7 @@ same.
 
 import pyvista as pv
 
-from ._pyvista import Binding, _scheme_name, control_surface, refine_control
+from ._ffd import Binding, _scheme_name, control_surface, refine_control
 
 
 @pv.register_dataset_accessor("ffd", pv.DataSet)

@@ -4,7 +4,7 @@ from dataclasses import dataclass, field
 
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
-from .SubdivisionFFDFilters import vtkFFDCheckControlMesh
+from .SubdivisionFFDControlMesh import vtkFFDCheckControlMesh
 
 
 def _ids(array):

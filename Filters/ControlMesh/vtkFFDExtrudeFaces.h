@@ -43,13 +43,13 @@
 #ifndef vtkFFDExtrudeFaces_h
 #define vtkFFDExtrudeFaces_h
 
-#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "SubdivisionFFDControlMeshModule.h" // for export macro
 #include "vtkNew.h"                      // for vtkNew
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkIdList;
 
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDExtrudeFaces : public vtkPolyDataAlgorithm
+class SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDExtrudeFaces : public vtkPolyDataAlgorithm
 {
 public:
   static vtkFFDExtrudeFaces* New();

@@ -14,6 +14,7 @@
 #ifndef vtkFFDControlMeshTopology_h
 #define vtkFFDControlMeshTopology_h
 
+#include "SubdivisionFFDControlMeshModule.h" // for export macro
 #include "vtkType.h"
 
 #include <array>
@@ -28,7 +29,7 @@ class vtkPolyData;
  * for vtkFFDCheckControlMesh and the tools' own output checks. Face ids are cell ids of the
  * vtkPolyData (vertices and lines come first there); only its polygons are read.
  */
-struct vtkFFDControlMeshDiagnosis
+struct SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDControlMeshDiagnosis
 {
   vtkIdType NumberOfPoints = 0;
   vtkIdType NumberOfUsedPoints = 0;
@@ -66,7 +67,7 @@ struct vtkFFDControlMeshDiagnosis
   std::string Report() const;
 };
 
-class vtkFFDControlMeshTopology
+class SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDControlMeshTopology
 {
 public:
   /**

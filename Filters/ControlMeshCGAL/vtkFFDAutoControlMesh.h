@@ -55,10 +55,10 @@
 #ifndef vtkFFDAutoControlMesh_h
 #define vtkFFDAutoControlMesh_h
 
-#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "SubdivisionFFDControlMeshCGALModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDAutoControlMesh : public vtkPolyDataAlgorithm
+class SUBDIVISIONFFDCONTROLMESHCGAL_EXPORT vtkFFDAutoControlMesh : public vtkPolyDataAlgorithm
 {
 public:
   static vtkFFDAutoControlMesh* New();

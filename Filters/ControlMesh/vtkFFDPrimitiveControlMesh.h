@@ -43,10 +43,10 @@
 #ifndef vtkFFDPrimitiveControlMesh_h
 #define vtkFFDPrimitiveControlMesh_h
 
-#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "SubdivisionFFDControlMeshModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDPrimitiveControlMesh : public vtkPolyDataAlgorithm
+class SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDPrimitiveControlMesh : public vtkPolyDataAlgorithm
 {
 public:
   static vtkFFDPrimitiveControlMesh* New();

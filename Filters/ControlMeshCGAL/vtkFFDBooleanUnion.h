@@ -56,10 +56,10 @@
 #ifndef vtkFFDBooleanUnion_h
 #define vtkFFDBooleanUnion_h
 
-#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "SubdivisionFFDControlMeshCGALModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDBooleanUnion : public vtkPolyDataAlgorithm
+class SUBDIVISIONFFDCONTROLMESHCGAL_EXPORT vtkFFDBooleanUnion : public vtkPolyDataAlgorithm
 {
 public:
   static vtkFFDBooleanUnion* New();

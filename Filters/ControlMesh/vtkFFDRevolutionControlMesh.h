@@ -41,10 +41,10 @@
 #ifndef vtkFFDRevolutionControlMesh_h
 #define vtkFFDRevolutionControlMesh_h
 
-#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "SubdivisionFFDControlMeshModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDRevolutionControlMesh : public vtkPolyDataAlgorithm
+class SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDRevolutionControlMesh : public vtkPolyDataAlgorithm
 {
 public:
   static vtkFFDRevolutionControlMesh* New();

@@ -40,7 +40,7 @@
 #ifndef vtkFFDCheckControlMesh_h
 #define vtkFFDCheckControlMesh_h
 
-#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "SubdivisionFFDControlMeshModule.h" // for export macro
 #include "vtkNew.h"                      // for vtkNew
 #include "vtkPolyDataAlgorithm.h"
 
@@ -48,7 +48,7 @@
 
 class vtkIdTypeArray;
 
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDCheckControlMesh : public vtkPolyDataAlgorithm
+class SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDCheckControlMesh : public vtkPolyDataAlgorithm
 {
 public:
   static vtkFFDCheckControlMesh* New();

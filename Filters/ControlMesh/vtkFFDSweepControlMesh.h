@@ -51,13 +51,13 @@
 #ifndef vtkFFDSweepControlMesh_h
 #define vtkFFDSweepControlMesh_h
 
-#include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "SubdivisionFFDControlMeshModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkDoubleArray;
 class vtkPoints;
 
-class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDSweepControlMesh : public vtkPolyDataAlgorithm
+class SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDSweepControlMesh : public vtkPolyDataAlgorithm
 {
 public:
   static vtkFFDSweepControlMesh* New();

@@ -1,0 +1,28 @@
+# SubdivisionFFD::ControlMesh: control-mesh tools on VTK alone, and the control-mesh topology
+# (checks, orientation, diagnosis) that the FFD filters and every tool share.
+set(classes
+  vtkFFDCheckControlMesh
+  vtkFFDExtrudeFaces
+  vtkFFDPrimitiveControlMesh
+  vtkFFDRevolutionControlMesh
+  vtkFFDSweepControlMesh)
+
+# Private helpers in Private/. SubdivisionFFD::Filters and SubdivisionFFD::ControlMeshCGAL read
+# the topology and the polygon lists too, so the folder is on their include path in the build
+# tree (never installed).
+set(private_classes
+  vtkFFDControlMeshBuilder
+  vtkFFDControlMeshTopology)
+set(private_sources ${private_classes})
+list(TRANSFORM private_sources PREPEND "Private/")
+list(TRANSFORM private_sources APPEND ".cxx")
+set(private_headers ${private_classes} vtkFFDPolygons)
+list(TRANSFORM private_headers PREPEND "Private/")
+list(TRANSFORM private_headers APPEND ".h")
+
+vtk_module_add_module(SubdivisionFFD::ControlMesh
+  CLASSES         ${classes}
+  SOURCES         ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_include(SubdivisionFFD::ControlMesh
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Private>")

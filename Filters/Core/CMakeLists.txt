@@ -1,0 +1,38 @@
+# SubdivisionFFD::Filters: the control surface, binding, deformation and control-point moves,
+# on OpenSubdiv and Embree.
+set(classes
+  vtkFFDBind
+  vtkFFDControlSurface
+  vtkFFDDeform
+  vtkFFDMoveControlPoints
+  vtkFFDSurfaceInputAlgorithm)
+
+# Private helpers, plain C++ in Private/: OpenSubdiv and Embree types stay in there, never in
+# the public, wrapped headers.
+set(private_classes
+  vtkFFDBindingArrays
+  vtkFFDButterflyRefinement
+  vtkFFDDooSabinRefinement
+  vtkFFDEmptyOnFailurePipeline
+  vtkFFDLocalFrame
+  vtkFFDSparseRows
+  vtkFFDSubdivisionStencils
+  vtkFFDSurfaceLocator
+  vtkFFDThreading)
+set(private_sources ${private_classes})
+list(TRANSFORM private_sources PREPEND "Private/")
+list(TRANSFORM private_sources APPEND ".cxx")
+set(private_headers ${private_classes} vtkFFDRecycledArray)
+list(TRANSFORM private_headers PREPEND "Private/")
+list(TRANSFORM private_headers APPEND ".h")
+
+vtk_module_add_module(SubdivisionFFD::Filters
+  CLASSES         ${classes}
+  SOURCES         ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_include(SubdivisionFFD::Filters
+  PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Private>")
+vtk_module_link(SubdivisionFFD::Filters
+  PRIVATE
+    OpenSubdiv::osdCPU
+    embree)

@@ -1,0 +1,370 @@
+<ServerManagerConfiguration>
+  <!--
+    Server-manager proxies of SubdivisionFFD::Filters: free-form deformation through the
+    subdivision surface of a control mesh (Feng, Shao, Jin, Peng and Forrest, 2005).
+
+    Pipeline:   control mesh       -> FFD Control Surface -> FFD Bind (Input = object)
+                control mesh -> FFD Move Control Points (drag the handle)
+                             -> FFD Control Surface -> FFD Deform (Input = FFD Bind)
+
+    The labels are the pvpython function names (FFDControlSurface, FFDBind, FFDDeform,
+    FFDMoveControlPoints). The ShowInMenu hints put every filter of the plugin together in the
+    "Subdivision FFD" category of the Filters menu.
+  -->
+  <ProxyGroup name="filters">
+
+    <!-- ================================================================================== -->
+    <SourceProxy name="FFDControlSurface"
+                 class="vtkFFDControlSurface"
+                 label="FFD Control Surface">
+      <Documentation
+          short_help="Subdivision surface of a control mesh, the deformation space of an FFD."
+          long_help="Refines a polygonal control mesh with a subdivision scheme and outputs the triangulated subdivision surface with unit vertex normals.">
+        FFD Control Surface refines a polygonal control mesh (triangles, quads or any polygons,
+        any genus, boundaries allowed; every edge shared by at most two faces) with a
+        subdivision scheme to the chosen level and outputs the triangulated subdivision surface
+        with unit, averaged vertex normals in the point array "Normals". The output field data
+        carries "FFDSignature" (scheme, level, limit, control point count and a hash of the
+        connectivity). Use it twice: once on the control mesh an object is bound to (second
+        input of FFD Bind), once on the moved control mesh (second input of FFD Deform), with
+        the same scheme and level. Moving control points only re-uses the cached refinement.
+        Lines and vertices in the control mesh are ignored; quads given to Loop are split by
+        connectivity, never by geometry.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control mesh: a polygonal surface whose faces share their points (use Clean
+          first if a source duplicates the points of each face), with every edge in one or two
+          faces.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="Scheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Loop" />
+          <Entry value="1" text="Catmull-Clark" />
+          <Entry value="2" text="Doo-Sabin" />
+          <Entry value="3" text="Modified Butterfly" />
+        </EnumerationDomain>
+        <Documentation>
+          The subdivision scheme (paper figure 11). Loop (default, approximating) works on
+          triangles: other polygons are first split into fans. Catmull-Clark (approximating)
+          works on any polygons. Doo-Sabin (approximating, corner cutting) works on any
+          polygons. Modified Butterfly (interpolating: the surface passes through every control
+          point) works on triangles, other polygons first split into fans.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Level"
+                         command="SetLevel"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Number of subdivision steps, 0 to 10 (default 3; 2 to 4 is usual). Level 0 is the
+          triangulated control mesh itself. Each level multiplies the number of triangles by
+          about four.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Limit"
+                         command="SetLimit"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          When on, output the exact limit-surface positions and normals instead of the level's
+          vertices and averaged normals. Loop and Catmull-Clark only: with Doo-Sabin or
+          Modified Butterfly it reports an error. Default off.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputTriangles"
+                         command="SetOutputTriangles"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          When on (default), output triangles: the surface FFD Bind and FFD Deform need. When
+          off, output the polygons of the chosen level: a refined control mesh, for
+          multiresolution editing.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+        <Visibility replace_input="0" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================================== -->
+    <SourceProxy name="FFDBind"
+                 class="vtkFFDBind"
+                 label="FFD Bind">
+      <Documentation
+          short_help="Attach an object to a subdivision control surface."
+          long_help="Binds every point of an object to its nearest point on the control surface and stores the local coordinates that let FFD Deform move it with the surface.">
+        FFD Bind attaches any object (a surface, a point cloud, a volume mesh: any point set)
+        to the output of FFD Control Surface. For every object point it finds the nearest
+        point on the surface and stores, as point arrays, the surface triangle
+        ("FFDTriangle"), the barycentric weights of the nearest point in it ("FFDBarycentric")
+        and the point's coordinates in the local frame of the surface there ("FFDLocal"); the
+        surface signature is copied to the field data. The object itself passes through
+        unchanged. Give the result to FFD Deform, or save it: the binding is plain arrays.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>
+          The object to deform: any point set (polygonal data, unstructured grid, point
+          cloud, structured grid).
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="Surface"
+                     command="SetInputConnection"
+                     port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control surface the object is bound to: the output of FFD Control Surface on
+          the undeformed control mesh (triangles, point array "Normals", field data
+          "FFDSignature").
+        </Documentation>
+      </InputProperty>
+
+      <IdTypeVectorProperty name="InfluenceControlPoint"
+                            command="SetInfluenceControlPoint"
+                            number_of_elements="1"
+                            default_values="-1">
+        <IntRangeDomain name="range" min="-1" />
+        <Documentation>
+          A control point id (0 to the number of control points minus one) whose influence to
+          show, or -1 (default: none). When set, the output also holds the point array
+          "FFDInfluence": for every object point, the weight of that control point in the
+          point's anchor on the surface, zero where the anchor does not depend on it. Colour
+          the object by it to see the region the control point moves (paper figures 12, 15
+          and 22); a control point of a refined control mesh moves a smaller region. Changing
+          it binds the object again.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================================== -->
+    <SourceProxy name="FFDDeform"
+                 class="vtkFFDDeform"
+                 label="FFD Deform">
+      <Documentation
+          short_help="Move a bound object with the subdivision surface of a moved control mesh."
+          long_help="Moves every point of an object bound by FFD Bind so that it keeps its local coordinates on the subdivision surface of the moved control mesh.">
+        FFD Deform takes an object bound by FFD Bind (or a file saved from it) and the output
+        of FFD Control Surface on the moved control mesh, which must have the same
+        connectivity, scheme and level as the surface the object was bound to (their
+        signatures are compared). Every point is rebuilt from its stored triangle,
+        barycentric weights and local coordinates on the moved surface. Cells and all other
+        arrays pass through. Nothing is searched: dragging control points only re-runs FFD
+        Control Surface on the moved mesh and this filter.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>
+          The bound object: the output of FFD Bind, with the point arrays "FFDTriangle",
+          "FFDBarycentric", "FFDLocal" and the field data "FFDSignature".
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="Surface"
+                     command="SetInputConnection"
+                     port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control surface of the moved control mesh: the output of FFD Control Surface,
+          with the same scheme and level as the one given to FFD Bind.
+        </Documentation>
+      </InputProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================================== -->
+    <SourceProxy name="FFDMoveControlPoints"
+                 class="vtkFFDMoveControlPoints"
+                 label="FFD Move Control Points">
+      <Documentation
+          short_help="Move chosen control points with a 3D handle, with an optional smooth falloff."
+          long_help="Moves chosen points of a control mesh by the distance a 3D handle is dragged (plus an optional typed translation); neighbours within a falloff radius follow smoothly.">
+        FFD Move Control Points edits a control mesh: the points listed in Point Ids move by
+        Translation + (Handle Position - Handle Origin). Handle Position is the interactive
+        handle in the render view: drag it (or type its coordinates) and the chosen points
+        follow by exactly the distance it moved; with FFD Control Surface and FFD Deform
+        downstream, the bound object follows live. Handle Position and Handle Origin both
+        start at the centre of the control mesh's bounds, so the first Apply moves nothing.
+        With a Falloff Radius r above 0, the other points move too, by the same displacement
+        times (1 - (d/r)^2)^2, d being their distance to the nearest chosen point at rest: a
+        smooth (C1) bump instead of a single moved vertex. Connectivity and every array pass
+        through unchanged. Point ids are shown by the spreadsheet view, or by hovering over
+        points (Hover Points On toolbar button). Undo and redo cover every change.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control mesh to edit (the same one the object was bound to, through FFD Control
+          Surface and FFD Bind).
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="PointIds"
+                         label="Point Ids"
+                         command="AddPointId"
+                         clean_command="RemoveAllPointIds"
+                         repeat_command="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          The ids of the control points to move (0 to the number of control points minus one;
+          default: none, the mesh passes unchanged). An id out of range is reported as an
+          error naming it, with an empty output.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="HandlePosition"
+                            label="Handle Position"
+                            command="SetHandlePosition"
+                            number_of_elements="3"
+                            default_values="0.0 0.0 0.0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          Where the 3D handle is. The chosen points move by Handle Position - Handle Origin
+          (plus Translation). Default: the centre of the control mesh's bounds, the same as
+          Handle Origin, so nothing moves until the handle is dragged.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="HandleOrigin"
+                            label="Handle Origin"
+                            command="SetHandleOrigin"
+                            number_of_elements="3"
+                            default_values="0.0 0.0 0.0"
+                            panel_visibility="advanced">
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          Where the handle was when nothing had moved: the reference of the handle's
+          displacement. Default: the centre of the control mesh's bounds. To start the handle
+          at the chosen points, set both Handle Origin and Handle Position to Chosen Center.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Handle" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="HandlePosition" />
+        <Property function="Input" name="Input" />
+      </PropertyGroup>
+
+      <DoubleVectorProperty name="Translation"
+                            command="SetTranslation"
+                            number_of_elements="3"
+                            default_values="0.0 0.0 0.0">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          A typed translation of the chosen points, added to the handle's displacement
+          (default 0, 0, 0). NaN or infinite values are reported as errors.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="FalloffRadius"
+                            label="Falloff Radius"
+                            command="SetFalloffRadius"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" />
+        <Documentation>
+          Radius of the smooth falloff, in the units of the control mesh (default 0: only the
+          chosen points move). Points closer than this to a chosen point (at rest) move by the
+          displacement times (1 - (d/r)^2)^2, which is 1 at the chosen points and falls to 0,
+          with zero slope, at distance r.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ChosenCenter"
+                            label="Chosen Center"
+                            command="GetChosenCenter"
+                            information_only="1"
+                            number_of_elements="3"
+                            default_values="0.0 0.0 0.0">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Read only: the centroid of the chosen points at rest, after the last Apply.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+        <RepresentationType view="RenderView" type="Wireframe" />
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+</ServerManagerConfiguration>
