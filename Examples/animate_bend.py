@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Animate a subdivision-surface free-form deformation and write it to a GIF.
 
 The object (pyvista's airplane, or any mesh pyvista reads) is bound once to the Catmull-Clark

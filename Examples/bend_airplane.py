@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Bend the wings of an airplane with a subdivision-surface free-form deformation.
 
 A box control mesh (quads, a few faces per edge) is put around the object, the object is bound

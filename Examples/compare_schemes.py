@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Compare the subdivision schemes on one free-form deformation (the paper's figure 16 idea).
 
 One object, one box control mesh around it and one edit of the control points, deformed through

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Subdivision free-form deformation in pvpython: the whole workflow in one script.
 
 Run from the repository root, after building (see README.md):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Drag the control points of a subdivision-surface FFD with the mouse, in pyvista.
 
 A quad box around the object (pyvista's airplane, or any mesh pyvista reads) is the control

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Write Examples/ffd_workflow.pvsm: the whole free-form deformation workflow as a ParaView state.
 
 Run from the repository root, after building (see README.md):

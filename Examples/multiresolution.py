@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Multiresolution free-form deformation: a global bend, then a local edit (paper, figure 21).
 
 The paper's section 3.5: a coarse control mesh gives global, smooth edits; refining it once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Build the paper's teapot control mesh from its parts, then deform the teapot with it.
 
 The recipe of the paper's section 3.1 and figure 8 (Feng et al. 2005), for an object that is not

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView plugin `SubdivisionFFD`: the three modules, one server-manager XML file each.
 #
 # The VTK modules are built (and wrapped for Python) by the top-level CMakeLists.txt with

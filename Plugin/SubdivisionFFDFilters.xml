@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!--
     Server-manager proxies of SubdivisionFFD::Filters: free-form deformation through the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzing of vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform (Testing/Fuzz): builds the
 # libFuzzer target with clang in build-fuzz/ (our Filters sources instrumented with
 # -fsanitize=fuzzer-no-link,address,undefined, linked against ParaView's gcc-built VTK) and runs

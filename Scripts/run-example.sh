@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The main job: set everything up (Scripts/setup.sh), then bend a real mesh with the pyvista
 # example and write its pictures to Examples/output/. Further arguments are passed to the
 # example after `--output-dir Examples/output`.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The tests: set everything up (Scripts/setup.sh), then run CTest in build/ (C++, pytest and
 # pvpython/pvbatch tests; those that render start their own xvfb-run). Tests labelled `long`
 # (benchmarks, big meshes) are left out; run them with

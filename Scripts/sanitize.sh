@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Memory and undefined-behaviour checks of the three filters (issue 10), after
 # Scripts/run-tests.sh has built build/:
 # 1. AddressSanitizer + UndefinedBehaviorSanitizer: the module and its C++ tests configured in

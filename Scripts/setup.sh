@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Everything a fresh Debian 12 machine needs, as root: the Debian packages, the C++ build
 # (module, Python wrapping, ParaView plugin, tests) in build/, and a virtual environment .venv
 # that sees ParaView's VTK and our `subdivffd` package. Safe to run again: each step skips

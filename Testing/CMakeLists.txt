@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests that start an X server (xvfb-run -a) take one lock: two xvfb-run started at the same
 # moment can pick the same display, and the loser's test fails with "bad X server connection".
 # Under `ctest -j` they run one at a time, the others beside them. Each folder below calls

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # FindOpenSubdiv
 # --------------
 # Finds OpenSubdiv's CPU library and headers and defines the imported target

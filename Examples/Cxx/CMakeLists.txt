@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A C++ program that uses an installed SubdivisionFFD:
 #   cmake -S Examples/Cxx -B build-example -DCMAKE_PREFIX_PATH=<install prefix>
 #   cmake --build build-example && build-example/ffd_bend_box

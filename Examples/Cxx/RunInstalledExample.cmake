@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # ctest driver for the C++ example: install this build to a scratch prefix, configure and build
 # Examples/Cxx against it with find_package(SubdivisionFFD), and run the program.
 # Expects -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...

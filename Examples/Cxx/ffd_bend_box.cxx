@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bends a sphere with a box control mesh through SubdivisionFFD's three filters and prints how
 // far the points moved. Built against an installed SubdivisionFFD (see CMakeLists.txt).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # SubdivisionFFD::ControlMesh: control-mesh tools on VTK alone, and the control-mesh topology
 # (checks, orientation, diagnosis) that the FFD filters and every tool share.
 set(classes

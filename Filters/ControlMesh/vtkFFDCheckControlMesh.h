@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDCheckControlMesh
  * @brief   Checks that a polygonal mesh is a valid control mesh and flags what is wrong.

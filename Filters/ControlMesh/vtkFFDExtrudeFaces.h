@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDExtrudeFaces
  * @brief   Extrudes chosen faces of a control mesh, adding side faces so it stays manifold.

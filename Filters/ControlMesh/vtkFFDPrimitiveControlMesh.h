@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDPrimitiveControlMesh
  * @brief   A box, sphere or cylinder control mesh sized to an object's bounds.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDRevolutionControlMesh
  * @brief   A control mesh made by revolving a generatrix polyline about an axis.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDSweepControlMesh
  * @brief   A control mesh made by sweeping a closed planar profile along a path.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # SubdivisionFFD::ControlMeshCGAL: the control-mesh tools that need CGAL (Boolean union by
 # corefinement, automatic control mesh by alpha wrapping and simplification). CGAL's packages
 # used here are GPL-3.0-or-later: a build with this module is GPL-3.0-or-later as a whole.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDAutoControlMesh
  * @brief   A coarse closed control mesh around any object: CGAL alpha wrap plus simplification.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDBooleanUnion
  * @brief   Union of two closed control meshes (CGAL corefinement): one closed manifold mesh.

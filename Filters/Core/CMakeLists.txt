@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # SubdivisionFFD::Filters: the control surface, binding, deformation and control-point moves,
 # on OpenSubdiv and Embree.
 set(classes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDBind
  * @brief   Attach any point set to a subdivision control surface (the paper's eqs. 1-4).

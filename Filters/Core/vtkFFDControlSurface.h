@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDControlSurface
  * @brief   Subdivision surface of a control mesh: the deformation space of SubdivisionFFD.

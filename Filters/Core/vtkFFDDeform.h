@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDDeform
  * @brief   Move a bound object with the subdivision surface of a moved control mesh (eqs. 5-8).

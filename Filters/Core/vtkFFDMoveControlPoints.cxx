@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDMoveControlPoints.h"
 
 #include "vtkFFDThreading.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDMoveControlPoints
  * @brief   Move chosen control vertices by a translation, with an optional smooth falloff.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDSurfaceInputAlgorithm
  * @brief   A point-set filter with a control surface on its second input (port 1).

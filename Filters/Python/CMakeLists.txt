@@ -35,6 +35,12 @@ list(REMOVE_ITEM _ffd_stale_dist_infos "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info
 if (_ffd_stale_dist_infos)
   file(REMOVE_RECURSE ${_ffd_stale_dist_infos})  # left by an older version
 endif ()
+# The package's own code is BSD-3-Clause; with the CGAL module inside, the whole is GPL (LICENSE).
+if (SUBDIVFFD_WITH_CGAL)
+  set(SUBDIVFFD_LICENSE "GPL-3.0-or-later (BSD-3-Clause code with CGAL's GPL packages)")
+else ()
+  set(SUBDIVFFD_LICENSE "BSD-3-Clause")
+endif ()
 configure_file(
   "${CMAKE_CURRENT_SOURCE_DIR}/dist-info/METADATA.in"
   "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info}/METADATA"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """How wide must a blend band be to stop the nearest-point rule's tears? (issue 9)
 
 Issue 9 asks for a blended binding: each object point bound to the nearest points of the surface

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ffd_benchmark: speed and memory of SubdivisionFFD against VTK's vtkDeformPointSet (issue 8,
 // SPEC section 4), measured in one run on the same object and the same control mesh.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # C++ tests of the filters, VTK style: each TestX.cxx defines int TestX(int, char*[]); one
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests

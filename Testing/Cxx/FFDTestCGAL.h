@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CGAL's side of the reference tests: a vtkPolyData as a CGAL Surface_mesh (the faces of the
 // same points, in the same order) and a Surface_mesh's points back as a vtkPolyData. Apart from
 // FFDTestUtilities.h so that only the tests that compare with CGAL include its headers.

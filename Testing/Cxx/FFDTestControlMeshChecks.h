@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks shared by the tests of the control-mesh tools: is a mesh a valid closed control mesh
 // (VTK's feature edges and CGAL's closedness and orientation), its Euler characteristic and
 // components, the distance from an object to it, and a bind-and-deform round trip through it.

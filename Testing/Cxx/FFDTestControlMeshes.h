@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared checks of the control-mesh tools' tests: a mesh is a valid control mesh by the
 // project's own check filter and, independently, by CGAL (Surface_mesh accepts every face,
 // is_valid_polygon_mesh, is_closed, is_outward_oriented) and vtkFeatureEdges (boundary and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared pieces of the C++ tests: control meshes built by hand, sample objects, an error
 // observer and distance measures. Header-only, test code only.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkFFDAutoControlMesh: for the Utah teapot (../shared/data/teapot.obj, several open pieces;
 // skipped with a message when the file is absent), for an object of three separate pieces
 // (two spheres and a box), for the same object as a point cloud without cells and as a volume

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks every bad-input case of SPEC section 3 that vtkFFDControlSurface, vtkFFDBind and
 // vtkFFDDeform meet. Each error case runs the filter on a good input first, then on the bad one,
 // and asserts that Update fails, that the error text names the problem (with the offending id or

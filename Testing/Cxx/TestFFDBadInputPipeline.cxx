@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every bad-input case of SPEC section 3, met by each of the three filters where it reaches
 // them (TestFFDBadInput checks the messages of each filter on its own ports in detail):
 // - every fault of a control mesh, given to vtkFFDControlSurface alone, to a vtkFFDBind below

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Progress: binding a large object reports progress through VTK (vtkCommand::ProgressEvent),
 // the way ParaView's progress bar reads it. An observer on vtkFFDBind sees values that never
 // decrease, start at 0, end at exactly 1 and include values strictly between (the filter's

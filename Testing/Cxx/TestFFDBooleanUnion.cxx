@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkFFDBooleanUnion: the union of two overlapping polyhedral spheres is a valid closed control
 // mesh (no boundary or non-manifold edge, consistent outward orientation, shared points, Euler
 // characteristic 2) whose volume lies within the bounds set by the two balls (the polyhedra are

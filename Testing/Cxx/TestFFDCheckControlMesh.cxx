@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkFFDCheckControlMesh finds every fault of a control mesh at once, names the ids, flags them
 // in arrays, and passes the mesh through; a valid mesh has no problem. Each faulty mesh below
 // has one known fault built in, and the counts, ids and arrays must say exactly that.

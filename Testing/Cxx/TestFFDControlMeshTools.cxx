@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The control-mesh tools (paper 3.1, figures 4, 5a, 7, 8) give valid control meshes: manifold,
 // consistently and outwardly oriented, closed where they should be, with the expected Euler
 // characteristic (2 for box, sphere, cylinder, a capped sweep, a revolved generatrix with two

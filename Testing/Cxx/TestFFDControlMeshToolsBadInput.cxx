@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input to the control-mesh tools: each case first runs the tool on good input, then on the
 // bad one, and checks that Update fails, that the error (caught by an observer) names the
 // problem, and that the output is empty. Empty input is not an error: empty output.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Determinism across threads: the surface, the binding (FFDTriangle, FFDBarycentric, FFDLocal)
 // and the deformed points are bitwise identical with vtkSMPTools' Sequential backend, STDThread
 // on 1 and 2 threads (and TBB on 2 when this VTK has it), ten runs in a row each, for a Loop

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper's figure 11 with numbers: the unit cube [-0.5, 0.5]^3 as 6 quads under each scheme
 // at level 3. The figure shows the butterfly surface passing through the cube's corners and
 // Loop shrinking the cube the most; this test measures it:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Identity: an unmoved control mesh gives every object point back, within 1e-9 of the object's
 // bounding-box diagonal, for points on, inside, outside and far from the surface, with every
 // scheme (Loop, Catmull-Clark, Doo-Sabin, Modified Butterfly, and Loop and Catmull-Clark with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Limit (exact limit positions and normals, Loop and Catmull-Clark), on the quad cube (valence
 // 3 corners; Loop gets it split into fans, valences 3 to 6) and on a 2x2 box (valence 3 and 4):
 // 1. Limit positions do not depend on the level: the vertices of level 2 persist into level 3,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Locality: moving one control vertex leaves bit-identical (to the deformation with the unmoved
 // control mesh) every object point whose anchor does not depend on the edit, and moves every
 // point whose anchor does. The support of the edit is the set of surface triangles whose corners

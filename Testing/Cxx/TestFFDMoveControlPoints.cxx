@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkFFDMoveControlPoints: the chosen control points move by Translation + HandlePosition -
 // HandleOrigin, exactly; without falloff nothing else moves (bitwise); with a falloff radius
 // every point moves by the displacement times w(d / r), d its distance to the nearest chosen

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Multiresolution editing (paper section 3.5) and the influence region (paper figures 12, 15, 22).
 // What is checked, and why:
 // 1. The refined control mesh. vtkFFDControlSurface with OutputTriangles off and Level 1 gives

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks what re-executes when the moved control mesh of a live pipeline changes:
 //   control -> vtkFFDControlSurface A -> vtkFFDBind(object)
 //   moved control -> vtkFFDControlSurface B -> vtkFFDDeform(bound object)

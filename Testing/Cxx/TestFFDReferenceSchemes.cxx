@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Independent references for the Doo-Sabin, Modified Butterfly and Catmull-Clark surfaces of
 // vtkFFDControlSurface, on closed meshes with extraordinary vertices, levels 1 to 3:
 // - Doo-Sabin equals CGAL's DooSabin_subdivision, in double, to 1e-12: the points of our level-k

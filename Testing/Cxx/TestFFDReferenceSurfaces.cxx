@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Independent references for the subdivision surfaces of vtkFFDControlSurface (OpenSubdiv):
 // - Loop equals VTK's own vtkLoopSubdivisionFilter on a closed, regularly triangulated torus
 //   (every vertex of valence 6, where VTK's weights are Loop's). VTK writes float points, so the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Renders a rounded box bent by a box control mesh (Catmull-Clark, level 3, the top of the
 // control mesh sheared sideways, quadratically in height) with the moved control mesh as a
 // wireframe, and compares the picture with Testing/Data/Baseline/TestFFDRender.png. The object

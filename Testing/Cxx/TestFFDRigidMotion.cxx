@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rigid motion: rotating and translating the control mesh moves the object by the same motion,
 // within 1e-7 of the object's diagonal, near the origin and 1e6 away from it, for every scheme
 // (Loop, Catmull-Clark, Doo-Sabin, Modified Butterfly, and Loop and Catmull-Clark with Limit).

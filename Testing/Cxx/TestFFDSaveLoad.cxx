@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A bound object saved and read back deforms exactly as the one in memory: a vtkPolyData as
 // .vtp and a vtkUnstructuredGrid (tetrahedra) as .vtu, each written by VTK's XML writers in
 // binary (inline base64) and ASCII modes. Appended mode is left out: with Debian 12's expat

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Scale: a 5 000 000-point object binds and deforms (Loop, level 3, a 26-point box) on a
 // 2-core machine. Prints the times and the peak memory (getrusage ru_maxrss), and checks the
 // result: no edit means no motion, and moving the control mesh rigidly moves the object

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The sweep's frames are rotation-minimizing (double reflection, Wang et al. 2008). Along a
 // helix: the twist between consecutive frames (the rotation about the new tangent still needed
 // after carrying the old frame over by the smallest rotation between the tangents) is tiny and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Every script in Examples/ runs end to end as a CTest test of its own, named Example.<script>,
 # so none rots: each test runs the example as a user would (its command line, into a scratch
 # folder) and checks what it wrote (pictures not blank, the object really moved). The checks are

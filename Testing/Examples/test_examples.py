@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Each script in Examples/ runs as a user runs it and writes what it says it writes.
 
 One test per example; CTest runs each as ``Example.<script>`` (see CMakeLists.txt here). Every

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzing of the three filters (issue 10). FFDFuzzFilters.cxx turns bytes into control meshes,
 # settings and objects and checks the filters' contract. Two drivers share it:
 # - ffd_fuzz_replay, built in every testing build with the project's compiler: ctest replays the

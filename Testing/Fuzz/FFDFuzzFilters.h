@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The fuzzing entry point shared by the libFuzzer target (FFDFuzzTarget.cxx, clang) and the
 // replay driver of the normal build (FFDFuzzReplay.cxx, any compiler): one input of bytes
 // becomes a control mesh, settings, an object and a moved control mesh, run through

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Replays fuzz inputs through the same entry point as the libFuzzer target, with any compiler:
 // `ffd_fuzz_replay <file or directory>...`. ctest runs it on Testing/Fuzz/regressions (every
 // crash the fuzzer found, kept after the fix) and Testing/Fuzz/seeds. A broken contract aborts.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The libFuzzer target (Scripts/fuzz.sh builds it with clang -fsanitize=fuzzer,address,undefined).
 #include "FFDFuzzFilters.h"
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # pvpython and pvbatch tests of the ParaView plugin SubdivisionFFD.
 #
 # Each test loads the built plugin (SUBDIVFFD_PLUGIN_FILE, set next to

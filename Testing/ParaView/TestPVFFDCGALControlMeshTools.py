@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the CGAL control-mesh tools of the SubdivisionFFD plugin.
 
 Usage: pvpython TestPVFFDCGALControlMeshTools.py --plugin-file <path to SubdivisionFFD.so>

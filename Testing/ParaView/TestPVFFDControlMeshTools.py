@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the plugin's control-mesh tools: every proxy makes a valid control mesh.
 
 Usage: pvpython TestPVFFDControlMeshTools.py --plugin-file <path to SubdivisionFFD.so>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test of the example state Examples/ffd_workflow.pvsm.
 
 Usage: pvbatch TestPVFFDExampleState.py --plugin-file <SubdivisionFFD.so> --state <pvsm>

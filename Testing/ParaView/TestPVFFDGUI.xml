@@ -1,4 +1,5 @@
 <?xml version="1.0" ?>
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <pqevents>
   <!--
     GUI test of the SubdivisionFFD plugin, played by ParaView's own test driver

@@ -1,4 +1,5 @@
 <?xml version="1.0" ?>
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <pqevents>
   <!--
     Nothing to play: the paraview client opens Examples/ffd_workflow.pvsm given on its command

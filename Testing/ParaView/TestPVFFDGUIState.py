@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython check of the state the GUI test (TestPVFFDGUI.xml) saved.
 
 Usage: pvpython TestPVFFDGUIState.py --plugin-file <SubdivisionFFD.so> --state <state.pvsm>

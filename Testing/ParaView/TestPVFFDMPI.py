@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test of the SubdivisionFFD plugin on several ranks: the same result as one.
 
 Usage:

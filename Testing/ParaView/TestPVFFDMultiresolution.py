@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of multiresolution editing and influence regions with the SubdivisionFFD plugin.
 
 Usage: pvpython TestPVFFDMultiresolution.py --plugin-file <path to SubdivisionFFD.so>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the SubdivisionFFD plugin: proxies, pipeline and numbers.
 
 Usage: pvpython TestPVFFDPipeline.py --plugin-file <path to SubdivisionFFD.so>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch image-regression test of the SubdivisionFFD plugin.
 
 Usage: pvbatch TestPVFFDRender.py --plugin-file <SubdivisionFFD.so> --baseline <png>

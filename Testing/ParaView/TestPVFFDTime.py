@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the SubdivisionFFD plugin: a control mesh that changes over time.
 
 Usage: pvpython TestPVFFDTime.py --plugin-file <SubdivisionFFD.so> [--temp-dir <dir>]

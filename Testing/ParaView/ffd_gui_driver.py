@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Run a GUI test command and keep a screenshot of the whole X screen as it last looked.
 
 Usage (inside xvfb-run, whose server writes its screen to a file with -fbdir):

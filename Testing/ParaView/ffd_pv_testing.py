@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Pieces the pvpython and pvbatch tests of the SubdivisionFFD plugin share.
 
 builtins.max and math.fsum, not max and sum: a ProgrammableSource running in the same

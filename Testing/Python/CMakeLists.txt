@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # pytest tests of the Python package `subdivffd` and its pyvista helpers, run as one CTest test.
 #
 # They use the virtual environment of Scripts/setup.sh (<repo>/.venv), which imports

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Shared fixtures of the pytest tests of the `subdivffd` package."""
 
 from pathlib import Path

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The ``ffd`` accessor registered on pyvista datasets."""
 
 import importlib.metadata

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Binding object: types and arrays passed through, binding arrays, caching, copies."""
 
 import numpy as np

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The CGAL control-mesh tools from Python: vtkFFDAutoControlMesh and vtkFFDBooleanUnion.
 
 pyvista meshes go in (they are VTK objects), the outputs wrap back into pyvista meshes, and a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Control-mesh tools from Python: valid meshes by the check and by pyvista, errors as exceptions."""
 
 import doctest

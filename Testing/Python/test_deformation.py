@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Properties of the deformation through the pyvista helpers: identity, rigid motion, locality."""
 
 import numpy as np

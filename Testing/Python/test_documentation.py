@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The package documents itself: docstrings with runnable examples, warnings as Python warnings."""
 
 import doctest

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Bad input: clear Python exceptions naming the problem, and no VTK 'ERROR:' lines on stderr."""
 
 import numpy as np

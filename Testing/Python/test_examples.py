@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Every example has its CTest test; a real scanned mesh (spot) deforms well.
 
 The examples themselves run in Testing/Examples (CTest tests Example.<script>).

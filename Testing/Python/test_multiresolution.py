@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Multiresolution editing (Binding.refine, refine_control) and influence regions (FFDInfluence)."""
 
 import numpy as np

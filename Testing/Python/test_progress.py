@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """``progress_bar=True`` shows the progress of the long steps, as pyvista's own filters do."""
 
 import builtins

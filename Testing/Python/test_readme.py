@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The README's quick starts work as printed: each code block runs and gives what it says."""
 
 import os

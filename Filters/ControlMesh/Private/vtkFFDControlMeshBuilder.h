@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDControlMeshBuilder
  * @brief   Shared pieces of the control-mesh tools (private helper).

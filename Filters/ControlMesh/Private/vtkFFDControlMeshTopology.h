@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDControlMeshTopology
  * @brief   Checked, consistently oriented polygons of a control mesh (private helper).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDPolygons
  * @brief   The faces of one subdivision level: offsets into point ids (private helper).

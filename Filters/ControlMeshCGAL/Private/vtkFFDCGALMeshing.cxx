@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The VTK side of the CGAL control-mesh helpers: polydata to plain meshes and back.
 
 #include "vtkFFDCGALMeshing.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private helpers of the CGAL control-mesh tools (vtkFFDBooleanUnion, vtkFFDAutoControlMesh).
 // Plain data in and out: the CGAL types stay in vtkFFDCGALUnion.cxx and vtkFFDCGALWrap.cxx, so
 // that the public headers (parsed by the wrappers) never see them and each heavy CGAL part

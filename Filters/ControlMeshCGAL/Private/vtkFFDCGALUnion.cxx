@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CGAL side of vtkFFDBooleanUnion: input checks, corefinement union on exact
 // constructions, rounding to doubles and the removal of the slivers along the intersection
 // curve.

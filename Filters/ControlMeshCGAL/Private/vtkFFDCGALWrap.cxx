@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CGAL side of vtkFFDAutoControlMesh: alpha wrap of triangles and points, edge-collapse
 // simplification to a vertex count, checks, and the distance from the object to the result.
 

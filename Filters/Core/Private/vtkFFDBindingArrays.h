@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDBindingArrays
  * @brief   Names and checks of the data that travels between the filters (private helper).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDButterflyRefinement
  * @brief   One step of modified Butterfly subdivision as a stencil over the parent points.

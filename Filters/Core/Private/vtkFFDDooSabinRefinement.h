@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDDooSabinRefinement
  * @brief   One step of Doo-Sabin subdivision as a stencil over the parent points (private).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDEmptyOnFailurePipeline
  * @brief   The executive of the three filters: a failed update empties their outputs (private).

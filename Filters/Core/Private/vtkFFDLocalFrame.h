@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDLocalFrame
  * @brief   The affine frame (q, U, V, W) at a point of a surface triangle (private helper).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDRecycledArray
  * @brief   An output array a filter fills anew on every update, reused when no one else holds it.

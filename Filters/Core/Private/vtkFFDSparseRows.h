@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDSparseRows
  * @brief   Rows of weights over source points: a sparse matrix in compressed rows (private).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDSubdivisionStencils
  * @brief   A subdivision surface as a fixed sparse matrix times the control points (private).

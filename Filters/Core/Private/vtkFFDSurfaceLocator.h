@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDSurfaceLocator
  * @brief   Nearest point on a triangle surface, through Embree, exact in double (private).

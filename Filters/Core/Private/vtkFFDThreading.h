@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDThreading
  * @brief   Threads for the heavy loops, and progress between blocks of them (private helper).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Free-form deformation through the subdivision surface of a control mesh.
 
 SubdivisionFFD deforms any geometry (surface meshes, point clouds, volume meshes) with a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The ``ffd`` accessor: SubdivisionFFD as methods of every pyvista dataset.
 
 pyvista finds it without ``import subdivffd``: the build (and an installed tree) holds the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The control-mesh check as a Python function: works with plain VTK, pyvista optional."""
 
 from dataclasses import dataclass, field

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pyvista helpers for the control-mesh tools (paper section 3.1): pyvista meshes in, pyvista meshes out."""
 
 import operator

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The FFD itself for pyvista: control surfaces, multiresolution refinement, binding and deformation."""
 
 import operator

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """VTK plumbing of the pyvista helpers: errors and warnings as Python exceptions, progress bars,
 running an algorithm, and wrapping inputs as pyvista meshes."""
 
