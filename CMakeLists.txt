@@ -37,6 +37,8 @@ find_package(VTK REQUIRED COMPONENTS
   ${_ffd_python_components})
 find_package(OpenSubdiv REQUIRED)
 find_package(embree 3 REQUIRED)
+# The filters thread on TBB directly, leaving VTK's process-wide SMP backend alone.
+find_package(TBB REQUIRED)
 # CGAL's corefinement, alpha wrap and simplification are GPL-3.0-or-later: with the CGAL module the
 # build is GPL-3.0-or-later as a whole, without it BSD-3-Clause (LICENSE).
 option(SUBDIVFFD_ENABLE_CGAL

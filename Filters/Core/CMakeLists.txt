@@ -36,4 +36,5 @@ vtk_module_include(SubdivisionFFD::Filters
 vtk_module_link(SubdivisionFFD::Filters
   PRIVATE
     OpenSubdiv::osdCPU
-    embree)
+    embree
+    TBB::tbb)

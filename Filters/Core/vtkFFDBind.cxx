@@ -290,7 +290,6 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
     {
       return false;
     }
-    vtkFFDThreading::UseThreadsUnlessChosen();
     const std::vector<vtkIdType> order = SpatialOrder(object->GetPoints()->GetData());
     BindPoints bind{ order.data(), object->GetPoints()->GetData(), internals.Locator.get(),
       internals.Normals->GetPointer(0),

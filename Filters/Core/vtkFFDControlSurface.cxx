@@ -127,8 +127,12 @@ struct vtkFFDControlSurface::vtkInternals
 vtkFFDControlSurface::vtkFFDControlSurface()
   : Internals(new vtkInternals)
 {
+}
+
+vtkExecutive* vtkFFDControlSurface::CreateDefaultExecutive()
+{
   // A failed update, here or upstream, leaves an empty output rather than a stale one.
-  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
+  return vtkFFDEmptyOnFailurePipeline::New();
 }
 
 vtkFFDControlSurface::~vtkFFDControlSurface() = default;
@@ -283,7 +287,6 @@ int vtkFFDControlSurface::RequestData(
   {
     return 0;
   }
-  vtkFFDThreading::UseThreadsUnlessChosen();
   if (!this->UpdateTopology(control))
   {
     return 0;

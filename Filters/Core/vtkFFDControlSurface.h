@@ -175,6 +175,9 @@ protected:
   vtkFFDControlSurface();
   ~vtkFFDControlSurface() override;
 
+  /** A vtkFFDEmptyOnFailurePipeline: a failed update empties the outputs. */
+  vtkExecutive* CreateDefaultExecutive() override;
+
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Scheme = LOOP;

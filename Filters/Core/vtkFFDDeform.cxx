@@ -175,7 +175,6 @@ int vtkFFDDeform::RequestData(
 
   MovedSurface movedSurface(surface);
   vtkDoubleArray* movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
-  vtkFFDThreading::UseThreadsUnlessChosen();
   MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
     binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
   // One loop, no progress blocks: a million points move in a few milliseconds, and every block

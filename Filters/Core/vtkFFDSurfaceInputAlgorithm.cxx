@@ -5,7 +5,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -14,8 +13,12 @@
 vtkFFDSurfaceInputAlgorithm::vtkFFDSurfaceInputAlgorithm()
 {
   this->SetNumberOfInputPorts(2);
+}
+
+vtkExecutive* vtkFFDSurfaceInputAlgorithm::CreateDefaultExecutive()
+{
   // A failed update, here or upstream, leaves an empty output rather than a stale one.
-  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
+  return vtkFFDEmptyOnFailurePipeline::New();
 }
 
 void vtkFFDSurfaceInputAlgorithm::SetSurfaceConnection(vtkAlgorithmOutput* output)

@@ -60,6 +60,9 @@ protected:
   vtkFFDSurfaceInputAlgorithm();
   ~vtkFFDSurfaceInputAlgorithm() override = default;
 
+  /** A vtkFFDEmptyOnFailurePipeline: a failed update empties the outputs. */
+  vtkExecutive* CreateDefaultExecutive() override;
+
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int ExecuteInformation(
     vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;

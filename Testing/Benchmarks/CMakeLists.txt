@@ -12,7 +12,8 @@ target_link_libraries(ffd_benchmark PRIVATE
   VTK::FiltersCore
   VTK::FiltersGeneral
   VTK::FiltersSources
-  VTK::IOGeometry)
+  VTK::IOGeometry
+  TBB::tbb)
 target_compile_definitions(ffd_benchmark PRIVATE
   SUBDIVFFD_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 

@@ -77,6 +77,10 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
@@ -91,6 +95,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -505,6 +510,14 @@ struct FlatSurface
   }
 };
 
+/// `body(first, last)` over [0, n) on TBB's threads, as the filters' loops run.
+template <typename Body>
+void ParallelFor(vtkIdType n, Body&& body)
+{
+  tbb::parallel_for(tbb::blocked_range<vtkIdType>(0, n, 16384),
+    [&body](const tbb::blocked_range<vtkIdType>& range) { body(range.begin(), range.end()); });
+}
+
 /// The memory floor: a pass over the bytes the deform reads and writes, no frame arithmetic.
 double GatherFloorMs(const FlatSurface& surface, const vtkIdType* triangle,
   const double* barycentric, const double* local, double* out, vtkIdType n)
@@ -515,7 +528,7 @@ double GatherFloorMs(const FlatSurface& surface, const vtkIdType* triangle,
   return TimeMs(
     [&]
     {
-      vtkSMPTools::For(0, n,
+      ParallelFor(n,
         [&](vtkIdType first, vtkIdType last)
         {
           for (vtkIdType i = first; i < last; ++i)
@@ -541,7 +554,7 @@ double StreamFloorMs(
   return TimeMs(
     [&]
     {
-      vtkSMPTools::For(0, n,
+      ParallelFor(n,
         [&](vtkIdType first, vtkIdType last)
         {
           for (vtkIdType i = first; i < last; ++i)
@@ -932,9 +945,12 @@ struct Benchmark
   std::vector<std::string> Notes;
   int Failures = 0;
 
+  /// Our filters thread on TBB, vtkDeformPointSet through vtkSMPTools (STDThread, see Run).
+  std::unique_ptr<tbb::global_control> ThreadLimit;
   void SetThreads(int threads)
   {
-    vtkSMPTools::Initialize(threads);
+    this->ThreadLimit =
+      std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
   }
 
   /// Run `configs` on one object and control mesh, at every thread count, with
@@ -962,7 +978,10 @@ struct Benchmark
         {
           if (!dpsDone)
           {
-            dps = MeasureDPS(object, control, move, this->Opts);
+            // VTK's filter threads only through vtkSMPTools, Sequential by default here: give it
+            // STDThread with the same thread count for this measurement alone.
+            vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
+              [&] { dps = MeasureDPS(object, control, move, this->Opts); });
             dpsDone = true;
             if (!dps.Note.empty())
             {
@@ -1357,36 +1376,34 @@ int main(int argc, char* argv[])
     options.Updates = std::min(options.Updates, 5);
   }
 
-  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
-  {
-    vtkSMPTools::SetBackend("STDThread");
-  }
-  std::cout << "ffd_benchmark" << (options.Quick ? " --quick" : "") << ": SMP backend "
-            << vtkSMPTools::GetBackend() << ", thread counts";
+  std::cout << "ffd_benchmark" << (options.Quick ? " --quick" : "")
+            << ": our filters on TBB (VTK's SMP backend stays " << vtkSMPTools::GetBackend()
+            << "), vtkDeformPointSet on STDThread, thread counts";
   std::ostringstream dispatch;
   for (int t : options.Threads)
   {
-    vtkSMPTools::Initialize(t);
-    std::cout << " " << t << " (estimated " << vtkSMPTools::GetEstimatedNumberOfThreads() << ")";
-    // The fixed cost of one vtkSMPTools::For (this VTK's STDThread backend may start threads
-    // per call): a floor under every threaded loop of a sub-millisecond update.
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, t);
+    std::cout << " " << t;
+    // The fixed cost of one threaded loop: a floor under every threaded loop of a
+    // sub-millisecond update.
     std::vector<double> calls;
     std::vector<double> sink(1000, 0.0);
     for (int r = 0; r < 200; ++r)
     {
       calls.push_back(TimeMs([&] {
-        vtkSMPTools::For(0, 1000, [&](vtkIdType first, vtkIdType last) {
-          for (vtkIdType i = first; i < last; ++i)
-          {
-            sink[i] += 1.0;
-          }
-        });
+        tbb::parallel_for(tbb::blocked_range<vtkIdType>(0, 1000, 100),
+          [&](const tbb::blocked_range<vtkIdType>& range) {
+            for (vtkIdType i = range.begin(); i < range.end(); ++i)
+            {
+              sink[i] += 1.0;
+            }
+          });
       }));
     }
     dispatch << " " << t << " thr " << Fmt(1e3 * Median(calls)) << " us;";
   }
   std::cout << ", " << options.Updates << " updates per configuration" << std::endl;
-  std::cout << "one vtkSMPTools::For over 1000 items (median of 200):" << dispatch.str()
+  std::cout << "one tbb::parallel_for over 1000 items (median of 200):" << dispatch.str()
             << std::endl;
 
   Benchmark benchmark;

@@ -58,7 +58,8 @@ target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   VTK::InteractionStyle
   VTK::RenderingCore
   VTK::RenderingOpenGL2
-  VTK::TestingRendering)
+  VTK::TestingRendering
+  TBB::tbb)
 if (SUBDIVFFD_WITH_CGAL)
   target_link_libraries(SubdivisionFFDCxxTests PRIVATE SubdivisionFFD::ControlMeshCGAL CGAL::CGAL)
   target_compile_definitions(SubdivisionFFDCxxTests PRIVATE FFD_TEST_WITH_CGAL)

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Determinism across threads: the surface, the binding (FFDTriangle, FFDBarycentric, FFDLocal)
-// and the deformed points are bitwise identical with vtkSMPTools' Sequential backend, STDThread
-// on 1 and 2 threads (and TBB on 2 when this VTK has it), ten runs in a row each, for a Loop
-// surface and a Catmull-Clark limit surface. The object has enough points (60 000) that the
-// threaded loops really split.
+// and the deformed points are bitwise identical on the filters' own TBB threads (1 and 2, the
+// default while VTK's backend is Sequential) and through an application's vtkSMPTools choice
+// (STDThread on 1 and 2 threads, TBB on 2 when this VTK has it), ten runs in a row each, for a
+// Loop surface and a Catmull-Clark limit surface. The object has enough points (60 000) that
+// the threaded loops really split. And the filters leave VTK's SMP backend as they found it.
 
 #include "FFDTestUtilities.h"
 
@@ -16,6 +17,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+
+#include <tbb/global_control.h>
 
 #include <cstring>
 #include <string>
@@ -98,19 +101,17 @@ int TestFFDDeterminism(int, char*[])
   auto object = ffdtest::MakePointShells({ 0.2, 0.6, 1.0, 1.4, 2.5 }, 12000, 1.0, 11);
   const char* names[] = { "surface points", "surface normals", "moved surface points",
     "FFDTriangle", "FFDBarycentric", "FFDLocal", "deformed points" };
+  // Backend "" is the default: VTK's Sequential backend untouched, the filters on TBB.
   struct Backend
   {
     const char* Name;
     int Threads;
   };
-  std::vector<Backend> backends = { { "Sequential", 1 }, { "STDThread", 1 }, { "STDThread", 2 } };
-  {
-    // The filters select STDThread on their first run unless a backend was chosen: run once
-    // so that the choices below stay.
-    vtkNew<vtkFFDControlSurface> warmUp;
-    warmUp->SetInputData(ffdtest::MakeCube());
-    warmUp->Update();
-  }
+  std::vector<Backend> backends = { { "", 1 }, { "", 2 }, { "STDThread", 1 }, { "STDThread", 2 } };
+  const std::string initialBackend = vtkSMPTools::GetBackend();
+  bool ok = Check(Run({ vtkFFDControlSurface::LOOP, false }, object, 2).Ok &&
+      vtkSMPTools::GetBackend() == initialBackend,
+    "a pipeline run leaves VTK's SMP backend at " + initialBackend);
   if (vtkSMPTools::SetBackend("TBB"))
   {
     backends.push_back({ "TBB", 2 });
@@ -119,8 +120,8 @@ int TestFFDDeterminism(int, char*[])
   {
     std::cout << "note: this VTK has no TBB backend; Sequential and STDThread only" << std::endl;
   }
+  vtkSMPTools::SetBackend(initialBackend.c_str());
 
-  bool ok = true;
   const ffdtest::Setting settings[] = { { vtkFFDControlSurface::LOOP, false },
     { vtkFFDControlSurface::CATMULL_CLARK, true } };
   for (const auto& setting : settings)
@@ -128,14 +129,16 @@ int TestFFDDeterminism(int, char*[])
     Result reference;
     for (const Backend& backend : backends)
     {
-      ok &= Check(vtkSMPTools::SetBackend(backend.Name) &&
-          std::string(vtkSMPTools::GetBackend()) == backend.Name,
-        std::string("backend ") + backend.Name + " selected");
+      const std::string name = *backend.Name ? backend.Name : "TBB of the filters";
+      const char* selected = *backend.Name ? backend.Name : initialBackend.c_str();
+      ok &= Check(vtkSMPTools::SetBackend(selected) && vtkSMPTools::GetBackend() == std::string(selected),
+        "backend " + std::string(selected) + " selected");
       vtkSMPTools::Initialize(backend.Threads);
+      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, backend.Threads);
       for (int run = 0; run < 10; ++run)
       {
         Result result = Run(setting, object, 3);
-        const std::string what = setting.Name() + ", " + backend.Name + " on " +
+        const std::string what = setting.Name() + ", " + name + " on " +
           std::to_string(backend.Threads) + " thread(s), run " + std::to_string(run + 1);
         if (!result.Ok)
         {
@@ -158,11 +161,11 @@ int TestFFDDeterminism(int, char*[])
         }
         if (run == 9 || !same)
         {
-          ok &= Check(same, what + ": all seven arrays bitwise as Sequential run 1");
+          ok &= Check(same, what + ": all seven arrays bitwise as the first run on one thread");
         }
       }
     }
   }
-  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::SetBackend(initialBackend.c_str());
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

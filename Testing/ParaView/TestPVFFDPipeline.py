@@ -25,7 +25,9 @@ through the server manager and checks, on the fetched data:
   control mesh (nothing moves on a first Apply); dragging the handle by (0, 0, 0.7) with the
   two top corners at x > 0 chosen deforms the object exactly (1e-12) like lifting those corners
   with a Calculator; a falloff radius moves the neighbours too; an id out of range empties the
-  output.
+  output;
+- the session's VTK SMP backend is the same after loading the plugin, running its filters and
+  then another VTK filter as before (the filters thread without changing it).
 Every check runs and prints ok or FAIL; the exit status is 1 if any failed, 0 otherwise.
 """
 
@@ -408,9 +410,28 @@ def check_distributed_control(checker):
         Delete(proxy)
 
 
+def smp_backend():
+    """VTK's SMP backend in the server process (the same process in pvpython and pvbatch)."""
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+
+    return vtkSMPTools.GetBackend()
+
+
+def check_smp_backend_unchanged(checker, backend_before):
+    other = Shrink(Input=Sphere())  # another VTK filter, after ours ran
+    other.UpdatePipeline()
+    checker.check(
+        smp_backend() == backend_before,
+        "VTK's SMP backend is still %r after our filters and another VTK filter ran (now %r)"
+        % (backend_before, smp_backend()),
+    )
+    Delete(other)
+
+
 def main():
     args = parse_arguments()
     checker = Checker()
+    backend_before = smp_backend()
     try:
         LoadPlugin(args.plugin_file, ns=globals())
     except Exception as error:  # a missing or broken plugin is a failure, not a crash
@@ -423,6 +444,7 @@ def main():
         check_scheme(checker, scheme)
     check_distributed_control(checker)
     check_move(checker)
+    check_smp_backend_unchanged(checker, backend_before)
 
     return checker.summary()
 

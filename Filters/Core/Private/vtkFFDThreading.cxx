@@ -3,21 +3,25 @@
 
 #include "vtkAlgorithm.h"
 
-#include <cstdlib>
-#include <mutex>
+#include <tbb/global_control.h>
 
-void vtkFFDThreading::UseThreadsUnlessChosen()
+#include <cstdlib>
+#include <cstring>
+
+bool vtkFFDThreading::ApplicationChoseBackend()
 {
-  static std::once_flag chosen;
-  std::call_once(chosen,
-    []
-    {
-      if (!std::getenv("VTK_SMP_BACKEND_IN_USE") &&
-        std::string(vtkSMPTools::GetBackend()) == "Sequential")
-      {
-        vtkSMPTools::SetBackend("STDThread");
-      }
-    });
+  return std::getenv("VTK_SMP_BACKEND_IN_USE") ||
+    std::strcmp(vtkSMPTools::GetBackend(), "Sequential") != 0;
+}
+
+int vtkFFDThreading::GetNumberOfThreads()
+{
+  if (ApplicationChoseBackend())
+  {
+    return vtkSMPTools::GetEstimatedNumberOfThreads();
+  }
+  return static_cast<int>(
+    tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
 }
 
 void vtkFFDThreading::ReportProgress(vtkAlgorithm* algorithm, double fraction)

@@ -3,13 +3,18 @@
  * @class   vtkFFDThreading
  * @brief   Threads for the heavy loops, and progress between blocks of them (private helper).
  *
- * VTK's SMP backend defaults to Sequential in this build. UseThreadsUnlessChosen() selects
- * STDThread once, unless the user chose a backend (VTK_SMP_BACKEND_IN_USE). For() is
- * vtkSMPTools::For with a grain: this VTK's STDThread backend starts its threads anew for every
- * loop (about 60-105 microseconds, as much as a whole small update), so ranges of up to the
- * grain, and every loop when one thread is set, run in the calling thread, and larger ones in
- * chunks of at least the grain. ForInBlocks() runs For() in a few sequential blocks and reports
- * progress after each, so ParaView shows a progress bar and the work can be followed.
+ * The filters thread their loops without touching any process-wide setting: VTK's SMP backend
+ * (Sequential by default in this build) stays whatever the application made it, so its other
+ * filters behave as if ours were not loaded.
+ * - While the application keeps VTK's default backend, the loops run on TBB directly (TBB's own
+ *   thread pool, the one Embree uses too). Its workers stay alive between loops, where this
+ *   VTK's STDThread backend starts threads anew for every loop (60-105 microseconds, as much as
+ *   a whole small update). `tbb::global_control` limits them, as for any TBB program.
+ * - When the application chose a backend (vtkSMPTools::SetBackend, or VTK_SMP_BACKEND_IN_USE in
+ *   the environment, Sequential included), the loops follow that choice through vtkSMPTools.
+ * For() runs ranges of up to a grain, and every loop when one thread is available, in the
+ * calling thread. ForInBlocks() runs For() in a few sequential blocks and reports progress after
+ * each, so ParaView shows a progress bar.
  */
 
 #ifndef vtkFFDThreading_h
@@ -17,6 +22,9 @@
 
 #include "vtkSMPTools.h"
 #include "vtkType.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 
@@ -37,20 +45,23 @@ class vtkAlgorithm;
 
 namespace vtkFFDThreading
 {
-void UseThreadsUnlessChosen();
-
 /** Smallest chunk of a threaded loop; shorter loops run in the calling thread. */
 constexpr vtkIdType Grain = 16384;
 
+/** True when the application chose VTK's SMP backend: our loops then go through vtkSMPTools. */
+bool ApplicationChoseBackend();
+
+/** Threads a loop can use now: TBB's limit, or the chosen VTK backend's estimate. */
+int GetNumberOfThreads();
+
 /**
- * vtkSMPTools::For in chunks of at least `grain` items (pass a larger one for loops whose items
- * are cheap). With one thread to run on, the loop runs in the calling thread: the backend would
- * still start one.
+ * `functor(begin, end)` over [first, last) in chunks of at least `grain` items (pass a larger
+ * one for loops whose items are cheap), in the calling thread when one thread is available.
  */
 template <typename Functor>
 void For(vtkIdType first, vtkIdType last, Functor&& functor, vtkIdType grain = Grain)
 {
-  if (last - first <= grain || vtkSMPTools::GetEstimatedNumberOfThreads() <= 1)
+  if (last - first <= grain || GetNumberOfThreads() <= 1)
   {
     if (first < last)
     {
@@ -58,7 +69,14 @@ void For(vtkIdType first, vtkIdType last, Functor&& functor, vtkIdType grain = G
     }
     return;
   }
-  vtkSMPTools::For(first, last, grain, functor);
+  if (ApplicationChoseBackend())
+  {
+    vtkSMPTools::For(first, last, grain, functor);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<vtkIdType>(first, last, grain),
+    [&functor](const tbb::blocked_range<vtkIdType>& range)
+    { functor(range.begin(), range.end()); });
 }
 
 template <typename Functor>
