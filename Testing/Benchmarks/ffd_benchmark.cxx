@@ -21,8 +21,9 @@
 //                bunny  the 35,947-vertex Stanford bunny (DIR/stanford-bunny.obj) in a 98-vertex
 //                       box cage (4 divisions per edge, margin 5% of the diagonal), the cage top
 //                       moved, against Blender's Surface Deform figures (80 ms bind, 4.5 ms update)
-//   --threads    thread counts to run every measurement with (default 1,2). The SMP backend is
-//                STDThread unless VTK_SMP_BACKEND_IN_USE names another one.
+//   --threads    thread counts to run every measurement with (default 1,2): a tbb::global_control
+//                for our filters (they thread on TBB while VTK's backend is its default), and
+//                STDThread with as many threads for vtkDeformPointSet (vtkSMPTools::LocalScope)
 //   --updates    control-point moves timed per configuration (default 20)
 //   --dps-cap    skip vtkDeformPointSet where its bind plus deforms would take longer than this
 //                (default 120 s); the skipped figures are estimated from a run on a subsample
