@@ -2,6 +2,7 @@
 # SubdivisionFFD::Filters: the control surface, binding, deformation and control-point moves,
 # on OpenSubdiv and Embree.
 set(classes
+  vtkFFDAdaptiveRefine
   vtkFFDBind
   vtkFFDControlSurface
   vtkFFDDeform
@@ -16,6 +17,7 @@ set(private_classes
   vtkFFDDooSabinRefinement
   vtkFFDEmptyOnFailurePipeline
   vtkFFDLocalFrame
+  vtkFFDRefinementForest
   vtkFFDSparseRows
   vtkFFDSubdivisionStencils
   vtkFFDSurfaceLocator
