@@ -2,6 +2,7 @@
 # C++ tests of the filters, VTK style: each TestX.cxx defines int TestX(int, char*[]); one
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
+  TestFFDAdaptiveRefine
   TestFFDBadInput
   TestFFDBadInputPipeline
   TestFFDBindProgress
