@@ -247,6 +247,8 @@ int vtkFFDAdaptiveRefine::FillInputPortInformation(int port, vtkInformation* inf
   if (port == 2)
   {
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    // Required, but checked in RequestData: a missing one is then an error with an empty output.
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
     return 1;
   }
   return this->Superclass::FillInputPortInformation(port, info);
@@ -287,6 +289,19 @@ bool vtkFFDAdaptiveRefine::CheckSettings()
 
 bool vtkFFDAdaptiveRefine::CheckInputs(vtkPointSet* object, vtkPolyData* restSurface)
 {
+  vtkFFDBindingArrays::Arrays binding;
+  const std::string unbound = vtkFFDBindingArrays::GetArrays(object, binding);
+  if (!unbound.empty())
+  {
+    vtkErrorMacro(<< unbound);
+    return false;
+  }
+  if (!restSurface)
+  {
+    vtkErrorMacro("no rest surface is connected to port 2 (SetRestSurfaceConnection): the surface "
+                  "the object was bound to, which new points are bound to");
+    return false;
+  }
   const std::string problem = vtkFFDBindingArrays::CheckSurface(restSurface);
   if (!problem.empty())
   {

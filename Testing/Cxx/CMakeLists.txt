@@ -5,6 +5,7 @@ set(cxx_tests
   TestFFDAdaptiveRefine
   TestFFDBadInput
   TestFFDBadInputPipeline
+  TestFFDBadInputRefine
   TestFFDBindProgress
   TestFFDCheckControlMesh
   TestFFDControlMeshToolsBadInput
