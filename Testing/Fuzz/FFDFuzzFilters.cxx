@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
+#include "vtkFFDAdaptiveRefine.h"
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
 #include "vtkFFDDeform.h"
@@ -553,6 +554,83 @@ void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
       break;
   }
 }
+
+/// The bound object with cells from the bytes (triangles, quads, lines, strips over its points,
+/// sometimes naming a point that is not there), refined with settings from the bytes (some bad).
+void RefineStage(Reader& in, vtkAlgorithm* bind, vtkAlgorithm* surface, vtkAlgorithm* moved,
+  Messages* messages)
+{
+  auto* bound = vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0));
+  auto object = vtkSmartPointer<vtkPolyData>::New();
+  object->ShallowCopy(bound);
+  const vtkIdType n = object->GetNumberOfPoints();
+  vtkNew<vtkCellArray> polys, lines, strips;
+  const int cells = in.Int(0, 12);
+  for (int c = 0; c < cells && n > 0; ++c)
+  {
+    const int kind = in.Int(0, 3);
+    const int count = kind == 0 ? 3 : kind == 1 ? 4 : in.Int(1, 5);
+    std::vector<vtkIdType> ids(count);
+    for (auto& id : ids)
+    {
+      id = in.Chance(16) ? in.Id(n) : in.Byte() % n;
+    }
+    (kind < 2 ? polys : kind == 2 ? lines : strips)->InsertNextCell(count, ids.data());
+  }
+  object->SetPolys(polys);
+  object->SetLines(lines);
+  object->SetStrips(strips);
+  const double tolerances[] = { 1e-3, 1e-2, 1e-6, 0.3, 0.0, -1.0,
+    std::numeric_limits<double>::quiet_NaN() };
+  vtkNew<vtkFFDAdaptiveRefine> refine;
+  messages->Watch(refine);
+  refine->SetInputData(object);
+  refine->SetSurfaceConnection(moved->GetOutputPort());
+  if (!in.Chance(16))
+  {
+    refine->SetRestSurfaceConnection(surface->GetOutputPort());
+  }
+  refine->SetTolerance(tolerances[in.Int(0, 6)]);
+  refine->SetMaximumLevel(in.Int(-1, 4));
+  refine->SetCoarsen(in.Chance(2));
+  for (int round = in.Int(1, 2); round > 0; --round)
+  {
+    if (!Run(refine, messages, "vtkFFDAdaptiveRefine"))
+    {
+      return;
+    }
+    ++Counts.Refined;
+    auto* output = vtkPolyData::SafeDownCast(refine->GetOutputDataObject(0));
+    const vtkIdType points = output->GetNumberOfPoints();
+    if (n > 0 && points < n)
+    {
+      Broken("the refined object lost points");
+    }
+    if (points > 0 && !AllFinite(output->GetPoints()->GetData()))
+    {
+      Broken("the refined object has non-finite points");
+    }
+    for (vtkCellArray* array : { output->GetVerts(), output->GetLines(), output->GetPolys(),
+           output->GetStrips() })
+    {
+      double range[2];
+      array->GetConnectivityArray()->GetRange(range, 0);
+      if (array->GetNumberOfConnectivityIds() > 0 && (range[0] < 0 || range[1] >= points))
+      {
+        Broken("the refined object has cells with point ids out of range");
+      }
+    }
+    for (int a = 0; a < output->GetPointData()->GetNumberOfArrays(); ++a)
+    {
+      if (output->GetPointData()->GetAbstractArray(a)->GetNumberOfTuples() != points)
+      {
+        Broken("a point array of the refined object does not cover its points");
+      }
+    }
+    // A second round after the moved control mesh changed: the kept refinement goes on.
+    moved->GetInputDataObject(0, 0)->Modified();
+  }
+}
 }
 
 const FFDFuzzCounts& FFDFuzzGetCounts()
@@ -700,6 +778,10 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     {
       Run(deform, messages, "vtkFFDDeform (after the control points moved)");
     }
+  }
+  if (bound && !corrupt && in.Chance(2))
+  {
+    RefineStage(in, bind, surface, movedSurface, messages);
   }
   return 0;
 }

@@ -50,6 +50,6 @@ int main(int argc, char* argv[])
   const FFDFuzzCounts& counts = FFDFuzzGetCounts();
   std::cout << "replayed " << counts.Runs << " inputs: " << counts.SurfacesMade
             << " control surfaces made, " << counts.Bound << " objects bound, " << counts.Deformed
-            << " deformed; every contract held" << std::endl;
+            << " deformed, " << counts.Refined << " refined; every contract held" << std::endl;
   return 0;
 }
