@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# The ParaView plugin `SubdivisionFFD`: the three modules, one server-manager XML file each.
+# The ParaView plugin `SubdivisionFFD`: the three modules, one server-manager XML file each (and
+# one for the adaptive refinement of SubdivisionFFD::Filters).
 #
 # The VTK modules are built (and wrapped for Python) by the top-level CMakeLists.txt with
 # vtk_module_build, so they are listed here by name only: no MODULE_FILES, which would make
@@ -7,7 +8,8 @@
 # modules for ParaView's client-server layer itself (vtk_module_wrap_client_server) and links the
 # wrapping into the plugin library.
 set(ffd_plugin_modules SubdivisionFFD::Filters SubdivisionFFD::ControlMesh)
-set(ffd_plugin_xmls SubdivisionFFDFilters.xml SubdivisionFFDControlMesh.xml)
+set(ffd_plugin_xmls SubdivisionFFDFilters.xml SubdivisionFFDAdaptiveRefine.xml
+  SubdivisionFFDControlMesh.xml)
 if (SUBDIVFFD_WITH_CGAL)
   list(APPEND ffd_plugin_modules SubdivisionFFD::ControlMeshCGAL)
   list(APPEND ffd_plugin_xmls SubdivisionFFDControlMeshCGAL.xml)

@@ -70,6 +70,14 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMultiresolution.py" ${_ffd_plugin_args})
 endif ()
 
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  # FFD Adaptive Refine: properties, no edit, a bump refined, Coarsen back to the input mesh.
+  add_test(
+    NAME    ParaView.AdaptiveRefine
+    COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDAdaptiveRefine.py" ${_ffd_plugin_args})
+endif ()
+
 if (SUBDIVFFD_PVPYTHON_EXECUTABLE AND SUBDIVFFD_WITH_CGAL)
   # The CGAL control-mesh tools: FFDBooleanUnion and FFDAutoControlMesh.
   add_test(
