@@ -9,6 +9,7 @@ set(python_files
   _check.py
   _control_mesh.py
   _ffd.py
+  _refine.py
   _vtk.py)
 
 # configure_file makes each copy a configure dependency: editing a file re-copies it.

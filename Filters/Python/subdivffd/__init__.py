@@ -18,7 +18,8 @@ Two levels of interface live here:
   :func:`extrude_faces`;
 - pyvista helpers: :func:`control_surface`, :func:`refine_control`, :func:`bind` and
   :class:`Binding` (with :meth:`Binding.refine` for multiresolution editing and
-  :meth:`Binding.influence` for the region a control point moves), which take and return
+  :meth:`Binding.influence` for the region a control point moves), :class:`AdaptiveRefinement`
+  (a deformation that refines the object where it bends, issue 18), which take and return
   pyvista meshes, and the ``ffd`` accessor registered on every pyvista dataset
   (``mesh.ffd.bind(control)``, ``mesh.ffd.deform(control, moved)``).
 
@@ -46,7 +47,7 @@ from ._check import ControlMeshReport, check_control_mesh
 __version__ = "0.1.0"
 
 _PYVISTA_HELPERS = (
-    "SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control",
+    "SCHEMES", "AdaptiveRefinement", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control",
     "primitive_control_mesh", "revolution_control_mesh", "sweep_control_mesh", "extrude_faces",
 )
 
@@ -71,6 +72,7 @@ else:
         sweep_control_mesh,
     )
     from ._ffd import SCHEMES, Binding, bind, control_surface, refine_control
+    from ._refine import AdaptiveRefinement
     from ._accessor import FFDAccessor
 
 __all__ = sorted(
