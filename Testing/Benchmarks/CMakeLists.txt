@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # ffd_benchmark: speed and memory against vtkDeformPointSet (issue 8). The full benchmark is run
 # by hand (build-dir/bin/ffd_benchmark, see --help); ctest runs only its --quick smoke run.
-add_executable(ffd_benchmark ffd_benchmark.cxx)
+add_executable(ffd_benchmark ffd_benchmark.cxx ffd_benchmark_refine.cxx)
+# The refine case shares the set-up and measures of the C++ test of vtkFFDAdaptiveRefine.
+target_include_directories(ffd_benchmark PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
 target_link_libraries(ffd_benchmark PRIVATE
   SubdivisionFFD::Filters
   SubdivisionFFD::ControlMesh

@@ -3,7 +3,7 @@
 // SPEC section 4), measured in one run on the same object and the same control mesh.
 //
 // Usage:
-//   ffd_benchmark [--quick] [--case a|b|c|bunny|all[,...]] [--threads 1,2] [--updates N]
+//   ffd_benchmark [--quick] [--case a|b|c|bunny|refine|all[,...]] [--threads 1,2] [--updates N]
 //                 [--dps-cap SECONDS] [--dps-mem GB] [--data DIR] [--help]
 //
 //   --quick      small sizes (a smoke run of every case, a few seconds; what ctest runs)
@@ -18,6 +18,9 @@
 //                       per-point cost of each kind of point
 //                c      a 100k-point sphere in boxes of about 100, 2,000 and 20,000 vertices,
 //                       Loop level 2
+//                refine vtkFFDAdaptiveRefine (issue 18): a 362-point sphere and the spot cow
+//                       (DIR/spot.obj) under a multiresolution bump, against the uniform split
+//                       reaching the same distance to a fine reference (ffd_benchmark_refine.cxx)
 //                bunny  the 35,947-vertex Stanford bunny (DIR/stanford-bunny.obj) in a 98-vertex
 //                       box cage (4 divisions per edge, margin 5% of the diagonal), the cage top
 //                       moved, against Blender's Surface Deform figures (80 ms bind, 4.5 ms update)
@@ -55,6 +58,8 @@
 //   B/pt      bytes per object point of the binding (FFDTriangle + FFDBarycentric + FFDLocal)
 //             and of vtkDeformPointSet's weights (measured when it ran, else 8 x control points)
 // A closing section checks the targets of issue 8 against the figures.
+
+#include "ffd_benchmark_refine.h"
 
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
@@ -1261,13 +1266,14 @@ void PrintUsage()
 {
   std::cout
     << "ffd_benchmark: SubdivisionFFD against vtkDeformPointSet (issue 8)\n"
-       "  ffd_benchmark [--quick] [--case a|b|c|bunny|all[,...]] [--threads 1,2]\n"
+       "  ffd_benchmark [--quick] [--case a|b|c|bunny|refine|all[,...]] [--threads 1,2]\n"
        "                [--updates N] [--dps-cap SECONDS] [--dps-mem GB] [--data DIR]\n"
        "  --quick     small sizes (the ctest smoke run)\n"
        "  --case      a: ~16k points, 44-vertex box, levels 1-4, every scheme (+Limit)\n"
        "              b: ~1M points incl. far and medial-axis points, 98-vertex box, level 3\n"
        "              c: 100k points, boxes of ~100, 2,000, 20,000 vertices, Loop level 2\n"
        "              bunny: Stanford bunny in a 98-vertex cage vs Blender's 80 ms / 4.5 ms\n"
+       "              refine: vtkFFDAdaptiveRefine on a sphere and spot vs a uniform split\n"
        "  --threads   thread counts (default 1,2; STDThread unless VTK_SMP_BACKEND_IN_USE)\n"
        "  --updates   control-point moves timed per configuration (default 20)\n"
        "  --dps-cap   skip vtkDeformPointSet above this many seconds (default 120), estimate\n"
@@ -1350,7 +1356,7 @@ int main(int argc, char* argv[])
   if (options.Cases.empty() ||
     std::find(options.Cases.begin(), options.Cases.end(), "all") != options.Cases.end())
   {
-    options.Cases = { "a", "b", "c", "bunny" };
+    options.Cases = { "a", "b", "c", "bunny", "refine" };
   }
   if (options.Quick)
   {
@@ -1409,9 +1415,13 @@ int main(int argc, char* argv[])
     {
       benchmark.CaseBunny();
     }
+    else if (c == "refine")
+    {
+      benchmark.Failures += RunRefineCase(options.DataDir, options.Quick);
+    }
     else
     {
-      std::cerr << "unknown case " << c << " (a, b, c, bunny, all)" << std::endl;
+      std::cerr << "unknown case " << c << " (a, b, c, bunny, refine, all)" << std::endl;
       return 2;
     }
   }

@@ -18,6 +18,7 @@ set(_ffd_examples
   animate_bend
   interactive_control
   multiresolution
+  adaptive_refine
   compare_schemes
   teapot_control_mesh)
 if (SUBDIVFFD_PVPYTHON_EXECUTABLE)

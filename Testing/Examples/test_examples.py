@@ -111,6 +111,16 @@ def test_multiresolution(tmp_path):
         assert_picture(tmp_path / name)
 
 
+def test_adaptive_refine(tmp_path):
+    output = python_example("adaptive_refine", "--output-dir", tmp_path, "--off-screen")
+    counts = re.search(r"adaptive:\s+(\d+) points, distance ([0-9.e+-]+)", output)
+    assert counts, output
+    assert int(counts.group(1)) > 362
+    assert float(counts.group(2)) <= 1e-3
+    assert figure(r"without resampling: \d+ points, distance ([0-9.e+-]+)", output) > 1e-3
+    assert_picture(tmp_path / "adaptive_refine.png", min_width=1200)
+
+
 SCHEME_ROWS = ("Doo-Sabin", "Loop", "Modified Butterfly", "Catmull-Clark", "Loop, limit",
                "Catmull-Clark, limit")
 

@@ -78,3 +78,12 @@ def test_bad_level(binding, level):
 def test_wrong_control_point_count(binding):
     with pytest.raises(ValueError, match="control"):
         subdivffd.AdaptiveRefinement(binding).deform(np.zeros((5, 3)))
+
+
+def test_documentation_python_block_runs():
+    """The Python block of Documentation/adaptive-refine.md runs as printed."""
+    from pathlib import Path
+    page = Path(__file__).resolve().parents[2] / "Documentation" / "adaptive-refine.md"
+    text = page.read_text()
+    block = text.split("```python\n", 1)[1].split("```", 1)[0]
+    exec(compile(block, str(page), "exec"), {})

@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The "refine" case of ffd_benchmark (issue 18): vtkFFDAdaptiveRefine on coarse objects under a
+// multiresolution bump, against the uniform split that reaches the same distance.
+
+#ifndef ffd_benchmark_refine_h
+#define ffd_benchmark_refine_h
+
+#include <string>
+
+/** Run the case; returns the number of failed configurations. */
+int RunRefineCase(const std::string& dataDir, bool quick);
+
+#endif
