@@ -595,6 +595,7 @@ bool vtkFFDAdaptiveRefine::Refine(
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double tolerance = this->Tolerance * diagonal;
+  internals.Forest.ForgetTests(); // a new deformation: every leaf is tested again
   // Each pass refines the cells with a bad edge once; a cell cannot be refined more than
   // MaximumLevel times (and a polygon is first split into its fan), so the passes end.
   for (int pass = 0;; ++pass)

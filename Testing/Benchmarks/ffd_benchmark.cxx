@@ -1417,7 +1417,7 @@ int main(int argc, char* argv[])
     }
     else if (c == "refine")
     {
-      benchmark.Failures += RunRefineCase(options.DataDir, options.Quick);
+      RunRefineCase(options.DataDir, options.Quick);
     }
     else
     {

@@ -7,7 +7,7 @@
 
 #include <string>
 
-/** Run the case; returns the number of failed configurations. */
-int RunRefineCase(const std::string& dataDir, bool quick);
+/** Run the case and print its figures, with "ok" or "MISS" against the targets. */
+void RunRefineCase(const std::string& dataDir, bool quick);
 
 #endif

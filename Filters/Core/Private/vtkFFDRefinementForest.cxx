@@ -150,7 +150,7 @@ void vtkFFDRefinementForest::AddTriangleFaces(vtkIdType triangle)
 vtkIdType vtkFFDRefinementForest::AddTriangle(vtkIdType a, vtkIdType b, vtkIdType c)
 {
   const vtkIdType index = static_cast<vtkIdType>(this->Triangles.size());
-  this->Triangles.push_back(Triangle{ { a, b, c }, -1, 0 });
+  this->Triangles.push_back(Triangle{ { a, b, c }, -1, 0, false });
   this->AddTriangleFaces(index);
   return index;
 }
@@ -159,7 +159,7 @@ vtkIdType vtkFFDRefinementForest::AddPolygon(const vtkIdType* ids, vtkIdType cou
 {
   const vtkIdType index = static_cast<vtkIdType>(this->Polygons.size());
   this->Polygons.push_back(
-    Polygon{ static_cast<vtkIdType>(this->PolygonIds.size()), count, -1 });
+    Polygon{ static_cast<vtkIdType>(this->PolygonIds.size()), count, -1, false });
   this->PolygonIds.insert(this->PolygonIds.end(), ids, ids + count);
   for (vtkIdType k = 0; k < count; ++k)
   {
@@ -239,7 +239,12 @@ void vtkFFDRefinementForest::Split(vtkIdType a, vtkIdType b)
     {
       if (face >= 0)
       {
+        this->Triangles[face].Good = false; // written otherwise now: test it again
         this->GreenQueue.push_back(face);
+      }
+      else
+      {
+        this->Polygons[~face].Good = false;
       }
     }
   }
@@ -273,10 +278,10 @@ bool vtkFFDRefinementForest::Refine(vtkIdType triangle)
   const int level = this->Triangles[triangle].Level + 1;
   const vtkIdType first = static_cast<vtkIdType>(this->Triangles.size());
   this->Triangles[triangle].FirstChild = first;
-  this->Triangles.push_back(Triangle{ { c[0], m[0], m[2] }, -1, level });
-  this->Triangles.push_back(Triangle{ { m[0], c[1], m[1] }, -1, level });
-  this->Triangles.push_back(Triangle{ { m[2], m[1], c[2] }, -1, level });
-  this->Triangles.push_back(Triangle{ { m[0], m[1], m[2] }, -1, level });
+  this->Triangles.push_back(Triangle{ { c[0], m[0], m[2] }, -1, level, false });
+  this->Triangles.push_back(Triangle{ { m[0], c[1], m[1] }, -1, level, false });
+  this->Triangles.push_back(Triangle{ { m[2], m[1], c[2] }, -1, level, false });
+  this->Triangles.push_back(Triangle{ { m[0], m[1], m[2] }, -1, level, false });
   for (vtkIdType child = first; child < first + 4; ++child)
   {
     this->AddTriangleFaces(child);
@@ -333,10 +338,9 @@ vtkIdType vtkFFDRefinementForest::CloseGreenTriangles()
   return refined;
 }
 
-void vtkFFDRefinementForest::LeafPattern(
-  const Triangle& triangle, std::vector<vtkIdType>& corners) const
+int vtkFFDRefinementForest::LeafPattern(const Triangle& triangle, vtkIdType corners[12]) const
 {
-  corners.clear();
+  int written = 0;
   vtkIdType c[3], m[3];
   int split = 0, first = 0;
   for (int k = 0; k < 3; ++k)
@@ -359,8 +363,11 @@ void vtkFFDRefinementForest::LeafPattern(
     c[k] = triangle.Corner[(first + k) % 3];
     m[k] = rotated[k];
   }
-  auto add = [&corners](vtkIdType a, vtkIdType b, vtkIdType d) {
-    corners.insert(corners.end(), { a, b, d });
+  auto add = [&](vtkIdType a, vtkIdType b, vtkIdType d)
+  {
+    corners[written++] = a;
+    corners[written++] = b;
+    corners[written++] = d;
   };
   switch (split)
   {
@@ -399,16 +406,20 @@ void vtkFFDRefinementForest::LeafPattern(
       add(m[0], m[1], m[2]);
       break;
   }
+  return written;
 }
 
 void vtkFFDRefinementForest::ForEachLeafTest(
   const Triangle& triangle, const std::function<void(vtkIdType, vtkIdType)>& visit) const
 {
-  std::vector<vtkIdType> corners;
-  this->LeafPattern(triangle, corners);
-  std::vector<Edge> seen;
+  vtkIdType corners[12];
+  const int count = this->LeafPattern(triangle, corners);
+  Edge seen[12] = { Edge(-1, -1), Edge(-1, -1), Edge(-1, -1), Edge(-1, -1), Edge(-1, -1),
+    Edge(-1, -1), Edge(-1, -1), Edge(-1, -1), Edge(-1, -1), Edge(-1, -1), Edge(-1, -1),
+    Edge(-1, -1) };
+  int seenCount = 0;
   const vtkIdType* c = triangle.Corner;
-  for (std::size_t t = 0; t < corners.size(); t += 3)
+  for (int t = 0; t < count; t += 3)
   {
     for (int k = 0; k < 3; ++k)
     {
@@ -418,9 +429,9 @@ void vtkFFDRefinementForest::ForEachLeafTest(
       const bool half = this->ParentEdge(edge.A, edge.B, p, q) &&
         ((Edge(p, q) == Edge(c[0], c[1])) || (Edge(p, q) == Edge(c[1], c[2])) ||
           (Edge(p, q) == Edge(c[2], c[0])));
-      if (!half && std::find(seen.begin(), seen.end(), edge) == seen.end())
+      if (!half && std::find(seen, seen + seenCount, edge) == seen + seenCount)
       {
-        seen.push_back(edge);
+        seen[seenCount++] = edge;
         visit(edge.A, edge.B);
       }
     }
@@ -465,14 +476,14 @@ void vtkFFDRefinementForest::MakeTestMidpoints()
   auto test = [this](vtkIdType a, vtkIdType b) { this->MidpointOf(a, b); };
   for (std::size_t t = 0; t < this->Triangles.size(); ++t)
   {
-    if (this->CanRefine(this->Triangles[t]))
+    if (!this->Triangles[t].Good && this->CanRefine(this->Triangles[t]))
     {
       this->ForEachLeafTest(this->Triangles[t], test);
     }
   }
   for (const Polygon& polygon : this->Polygons)
   {
-    if (polygon.FirstTriangle < 0 && this->MaximumLevel > 0)
+    if (!polygon.Good && polygon.FirstTriangle < 0 && this->MaximumLevel > 0)
     {
       this->ForEachPolygonTest(polygon, test);
     }
@@ -507,33 +518,53 @@ bool vtkFFDRefinementForest::IsBad(
   return distance2 > tolerance2;
 }
 
+void vtkFFDRefinementForest::ForgetTests()
+{
+  for (Triangle& triangle : this->Triangles)
+  {
+    triangle.Good = false;
+  }
+  for (Polygon& polygon : this->Polygons)
+  {
+    polygon.Good = false;
+  }
+}
+
 vtkIdType vtkFFDRefinementForest::RefinePass(const double* deformed, double tolerance)
 {
   const double tolerance2 = tolerance * tolerance;
   vtkIdType changed = 0;
-  bool bad = false;
-  auto check = [&](vtkIdType a, vtkIdType b) {
+  bool bad = false, untested = false;
+  auto check = [&](vtkIdType a, vtkIdType b)
+  {
+    const Midpoint* midpoint = this->FindMidpoint(a, b);
+    untested = untested || !midpoint || midpoint->Point >= this->FirstPending;
     bad = bad || this->IsBad(a, b, deformed, tolerance2);
   };
   // Only the cells that were there when the pass began: their test midpoints are bound.
   const std::size_t triangles = this->Triangles.size();
   for (std::size_t t = 0; t < triangles; ++t)
   {
-    bad = false;
-    if (this->CanRefine(this->Triangles[t]))
+    bad = untested = false;
+    if (this->Triangles[t].Good || !this->CanRefine(this->Triangles[t]))
     {
-      this->ForEachLeafTest(this->Triangles[t], check);
+      continue;
     }
+    this->ForEachLeafTest(this->Triangles[t], check);
+    // Good until an edge of it is split (or the deformation changes: ForgetTests()).
+    this->Triangles[t].Good = !bad && !untested;
     changed += bad && this->Refine(static_cast<vtkIdType>(t));
   }
   const std::size_t polygons = this->Polygons.size();
   for (std::size_t p = 0; p < polygons && this->MaximumLevel > 0; ++p)
   {
-    bad = false;
-    if (this->Polygons[p].FirstTriangle < 0)
+    bad = untested = false;
+    if (this->Polygons[p].Good || this->Polygons[p].FirstTriangle >= 0)
     {
-      this->ForEachPolygonTest(this->Polygons[p], check);
+      continue;
     }
+    this->ForEachPolygonTest(this->Polygons[p], check);
+    this->Polygons[p].Good = !bad && !untested;
     if (bad)
     {
       this->SplitIntoFan(static_cast<vtkIdType>(p));
@@ -583,11 +614,11 @@ void vtkFFDRefinementForest::WriteTriangle(vtkIdType index, const Emitter& emit)
     }
     return;
   }
-  std::vector<vtkIdType> corners;
-  this->LeafPattern(triangle, corners);
-  for (std::size_t t = 0; t < corners.size(); t += 3)
+  vtkIdType corners[12];
+  const int count = this->LeafPattern(triangle, corners);
+  for (int t = 0; t < count; t += 3)
   {
-    emit(VTK_TRIANGLE, &corners[t], 3);
+    emit(VTK_TRIANGLE, corners + t, 3);
   }
 }
 

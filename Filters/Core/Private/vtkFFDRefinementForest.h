@@ -92,6 +92,11 @@ public:
    */
   void MakeTestMidpoints();
   vtkIdType RefinePass(const double* deformed, double tolerance);
+  /**
+   * A pass skips the leaves it found good since their neighbourhood last changed; after the
+   * deformation changed (a new update), every leaf must be tested again.
+   */
+  void ForgetTests();
   ///@}
 
   ///@{
@@ -135,11 +140,13 @@ private:
     vtkIdType Corner[3];
     vtkIdType FirstChild; // -1 for a leaf; children are consecutive
     int Level;
+    bool Good; // tested and found good, none of its edges split since
   };
   struct Polygon
   {
     vtkIdType Offset, Count; // in PolygonIds
     vtkIdType FirstTriangle; // -1 until split into its fan of Count - 2 triangles
+    bool Good;
   };
   struct Polyline
   {
@@ -168,8 +175,9 @@ private:
   void RemoveFace(vtkIdType a, vtkIdType b, FaceRef face);
   void AddTriangleFaces(vtkIdType triangle);
 
-  /// The triangles a leaf is written as, with its neighbours' midpoints (3 ids each).
-  void LeafPattern(const Triangle& triangle, std::vector<vtkIdType>& corners) const;
+  /// The triangles a leaf is written as, with its neighbours' midpoints: 3 ids each in
+  /// `corners` (room for 4 triangles); returns the number of ids.
+  int LeafPattern(const Triangle& triangle, vtkIdType corners[12]) const;
   void WriteChain(vtkIdType a, vtkIdType b, std::vector<vtkIdType>& ids) const;
   bool ChainIsBad(vtkIdType a, vtkIdType b, const double* deformed, double tolerance2);
   void ForEachPolygonTest(const Polygon& polygon,
