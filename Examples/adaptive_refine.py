@@ -143,8 +143,7 @@ def main():
                          line_width=0.5)
         plotter.add_text(f"{title}: {mesh.n_points} points", position="upper_left",
                          font_size=11, color="black")
-        plotter.camera_position = [(2.6, -3.4, 1.3), (0.45, 0.0, 0.0), (0.0, 0.0, 1.0)]
-        plotter.camera.zoom(1.25)
+        plotter.camera_position = [(3.0, -4.4, 1.7), (0.3, 0.0, 0.0), (0.0, 0.0, 1.0)]
     path = arguments.output_dir / PICTURE
     plotter.screenshot(path)
     plotter.close()

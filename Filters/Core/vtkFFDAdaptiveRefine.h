@@ -20,6 +20,9 @@
  * The rule: an edge (a, b) is split where the deformed position of its rest midpoint is
  * farther than `Tolerance` times the diagonal of the object's bounds from the midpoint of its
  * deformed ends, recursively, until no edge is, or up to `MaximumLevel` splits of an input edge.
+ * A triangle is also split where the deformed position of its rest centroid is that far from
+ * the centroid of its deformed corners: inside a triangle whose edge midpoints each pass, a bend
+ * can stray up to 4/3 of the tolerance at the centroid.
  * A triangle is split 1-to-4 at its edge midpoints; a polygon is first split into a fan from
  * its first corner (by connectivity, as everywhere in SubdivisionFFD); a line or polyline gets
  * the midpoints of its segments. Splits are conforming: an edge's midpoint is one point for

@@ -22,6 +22,7 @@ void vtkFFDRefinementForest::ResetPoints(vtkDoubleArray* inputPoints)
   this->Parents.clear();
   this->Levels.clear();
   this->Midpoints.clear();
+  this->Centroids.clear();
   this->ResetCells(this->MaximumLevel);
 }
 
@@ -57,17 +58,45 @@ vtkIdType vtkFFDRefinementForest::MidpointOf(vtkIdType a, vtkIdType b)
   {
     return found->second.Point;
   }
-  const vtkIdType point = this->GetNumberOfPoints();
   double p[3], q[3];
   this->Rest->GetTypedTuple(edge.A, p);
   this->Rest->GetTypedTuple(edge.B, q);
   const double middle[3] = { 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]) };
-  this->Rest->InsertNextTypedTuple(middle);
-  this->Parents.push_back(edge.A);
-  this->Parents.push_back(edge.B);
-  this->Levels.push_back(
-    static_cast<unsigned char>(std::max(this->PointLevel(a), this->PointLevel(b)) + 1));
+  const vtkIdType point = this->NewPoint(
+    middle, edge.A, edge.B, std::max(this->PointLevel(a), this->PointLevel(b)) + 1);
   this->Midpoints.emplace(edge, Midpoint{ point, false });
+  return point;
+}
+
+vtkIdType vtkFFDRefinementForest::NewPoint(
+  const double rest[3], vtkIdType a, vtkIdType b, int level)
+{
+  const vtkIdType point = this->GetNumberOfPoints();
+  this->Rest->InsertNextTypedTuple(rest);
+  this->Parents.push_back(a);
+  this->Parents.push_back(b);
+  this->Levels.push_back(static_cast<unsigned char>(std::min(level, 255)));
+  return point;
+}
+
+vtkIdType vtkFFDRefinementForest::CentroidOf(vtkIdType a, vtkIdType b, vtkIdType c)
+{
+  const Triple triple(a, b, c);
+  const auto found = this->Centroids.find(triple);
+  if (found != this->Centroids.end())
+  {
+    return found->second;
+  }
+  double p[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Rest->GetTypedTuple(triple.Id[k], p[k]);
+  }
+  const double centroid[3] = { (p[0][0] + p[1][0] + p[2][0]) / 3.0,
+    (p[0][1] + p[1][1] + p[2][1]) / 3.0, (p[0][2] + p[1][2] + p[2][2]) / 3.0 };
+  // A test point only: its point arrays (the mean of two corners) are never written out.
+  const vtkIdType point = this->NewPoint(centroid, triple.Id[0], triple.Id[1], 255);
+  this->Centroids.emplace(triple, point);
   return point;
 }
 
@@ -409,8 +438,9 @@ int vtkFFDRefinementForest::LeafPattern(const Triangle& triangle, vtkIdType corn
   return written;
 }
 
-void vtkFFDRefinementForest::ForEachLeafTest(
-  const Triangle& triangle, const std::function<void(vtkIdType, vtkIdType)>& visit) const
+void vtkFFDRefinementForest::ForEachLeafTest(const Triangle& triangle,
+  const std::function<void(vtkIdType, vtkIdType)>& visit,
+  const std::function<void(vtkIdType, vtkIdType, vtkIdType)>& visitTriangle) const
 {
   vtkIdType corners[12];
   const int count = this->LeafPattern(triangle, corners);
@@ -421,6 +451,7 @@ void vtkFFDRefinementForest::ForEachLeafTest(
   const vtkIdType* c = triangle.Corner;
   for (int t = 0; t < count; t += 3)
   {
+    visitTriangle(corners[t], corners[t + 1], corners[t + 2]);
     for (int k = 0; k < 3; ++k)
     {
       const Edge edge(corners[t + k], corners[t + (k + 1) % 3]);
@@ -474,11 +505,12 @@ void vtkFFDRefinementForest::ForEachPieceTest(
 void vtkFFDRefinementForest::MakeTestMidpoints()
 {
   auto test = [this](vtkIdType a, vtkIdType b) { this->MidpointOf(a, b); };
+  auto testTriangle = [this](vtkIdType a, vtkIdType b, vtkIdType c) { this->CentroidOf(a, b, c); };
   for (std::size_t t = 0; t < this->Triangles.size(); ++t)
   {
     if (!this->Triangles[t].Good && this->CanRefine(this->Triangles[t]))
     {
-      this->ForEachLeafTest(this->Triangles[t], test);
+      this->ForEachLeafTest(this->Triangles[t], test, testTriangle);
     }
   }
   for (const Polygon& polygon : this->Polygons)
@@ -502,17 +534,26 @@ bool vtkFFDRefinementForest::IsBad(
   vtkIdType a, vtkIdType b, const double* deformed, double tolerance2) const
 {
   const Midpoint* midpoint = this->FindMidpoint(a, b);
-  if (!midpoint || midpoint->Point >= this->FirstPending)
+  const vtkIdType ends[2] = { a, b };
+  return midpoint && this->Strays(midpoint->Point, ends, 2, deformed, tolerance2);
+}
+
+bool vtkFFDRefinementForest::Strays(vtkIdType point, const vtkIdType* ids, int count,
+  const double* deformed, double tolerance2) const
+{
+  if (point >= this->FirstPending)
   {
     return false; // made during this pass: tested in the next one
   }
-  const double* pa = deformed + 3 * a;
-  const double* pb = deformed + 3 * b;
-  const double* pm = deformed + 3 * midpoint->Point;
   double distance2 = 0.0;
   for (int i = 0; i < 3; ++i)
   {
-    const double d = pm[i] - 0.5 * (pa[i] + pb[i]);
+    double mean = 0.0;
+    for (int k = 0; k < count; ++k)
+    {
+      mean += deformed[3 * ids[k] + i];
+    }
+    const double d = deformed[3 * point + i] - mean / count;
     distance2 += d * d;
   }
   return distance2 > tolerance2;
@@ -541,6 +582,14 @@ vtkIdType vtkFFDRefinementForest::RefinePass(const double* deformed, double tole
     untested = untested || !midpoint || midpoint->Point >= this->FirstPending;
     bad = bad || this->IsBad(a, b, deformed, tolerance2);
   };
+  auto checkTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    const auto found = this->Centroids.find(Triple(a, b, c));
+    const vtkIdType ids[3] = { a, b, c };
+    untested = untested || found == this->Centroids.end() || found->second >= this->FirstPending;
+    bad = bad ||
+      (found != this->Centroids.end() && this->Strays(found->second, ids, 3, deformed, tolerance2));
+  };
   // Only the cells that were there when the pass began: their test midpoints are bound.
   const std::size_t triangles = this->Triangles.size();
   for (std::size_t t = 0; t < triangles; ++t)
@@ -550,7 +599,7 @@ vtkIdType vtkFFDRefinementForest::RefinePass(const double* deformed, double tole
     {
       continue;
     }
-    this->ForEachLeafTest(this->Triangles[t], check);
+    this->ForEachLeafTest(this->Triangles[t], check, checkTriangle);
     // Good until an edge of it is split (or the deformation changes: ForgetTests()).
     this->Triangles[t].Good = !bad && !untested;
     changed += bad && this->Refine(static_cast<vtkIdType>(t));

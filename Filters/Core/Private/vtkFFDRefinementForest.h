@@ -24,8 +24,11 @@
  *
  * A refinement pass (MakeTestMidpoints(), then RefinePass()) tests the output edges of every
  * refinable leaf: an edge is bad when the deformed position of its rest midpoint is farther
- * than a tolerance from the mean of its deformed ends. A leaf with a bad edge is refined (a
- * polygon: split into its fan), a bad line piece is split, up to the maximum level.
+ * than a tolerance from the mean of its deformed ends. The triangles a leaf is written as are
+ * tested the same way at their centroids (a bend inside a triangle whose edges pass can stray
+ * up to 4/3 of the tolerance from it at the centroid; centroids are test points only, never
+ * output). A leaf with a bad edge or centroid is refined (a polygon: split into its fan), a bad
+ * line piece is split, up to the maximum level.
  */
 
 #ifndef vtkFFDRefinementForest_h
@@ -34,6 +37,7 @@
 #include "vtkNew.h"
 #include "vtkType.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <unordered_map>
@@ -122,6 +126,31 @@ private:
     }
     bool operator==(const Edge& other) const { return this->A == other.A && this->B == other.B; }
   };
+  /// Three point ids, sorted: a triangle's centroid.
+  struct Triple
+  {
+    vtkIdType Id[3];
+    Triple(vtkIdType a, vtkIdType b, vtkIdType c)
+      : Id{ a, b, c }
+    {
+      std::sort(this->Id, this->Id + 3);
+    }
+    bool operator==(const Triple& o) const
+    {
+      return this->Id[0] == o.Id[0] && this->Id[1] == o.Id[1] && this->Id[2] == o.Id[2];
+    }
+  };
+  struct TripleHash
+  {
+    std::size_t operator()(const Triple& t) const
+    {
+      return std::hash<std::uint64_t>()(
+        (static_cast<std::uint64_t>(t.Id[0]) * 0x9E3779B97F4A7C15ull ^
+          static_cast<std::uint64_t>(t.Id[1])) *
+          0xC2B2AE3D27D4EB4Full ^
+        static_cast<std::uint64_t>(t.Id[2]));
+    }
+  };
   struct EdgeHash
   {
     std::size_t operator()(const Edge& e) const
@@ -156,6 +185,8 @@ private:
   using FaceRef = vtkIdType;
 
   vtkIdType MidpointOf(vtkIdType a, vtkIdType b);
+  vtkIdType CentroidOf(vtkIdType a, vtkIdType b, vtkIdType c);
+  vtkIdType NewPoint(const double rest[3], vtkIdType a, vtkIdType b, int level);
   const Midpoint* FindMidpoint(vtkIdType a, vtkIdType b) const;
   bool IsSplit(vtkIdType a, vtkIdType b) const;
   bool IsFrozen(vtkIdType a, vtkIdType b) const;
@@ -183,10 +214,14 @@ private:
   void ForEachPolygonTest(const Polygon& polygon,
     const std::function<void(vtkIdType, vtkIdType)>& visit) const;
   void ForEachLeafTest(const Triangle& triangle,
-    const std::function<void(vtkIdType, vtkIdType)>& visit) const;
+    const std::function<void(vtkIdType, vtkIdType)>& visit,
+    const std::function<void(vtkIdType, vtkIdType, vtkIdType)>& visitTriangle) const;
   void ForEachPieceTest(vtkIdType a, vtkIdType b,
     const std::function<void(vtkIdType, vtkIdType)>& visit) const;
   bool IsBad(vtkIdType a, vtkIdType b, const double* deformed, double tolerance2) const;
+  /// Whether the test point `point` (bound, deformed) strays from the mean of `ids` (2 or 3).
+  bool Strays(vtkIdType point, const vtkIdType* ids, int count, const double* deformed,
+    double tolerance2) const;
 
   vtkNew<vtkDoubleArray> Rest;
   vtkIdType InputPoints = 0;
@@ -194,6 +229,7 @@ private:
   std::vector<vtkIdType> Parents; // two per new point
   std::vector<unsigned char> Levels; // per new point
   std::unordered_map<Edge, Midpoint, EdgeHash> Midpoints;
+  std::unordered_map<Triple, vtkIdType, TripleHash> Centroids;
   std::unordered_set<Edge, EdgeHash> Frozen;
   std::unordered_map<Edge, std::vector<FaceRef>, EdgeHash> Faces;
 
