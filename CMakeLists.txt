@@ -57,6 +57,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
+# Where `cmake --install` puts the module libraries and the Python package. `pip install .`
+# (scikit-build-core, pyproject.toml, which defines SKBUILD) installs into the root of a wheel,
+# that is site-packages: there the package folder holds its libraries too, and the wheel takes
+# only the install components "runtime" and "python" (no headers, CMake files or plugin).
+if (SKBUILD)
+  set(ffd_library_destination "subdivffd")
+  set(SUBDIVFFD_PYTHON_DESTINATION ".")
+else ()
+  set(ffd_library_destination "${CMAKE_INSTALL_LIBDIR}")
+endif ()
+
 set(ffd_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/ControlMesh/vtk.module")
@@ -73,6 +84,7 @@ vtk_module_scan(
 vtk_module_build(
   MODULES        ${ffd_modules}
   INSTALL_EXPORT SubdivisionFFD
+  LIBRARY_DESTINATION "${ffd_library_destination}"
   INSTALL_HEADERS ON
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/SubdivisionFFD"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/SubdivisionFFD")
@@ -90,13 +102,15 @@ install(FILES
 
 # Python package `subdivffd`: the wrapped classes plus our pyvista helpers.
 if (SUBDIVFFD_WRAP_PYTHON)
-  vtk_module_python_default_destination(SUBDIVFFD_PYTHON_DESTINATION)
+  if (NOT SKBUILD)
+    vtk_module_python_default_destination(SUBDIVFFD_PYTHON_DESTINATION)
+  endif ()
   vtk_module_wrap_python(
     MODULES             ${ffd_modules}
     INSTALL_HEADERS     OFF
     PYTHON_PACKAGE      "subdivffd"
     MODULE_DESTINATION  "${SUBDIVFFD_PYTHON_DESTINATION}"
-    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_DESTINATION "${ffd_library_destination}"
     TARGET              SubdivisionFFD::Python
     BUILD_STATIC        OFF)
   set(SUBDIVFFD_PYTHON_DIR "${CMAKE_BINARY_DIR}/${SUBDIVFFD_PYTHON_DESTINATION}")
@@ -108,11 +122,18 @@ if (SUBDIVFFD_BUILD_PLUGIN)
     PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
     ENABLE_BY_DEFAULT ON
     PROVIDES_PLUGINS  ffd_plugins)
+  # ParaView's own layout: <libdir>/paraview-5.11/plugins/SubdivisionFFD/SubdivisionFFD.so, and
+  # beside the plugin folders a plugin configuration file naming them, which ParaView reads from
+  # PV_PLUGIN_CONFIG_FILE or from the paraview.conf beside its executables
+  # (Documentation/install.md; installed below as the component paraview_conf).
   paraview_plugin_build(
     RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+    PLUGINS_FILE_NAME    "SubdivisionFFD.plugins.xml"
     PLUGINS ${ffd_plugins})
+  set(SUBDIVFFD_PLUGINS_FILE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins")
+  include(cmake/SubdivisionFFDParaViewConf.cmake)
   set(SUBDIVFFD_PLUGIN_FILE
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/SubdivisionFFD/SubdivisionFFD.so")
 endif ()

@@ -19,10 +19,18 @@ foreach (python_file IN LISTS python_files)
     COPYONLY)
 endforeach ()
 
+# The package's __version__ is the project's version (CMakeLists.txt), the one the metadata
+# below and pyproject.toml's version also read.
+configure_file(
+  "${CMAKE_CURRENT_SOURCE_DIR}/subdivffd/_version.py.in"
+  "${SUBDIVFFD_PYTHON_DIR}/subdivffd/_version.py"
+  @ONLY)
+
 list(TRANSFORM python_files PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/subdivffd/")
 install(
-  FILES       ${python_files}
-  DESTINATION "${SUBDIVFFD_PYTHON_DESTINATION}/subdivffd")
+  FILES       ${python_files} "${SUBDIVFFD_PYTHON_DIR}/subdivffd/_version.py"
+  DESTINATION "${SUBDIVFFD_PYTHON_DESTINATION}/subdivffd"
+  COMPONENT   python)
 
 # Distribution metadata next to the package, as an installer would leave it: wherever the
 # package folder is on sys.path (the venv's .pth file, PYTHONPATH, an installed tree),
@@ -51,6 +59,10 @@ foreach (metadata_file IN ITEMS entry_points.txt INSTALLER)
     "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info}/${metadata_file}"
     COPYONLY)
 endforeach ()
-install(
-  DIRECTORY   "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info}"
-  DESTINATION "${SUBDIVFFD_PYTHON_DESTINATION}")
+# A wheel (pip install ., scikit-build-core) gets its metadata from pyproject.toml instead.
+if (NOT SKBUILD)
+  install(
+    DIRECTORY   "${SUBDIVFFD_PYTHON_DIR}/${_ffd_dist_info}"
+    DESTINATION "${SUBDIVFFD_PYTHON_DESTINATION}"
+    COMPONENT   python)
+endif ()

@@ -162,17 +162,18 @@ find_program(SUBDIVFFD_PARAVIEW_EXECUTABLE paraview
   HINTS "${_ffd_paraview_bindir}"
   DOC   "the ParaView GUI, for the GUI test")
 mark_as_advanced(SUBDIVFFD_SMTESTDRIVER_EXECUTABLE SUBDIVFFD_PARAVIEW_EXECUTABLE)
+# The Python that runs the drivers of the GUI and install tests.
+if (Python3_EXECUTABLE)
+  set(_ffd_python "${Python3_EXECUTABLE}")
+else ()
+  set(_ffd_python python3)
+endif ()
 if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
     AND SUBDIVFFD_XVFB_RUN_EXECUTABLE AND SUBDIVFFD_PVPYTHON_EXECUTABLE)
   set(_ffd_gui_dir "${_ffd_temp_dir}/GUI")
   set(_ffd_gui_framebuffer "${_ffd_temp_dir}/GUIScreen")
   file(MAKE_DIRECTORY "${_ffd_gui_dir}" "${_ffd_gui_framebuffer}")
   get_filename_component(_ffd_plugin_dir "${SUBDIVFFD_PLUGIN_FILE}" DIRECTORY)
-  if (Python3_EXECUTABLE)
-    set(_ffd_python "${Python3_EXECUTABLE}")
-  else ()
-    set(_ffd_python python3)
-  endif ()
   add_test(
     NAME    ParaView.GUI
     COMMAND "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -n ${_ffd_display}
@@ -213,6 +214,19 @@ if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
             "--test-directory=${_ffd_gui_dir}"
             "--test-baseline=${_ffd_baseline_dir}/TestPVFFDGUILoadState.png"
             --dr --exit)
+endif ()
+
+if (SUBDIVFFD_PVPYTHON_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE AND SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+  # cmake --install to a scratch prefix; pvpython and the GUI, each with a fresh HOME, list and
+  # load the installed plugin through its plugin configuration file, with no path typed.
+  add_test(
+    NAME    ParaView.Install
+    COMMAND ${_ffd_launcher} "${_ffd_python}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDInstall.py"
+            --cmake "${CMAKE_COMMAND}" --build-dir "${CMAKE_BINARY_DIR}"
+            --work-dir "${_ffd_temp_dir}/Install"
+            --paraview "${SUBDIVFFD_PARAVIEW_EXECUTABLE}"
+            --pvpython "${SUBDIVFFD_PVPYTHON_EXECUTABLE}")
 endif ()
 
 get_property(_ffd_tests DIRECTORY PROPERTY TESTS)

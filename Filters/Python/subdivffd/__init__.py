@@ -42,8 +42,7 @@ from .SubdivisionFFDControlMesh import *  # noqa: F401,F403
 if _find_spec(f"{__name__}.SubdivisionFFDControlMeshCGAL") is not None:
     from .SubdivisionFFDControlMeshCGAL import *  # noqa: F401,F403
 from ._check import ControlMeshReport, check_control_mesh
-
-__version__ = "0.1.0"
+from ._version import __version__
 
 _PYVISTA_HELPERS = (
     "SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control",
