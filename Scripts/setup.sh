@@ -17,7 +17,7 @@ debian_packages=(
   libdouble-conversion-dev liblz4-dev liblzma-dev libexpat1-dev libfreetype-dev libpng-dev
   libjpeg-dev libtiff-dev zlib1g-dev libglew-dev libgl2ps-dev libxml2-dev libeigen3-dev
   libutfcpp-dev libx11-dev libgl-dev
-  cmake ninja-build g++ python3-venv python3-numpy python3-matplotlib python3-pil
+  cmake ninja-build g++ ccache python3-venv python3-numpy python3-matplotlib python3-pil
   # Progress bars (progress_bar=True) and the GIF of Examples/animate_bend.py.
   python3-tqdm python3-imageio
   xvfb xauth
@@ -45,32 +45,19 @@ build_project() {
   cmake --build "$root/build"
 }
 
-# The venv uses Debian's Python, numpy and ParaView's VTK (system site packages). pyvista is
-# installed without dependencies so pip can neither pull the PyPI vtk wheel (it would shadow
-# ParaView's VTK) nor upgrade numpy past the one ParaView's VTK was built with.
+# The venv (Scripts/make-venv.sh) imports the package from build/ through a .pth file, with no
+# environment variables.
 make_venv() {
   local venv="$root/.venv"
-  if [ ! -x "$venv/bin/python" ]; then
-    echo "== creating $venv"
-    /usr/bin/python3 -m venv --system-site-packages "$venv"
-  fi
-  if ! "$venv/bin/python" -c "import pyvista, pooch, scooby, cyclopts, pytest" 2>/dev/null; then
-    local numpy_version
-    numpy_version=$(/usr/bin/python3 -c "import numpy; print(numpy.__version__)")
-    echo "numpy==$numpy_version" > "$root/build/pip-constraints.txt"
-    # --no-warn-conflicts: pip would report pyvista's missing `vtk` requirement as an error,
-    # although ParaView's VTK is exactly what stands in for it.
-    "$venv/bin/pip" install -q --no-warn-conflicts --no-deps pyvista==0.48.4
-    "$venv/bin/pip" install -q --no-warn-conflicts -c "$root/build/pip-constraints.txt" \
-      pooch scooby typing-extensions cyclopts pytest
-  fi
+  bash "$root/Scripts/make-venv.sh" "$venv"
   local site
   site=$("$venv/bin/python" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
-  # Make the built package importable from the venv with no environment variables.
   grep -o '^[^#]*' "$root/build/subdivffd-python-dir.txt" > "$site/subdivffd-build.pth"
   "$venv/bin/python" -c "import subdivffd, pyvista; print('subdivffd from', subdivffd.__file__)"
 }
 
 install_debian_packages
+# shellcheck source=Scripts/ccache.sh
+source "$root/Scripts/ccache.sh"
 build_project
 make_venv

@@ -12,6 +12,13 @@ function (ffd_lock_x_display_tests)
   endforeach ()
 endfunction ()
 
+# A test that cannot run in this build (one that needs CGAL, in a build without it) is still
+# listed, and CTest reports it as skipped, with the reason, rather than passed or missing.
+function (ffd_add_skipped_test name reason)
+  add_test(NAME "${name}" COMMAND "${CMAKE_COMMAND}" -E echo "${name} ${reason}: skipped")
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "${reason}: skipped")
+endfunction ()
+
 # C++ tests of the filters (VTK style, one TestX(int, char*[]) per file).
 add_subdirectory(Cxx)
 # pytest tests of the Python package and its pyvista helpers.

@@ -18,8 +18,13 @@ set(_ffd_examples
   animate_bend
   interactive_control
   multiresolution
-  compare_schemes
-  teapot_control_mesh)
+  compare_schemes)
+# The teapot's recipe unites its pieces with vtkFFDBooleanUnion.
+if (SUBDIVFFD_WITH_CGAL)
+  list(APPEND _ffd_examples teapot_control_mesh)
+else ()
+  ffd_add_skipped_test(Example.teapot_control_mesh "needs CGAL")
+endif ()
 if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
   list(APPEND _ffd_examples ffd_pvpython make_ffd_state)
 endif ()

@@ -76,6 +76,8 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE AND SUBDIVFFD_WITH_CGAL)
     NAME    ParaView.CGALControlMeshTools
     COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDCGALControlMeshTools.py" ${_ffd_plugin_args})
+elseif (SUBDIVFFD_PVPYTHON_EXECUTABLE)
+  ffd_add_skipped_test(ParaView.CGALControlMeshTools "needs CGAL")
 endif ()
 
 if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
@@ -216,7 +218,11 @@ if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
             --dr --exit)
 endif ()
 
-if (SUBDIVFFD_PVPYTHON_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE AND SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+if (SKBUILD)
+  # pip's build (scikit-build-core) installs a wheel's layout, not ParaView's.
+  ffd_add_skipped_test(ParaView.Install "tests cmake --install, not a wheel")
+elseif (SUBDIVFFD_PVPYTHON_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
+        AND SUBDIVFFD_XVFB_RUN_EXECUTABLE)
   # cmake --install to a scratch prefix; pvpython and the GUI, each with a fresh HOME, list and
   # load the installed plugin through its plugin configuration file, with no path typed.
   add_test(
@@ -235,6 +241,10 @@ if (_ffd_tests)
     PROPERTIES
       LABELS  "ParaView"
       TIMEOUT 300)
+endif ()
+if (TEST ParaView.Install AND NOT SKBUILD)
+  # Six ParaView start-ups and an install.
+  set_tests_properties(ParaView.Install PROPERTIES TIMEOUT 600)
 endif ()
 
 ffd_lock_x_display_tests()

@@ -31,17 +31,39 @@ fi
 exec "$@"
 ]=])
 
+# The tests of the CGAL tools are a test of their own, skipped in a build without CGAL.
+set(_ffd_cgal_tests "${CMAKE_CURRENT_SOURCE_DIR}/test_control_mesh_cgal.py")
 add_test(
   NAME    Python.pytest
   COMMAND sh -c "${_ffd_check_venv}" check-venv "${SUBDIVFFD_VENV_PYTHON}"
           ${_ffd_pytest_launcher} "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q
-          -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}"
+          -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}" --ignore "${_ffd_cgal_tests}"
   WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
-set_tests_properties(Python.pytest
+if (SUBDIVFFD_WITH_CGAL)
+  add_test(
+    NAME    Python.pytestCGAL
+    COMMAND sh -c "${_ffd_check_venv}" check-venv "${SUBDIVFFD_VENV_PYTHON}"
+            "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q -p no:cacheprovider "${_ffd_cgal_tests}"
+    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+else ()
+  ffd_add_skipped_test(Python.pytestCGAL "needs CGAL")
+endif ()
+set_tests_properties(Python.pytest Python.pytestCGAL
   PROPERTIES
     LABELS      "Python"
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT     600)
+
+if (SKBUILD)
+  # pip's build (Scripts/test-pip-install.sh): the package as pip installed it into the venv.
+  add_test(
+    NAME    Python.PipInstalled
+    COMMAND "${SUBDIVFFD_VENV_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_installed_package.py"
+            --version "${PROJECT_VERSION}"
+            --dist-info "${CMAKE_SOURCE_DIR}/Filters/Python/dist-info"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(Python.PipInstalled PROPERTIES LABELS "Python")
+endif ()
 
 # Plain VTK Python (Debian's, without pyvista) imports the package and uses the filters.
 add_test(
