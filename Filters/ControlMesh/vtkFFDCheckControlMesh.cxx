@@ -1,35 +1,27 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDCheckControlMesh.h"
 
-#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkFFDControlMeshTopology.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
-#include <array>
+#include <map>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkFFDCheckControlMesh);
 
 namespace
 {
-void Fill(vtkIdTypeArray* array, const std::vector<vtkIdType>& ids)
-{
-  array->SetNumberOfComponents(1);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
-  for (std::size_t i = 0; i < ids.size(); ++i)
-  {
-    array->SetValue(static_cast<vtkIdType>(i), ids[i]);
-  }
-}
-
 /// A 0/1 array of `size` tuples with 1 at `ids` (ids outside the range are skipped).
 vtkNew<vtkUnsignedCharArray> Flags(
   const char* name, vtkIdType size, const std::vector<vtkIdType>& ids)
@@ -49,36 +41,139 @@ vtkNew<vtkUnsignedCharArray> Flags(
 }
 }
 
-vtkFFDCheckControlMesh::vtkFFDCheckControlMesh()
+struct vtkFFDCheckControlMesh::vtkInternals
 {
-  this->NonManifoldEdges->SetNumberOfComponents(2);
+  vtkFFDControlMeshDiagnosis Diagnosis;
+  std::string Report;
+  /// One array for each id list of the diagnosis (keyed by the list), refilled when asked for.
+  std::map<const void*, vtkSmartPointer<vtkIdTypeArray>> Arrays;
+
+  vtkIdTypeArray* ArrayFor(const void* list, int components, std::size_t tuples)
+  {
+    vtkSmartPointer<vtkIdTypeArray>& array = this->Arrays[list];
+    if (!array)
+    {
+      array = vtkSmartPointer<vtkIdTypeArray>::New();
+      array->SetNumberOfComponents(components);
+    }
+    array->SetNumberOfTuples(static_cast<vtkIdType>(tuples));
+    return array;
+  }
+
+  vtkIdTypeArray* Ids(const std::vector<vtkIdType>& ids)
+  {
+    vtkIdTypeArray* array = this->ArrayFor(&ids, 1, ids.size());
+    std::copy(ids.begin(), ids.end(), array->GetPointer(0));
+    return array;
+  }
+};
+
+vtkFFDCheckControlMesh::vtkFFDCheckControlMesh()
+  : Internals(new vtkInternals)
+{
 }
 
 vtkFFDCheckControlMesh::~vtkFFDCheckControlMesh() = default;
 
+const char* vtkFFDCheckControlMesh::GetReport() const
+{
+  return this->Internals->Report.c_str();
+}
+
+bool vtkFFDCheckControlMesh::GetValid() const
+{
+  return this->Internals->Diagnosis.Ok();
+}
+bool vtkFFDCheckControlMesh::GetClosed() const
+{
+  return this->Internals->Diagnosis.Closed;
+}
+vtkIdType vtkFFDCheckControlMesh::GetEulerCharacteristic() const
+{
+  return this->Internals->Diagnosis.EulerCharacteristic;
+}
+vtkIdType vtkFFDCheckControlMesh::GetNumberOfFaces() const
+{
+  return this->Internals->Diagnosis.NumberOfFaces;
+}
+vtkIdType vtkFFDCheckControlMesh::GetNumberOfEdges() const
+{
+  return this->Internals->Diagnosis.NumberOfEdges;
+}
+vtkIdType vtkFFDCheckControlMesh::GetNumberOfUsedPoints() const
+{
+  return this->Internals->Diagnosis.NumberOfUsedPoints;
+}
+vtkIdType vtkFFDCheckControlMesh::GetNumberOfBoundaryEdges() const
+{
+  return this->Internals->Diagnosis.NumberOfBoundaryEdges;
+}
+vtkIdType vtkFFDCheckControlMesh::GetNumberOfPieces() const
+{
+  return this->Internals->Diagnosis.NumberOfPieces;
+}
+vtkIdType vtkFFDCheckControlMesh::GetNumberOfInwardPieces() const
+{
+  return this->Internals->Diagnosis.NumberOfInwardPieces;
+}
 vtkIdType vtkFFDCheckControlMesh::GetNumberOfNonManifoldEdges() const
 {
-  return this->NonManifoldEdges->GetNumberOfTuples();
+  return static_cast<vtkIdType>(this->Internals->Diagnosis.NonManifoldEdges.size());
 }
 vtkIdType vtkFFDCheckControlMesh::GetNumberOfBowTieVertices() const
 {
-  return this->BowTieVertices->GetNumberOfTuples();
+  return static_cast<vtkIdType>(this->Internals->Diagnosis.BowTieVertices.size());
 }
 vtkIdType vtkFFDCheckControlMesh::GetNumberOfInconsistentFaces() const
 {
-  return this->InconsistentFaces->GetNumberOfTuples();
+  return static_cast<vtkIdType>(this->Internals->Diagnosis.InconsistentFaces.size());
 }
 vtkIdType vtkFFDCheckControlMesh::GetNumberOfDegenerateFaces() const
 {
-  return this->DegenerateFaces->GetNumberOfTuples();
+  return static_cast<vtkIdType>(this->Internals->Diagnosis.DegenerateFaces.size());
 }
 vtkIdType vtkFFDCheckControlMesh::GetNumberOfNonFinitePoints() const
 {
-  return this->NonFinitePoints->GetNumberOfTuples();
+  return static_cast<vtkIdType>(this->Internals->Diagnosis.NonFinitePoints.size());
 }
 vtkIdType vtkFFDCheckControlMesh::GetNumberOfDuplicatePoints() const
 {
-  return this->DuplicatePoints->GetNumberOfTuples();
+  return static_cast<vtkIdType>(this->Internals->Diagnosis.DuplicatePoints.size());
+}
+
+vtkIdTypeArray* vtkFFDCheckControlMesh::GetNonManifoldEdges()
+{
+  const auto& edges = this->Internals->Diagnosis.NonManifoldEdges;
+  vtkIdTypeArray* array = this->Internals->ArrayFor(&edges, 2, edges.size());
+  for (std::size_t i = 0; i < edges.size(); ++i)
+  {
+    array->SetTypedTuple(static_cast<vtkIdType>(i), edges[i].data());
+  }
+  return array;
+}
+vtkIdTypeArray* vtkFFDCheckControlMesh::GetBowTieVertices()
+{
+  return this->Internals->Ids(this->Internals->Diagnosis.BowTieVertices);
+}
+vtkIdTypeArray* vtkFFDCheckControlMesh::GetInconsistentFaces()
+{
+  return this->Internals->Ids(this->Internals->Diagnosis.InconsistentFaces);
+}
+vtkIdTypeArray* vtkFFDCheckControlMesh::GetDegenerateFaces()
+{
+  return this->Internals->Ids(this->Internals->Diagnosis.DegenerateFaces);
+}
+vtkIdTypeArray* vtkFFDCheckControlMesh::GetNonFinitePoints()
+{
+  return this->Internals->Ids(this->Internals->Diagnosis.NonFinitePoints);
+}
+vtkIdTypeArray* vtkFFDCheckControlMesh::GetDuplicatePoints()
+{
+  return this->Internals->Ids(this->Internals->Diagnosis.DuplicatePoints);
+}
+vtkIdTypeArray* vtkFFDCheckControlMesh::GetInwardFaces()
+{
+  return this->Internals->Ids(this->Internals->Diagnosis.InwardFaces);
 }
 
 int vtkFFDCheckControlMesh::RequestData(
@@ -88,97 +183,26 @@ int vtkFFDCheckControlMesh::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->ShallowCopy(input);
 
-  const vtkFFDControlMeshDiagnosis diagnosis = vtkFFDControlMeshTopology::Diagnose(input);
-  this->Report = diagnosis.Report();
-  this->Valid = diagnosis.Ok();
-  this->Closed = diagnosis.Closed;
-  this->EulerCharacteristic = diagnosis.EulerCharacteristic;
-  this->NumberOfFaces = diagnosis.NumberOfFaces;
-  this->NumberOfEdges = diagnosis.NumberOfEdges;
-  this->NumberOfUsedPoints = diagnosis.NumberOfUsedPoints;
-  this->NumberOfBoundaryEdges = diagnosis.NumberOfBoundaryEdges;
-  this->NumberOfPieces = diagnosis.NumberOfPieces;
-  this->NumberOfInwardPieces = diagnosis.NumberOfInwardPieces;
+  vtkFFDControlMeshDiagnosis& diagnosis = this->Internals->Diagnosis;
+  diagnosis = vtkFFDControlMeshTopology::Diagnose(input);
+  this->Internals->Report = diagnosis.Report();
 
-  this->NonManifoldEdges->SetNumberOfComponents(2);
-  this->NonManifoldEdges->SetNumberOfTuples(
-    static_cast<vtkIdType>(diagnosis.NonManifoldEdges.size()));
-  for (std::size_t i = 0; i < diagnosis.NonManifoldEdges.size(); ++i)
-  {
-    this->NonManifoldEdges->SetTypedComponent(
-      static_cast<vtkIdType>(i), 0, diagnosis.NonManifoldEdges[i][0]);
-    this->NonManifoldEdges->SetTypedComponent(
-      static_cast<vtkIdType>(i), 1, diagnosis.NonManifoldEdges[i][1]);
-  }
-  Fill(this->BowTieVertices, diagnosis.BowTieVertices);
-  Fill(this->InconsistentFaces, diagnosis.InconsistentFaces);
-  Fill(this->DegenerateFaces, diagnosis.DegenerateFaces);
-  Fill(this->NonFinitePoints, diagnosis.NonFinitePoints);
-  Fill(this->DuplicatePoints, diagnosis.DuplicatePoints);
-  Fill(this->InwardFaces, diagnosis.InwardFaces);
-
-  // Faces on a non-manifold edge, and points on a boundary edge, from the polygons.
   const vtkIdType cells = input->GetNumberOfCells();
   const vtkIdType points = input->GetNumberOfPoints();
-  std::vector<vtkIdType> nonManifoldFaces, boundaryPoints;
-  if (input->GetPolys() && input->GetPolys()->GetNumberOfCells() > 0)
-  {
-    std::vector<std::vector<vtkIdType>> faceIdsOfEdge; // unused when no non-manifold edge
-    const vtkIdType firstFace = input->GetNumberOfVerts() + input->GetNumberOfLines();
-    std::vector<std::array<vtkIdType, 3>> edges; // (low, high, cell)
-    vtkIdType cell = firstFace;
-    vtkCellArray* polys = input->GetPolys();
-    vtkIdType size;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(size, ids); ++cell)
-    {
-      for (vtkIdType k = 0; k < size; ++k)
-      {
-        const vtkIdType a = ids[k], b = ids[(k + 1) % size];
-        edges.push_back({ std::min(a, b), std::max(a, b), cell });
-      }
-    }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i < edges.size();)
-    {
-      std::size_t j = i + 1;
-      while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1])
-      {
-        ++j;
-      }
-      if (edges[i][0] != edges[i][1])
-      {
-        if (j - i == 1)
-        {
-          boundaryPoints.push_back(edges[i][0]);
-          boundaryPoints.push_back(edges[i][1]);
-        }
-        else if (j - i > 2)
-        {
-          for (std::size_t k = i; k < j; ++k)
-          {
-            nonManifoldFaces.push_back(edges[k][2]);
-          }
-        }
-      }
-      i = j;
-    }
-  }
-
-  output->GetCellData()->AddArray(Flags("FFDNonManifold", cells, nonManifoldFaces));
+  output->GetCellData()->AddArray(Flags("FFDNonManifold", cells, diagnosis.NonManifoldFaces));
   output->GetCellData()->AddArray(Flags("FFDInconsistent", cells, diagnosis.InconsistentFaces));
   output->GetCellData()->AddArray(Flags("FFDDegenerate", cells, diagnosis.DegenerateFaces));
   output->GetCellData()->AddArray(Flags("FFDInward", cells, diagnosis.InwardFaces));
   output->GetPointData()->AddArray(Flags("FFDBowTie", points, diagnosis.BowTieVertices));
   output->GetPointData()->AddArray(Flags("FFDNonFinite", points, diagnosis.NonFinitePoints));
   output->GetPointData()->AddArray(Flags("FFDDuplicate", points, diagnosis.DuplicatePoints));
-  output->GetPointData()->AddArray(Flags("FFDBoundary", points, boundaryPoints));
+  output->GetPointData()->AddArray(Flags("FFDBoundary", points, diagnosis.BoundaryPoints));
   return 1;
 }
 
 void vtkFFDCheckControlMesh::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Valid: " << this->Valid << "\n";
-  os << indent << "Report: " << this->Report << "\n";
+  os << indent << "Valid: " << this->GetValid() << "\n";
+  os << indent << "Report: " << this->Internals->Report << "\n";
 }

@@ -42,10 +42,9 @@
 #define vtkFFDCheckControlMesh_h
 
 #include "SubdivisionFFDControlMeshModule.h" // for export macro
-#include "vtkNew.h"                      // for vtkNew
 #include "vtkPolyDataAlgorithm.h"
 
-#include <string> // for std::string
+#include <memory> // for std::unique_ptr
 
 class vtkIdTypeArray;
 
@@ -57,19 +56,19 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /** The account of the last check: counts, then every problem with its ids. */
-  const char* GetReport() const { return this->Report.c_str(); }
+  const char* GetReport() const;
 
   ///@{
   /** Results of the last check (zero before the first Update()). */
-  vtkGetMacro(Valid, bool);
-  vtkGetMacro(Closed, bool);
-  vtkGetMacro(EulerCharacteristic, vtkIdType);
-  vtkGetMacro(NumberOfFaces, vtkIdType);
-  vtkGetMacro(NumberOfEdges, vtkIdType);
-  vtkGetMacro(NumberOfUsedPoints, vtkIdType);
-  vtkGetMacro(NumberOfBoundaryEdges, vtkIdType);
-  vtkGetMacro(NumberOfPieces, vtkIdType);
-  vtkGetMacro(NumberOfInwardPieces, vtkIdType);
+  bool GetValid() const;
+  bool GetClosed() const;
+  vtkIdType GetEulerCharacteristic() const;
+  vtkIdType GetNumberOfFaces() const;
+  vtkIdType GetNumberOfEdges() const;
+  vtkIdType GetNumberOfUsedPoints() const;
+  vtkIdType GetNumberOfBoundaryEdges() const;
+  vtkIdType GetNumberOfPieces() const;
+  vtkIdType GetNumberOfInwardPieces() const;
   vtkIdType GetNumberOfNonManifoldEdges() const;
   vtkIdType GetNumberOfBowTieVertices() const;
   vtkIdType GetNumberOfInconsistentFaces() const;
@@ -84,13 +83,13 @@ public:
    * components), bow-tie, non-finite and duplicate point ids, inconsistent, degenerate and
    * inward face (cell) ids.
    */
-  vtkIdTypeArray* GetNonManifoldEdges() { return this->NonManifoldEdges; }
-  vtkIdTypeArray* GetBowTieVertices() { return this->BowTieVertices; }
-  vtkIdTypeArray* GetInconsistentFaces() { return this->InconsistentFaces; }
-  vtkIdTypeArray* GetDegenerateFaces() { return this->DegenerateFaces; }
-  vtkIdTypeArray* GetNonFinitePoints() { return this->NonFinitePoints; }
-  vtkIdTypeArray* GetDuplicatePoints() { return this->DuplicatePoints; }
-  vtkIdTypeArray* GetInwardFaces() { return this->InwardFaces; }
+  vtkIdTypeArray* GetNonManifoldEdges();
+  vtkIdTypeArray* GetBowTieVertices();
+  vtkIdTypeArray* GetInconsistentFaces();
+  vtkIdTypeArray* GetDegenerateFaces();
+  vtkIdTypeArray* GetNonFinitePoints();
+  vtkIdTypeArray* GetDuplicatePoints();
+  vtkIdTypeArray* GetInwardFaces();
   ///@}
 
 protected:
@@ -103,23 +102,8 @@ private:
   vtkFFDCheckControlMesh(const vtkFFDCheckControlMesh&) = delete;
   void operator=(const vtkFFDCheckControlMesh&) = delete;
 
-  std::string Report;
-  bool Valid = false;
-  bool Closed = false;
-  vtkIdType EulerCharacteristic = 0;
-  vtkIdType NumberOfFaces = 0;
-  vtkIdType NumberOfEdges = 0;
-  vtkIdType NumberOfUsedPoints = 0;
-  vtkIdType NumberOfBoundaryEdges = 0;
-  vtkIdType NumberOfPieces = 0;
-  vtkIdType NumberOfInwardPieces = 0;
-  vtkNew<vtkIdTypeArray> NonManifoldEdges;
-  vtkNew<vtkIdTypeArray> BowTieVertices;
-  vtkNew<vtkIdTypeArray> InconsistentFaces;
-  vtkNew<vtkIdTypeArray> DegenerateFaces;
-  vtkNew<vtkIdTypeArray> NonFinitePoints;
-  vtkNew<vtkIdTypeArray> DuplicatePoints;
-  vtkNew<vtkIdTypeArray> InwardFaces;
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals; // the last check's diagnosis, and its id lists
 };
 
 #endif

@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkFFDControlMeshBuilder.h"
 #include "vtkFFDControlMeshTopology.h"
+#include "vtkFFDDisjointSets.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -19,34 +20,10 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkFFDExtrudeFaces);
-
-namespace
-{
-/// Union-find over the corners around one vertex.
-struct Groups
-{
-  std::vector<int> Parent;
-  explicit Groups(int size)
-    : Parent(size)
-  {
-    std::iota(Parent.begin(), Parent.end(), 0);
-  }
-  int Find(int i)
-  {
-    while (Parent[i] != i)
-    {
-      i = Parent[i] = Parent[Parent[i]];
-    }
-    return i;
-  }
-  void Unite(int a, int b) { Parent[std::max(Find(a), Find(b))] = std::min(Find(a), Find(b)); }
-};
-}
 
 vtkFFDExtrudeFaces::vtkFFDExtrudeFaces() = default;
 
@@ -258,7 +235,7 @@ int vtkFFDExtrudeFaces::RequestData(
       }
     }
     std::sort(spokes.begin(), spokes.end());
-    Groups groups(count);
+    vtkFFDDisjointSets groups(count);
     for (std::size_t s = 1; s < spokes.size(); ++s)
     {
       if (spokes[s].first == spokes[s - 1].first)

@@ -3,16 +3,19 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
-#include "vtkDataArray.h"
+#include "vtkFFDDisjointSets.h"
+#include "vtkFFDPolygons.h"
 #include "vtkMath.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
-#include <numeric>
+#include <cmath>
 #include <sstream>
 
+// Build() and Diagnose() share every step below: they differ only in that Build() stops at
+// the first fault with a message and Diagnose() goes on and collects them all.
 namespace
 {
 constexpr std::uint64_t FnvOffset = 1469598103934665603ull;
@@ -25,6 +28,55 @@ void HashValue(std::uint64_t& hash, std::uint64_t value)
     hash ^= (value >> (8 * byte)) & 0xffu;
     hash *= FnvPrime;
   }
+}
+
+/// Why a polygon cannot be a face of the topology.
+enum class FaceFault
+{
+  None,
+  TooFewPoints,
+  PointOutOfRange,
+  RepeatedPoint
+};
+
+/// The first fault of the polygon `ids` (`size` point ids, each below `numberOfPoints`), with
+/// `at` the index of the offending id.
+FaceFault FindFaceFault(const vtkIdType* ids, vtkIdType size, vtkIdType numberOfPoints, vtkIdType& at)
+{
+  if (size < 3)
+  {
+    return FaceFault::TooFewPoints;
+  }
+  for (at = 0; at < size; ++at)
+  {
+    if (ids[at] < 0 || ids[at] >= numberOfPoints)
+    {
+      return FaceFault::PointOutOfRange;
+    }
+    for (vtkIdType j = 0; j < at; ++j)
+    {
+      if (ids[j] == ids[at])
+      {
+        return FaceFault::RepeatedPoint;
+      }
+    }
+  }
+  return FaceFault::None;
+}
+
+/// The first point of `mesh` in [from, end) with a NaN or infinite coordinate, or -1.
+vtkIdType NextNonFinitePoint(vtkPolyData* mesh, vtkIdType from, vtkIdType end)
+{
+  for (vtkIdType i = from; i < end; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    if (!vtkMath::IsFinite(p[0]) || !vtkMath::IsFinite(p[1]) || !vtkMath::IsFinite(p[2]))
+    {
+      return i;
+    }
+  }
+  return -1;
 }
 
 /// One face side of an undirected edge: the edge (low, high), the face, and whether the face
@@ -42,35 +94,115 @@ struct EdgeUse
   }
 };
 
-/// Smallest union-find, for the faces around one vertex.
-struct DisjointSets
+/// The edges of a list of faces: every use of every edge, sorted so that the uses of one edge
+/// are consecutive, and for each face the faces across its edges of exactly two faces.
+struct EdgeGraph
 {
-  std::vector<int> Parent;
-  explicit DisjointSets(int size)
-    : Parent(size)
+  std::vector<EdgeUse> Uses;
+  /// Where each edge's uses start in Uses, then Uses.size().
+  std::vector<std::size_t> EdgeStarts;
+  /// (face across a two-face edge, whether both walk that edge the same way), for each face.
+  std::vector<std::vector<std::pair<vtkIdType, bool>>> Neighbours;
+
+  EdgeGraph(const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& points);
+  std::size_t GetNumberOfEdges() const { return this->EdgeStarts.size() - 1; }
+  std::size_t GetNumberOfUses(std::size_t edge) const
   {
-    std::iota(Parent.begin(), Parent.end(), 0);
+    return this->EdgeStarts[edge + 1] - this->EdgeStarts[edge];
   }
-  int Find(int i)
+  const EdgeUse& GetUse(std::size_t edge, std::size_t k = 0) const
   {
-    while (Parent[i] != i)
-    {
-      i = Parent[i] = Parent[Parent[i]];
-    }
-    return i;
-  }
-  bool Unite(int a, int b)
-  {
-    a = Find(a);
-    b = Find(b);
-    if (a == b)
-    {
-      return false;
-    }
-    Parent[std::max(a, b)] = std::min(a, b);
-    return true;
+    return this->Uses[this->EdgeStarts[edge] + k];
   }
 };
+
+EdgeGraph::EdgeGraph(const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& points)
+  : Neighbours(offsets.size() - 1)
+{
+  this->Uses.reserve(points.size());
+  for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
+  {
+    const vtkIdType begin = offsets[f], end = offsets[f + 1];
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      const vtkIdType a = points[k], b = points[k + 1 < end ? k + 1 : begin];
+      this->Uses.push_back({ std::min(a, b), std::max(a, b), static_cast<vtkIdType>(f), a < b });
+    }
+  }
+  std::sort(this->Uses.begin(), this->Uses.end());
+  for (std::size_t i = 0; i < this->Uses.size();)
+  {
+    this->EdgeStarts.push_back(i);
+    std::size_t j = i + 1;
+    while (j < this->Uses.size() && this->Uses[j].Low == this->Uses[i].Low &&
+      this->Uses[j].High == this->Uses[i].High)
+    {
+      ++j;
+    }
+    if (j - i == 2)
+    {
+      const EdgeUse& a = this->Uses[i];
+      const EdgeUse& b = this->Uses[i + 1];
+      this->Neighbours[a.Face].emplace_back(b.Face, a.Forward == b.Forward);
+      this->Neighbours[b.Face].emplace_back(a.Face, a.Forward == b.Forward);
+    }
+    i = j;
+  }
+  this->EdgeStarts.push_back(this->Uses.size());
+}
+
+/// The faces joined through two-face edges, walked from the lowest face not yet reached: a
+/// face flips when it walks a shared edge the same way as its already oriented neighbour.
+struct Piece
+{
+  std::vector<vtkIdType> Faces; // in the order of the walk
+  /// (face, neighbour) pairs that disagree whatever is flipped: the piece is not orientable.
+  std::vector<std::pair<vtkIdType, vtkIdType>> Contradictions;
+};
+
+struct Orientation
+{
+  std::vector<signed char> Flip; // 1 for each face to reverse
+  std::vector<Piece> Pieces;
+};
+
+Orientation Orient(const EdgeGraph& graph)
+{
+  const vtkIdType numberOfFaces = static_cast<vtkIdType>(graph.Neighbours.size());
+  Orientation result;
+  result.Flip.assign(numberOfFaces, -1);
+  std::vector<signed char>& flip = result.Flip;
+  for (vtkIdType seed = 0; seed < numberOfFaces; ++seed)
+  {
+    if (flip[seed] >= 0)
+    {
+      continue;
+    }
+    Piece piece;
+    piece.Faces.assign(1, seed);
+    flip[seed] = 0;
+    for (std::size_t next = 0; next < piece.Faces.size(); ++next)
+    {
+      const vtkIdType face = piece.Faces[next];
+      for (const auto& neighbour : graph.Neighbours[face])
+      {
+        const signed char wanted =
+          static_cast<signed char>(flip[face] ^ (neighbour.second ? 1 : 0));
+        if (flip[neighbour.first] < 0)
+        {
+          flip[neighbour.first] = wanted;
+          piece.Faces.push_back(neighbour.first);
+        }
+        else if (flip[neighbour.first] != wanted)
+        {
+          piece.Contradictions.emplace_back(face, neighbour.first);
+        }
+      }
+    }
+    result.Pieces.push_back(std::move(piece));
+  }
+  return result;
+}
 
 /// Vertices where separate fans of faces meet, with the number of fans: the corners of each
 /// vertex are joined when they share an edge (orientation does not matter).
@@ -112,7 +244,7 @@ std::vector<std::pair<vtkIdType, int>> FindBowTies(
       spokes.emplace_back(corners[i + c].Next, c);
     }
     std::sort(spokes.begin(), spokes.end());
-    DisjointSets fans(count);
+    vtkFFDDisjointSets fans(count);
     int components = count;
     for (std::size_t s = 1; s < spokes.size(); ++s)
     {
@@ -129,6 +261,29 @@ std::vector<std::pair<vtkIdType, int>> FindBowTies(
     i = j;
   }
   return bowTies;
+}
+
+/// Build()'s message for a polygon with a fault (see FindFaceFault).
+std::string DescribeFaceFault(FaceFault fault, vtkIdType face, const vtkIdType* ids, vtkIdType size,
+  vtkIdType at, vtkIdType numberOfPoints)
+{
+  std::ostringstream why;
+  switch (fault)
+  {
+    case FaceFault::TooFewPoints:
+      why << "control face " << face << " has " << size << " points; a face needs at least 3";
+      break;
+    case FaceFault::PointOutOfRange:
+      why << "control face " << face << " refers to point id " << ids[at]
+          << ", but the control mesh has " << numberOfPoints << " points";
+      break;
+    case FaceFault::RepeatedPoint:
+      why << "control face " << face << " repeats point " << ids[at];
+      break;
+    case FaceFault::None:
+      break;
+  }
+  return why.str();
 }
 }
 
@@ -172,36 +327,20 @@ bool vtkFFDControlMeshTopology::ReadPolygons(vtkPolyData* control)
     vtkIdType size;
     const vtkIdType* ids;
     iter->GetCurrentCell(size, ids);
-    const vtkIdType face = iter->GetCurrentCellId();
-    std::ostringstream why;
-    if (size < 3)
+    vtkIdType at = 0;
+    const FaceFault fault = FindFaceFault(ids, size, this->NumberOfPoints, at);
+    if (fault != FaceFault::None)
     {
-      why << "control face " << face << " has " << size << " points; a face needs at least 3";
-      this->Fail(why.str());
+      this->Fail(
+        DescribeFaceFault(fault, iter->GetCurrentCellId(), ids, size, at, this->NumberOfPoints));
       return false;
     }
     HashValue(this->ConnectivityHash, static_cast<std::uint64_t>(size));
     for (vtkIdType k = 0; k < size; ++k)
     {
-      if (ids[k] < 0 || ids[k] >= this->NumberOfPoints)
-      {
-        why << "control face " << face << " refers to point id " << ids[k]
-            << ", but the control mesh has " << this->NumberOfPoints << " points";
-        this->Fail(why.str());
-        return false;
-      }
-      for (vtkIdType j = 0; j < k; ++j)
-      {
-        if (ids[j] == ids[k])
-        {
-          why << "control face " << face << " repeats point " << ids[k];
-          this->Fail(why.str());
-          return false;
-        }
-      }
       HashValue(this->ConnectivityHash, static_cast<std::uint64_t>(ids[k]));
-      this->FacePoints.push_back(ids[k]);
     }
+    this->FacePoints.insert(this->FacePoints.end(), ids, ids + size);
     this->FaceOffsets.push_back(static_cast<vtkIdType>(this->FacePoints.size()));
   }
   return true;
@@ -209,110 +348,58 @@ bool vtkFFDControlMeshTopology::ReadPolygons(vtkPolyData* control)
 
 bool vtkFFDControlMeshTopology::CheckCoordinates(vtkPolyData* control)
 {
-  vtkDataArray* coordinates = control->GetPoints()->GetData();
-  for (vtkIdType i = 0; i < this->NumberOfPoints; ++i)
+  const vtkIdType bad = NextNonFinitePoint(control, 0, this->NumberOfPoints);
+  if (bad >= 0)
   {
     double p[3];
-    coordinates->GetTuple(i, p);
-    if (!vtkMath::IsFinite(p[0]) || !vtkMath::IsFinite(p[1]) || !vtkMath::IsFinite(p[2]))
-    {
-      std::ostringstream why;
-      why << "control point " << i << " has a non-finite coordinate (" << p[0] << ", " << p[1]
-          << ", " << p[2] << ")";
-      this->Fail(why.str());
-      return false;
-    }
+    control->GetPoint(bad, p);
+    std::ostringstream why;
+    why << "control point " << bad << " has a non-finite coordinate (" << p[0] << ", " << p[1]
+        << ", " << p[2] << ")";
+    this->Fail(why.str());
+    return false;
   }
   return true;
 }
 
 bool vtkFFDControlMeshTopology::CheckEdgesAndOrient()
 {
-  const vtkIdType numberOfFaces = this->GetNumberOfFaces();
-  std::vector<EdgeUse> uses;
-  uses.reserve(this->FacePoints.size());
-  for (vtkIdType f = 0; f < numberOfFaces; ++f)
+  const EdgeGraph graph(this->FaceOffsets, this->FacePoints);
+  for (std::size_t edge = 0; edge < graph.GetNumberOfEdges(); ++edge)
   {
-    const vtkIdType begin = this->FaceOffsets[f], end = this->FaceOffsets[f + 1];
-    for (vtkIdType k = begin; k < end; ++k)
-    {
-      const vtkIdType a = this->FacePoints[k];
-      const vtkIdType b = this->FacePoints[k + 1 < end ? k + 1 : begin];
-      uses.push_back({ std::min(a, b), std::max(a, b), f, a < b });
-    }
-  }
-  std::sort(uses.begin(), uses.end());
-
-  // Faces that share an edge, and whether they walk it the same way (then one must flip).
-  std::vector<std::vector<std::pair<vtkIdType, bool>>> neighbours(numberOfFaces);
-  for (std::size_t i = 0; i < uses.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < uses.size() && uses[j].Low == uses[i].Low && uses[j].High == uses[i].High)
-    {
-      ++j;
-    }
-    if (j - i > 2)
+    const std::size_t uses = graph.GetNumberOfUses(edge);
+    if (uses > 2)
     {
       std::ostringstream why;
-      why << "control edge (" << uses[i].Low << ", " << uses[i].High << ") is shared by " << (j - i)
-          << " faces (";
-      for (std::size_t k = i; k < j; ++k)
+      why << "control edge (" << graph.GetUse(edge).Low << ", " << graph.GetUse(edge).High
+          << ") is shared by " << uses << " faces (";
+      for (std::size_t k = 0; k < uses; ++k)
       {
-        why << (k > i ? ", " : "") << uses[k].Face;
+        why << (k > 0 ? ", " : "") << graph.GetUse(edge, k).Face;
       }
       why << "); every edge must belong to one or two faces";
       this->Fail(why.str());
       return false;
     }
-    if (j - i == 2)
-    {
-      const bool same = uses[i].Forward == uses[i + 1].Forward;
-      neighbours[uses[i].Face].emplace_back(uses[i + 1].Face, same);
-      neighbours[uses[i + 1].Face].emplace_back(uses[i].Face, same);
-    }
-    i = j;
   }
 
-  // Walk each piece from its lowest face; a face flips when it walks a shared edge the same
-  // way as its already oriented neighbour. A contradiction means the piece is not orientable.
-  std::vector<signed char> flip(numberOfFaces, -1);
-  std::vector<vtkIdType> piece;
-  for (vtkIdType seed = 0; seed < numberOfFaces; ++seed)
+  const Orientation orientation = Orient(graph);
+  for (const Piece& piece : orientation.Pieces)
   {
-    if (flip[seed] >= 0)
+    if (!piece.Contradictions.empty())
     {
-      continue;
-    }
-    piece.assign(1, seed);
-    flip[seed] = 0;
-    for (std::size_t next = 0; next < piece.size(); ++next)
-    {
-      const vtkIdType face = piece[next];
-      for (const auto& neighbour : neighbours[face])
-      {
-        const signed char wanted =
-          static_cast<signed char>(flip[face] ^ (neighbour.second ? 1 : 0));
-        if (flip[neighbour.first] < 0)
-        {
-          flip[neighbour.first] = wanted;
-          piece.push_back(neighbour.first);
-        }
-        else if (flip[neighbour.first] != wanted)
-        {
-          std::ostringstream why;
-          why << "the control mesh cannot be oriented consistently: faces " << face << " and "
-              << neighbour.first << " disagree across their shared edge whatever is flipped "
-              << "(a non-orientable piece, such as a Moebius strip)";
-          this->Fail(why.str());
-          return false;
-        }
-      }
+      std::ostringstream why;
+      why << "the control mesh cannot be oriented consistently: faces "
+          << piece.Contradictions[0].first << " and " << piece.Contradictions[0].second
+          << " disagree across their shared edge whatever is flipped "
+          << "(a non-orientable piece, such as a Moebius strip)";
+      this->Fail(why.str());
+      return false;
     }
   }
-  for (vtkIdType f = 0; f < numberOfFaces; ++f)
+  for (vtkIdType f = 0; f < this->GetNumberOfFaces(); ++f)
   {
-    if (flip[f])
+    if (orientation.Flip[f])
     {
       std::reverse(this->FacePoints.begin() + this->FaceOffsets[f],
         this->FacePoints.begin() + this->FaceOffsets[f + 1]);
@@ -336,6 +423,7 @@ bool vtkFFDControlMeshTopology::CheckVertexFans()
   return true;
 }
 
+// Diagnose() in steps.
 namespace
 {
 /// Twice the area vector of a polygon (Newell's formula), relative to its first point.
@@ -354,6 +442,258 @@ void AreaVector(vtkPolyData* mesh, const vtkIdType* ids, vtkIdType size, double 
     vtkMath::Cross(u, v, cross);
     vtkMath::Add(area, cross, area);
   }
+}
+
+/// The squared diagonal of the bounds of the points of `mesh` whose flag in `include` is set
+/// (0 when none is).
+double SquaredDiagonal(vtkPolyData* mesh, const std::vector<char>& include)
+{
+  double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double high[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(include.size()); ++i)
+  {
+    if (include[i])
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      for (int k = 0; k < 3; ++k)
+      {
+        low[k] = std::min(low[k], p[k]);
+        high[k] = std::max(high[k], p[k]);
+      }
+    }
+  }
+  return low[0] <= high[0] ? vtkMath::Distance2BetweenPoints(low, high) : 0.0;
+}
+
+/// The polygons usable for topology (3 or more points, ids in range, no repeated point), with
+/// their cell ids and the points they use.
+struct TopologicalFaces
+{
+  vtkFFDPolygons Faces;
+  std::vector<vtkIdType> CellIds;
+  std::vector<char> Used;
+};
+
+/// Reads the polygons of `mesh` into `faces`, and the cell counts and degenerate faces into
+/// `result`. Zero-area faces are still topology; faces with bad ids or repeats are not.
+void ReadFaces(vtkPolyData* mesh, const std::vector<char>& finite, TopologicalFaces& faces,
+  vtkFFDControlMeshDiagnosis& result)
+{
+  const vtkIdType numberOfPoints = mesh->GetNumberOfPoints();
+  vtkCellArray* polys = mesh->GetPolys();
+  const vtkIdType firstFace = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  result.NumberOfNonPolygonCells = firstFace + mesh->GetNumberOfStrips();
+  result.NumberOfFaces = polys ? polys->GetNumberOfCells() : 0;
+  faces.Faces.NumberOfPoints = numberOfPoints;
+  faces.Used.assign(numberOfPoints, 0);
+  if (!polys)
+  {
+    return;
+  }
+  // Area tolerance: relative to the square of the diagonal of the finite points' bounds.
+  const double areaTolerance = 1e-12 * SquaredDiagonal(mesh, finite);
+  auto iter = vtk::TakeSmartPointer(polys->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(size, ids);
+    const vtkIdType cell = firstFace + iter->GetCurrentCellId();
+    vtkIdType at = 0;
+    const bool topological = FindFaceFault(ids, size, numberOfPoints, at) == FaceFault::None;
+    bool degenerate = !topological;
+    if (topological && std::all_of(ids, ids + size, [&](vtkIdType id) { return finite[id]; }))
+    {
+      double area[3];
+      AreaVector(mesh, ids, size, area);
+      degenerate = !(0.5 * vtkMath::Norm(area) > areaTolerance);
+    }
+    if (degenerate)
+    {
+      result.DegenerateFaces.push_back(cell);
+    }
+    if (topological)
+    {
+      faces.Faces.Points.insert(faces.Faces.Points.end(), ids, ids + size);
+      faces.Faces.Offsets.push_back(static_cast<vtkIdType>(faces.Faces.Points.size()));
+      faces.CellIds.push_back(cell);
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        faces.Used[ids[k]] = 1;
+      }
+    }
+  }
+}
+
+/// Counts the edges and lists the boundary and non-manifold ones in `result`. Returns, for each
+/// face, whether it has an edge of one face or of three or more: such a face lies on no closed
+/// surface.
+std::vector<char> DiagnoseEdges(
+  const EdgeGraph& graph, const std::vector<vtkIdType>& cellIds, vtkFFDControlMeshDiagnosis& result)
+{
+  std::vector<char> open(cellIds.size(), 0);
+  result.NumberOfEdges = static_cast<vtkIdType>(graph.GetNumberOfEdges());
+  for (std::size_t edge = 0; edge < graph.GetNumberOfEdges(); ++edge)
+  {
+    const std::size_t uses = graph.GetNumberOfUses(edge);
+    const EdgeUse& first = graph.GetUse(edge);
+    if (uses == 2)
+    {
+      continue;
+    }
+    for (std::size_t k = 0; k < uses; ++k)
+    {
+      open[graph.GetUse(edge, k).Face] = 1;
+    }
+    if (uses == 1)
+    {
+      ++result.NumberOfBoundaryEdges;
+      result.BoundaryPoints.push_back(first.Low);
+      result.BoundaryPoints.push_back(first.High);
+      continue;
+    }
+    result.NonManifoldEdges.push_back({ first.Low, first.High });
+    for (std::size_t k = 0; k < uses; ++k)
+    {
+      result.NonManifoldFaces.push_back(cellIds[graph.GetUse(edge, k).Face]);
+    }
+  }
+  for (auto* ids : { &result.BoundaryPoints, &result.NonManifoldFaces })
+  {
+    std::sort(ids->begin(), ids->end());
+    ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
+  }
+  return open;
+}
+
+/// The volume enclosed by the faces of `piece`, each walked as its piece's majority does, about
+/// the first point of the piece; NaN when a face's share is not finite.
+double SignedVolume(vtkPolyData* mesh, const vtkFFDPolygons& faces, const Piece& piece,
+  const std::vector<signed char>& flip, signed char minority)
+{
+  double origin[3];
+  mesh->GetPoint(faces.Points[faces.Offsets[piece.Faces[0]]], origin);
+  double volume = 0.0;
+  for (vtkIdType f : piece.Faces)
+  {
+    const vtkIdType begin = faces.Offsets[f], size = faces.GetSize(f);
+    double a[3], b[3], c[3], u[3], v[3], w[3], cross[3];
+    mesh->GetPoint(faces.Points[begin], a);
+    vtkMath::Subtract(a, origin, u);
+    double faceVolume = 0.0;
+    for (vtkIdType k = 1; k + 1 < size; ++k)
+    {
+      mesh->GetPoint(faces.Points[begin + k], b);
+      mesh->GetPoint(faces.Points[begin + k + 1], c);
+      vtkMath::Subtract(b, origin, v);
+      vtkMath::Subtract(c, origin, w);
+      vtkMath::Cross(v, w, cross);
+      faceVolume += vtkMath::Dot(u, cross);
+    }
+    if (!vtkMath::IsFinite(faceVolume))
+    {
+      return vtkMath::Nan();
+    }
+    volume += flip[f] == minority ? -faceVolume : faceVolume;
+  }
+  return volume;
+}
+
+/// Pieces, inconsistent faces and inward pieces, into `result`.
+void DiagnoseOrientation(vtkPolyData* mesh, const TopologicalFaces& faces, const EdgeGraph& graph,
+  const std::vector<char>& open, vtkFFDControlMeshDiagnosis& result)
+{
+  const Orientation orientation = Orient(graph);
+  const std::vector<signed char>& flip = orientation.Flip;
+  for (const Piece& piece : orientation.Pieces)
+  {
+    ++result.NumberOfPieces;
+    // Non-manifold edges join faces without orienting them: the piece may hold several groups;
+    // the count of flipped faces is still the right measure within each group.
+    const std::size_t flipped = std::count_if(
+      piece.Faces.begin(), piece.Faces.end(), [&](vtkIdType f) { return flip[f] == 1; });
+    const signed char minority = flipped * 2 > piece.Faces.size() ? 0 : 1;
+    for (vtkIdType f : piece.Faces)
+    {
+      if (flip[f] == minority)
+      {
+        result.InconsistentFaces.push_back(faces.CellIds[f]);
+      }
+    }
+    for (const auto& contradiction : piece.Contradictions)
+    {
+      result.InconsistentFaces.push_back(faces.CellIds[contradiction.second]);
+    }
+    const bool closed =
+      std::none_of(piece.Faces.begin(), piece.Faces.end(), [&](vtkIdType f) { return open[f]; });
+    if (piece.Contradictions.empty() && closed &&
+      SignedVolume(mesh, faces.Faces, piece, flip, minority) < 0.0)
+    {
+      ++result.NumberOfInwardPieces;
+      for (vtkIdType f : piece.Faces)
+      {
+        result.InwardFaces.push_back(faces.CellIds[f]);
+      }
+    }
+  }
+  std::sort(result.InconsistentFaces.begin(), result.InconsistentFaces.end());
+  result.InconsistentFaces.erase(
+    std::unique(result.InconsistentFaces.begin(), result.InconsistentFaces.end()),
+    result.InconsistentFaces.end());
+  std::sort(result.InwardFaces.begin(), result.InwardFaces.end());
+}
+
+/// Used, finite points within a relative distance of a lower-numbered one, by a sweep along x.
+std::vector<vtkIdType> FindDuplicatePoints(
+  vtkPolyData* mesh, const std::vector<char>& used, const std::vector<char>& finite)
+{
+  const vtkIdType numberOfPoints = static_cast<vtkIdType>(used.size());
+  std::vector<char> candidate(numberOfPoints, 0);
+  std::vector<vtkIdType> order;
+  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  {
+    candidate[i] = used[i] && finite[i];
+    if (candidate[i])
+    {
+      order.push_back(i);
+    }
+  }
+  std::vector<vtkIdType> duplicates;
+  if (order.empty())
+  {
+    return duplicates;
+  }
+  std::vector<std::array<double, 3>> xyz(numberOfPoints);
+  for (vtkIdType i : order)
+  {
+    mesh->GetPoint(i, xyz[i].data());
+  }
+  const double tolerance = 1e-9 * std::sqrt(SquaredDiagonal(mesh, candidate));
+  std::sort(order.begin(), order.end(),
+    [&](vtkIdType a, vtkIdType b)
+    { return xyz[a][0] != xyz[b][0] ? xyz[a][0] < xyz[b][0] : a < b; });
+  std::vector<char> duplicate(numberOfPoints, 0);
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    for (std::size_t j = i + 1;
+         j < order.size() && xyz[order[j]][0] - xyz[order[i]][0] <= tolerance; ++j)
+    {
+      if (vtkMath::Distance2BetweenPoints(xyz[order[i]].data(), xyz[order[j]].data()) <=
+        tolerance * tolerance)
+      {
+        duplicate[std::max(order[i], order[j])] = 1;
+      }
+    }
+  }
+  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  {
+    if (duplicate[i])
+    {
+      duplicates.push_back(i);
+    }
+  }
+  return duplicates;
 }
 
 void ListIds(std::ostringstream& text, const std::vector<vtkIdType>& ids)
@@ -379,301 +719,29 @@ vtkFFDControlMeshDiagnosis vtkFFDControlMeshTopology::Diagnose(vtkPolyData* cont
   }
   const vtkIdType numberOfPoints = control->GetNumberOfPoints();
   result.NumberOfPoints = numberOfPoints;
-  for (vtkIdType i = 0; i < numberOfPoints; ++i)
-  {
-    double p[3];
-    control->GetPoint(i, p);
-    if (!vtkMath::IsFinite(p[0]) || !vtkMath::IsFinite(p[1]) || !vtkMath::IsFinite(p[2]))
-    {
-      result.NonFinitePoints.push_back(i);
-    }
-  }
   std::vector<char> finite(numberOfPoints, 1);
-  for (vtkIdType i : result.NonFinitePoints)
+  for (vtkIdType i = NextNonFinitePoint(control, 0, numberOfPoints); i >= 0;
+       i = NextNonFinitePoint(control, i + 1, numberOfPoints))
   {
+    result.NonFinitePoints.push_back(i);
     finite[i] = 0;
   }
 
-  vtkCellArray* polys = control->GetPolys();
-  const vtkIdType firstFace = control->GetNumberOfVerts() + control->GetNumberOfLines();
-  result.NumberOfNonPolygonCells = firstFace + control->GetNumberOfStrips();
-  result.NumberOfFaces = polys ? polys->GetNumberOfCells() : 0;
-
-  // Faces usable for topology (ids in range, no repeated point, 3 or more points).
-  std::vector<vtkIdType> offsets{ 0 }, points, cellIds;
-  std::vector<char> used(numberOfPoints, 0);
-  if (polys)
-  {
-    // Area tolerance: relative to the square of the diagonal of the finite points' bounds.
-    double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    for (vtkIdType i = 0; i < numberOfPoints; ++i)
-    {
-      if (finite[i])
-      {
-        double p[3];
-        control->GetPoint(i, p);
-        for (int k = 0; k < 3; ++k)
-        {
-          bounds[2 * k] = std::min(bounds[2 * k], p[k]);
-          bounds[2 * k + 1] = std::max(bounds[2 * k + 1], p[k]);
-        }
-      }
-    }
-    double diagonal2 = 0.0;
-    for (int k = 0; k < 3 && bounds[0] <= bounds[1]; ++k)
-    {
-      diagonal2 += (bounds[2 * k + 1] - bounds[2 * k]) * (bounds[2 * k + 1] - bounds[2 * k]);
-    }
-    const double areaTolerance = 1e-12 * diagonal2;
-
-    auto iter = vtk::TakeSmartPointer(polys->NewIterator());
-    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      iter->GetCurrentCell(size, ids);
-      const vtkIdType cell = firstFace + iter->GetCurrentCellId();
-      bool good = size >= 3, allFinite = true;
-      for (vtkIdType k = 0; k < size && good; ++k)
-      {
-        good = ids[k] >= 0 && ids[k] < numberOfPoints;
-        for (vtkIdType j = 0; j < k && good; ++j)
-        {
-          good = ids[j] != ids[k];
-        }
-        allFinite = allFinite && good && finite[ids[k]];
-      }
-      if (good && allFinite)
-      {
-        double area[3];
-        AreaVector(control, ids, size, area);
-        good = 0.5 * vtkMath::Norm(area) > areaTolerance;
-      }
-      if (!good)
-      {
-        result.DegenerateFaces.push_back(cell);
-      }
-      // Zero-area faces are still topology; faces with bad ids or repeats are not.
-      bool topological = size >= 3;
-      for (vtkIdType k = 0; k < size && topological; ++k)
-      {
-        topological = ids[k] >= 0 && ids[k] < numberOfPoints;
-        for (vtkIdType j = 0; j < k && topological; ++j)
-        {
-          topological = ids[j] != ids[k];
-        }
-      }
-      if (topological)
-      {
-        points.insert(points.end(), ids, ids + size);
-        offsets.push_back(static_cast<vtkIdType>(points.size()));
-        cellIds.push_back(cell);
-        for (vtkIdType k = 0; k < size; ++k)
-        {
-          used[ids[k]] = 1;
-        }
-      }
-    }
-  }
-  result.NumberOfUsedPoints = std::count(used.begin(), used.end(), 1);
-  const vtkIdType faces = static_cast<vtkIdType>(cellIds.size());
-
-  // Edges: boundary, non-manifold, neighbours for orientation and pieces.
-  std::vector<EdgeUse> uses;
-  uses.reserve(points.size());
-  for (vtkIdType f = 0; f < faces; ++f)
-  {
-    const vtkIdType begin = offsets[f], end = offsets[f + 1];
-    for (vtkIdType k = begin; k < end; ++k)
-    {
-      const vtkIdType a = points[k], b = points[k + 1 < end ? k + 1 : begin];
-      uses.push_back({ std::min(a, b), std::max(a, b), f, a < b });
-    }
-  }
-  std::sort(uses.begin(), uses.end());
-  std::vector<std::vector<std::pair<vtkIdType, bool>>> neighbours(faces);
-  std::vector<char> open(faces, 0);
-  DisjointSets pieces(static_cast<int>(faces));
-  for (std::size_t i = 0; i < uses.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < uses.size() && uses[j].Low == uses[i].Low && uses[j].High == uses[i].High)
-    {
-      ++j;
-    }
-    ++result.NumberOfEdges;
-    if (j - i == 1)
-    {
-      ++result.NumberOfBoundaryEdges;
-      open[uses[i].Face] = 1;
-    }
-    else if (j - i == 2)
-    {
-      const bool same = uses[i].Forward == uses[i + 1].Forward;
-      neighbours[uses[i].Face].emplace_back(uses[i + 1].Face, same);
-      neighbours[uses[i + 1].Face].emplace_back(uses[i].Face, same);
-      pieces.Unite(static_cast<int>(uses[i].Face), static_cast<int>(uses[i + 1].Face));
-    }
-    else
-    {
-      result.NonManifoldEdges.push_back({ uses[i].Low, uses[i].High });
-      for (std::size_t k = i; k < j; ++k)
-      {
-        open[uses[k].Face] = 1; // not part of a closed surface
-        pieces.Unite(static_cast<int>(uses[i].Face), static_cast<int>(uses[k].Face));
-      }
-    }
-    i = j;
-  }
-  result.EulerCharacteristic = result.NumberOfUsedPoints - result.NumberOfEdges + faces;
-  result.Closed = faces > 0 && result.NumberOfBoundaryEdges == 0 && result.NonManifoldEdges.empty();
-
-  // Orientation, piece by piece, as in CheckEdgesAndOrient but collecting every disagreement.
-  std::vector<signed char> flip(faces, -1);
-  std::vector<vtkIdType> piece;
-  for (vtkIdType seed = 0; seed < faces; ++seed)
-  {
-    if (flip[seed] >= 0)
-    {
-      continue;
-    }
-    ++result.NumberOfPieces;
-    piece.assign(1, seed);
-    flip[seed] = 0;
-    bool orientable = true, closed = true;
-    std::vector<vtkIdType> contradictions;
-    for (std::size_t next = 0; next < piece.size(); ++next)
-    {
-      const vtkIdType face = piece[next];
-      closed = closed && !open[face];
-      for (const auto& neighbour : neighbours[face])
-      {
-        const signed char wanted =
-          static_cast<signed char>(flip[face] ^ (neighbour.second ? 1 : 0));
-        if (flip[neighbour.first] < 0)
-        {
-          flip[neighbour.first] = wanted;
-          piece.push_back(neighbour.first);
-        }
-        else if (flip[neighbour.first] != wanted)
-        {
-          orientable = false;
-          contradictions.push_back(neighbour.first);
-        }
-      }
-    }
-    // Non-manifold edges join faces without orienting them: the piece may hold several groups;
-    // the count of flipped faces is still the right measure within each group.
-    const std::size_t flipped =
-      std::count_if(piece.begin(), piece.end(), [&](vtkIdType f) { return flip[f] == 1; });
-    const signed char minority = flipped * 2 > piece.size() ? 0 : 1;
-    for (vtkIdType f : piece)
-    {
-      if (flip[f] == minority)
-      {
-        result.InconsistentFaces.push_back(cellIds[f]);
-      }
-    }
-    for (vtkIdType f : contradictions)
-    {
-      result.InconsistentFaces.push_back(cellIds[f]);
-    }
-    if (orientable && closed)
-    {
-      // Signed volume of the piece in its majority orientation, about its first point.
-      double origin[3];
-      control->GetPoint(points[offsets[piece[0]]], origin);
-      double volume = 0.0;
-      bool allFinite = true;
-      for (vtkIdType f : piece)
-      {
-        const vtkIdType begin = offsets[f], size = offsets[f + 1] - begin;
-        double a[3], b[3], c[3], u[3], v[3], w[3], cross[3];
-        control->GetPoint(points[begin], a);
-        vtkMath::Subtract(a, origin, u);
-        double faceVolume = 0.0;
-        for (vtkIdType k = 1; k + 1 < size; ++k)
-        {
-          control->GetPoint(points[begin + k], b);
-          control->GetPoint(points[begin + k + 1], c);
-          vtkMath::Subtract(b, origin, v);
-          vtkMath::Subtract(c, origin, w);
-          vtkMath::Cross(v, w, cross);
-          faceVolume += vtkMath::Dot(u, cross);
-        }
-        allFinite = allFinite && vtkMath::IsFinite(faceVolume);
-        volume += flip[f] == minority ? -faceVolume : faceVolume;
-      }
-      if (allFinite && volume < 0.0)
-      {
-        ++result.NumberOfInwardPieces;
-        for (vtkIdType f : piece)
-        {
-          result.InwardFaces.push_back(cellIds[f]);
-        }
-      }
-    }
-  }
-  std::sort(result.InconsistentFaces.begin(), result.InconsistentFaces.end());
-  result.InconsistentFaces.erase(
-    std::unique(result.InconsistentFaces.begin(), result.InconsistentFaces.end()),
-    result.InconsistentFaces.end());
-  std::sort(result.InwardFaces.begin(), result.InwardFaces.end());
-
-  for (const auto& bowTie : FindBowTies(offsets, points))
+  TopologicalFaces faces;
+  ReadFaces(control, finite, faces, result);
+  result.NumberOfUsedPoints = std::count(faces.Used.begin(), faces.Used.end(), 1);
+  const EdgeGraph graph(faces.Faces.Offsets, faces.Faces.Points);
+  const std::vector<char> open = DiagnoseEdges(graph, faces.CellIds, result);
+  result.EulerCharacteristic =
+    result.NumberOfUsedPoints - result.NumberOfEdges + faces.Faces.GetNumberOfFaces();
+  result.Closed = faces.Faces.GetNumberOfFaces() > 0 && result.NumberOfBoundaryEdges == 0 &&
+    result.NonManifoldEdges.empty();
+  DiagnoseOrientation(control, faces, graph, open, result);
+  for (const auto& bowTie : FindBowTies(faces.Faces.Offsets, faces.Faces.Points))
   {
     result.BowTieVertices.push_back(bowTie.first);
   }
-
-  // Duplicates: used, finite points within a relative distance of each other, by a sweep along x.
-  std::vector<vtkIdType> order;
-  for (vtkIdType i = 0; i < numberOfPoints; ++i)
-  {
-    if (used[i] && finite[i])
-    {
-      order.push_back(i);
-    }
-  }
-  if (!order.empty())
-  {
-    std::vector<std::array<double, 3>> xyz(numberOfPoints);
-    double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-    double high[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    for (vtkIdType i : order)
-    {
-      control->GetPoint(i, xyz[i].data());
-      for (int k = 0; k < 3; ++k)
-      {
-        low[k] = std::min(low[k], xyz[i][k]);
-        high[k] = std::max(high[k], xyz[i][k]);
-      }
-    }
-    const double tolerance = 1e-9 * std::sqrt(vtkMath::Distance2BetweenPoints(low, high));
-    std::sort(order.begin(), order.end(),
-      [&](vtkIdType a, vtkIdType b)
-      { return xyz[a][0] != xyz[b][0] ? xyz[a][0] < xyz[b][0] : a < b; });
-    std::vector<char> duplicate(numberOfPoints, 0);
-    for (std::size_t i = 0; i < order.size(); ++i)
-    {
-      for (std::size_t j = i + 1;
-           j < order.size() && xyz[order[j]][0] - xyz[order[i]][0] <= tolerance; ++j)
-      {
-        if (vtkMath::Distance2BetweenPoints(xyz[order[i]].data(), xyz[order[j]].data()) <=
-          tolerance * tolerance)
-        {
-          duplicate[std::max(order[i], order[j])] = 1;
-        }
-      }
-    }
-    for (vtkIdType i = 0; i < numberOfPoints; ++i)
-    {
-      if (duplicate[i])
-      {
-        result.DuplicatePoints.push_back(i);
-      }
-    }
-  }
+  result.DuplicatePoints = FindDuplicatePoints(control, faces.Used, finite);
   return result;
 }
 

@@ -28,7 +28,9 @@ class vtkPolyData;
 /**
  * Everything wrong with a control mesh, found at once (where Build() stops at the first fault),
  * for vtkFFDCheckControlMesh and the tools' own output checks. Face ids are cell ids of the
- * vtkPolyData (vertices and lines come first there); only its polygons are read.
+ * vtkPolyData (vertices and lines come first there); only its polygons are read. Edges, pieces,
+ * orientation and fans are those of the polygons usable as faces (3 or more points, ids in
+ * range, no repeated point), found by the same steps as Build().
  */
 struct SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDControlMeshDiagnosis
 {
@@ -44,6 +46,10 @@ struct SUBDIVISIONFFDCONTROLMESH_EXPORT vtkFFDControlMeshDiagnosis
   bool Closed = false;
   /** Edges in three or more faces, as (low, high) point ids. */
   std::vector<std::array<vtkIdType, 2>> NonManifoldEdges;
+  /** Faces with an edge in three or more faces. */
+  std::vector<vtkIdType> NonManifoldFaces;
+  /** Points on a boundary edge (an edge of one face): not a fault. */
+  std::vector<vtkIdType> BoundaryPoints;
   /** Points where separate fans of faces meet. */
   std::vector<vtkIdType> BowTieVertices;
   /**
