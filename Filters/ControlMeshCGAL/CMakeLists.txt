@@ -8,6 +8,7 @@ set(classes
 
 # Private helpers in Private/: CGAL types stay in there.
 set(private_sources
+  Private/vtkFFDCGALDefects.cxx
   Private/vtkFFDCGALMeshing.cxx
   Private/vtkFFDCGALUnion.cxx
   Private/vtkFFDCGALWrap.cxx)
@@ -15,7 +16,7 @@ set(private_sources
 vtk_module_add_module(SubdivisionFFD::ControlMeshCGAL
   CLASSES         ${classes}
   SOURCES         ${private_sources}
-  PRIVATE_HEADERS Private/vtkFFDCGALMeshing.h)
+  PRIVATE_HEADERS Private/vtkFFDCGALDefects.h Private/vtkFFDCGALMeshing.h)
 vtk_module_include(SubdivisionFFD::ControlMeshCGAL
   PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Private>")
 vtk_module_link(SubdivisionFFD::ControlMeshCGAL PRIVATE CGAL::CGAL)

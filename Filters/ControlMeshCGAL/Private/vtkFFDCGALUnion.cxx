@@ -3,6 +3,7 @@
 // constructions, rounding to doubles and the removal of the slivers along the intersection
 // curve.
 
+#include "vtkFFDCGALDefects.h"
 #include "vtkFFDCGALMeshing.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -36,8 +37,8 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 namespace SMS = CGAL::Surface_mesh_simplification;
 using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using ExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using DoubleMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Kernel = vtkFFDCGALMeshing::DoubleKernel;
+using DoubleMesh = vtkFFDCGALMeshing::DoubleMesh;
 
 std::size_t CountBorderEdges(const ExactMesh& mesh)
 {
@@ -347,35 +348,6 @@ void RemoveSlivers(
   }
   mesh.collect_garbage();
   FlipCaps(mesh, onCurve);
-}
-
-/// Problems that keep `mesh` from being a control mesh (empty when there are none).
-std::string Defects(const DoubleMesh& mesh)
-{
-  if (!CGAL::is_valid_polygon_mesh(mesh))
-  {
-    return "is not a valid polygon mesh";
-  }
-  if (!CGAL::is_closed(mesh))
-  {
-    return "is not closed";
-  }
-  for (auto f : mesh.faces())
-  {
-    if (PMP::is_degenerate_triangle_face(f, mesh))
-    {
-      return "has a degenerate triangle";
-    }
-  }
-  if (PMP::does_self_intersect(mesh))
-  {
-    return "intersects itself";
-  }
-  if (!PMP::does_bound_a_volume(mesh))
-  {
-    return "is not oriented outward";
-  }
-  return std::string();
 }
 
 using VertexMap = std::map<ExactMesh::Vertex_index, DoubleMesh::Vertex_index>;

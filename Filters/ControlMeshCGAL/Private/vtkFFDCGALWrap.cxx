@@ -2,22 +2,17 @@
 // The CGAL side of vtkFFDAutoControlMesh: alpha wrap of triangles and points, edge-collapse
 // simplification to a vertex count, checks, and the distance from the object to the result.
 
+#include "vtkFFDCGALDefects.h"
 #include "vtkFFDCGALMeshing.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
-#include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/alpha_wrap_3.h>
-#include <CGAL/boost/graph/helpers.h>
 
 #ifdef CGAL_EIGEN3_ENABLED
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
@@ -34,9 +29,10 @@ namespace
 {
 namespace PMP = CGAL::Polygon_mesh_processing;
 namespace SMS = CGAL::Surface_mesh_simplification;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Kernel = vtkFFDCGALMeshing::DoubleKernel;
 using Point = Kernel::Point_3;
-using SurfaceMesh = CGAL::Surface_mesh<Point>;
+using SurfaceMesh = vtkFFDCGALMeshing::DoubleMesh;
+using vtkFFDCGALMeshing::Defects;
 
 // The alpha-wrap oracles stacked: points on top of triangles, so that one wrap encloses both.
 // (CGAL 5.5 offers the two separately in alpha_wrap_3; the stack is its own internal design.)
@@ -77,41 +73,6 @@ void Simplify(SurfaceMesh& mesh, std::size_t target)
       .filter(filter));
 #endif
   mesh.collect_garbage();
-}
-
-/// Problems that keep `mesh` from being a control mesh (empty when there are none).
-std::string Defects(const SurfaceMesh& mesh, bool& selfIntersecting)
-{
-  selfIntersecting = false;
-  if (mesh.is_empty())
-  {
-    return "is empty";
-  }
-  if (!CGAL::is_valid_polygon_mesh(mesh) || !CGAL::is_triangle_mesh(mesh))
-  {
-    return "is not a valid triangle mesh";
-  }
-  if (!CGAL::is_closed(mesh))
-  {
-    return "is not closed";
-  }
-  for (auto f : mesh.faces())
-  {
-    if (PMP::is_degenerate_triangle_face(f, mesh))
-    {
-      return "has a degenerate triangle";
-    }
-  }
-  if (PMP::does_self_intersect(mesh))
-  {
-    selfIntersecting = true;
-    return "intersects itself";
-  }
-  if (!PMP::does_bound_a_volume(mesh))
-  {
-    return "is not oriented outward";
-  }
-  return std::string();
 }
 
 /// Distance from the object's points to `mesh`, and how many are outside its volume.
