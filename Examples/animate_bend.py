@@ -4,7 +4,7 @@
 The object (pyvista's airplane, or any mesh pyvista reads) is bound once to the Catmull-Clark
 surface of a quad box around it; then, frame by frame, the box's control points flap the wings
 (the ends along x rise as a quadratic function of x and come back), and each frame deforms the same
-binding: one sparse product and a few multiply-adds per point, no
+binding: the moved control points refined level by level and a few multiply-adds per point, no
 new binding. The frames go to ``Examples/output/bend_animation.gif`` through pyvista's
 ``Plotter.open_gif`` (it needs imageio: Debian's ``python3-imageio``, which
 ``Scripts/setup.sh`` installs). The script prints the bind time and the mean deform time per

@@ -9,10 +9,12 @@
  * free-form deformation of Feng et al. (The Visual Computer, 2005): vtkFFDBind attaches an object
  * to this surface, vtkFFDDeform moves the object with the surface of a moved control mesh.
  *
- * Subdivision is linear in the control points, so the refined points are a fixed sparse matrix
- * (a stencil table) times the control points, whatever the scheme. The table and the output
+ * Subdivision is linear in the control points: each level's vertices are fixed weighted sums of
+ * the previous level's, whatever the scheme. These steps between levels (and their composition,
+ * the stencil table over the control points that the output carries) and the output
  * connectivity are built once per control connectivity, scheme and level; a re-execution after
- * only the control point positions changed costs one sparse product and the normals.
+ * only the control point positions changed runs the steps level by level from the new control
+ * points, then the normals.
  *
  * The schemes (paper section 3.2, figure 11):
  * - Loop (approximating, splits triangles): through OpenSubdiv. Other polygons are first split

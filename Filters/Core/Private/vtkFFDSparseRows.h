@@ -4,9 +4,10 @@
  * @brief   Rows of weights over source points: a sparse matrix in compressed rows (private).
  *
  * Subdivision is linear: every refined point is a weighted sum of coarser points. A refinement
- * step is a vtkFFDSparseRows over the parent level's points; Compose() chains steps, so the
- * surface of any level and scheme ends as one table over the control points, and a
- * positions-only edit is one sparse product (Apply), threaded with vtkSMPTools.
+ * step is a vtkFFDSparseRows over the parent level's points, and a positions-only edit applies
+ * the steps one after the other (Apply, threaded with vtkSMPTools). Compose() chains steps into
+ * one table over the control points: the stencil table a surface carries for the influence of a
+ * control point.
  */
 
 #ifndef vtkFFDSparseRows_h

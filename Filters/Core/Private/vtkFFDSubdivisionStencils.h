@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFFDSubdivisionStencils
- * @brief   A subdivision surface as a fixed sparse matrix times the control points (private).
+ * @brief   A subdivision surface as fixed linear steps from the control points (private).
  *
  * Build() refines the checked control polygons once and keeps: the steps between levels (the
  * rows that give each level's vertices as weighted sums of the previous level's), their

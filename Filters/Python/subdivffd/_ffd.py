@@ -357,8 +357,9 @@ class Binding:
         Notes
         -----
         Nothing is searched again: the object is never re-bound, and moving only points
-        reuses the cached refinement, so one call costs a sparse product for the surface and
-        a few multiply-adds per object point, plus the copy of the result. For the fastest
+        reuses the cached refinement, so one call costs the refinement of the moved control
+        points, level by level, and a few multiply-adds per object point, plus the copy of the
+        result. For the fastest
         loop (no copy, no checks), drive the filters directly: give
         ``binding.surface_filter.SetInputData(moved_polydata)``, call
         ``binding.deform_filter.Update()`` and read ``binding.deform_filter.GetOutput()``,
