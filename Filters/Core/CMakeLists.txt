@@ -12,6 +12,8 @@ set(classes
 # the public, wrapped headers.
 set(private_classes
   vtkFFDBindingArrays
+  vtkFFDBlendedBinding
+  vtkFFDBlendedDeformation
   vtkFFDButterflyRefinement
   vtkFFDDooSabinRefinement
   vtkFFDEmptyOnFailurePipeline
@@ -19,6 +21,7 @@ set(private_classes
   vtkFFDSparseRows
   vtkFFDSubdivisionStencils
   vtkFFDSurfaceLocator
+  vtkFFDSurfacePatches
   vtkFFDThreading)
 set(private_sources ${private_classes})
 list(TRANSFORM private_sources PREPEND "Private/")

@@ -2,6 +2,7 @@
 #include "vtkFFDBind.h"
 
 #include "vtkFFDBindingArrays.h"
+#include "vtkFFDBlendedBinding.h"
 #include "vtkFFDLocalFrame.h"
 #include "vtkFFDSurfaceLocator.h"
 #include "vtkFFDThreading.h"
@@ -167,6 +168,63 @@ bool vtkFFDBind::CheckObjectPoints(vtkPointSet* object)
   return true;
 }
 
+/// The last binding, kept so that a change of InfluenceControlPoint alone binds nothing anew.
+struct vtkFFDBind::vtkInternals
+{
+  vtkSmartPointer<vtkIdTypeArray> Triangle;
+  vtkSmartPointer<vtkDoubleArray> Barycentric;
+  vtkSmartPointer<vtkDoubleArray> Local;
+  vtkFFDBindingArrays::BlendedArrays Blended; // instead, in blended mode
+  // What the arrays were made from: the same objects, unmodified since, and settings.
+  vtkWeakPointer<vtkPointSet> Object;
+  vtkWeakPointer<vtkPolyData> Surface;
+  vtkMTimeType ObjectTime = 0;
+  vtkMTimeType SurfaceTime = 0;
+  int Mode = NEAREST;
+  double Width = 0.0;
+  int Anchors = 0;
+
+  // The blended binding's search structures for the last surface, kept like Locator below.
+  std::unique_ptr<vtkFFDBlendedBinding> BlendedLocator;
+  vtkWeakPointer<vtkPolyData> BlendedSurface;
+  vtkMTimeType BlendedSurfaceTime = 0;
+
+  // The closest-point structure of the last surface, kept while that surface is unchanged, so
+  // a new or modified object (a time series of objects, another object on the same control
+  // mesh) does not build it again.
+  std::unique_ptr<vtkFFDSurfaceLocator> Locator;
+  vtkNew<vtkDoubleArray> Normals;
+  vtkWeakPointer<vtkPolyData> LocatorSurface;
+  vtkMTimeType LocatorSurfaceTime = 0;
+
+  bool Holds(vtkPointSet* object, vtkPolyData* surface, const vtkFFDBind* bind) const
+  {
+    const bool sameSettings = this->Mode == bind->BindingMode &&
+      (this->Mode == NEAREST ||
+        (this->Width == bind->BlendWidth && this->Anchors == bind->MaximumAnchors));
+    return (this->Triangle || this->Blended.Triangle) && sameSettings && this->Object == object &&
+      this->Surface == surface && this->ObjectTime == object->GetMTime() &&
+      this->SurfaceTime == surface->GetMTime();
+  }
+
+  void Remember(vtkPointSet* object, vtkPolyData* surface, const vtkFFDBind* bind)
+  {
+    this->Object = object;
+    this->Surface = surface;
+    this->ObjectTime = object->GetMTime();
+    this->SurfaceTime = surface->GetMTime();
+    this->Mode = bind->BindingMode;
+    this->Width = bind->BlendWidth;
+    this->Anchors = bind->MaximumAnchors;
+  }
+
+  bool HoldsLocator(vtkPolyData* surface) const
+  {
+    return this->Locator && this->LocatorSurface == surface &&
+      this->LocatorSurfaceTime == surface->GetMTime();
+  }
+};
+
 bool vtkFFDBind::AddInfluence(vtkPolyData* surface, vtkPointSet* output)
 {
   vtkFFDBindingArrays::Stencils stencils;
@@ -184,10 +242,15 @@ bool vtkFFDBind::AddInfluence(vtkPolyData* surface, vtkPointSet* output)
                                               << " points");
     return false;
   }
-  auto* triangle = vtkIdTypeArray::SafeDownCast(
-    output->GetPointData()->GetArray(vtkFFDBindingArrays::TriangleName));
-  auto* barycentric = vtkDoubleArray::SafeDownCast(
-    output->GetPointData()->GetArray(vtkFFDBindingArrays::BarycentricName));
+  // A nearest binding is one anchor of weight 1; a blended one K, ended by triangle -1.
+  const vtkInternals& internals = *this->Internals;
+  const bool blended = internals.Blended.Triangle != nullptr;
+  const int anchors = blended ? internals.Blended.Anchors : 1;
+  const vtkIdType* triangle =
+    (blended ? internals.Blended.Triangle : internals.Triangle)->GetPointer(0);
+  const double* barycentric =
+    (blended ? internals.Blended.Barycentric : internals.Barycentric)->GetPointer(0);
+  const double* weight = blended ? internals.Blended.Weight->GetPointer(0) : nullptr;
   vtkCellArray* triangles = surface->GetPolys();
   const vtkIdType n = output->GetNumberOfPoints();
   auto influence = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::InfluenceName, 1, n);
@@ -197,49 +260,22 @@ bool vtkFFDBind::AddInfluence(vtkPolyData* surface, vtkPointSet* output)
       vtkNew<vtkIdList> corners;
       for (vtkIdType i = first; i < last; ++i)
       {
-        triangles->GetCellAtId(triangle->GetValue(i), corners);
-        const double b0 = barycentric->GetValue(2 * i), b1 = barycentric->GetValue(2 * i + 1);
-        influence->SetValue(i,
-          b0 * stencils.Weight(corners->GetId(0), k) + b1 * stencils.Weight(corners->GetId(1), k) +
-            (1.0 - b0 - b1) * stencils.Weight(corners->GetId(2), k));
+        double sum = 0.0;
+        for (vtkIdType j = anchors * i; j < anchors * (i + 1) && triangle[j] >= 0; ++j)
+        {
+          triangles->GetCellAtId(triangle[j], corners);
+          const double b0 = barycentric[2 * j], b1 = barycentric[2 * j + 1];
+          sum += (weight ? weight[j] : 1.0) *
+            (b0 * stencils.Weight(corners->GetId(0), k) +
+              b1 * stencils.Weight(corners->GetId(1), k) +
+              (1.0 - b0 - b1) * stencils.Weight(corners->GetId(2), k));
+        }
+        influence->SetValue(i, sum);
       }
     });
   output->GetPointData()->AddArray(influence);
   return true;
 }
-
-/// The last binding, kept so that a change of InfluenceControlPoint alone binds nothing anew.
-struct vtkFFDBind::vtkInternals
-{
-  vtkSmartPointer<vtkIdTypeArray> Triangle;
-  vtkSmartPointer<vtkDoubleArray> Barycentric;
-  vtkSmartPointer<vtkDoubleArray> Local;
-  // What the arrays were made from: the same objects, unmodified since.
-  vtkWeakPointer<vtkPointSet> Object;
-  vtkWeakPointer<vtkPolyData> Surface;
-  vtkMTimeType ObjectTime = 0;
-  vtkMTimeType SurfaceTime = 0;
-
-  // The closest-point structure of the last surface, kept while that surface is unchanged, so
-  // a new or modified object (a time series of objects, another object on the same control
-  // mesh) does not build it again.
-  std::unique_ptr<vtkFFDSurfaceLocator> Locator;
-  vtkNew<vtkDoubleArray> Normals;
-  vtkWeakPointer<vtkPolyData> LocatorSurface;
-  vtkMTimeType LocatorSurfaceTime = 0;
-
-  bool Holds(vtkPointSet* object, vtkPolyData* surface) const
-  {
-    return this->Triangle && this->Object == object && this->Surface == surface &&
-      this->ObjectTime == object->GetMTime() && this->SurfaceTime == surface->GetMTime();
-  }
-
-  bool HoldsLocator(vtkPolyData* surface) const
-  {
-    return this->Locator && this->LocatorSurface == surface &&
-      this->LocatorSurfaceTime == surface->GetMTime();
-  }
-};
 
 vtkFFDBind::vtkFFDBind()
   : Internals(new vtkInternals)
@@ -271,14 +307,85 @@ bool vtkFFDBind::PrepareLocator(vtkPolyData* surface)
   return true;
 }
 
+bool vtkFFDBind::PrepareBlended(vtkPolyData* surface)
+{
+  vtkInternals& internals = *this->Internals;
+  if (internals.BlendedLocator && internals.BlendedSurface == surface &&
+    internals.BlendedSurfaceTime == surface->GetMTime())
+  {
+    return true;
+  }
+  internals.BlendedSurface = nullptr;
+  internals.BlendedLocator.reset(new vtkFFDBlendedBinding);
+  if (!internals.BlendedLocator->Prepare(surface))
+  {
+    vtkErrorMacro(<< internals.BlendedLocator->Error());
+    internals.BlendedLocator.reset();
+    return false;
+  }
+  internals.BlendedSurface = surface;
+  internals.BlendedSurfaceTime = surface->GetMTime();
+  ++this->NumberOfLocatorBuilds;
+  return true;
+}
+
+bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
+{
+  namespace names = vtkFFDBindingArrays;
+  vtkInternals& internals = *this->Internals;
+  const vtkIdType n = object->GetNumberOfPoints();
+  const int k = this->MaximumAnchors;
+  vtkFFDBindingArrays::BlendedArrays arrays;
+  arrays.Anchors = k;
+  arrays.Triangle = MakeArray<vtkIdTypeArray>(names::BlendTriangleName, k, n).Get();
+  arrays.Barycentric = MakeArray<vtkDoubleArray>(names::BlendBarycentricName, 2 * k, n).Get();
+  arrays.Local = MakeArray<vtkDoubleArray>(names::BlendLocalName, 3 * k, n).Get();
+  arrays.Weight = MakeArray<vtkDoubleArray>(names::BlendWeightName, k, n).Get();
+  if (n > 0)
+  {
+    if (!this->PrepareBlended(surface))
+    {
+      return false;
+    }
+    vtkFFDThreading::UseThreadsUnlessChosen();
+    const vtkFFDBlendedBinding::Anchors all{ arrays.Triangle->GetPointer(0),
+      arrays.Barycentric->GetPointer(0), arrays.Local->GetPointer(0),
+      arrays.Weight->GetPointer(0) };
+    vtkIdType first = -1;
+    const vtkIdType failures = internals.BlendedLocator->BindAll(this,
+      object->GetPoints()->GetData(), SpatialOrder(object->GetPoints()->GetData()),
+      this->BlendWidth, k, all, first);
+    if (failures > 0)
+    {
+      vtkErrorMacro(<< failures << " object points could not be bound (the first is point "
+                    << first << "): no anchor was found, or the surface normal lies in the "
+                    << "plane of every anchor's triangle");
+      return false;
+    }
+  }
+  internals.Blended = arrays;
+  return true;
+}
+
 bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
 {
   vtkInternals& internals = *this->Internals;
   internals.Triangle = nullptr;
+  internals.Blended = vtkFFDBindingArrays::BlendedArrays();
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   if (numberOfPoints > 0 && !this->CheckObjectPoints(object))
   {
     return false;
+  }
+  if (this->BindingMode == BLENDED)
+  {
+    if (!this->BindBlended(object, surface))
+    {
+      return false;
+    }
+    internals.Remember(object, surface, this);
+    ++this->NumberOfBindings;
+    return true;
   }
   auto triangle = MakeArray<vtkIdTypeArray>(vtkFFDBindingArrays::TriangleName, 1, numberOfPoints);
   auto barycentric =
@@ -307,10 +414,7 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
   internals.Triangle = triangle.Get();
   internals.Barycentric = barycentric.Get();
   internals.Local = local.Get();
-  internals.Object = object;
-  internals.Surface = surface;
-  internals.ObjectTime = object->GetMTime();
-  internals.SurfaceTime = surface->GetMTime();
+  internals.Remember(object, surface, this);
   ++this->NumberOfBindings;
   return true;
 }
@@ -329,15 +433,26 @@ int vtkFFDBind::RequestData(
     vtkErrorMacro(<< surfaceProblem);
     return 0;
   }
-  if (!this->Internals->Holds(object, surface) && !this->BindObject(object, surface))
+  if (!this->Internals->Holds(object, surface, this) && !this->BindObject(object, surface))
   {
     return 0;
   }
 
   output->ShallowCopy(object);
-  output->GetPointData()->AddArray(this->Internals->Triangle);
-  output->GetPointData()->AddArray(this->Internals->Barycentric);
-  output->GetPointData()->AddArray(this->Internals->Local);
+  const vtkInternals& internals = *this->Internals;
+  if (internals.Blended.Triangle)
+  {
+    output->GetPointData()->AddArray(internals.Blended.Triangle);
+    output->GetPointData()->AddArray(internals.Blended.Barycentric);
+    output->GetPointData()->AddArray(internals.Blended.Local);
+    output->GetPointData()->AddArray(internals.Blended.Weight);
+  }
+  else
+  {
+    output->GetPointData()->AddArray(internals.Triangle);
+    output->GetPointData()->AddArray(internals.Barycentric);
+    output->GetPointData()->AddArray(internals.Local);
+  }
   vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
   if (this->InfluenceControlPoint >= 0 && !this->AddInfluence(surface, output))
   {
@@ -350,6 +465,10 @@ int vtkFFDBind::RequestData(
 void vtkFFDBind::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "BindingMode: " << (this->BindingMode == BLENDED ? "Blended" : "Nearest")
+     << "\n";
+  os << indent << "BlendWidth: " << this->BlendWidth << "\n";
+  os << indent << "MaximumAnchors: " << this->MaximumAnchors << "\n";
   os << indent << "InfluenceControlPoint: " << this->InfluenceControlPoint << "\n";
   os << indent << "NumberOfBindings: " << this->NumberOfBindings << "\n";
   os << indent << "NumberOfLocatorBuilds: " << this->NumberOfLocatorBuilds << "\n";

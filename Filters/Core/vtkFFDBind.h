@@ -26,7 +26,8 @@
  * loop over points runs through vtkSMPTools (the STDThread backend is selected when the user
  * has chosen none) and reports progress.
  *
- * Properties (defaults): InfluenceControlPoint (-1, off). Read-only counters for tests:
+ * Properties (defaults): BindingMode (NEAREST), BlendWidth (2), MaximumAnchors (16),
+ * InfluenceControlPoint (-1, off). Read-only counters for tests:
  * NumberOfBindings, NumberOfLocatorBuilds. Ports: see vtkFFDSurfaceInputAlgorithm (port 1 is a
  * vtkFFDControlSurface output; InfluenceControlPoint also reads its stencil arrays
  * `FFDStencilOffsets`, `FFDStencilIndices`, `FFDStencilWeights`, `FFDControlPointCount`).
@@ -40,8 +41,13 @@
  * A limit of the nearest-point rule (the paper's): where a point has two nearly equidistant
  * surface points (the medial axis of the surface, e.g. the middle of a box-shaped control mesh)
  * its neighbours may bind to different sheets, and a non-rigid edit tears the object there.
- * Prefer control meshes that follow the object (vtkFFDAutoControlMesh, the primitive, revolution
- * and sweep tools) to loose boxes for such edits.
+ * SetBindingModeToBlended() binds every point to up to MaximumAnchors anchors instead, each one
+ * the record of a nearest binding plus a weight, with anchors and weights continuous in the
+ * point (see Documentation/binding-modes.md): no tears, for K times the memory and about K
+ * times the deformation cost. Its point arrays are `FFDBlendTriangle` (K components),
+ * `FFDBlendBarycentric` (2 K), `FFDBlendLocal` (3 K) and `FFDBlendWeight` (K), unused slots last
+ * with triangle -1 and weight 0; it needs the patch arrays vtkFFDControlSurface writes
+ * (`FFDPatch`, `FFDPatchDomain`, `FFDPatchOffsets`, `FFDPatchCorners`).
  *
  * Errors, each with an empty output: a surface without triangles, `Normals` or `FFDSignature`,
  * or with non-finite points or normals or point ids out of range; object points with NaN or
@@ -77,6 +83,48 @@ public:
   vtkTypeMacro(vtkFFDBind, vtkFFDSurfaceInputAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /**
+   * Binding modes: the paper's nearest point, or a blend of several anchors.
+   */
+  enum BindingModeType
+  {
+    NEAREST = 0,
+    BLENDED = 1
+  };
+
+  ///@{
+  /**
+   * How points are bound. NEAREST (default): the paper's rule, one anchor at the nearest surface
+   * point, 48 bytes a point; it tears where two sheets of the surface are about equally near.
+   * BLENDED: up to MaximumAnchors anchors with smooth weights, continuous everywhere (see the
+   * class description), 56 bytes an anchor slot.
+   */
+  vtkSetClampMacro(BindingMode, int, NEAREST, BLENDED);
+  vtkGetMacro(BindingMode, int);
+  void SetBindingModeToNearest() { this->SetBindingMode(NEAREST); }
+  void SetBindingModeToBlended() { this->SetBindingMode(BLENDED); }
+  ///@}
+
+  ///@{
+  /**
+   * Blended mode: the width of the band of anchors, relative to the point's nearest distance d0
+   * (anchors up to (1 + BlendWidth) d0 away count, with weights falling to zero at the band's
+   * edge). Wider is smoother and uses more anchors. Default 2, range 0 to 100.
+   */
+  vtkSetClampMacro(BlendWidth, double, 0.0, 100.0);
+  vtkGetMacro(BlendWidth, double);
+  ///@}
+
+  ///@{
+  /**
+   * Blended mode: the most anchors a point keeps (K, the components of its arrays); beyond K
+   * the band narrows to the (K+1)-th nearest, so anchors still enter with zero weight. Memory is
+   * 56 K bytes a point whatever the control mesh. Default 16, range 1 to 64.
+   */
+  vtkSetClampMacro(MaximumAnchors, int, 1, 64);
+  vtkGetMacro(MaximumAnchors, int);
+  ///@}
+
   ///@{
   /**
    * A control point whose influence to write, or -1 (default: none). When set, the output also
@@ -111,6 +159,9 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int BindingMode = NEAREST;
+  double BlendWidth = 2.0;
+  int MaximumAnchors = 16;
   vtkIdType InfluenceControlPoint = -1;
   vtkIdType NumberOfBindings = 0;
   vtkIdType NumberOfLocatorBuilds = 0;
@@ -122,6 +173,8 @@ private:
   bool CheckObjectPoints(vtkPointSet* object);
   bool PrepareLocator(vtkPolyData* surface);
   bool BindObject(vtkPointSet* object, vtkPolyData* surface);
+  bool PrepareBlended(vtkPolyData* surface);
+  bool BindBlended(vtkPointSet* object, vtkPolyData* surface);
   bool AddInfluence(vtkPolyData* surface, vtkPointSet* output);
 
   struct vtkInternals;

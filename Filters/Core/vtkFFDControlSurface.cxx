@@ -9,8 +9,10 @@
 #include "vtkFFDThreading.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -85,6 +87,47 @@ vtkFFDBindingArrays::Stencils MakeStencilArrays(const vtkFFDSparseRows& rows, vt
   return arrays;
 }
 
+/// The patch arrays a blended binding reads (see vtkFFDSurfacePatches): per triangle its control
+/// face and its corners in that face's domain; per control face the surface vertices at its
+/// corners.
+struct PatchArrays
+{
+  vtkNew<vtkIdTypeArray> Patch;
+  vtkNew<vtkDoubleArray> Domain;
+  vtkNew<vtkIdTypeArray> Offsets;
+  vtkNew<vtkIdTypeArray> Corners;
+
+  void Fill(const vtkFFDSurfacePatches& patches)
+  {
+    this->Patch->SetName(vtkFFDBindingArrays::PatchName);
+    this->Domain->SetName(vtkFFDBindingArrays::PatchDomainName);
+    this->Offsets->SetName(vtkFFDBindingArrays::PatchOffsetsName);
+    this->Corners->SetName(vtkFFDBindingArrays::PatchCornersName);
+    this->Domain->SetNumberOfComponents(6);
+    const vtkIdType triangles = static_cast<vtkIdType>(patches.TrianglePatch.size());
+    this->Patch->SetNumberOfValues(triangles);
+    std::copy(patches.TrianglePatch.begin(), patches.TrianglePatch.end(),
+      this->Patch->GetPointer(0));
+    this->Domain->SetNumberOfTuples(triangles);
+    std::copy(patches.TriangleDomain.begin(), patches.TriangleDomain.end(),
+      this->Domain->GetPointer(0));
+    this->Offsets->SetNumberOfValues(static_cast<vtkIdType>(patches.Corners.Offsets.size()));
+    std::copy(patches.Corners.Offsets.begin(), patches.Corners.Offsets.end(),
+      this->Offsets->GetPointer(0));
+    this->Corners->SetNumberOfValues(static_cast<vtkIdType>(patches.Corners.Points.size()));
+    std::copy(patches.Corners.Points.begin(), patches.Corners.Points.end(),
+      this->Corners->GetPointer(0));
+  }
+
+  void AddTo(vtkPolyData* output) const
+  {
+    output->GetCellData()->AddArray(this->Patch);
+    output->GetCellData()->AddArray(this->Domain);
+    output->GetFieldData()->AddArray(this->Offsets);
+    output->GetFieldData()->AddArray(this->Corners);
+  }
+};
+
 double AvailableMemoryBytes()
 {
   vtksys::SystemInformation system;
@@ -100,6 +143,7 @@ struct vtkFFDControlSurface::vtkInternals
   vtkSmartPointer<vtkCellArray> Triangles;
   vtkSmartPointer<vtkCellArray> Polygons;
   vtkFFDBindingArrays::Stencils StencilArrays;
+  std::unique_ptr<PatchArrays> Patches;
   std::string Signature; // what the cache was built for (the output's FFDSignature); empty: none
   vtkFFDRecycledArray SurfacePoints;
   vtkFFDRecycledArray SurfaceNormals;
@@ -222,6 +266,8 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
     MakeCells(internals.Stencils.GetPolygons().Offsets, internals.Stencils.GetPolygons().Points);
   internals.StencilArrays =
     MakeStencilArrays(internals.Stencils.GetPositions(), internals.Topology.GetNumberOfPoints());
+  internals.Patches.reset(new PatchArrays);
+  internals.Patches->Fill(internals.Stencils.GetPatches());
   internals.Signature = signature.str();
   ++this->NumberOfTopologyBuilds;
   return true;
@@ -270,6 +316,10 @@ bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   output->GetPointData()->SetNormals(normals);
   vtkFFDBindingArrays::SetSignature(output, internals.Signature);
   vtkFFDBindingArrays::SetStencils(output, internals.StencilArrays);
+  if (this->OutputTriangles)
+  {
+    internals.Patches->AddTo(output);
+  }
   return true;
 }
 

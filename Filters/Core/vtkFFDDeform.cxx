@@ -2,6 +2,7 @@
 #include "vtkFFDDeform.h"
 
 #include "vtkFFDBindingArrays.h"
+#include "vtkFFDBlendedDeformation.h"
 #include "vtkFFDLocalFrame.h"
 #include "vtkFFDRecycledArray.h"
 #include "vtkFFDThreading.h"
@@ -20,6 +21,7 @@
 #include <atomic>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkFFDDeform);
 
@@ -137,6 +139,28 @@ struct MovePoints
 };
 }
 
+namespace
+{
+/// Moves the points of a blended binding (vtkFFDBlendedDeformation) into `moved`; counts the
+/// problems into `move`, as the nearest loop does.
+void MoveBlended(vtkPolyData* input, const MovedSurface& surface,
+  const vtkFFDBindingArrays::BlendedArrays& arrays, vtkIdType count, double* moved,
+  MovePoints& move)
+{
+  std::vector<double> frames;
+  std::vector<vtkIdType> patch;
+  vtkFFDBlendedDeformation::PatchFrames(input, frames, patch);
+  const vtkFFDBlendedDeformation::Surface on{ surface.Points->GetPointer(0), surface.Corners,
+    surface.GetNumberOfTriangles(), patch.data(), frames.data() };
+  const vtkFFDBlendedDeformation::Binding binding{ arrays.Anchors, arrays.Triangle->GetPointer(0),
+    arrays.Barycentric->GetPointer(0), arrays.Local->GetPointer(0), arrays.Weight->GetPointer(0) };
+  const vtkFFDBlendedDeformation::Problems problems =
+    vtkFFDBlendedDeformation::Move(on, binding, count, moved);
+  move.BadTriangles = problems.BadTriangles;
+  move.NonFinite = problems.NonFinite;
+}
+}
+
 int vtkFFDDeform::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -152,10 +176,17 @@ int vtkFFDDeform::RequestData(
     return 1;
   }
   vtkFFDBindingArrays::Arrays binding;
+  vtkFFDBindingArrays::BlendedArrays blended;
+  const bool isBlended = vtkFFDBindingArrays::HasBlendedArrays(object);
   std::string problem = vtkFFDBindingArrays::CheckSurface(surface);
   if (problem.empty())
   {
-    problem = vtkFFDBindingArrays::GetArrays(object, binding);
+    problem = isBlended ? vtkFFDBindingArrays::GetBlendedArrays(object, blended)
+                        : vtkFFDBindingArrays::GetArrays(object, binding);
+  }
+  if (problem.empty() && isBlended)
+  {
+    problem = vtkFFDBindingArrays::CheckPatches(surface);
   }
   if (!problem.empty())
   {
@@ -176,16 +207,28 @@ int vtkFFDDeform::RequestData(
   MovedSurface movedSurface(surface);
   vtkDoubleArray* movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   vtkFFDThreading::UseThreadsUnlessChosen();
-  MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
-    binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
-  // One loop, no progress blocks: a million points move in a few milliseconds, and every block
-  // would start the threads anew. A point takes about 10 ns, so threads (60-90 us to start)
-  // pay off from some 65,000 points: the bunny's 35,000 move faster in the calling thread.
-  vtkFFDThreading::For(0, numberOfPoints, move, 4 * vtkFFDThreading::Grain);
+  MovePoints move{ movedSurface, nullptr, nullptr, nullptr, movedPoints->GetPointer(0) };
+  if (isBlended)
+  {
+    MoveBlended(surface, movedSurface, blended, numberOfPoints, movedPoints->GetPointer(0), move);
+  }
+  else
+  {
+    move.Triangle = binding.Triangle->GetPointer(0);
+    move.Barycentric = binding.Barycentric->GetPointer(0);
+    move.Local = binding.Local->GetPointer(0);
+    // One loop, no progress blocks: a million points move in a few milliseconds, and every
+    // block would start the threads anew. A point takes about 10 ns, so threads (60-90 us to
+    // start) pay off from some 65,000 points: the bunny's 35,000 move faster in the calling
+    // thread.
+    vtkFFDThreading::For(0, numberOfPoints, move, 4 * vtkFFDThreading::Grain);
+  }
   this->UpdateProgress(1.0);
   if (move.BadTriangles > 0)
   {
-    vtkErrorMacro(<< move.BadTriangles << " points of '" << vtkFFDBindingArrays::TriangleName
+    vtkErrorMacro(<< move.BadTriangles << " points of '"
+                  << (isBlended ? vtkFFDBindingArrays::BlendTriangleName
+                                : vtkFFDBindingArrays::TriangleName)
                   << "' name a triangle outside the surface's "
                   << movedSurface.GetNumberOfTriangles() << " triangles");
     return 0;

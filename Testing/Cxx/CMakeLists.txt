@@ -5,6 +5,7 @@ set(cxx_tests
   TestFFDBadInput
   TestFFDBadInputPipeline
   TestFFDBindProgress
+  TestFFDBlendedBinding
   TestFFDCheckControlMesh
   TestFFDControlMeshToolsBadInput
   TestFFDDeterminism

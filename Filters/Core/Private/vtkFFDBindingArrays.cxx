@@ -2,6 +2,7 @@
 #include "vtkFFDBindingArrays.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -28,6 +29,14 @@ const char* const vtkFFDBindingArrays::StencilOffsetsName = "FFDStencilOffsets";
 const char* const vtkFFDBindingArrays::StencilIndicesName = "FFDStencilIndices";
 const char* const vtkFFDBindingArrays::StencilWeightsName = "FFDStencilWeights";
 const char* const vtkFFDBindingArrays::ControlPointCountName = "FFDControlPointCount";
+const char* const vtkFFDBindingArrays::PatchName = "FFDPatch";
+const char* const vtkFFDBindingArrays::PatchDomainName = "FFDPatchDomain";
+const char* const vtkFFDBindingArrays::PatchOffsetsName = "FFDPatchOffsets";
+const char* const vtkFFDBindingArrays::PatchCornersName = "FFDPatchCorners";
+const char* const vtkFFDBindingArrays::BlendTriangleName = "FFDBlendTriangle";
+const char* const vtkFFDBindingArrays::BlendBarycentricName = "FFDBlendBarycentric";
+const char* const vtkFFDBindingArrays::BlendLocalName = "FFDBlendLocal";
+const char* const vtkFFDBindingArrays::BlendWeightName = "FFDBlendWeight";
 
 std::string vtkFFDBindingArrays::GetSignature(vtkDataObject* data)
 {
@@ -219,6 +228,125 @@ std::string vtkFFDBindingArrays::GetArrays(vtkPointSet* object, Arrays& arrays)
   arrays.Triangle = AsType<vtkIdTypeArray>(triangle);
   arrays.Barycentric = AsType<vtkDoubleArray>(barycentric);
   arrays.Local = AsType<vtkDoubleArray>(local);
+  return "";
+}
+
+namespace
+{
+vtkDataArray* IntegerArray(vtkDataArray* array)
+{
+  return array && array->GetDataType() != VTK_FLOAT && array->GetDataType() != VTK_DOUBLE
+    ? array
+    : nullptr;
+}
+}
+
+std::string vtkFFDBindingArrays::CheckPatches(vtkPolyData* surface)
+{
+  namespace names = vtkFFDBindingArrays;
+  const vtkIdType triangles = surface->GetNumberOfPolys();
+  const vtkIdType points = surface->GetNumberOfPoints();
+  vtkDataArray* patch = IntegerArray(surface->GetCellData()->GetArray(names::PatchName));
+  vtkDataArray* domain = surface->GetCellData()->GetArray(names::PatchDomainName);
+  vtkDataArray* offsets = IntegerArray(
+    vtkDataArray::SafeDownCast(surface->GetFieldData()->GetAbstractArray(names::PatchOffsetsName)));
+  vtkDataArray* corners = IntegerArray(
+    vtkDataArray::SafeDownCast(surface->GetFieldData()->GetAbstractArray(names::PatchCornersName)));
+  std::ostringstream why;
+  if (!patch || !domain || !offsets || !corners || patch->GetNumberOfComponents() != 1 ||
+    patch->GetNumberOfTuples() != triangles || domain->GetNumberOfComponents() != 6 ||
+    domain->GetNumberOfTuples() != triangles || offsets->GetNumberOfTuples() < 2)
+  {
+    why << "blended binding needs the patch arrays of vtkFFDControlSurface on port 1 (integer cell "
+        << "array '" << names::PatchName << "' and 6-component cell array '"
+        << names::PatchDomainName << "' with one tuple per triangle (" << triangles
+        << "), integer field arrays '" << names::PatchOffsetsName << "' and '"
+        << names::PatchCornersName << "')";
+    return why.str();
+  }
+  const vtkIdType patches = offsets->GetNumberOfTuples() - 1;
+  const vtkIdType numberOfCorners = corners->GetNumberOfTuples();
+  if (offsets->GetComponent(0, 0) != 0.0 ||
+    offsets->GetComponent(patches, 0) != static_cast<double>(numberOfCorners))
+  {
+    why << "'" << names::PatchOffsetsName << "' must run from 0 to the " << numberOfCorners
+        << " entries of '" << names::PatchCornersName << "'";
+    return why.str();
+  }
+  for (vtkIdType p = 0; p < patches; ++p)
+  {
+    if (offsets->GetComponent(p + 1, 0) - offsets->GetComponent(p, 0) < 3.0)
+    {
+      why << "patch " << p << " of '" << names::PatchOffsetsName << "' has fewer than 3 corners";
+      return why.str();
+    }
+  }
+  for (vtkIdType c = 0; c < numberOfCorners; ++c)
+  {
+    const double id = corners->GetComponent(c, 0);
+    if (id < 0.0 || id >= static_cast<double>(points))
+    {
+      why << "entry " << c << " of '" << names::PatchCornersName << "' is " << id
+          << ", not a point of the surface's " << points;
+      return why.str();
+    }
+  }
+  for (vtkIdType t = 0; t < triangles; ++t)
+  {
+    const double id = patch->GetComponent(t, 0);
+    if (id < 0.0 || id >= static_cast<double>(patches))
+    {
+      why << "triangle " << t << " of '" << names::PatchName << "' names patch " << id
+          << ", not one of the " << patches;
+      return why.str();
+    }
+  }
+  const vtkIdType badDomain = names::FirstNonFinite(domain);
+  if (badDomain >= 0)
+  {
+    why << "triangle " << badDomain << " of '" << names::PatchDomainName
+        << "' has a NaN or infinite value";
+    return why.str();
+  }
+  return "";
+}
+
+bool vtkFFDBindingArrays::HasBlendedArrays(vtkPointSet* object)
+{
+  return object->GetPointData()->GetArray(BlendTriangleName) != nullptr;
+}
+
+std::string vtkFFDBindingArrays::GetBlendedArrays(vtkPointSet* object, BlendedArrays& arrays)
+{
+  vtkDataArray* triangle = object->GetPointData()->GetArray(BlendTriangleName);
+  const int anchors = triangle ? triangle->GetNumberOfComponents() : 0;
+  vtkDataArray *checked, *barycentric, *local, *weight;
+  std::string why = CheckArray(object, BlendTriangleName, anchors, checked);
+  if (why.empty())
+  {
+    why = CheckArray(object, BlendBarycentricName, 2 * anchors, barycentric);
+  }
+  if (why.empty())
+  {
+    why = CheckArray(object, BlendLocalName, 3 * anchors, local);
+  }
+  if (why.empty())
+  {
+    why = CheckArray(object, BlendWeightName, anchors, weight);
+  }
+  if (!why.empty())
+  {
+    return why;
+  }
+  if (triangle->GetDataType() == VTK_FLOAT || triangle->GetDataType() == VTK_DOUBLE)
+  {
+    return std::string("point array '") + BlendTriangleName + "' must hold integers";
+  }
+  arrays.Anchors = anchors;
+  arrays.Triangle = AsType<vtkIdTypeArray>(triangle);
+  arrays.Barycentric = AsType<vtkDoubleArray>(barycentric);
+  arrays.Local = AsType<vtkDoubleArray>(local);
+  arrays.Weight = AsType<vtkDoubleArray>(weight);
   return "";
 }
 

@@ -37,6 +37,16 @@ extern const char* const StencilOffsetsName;
 extern const char* const StencilIndicesName;
 extern const char* const StencilWeightsName;
 extern const char* const ControlPointCountName;
+// The surface's patches (vtkFFDSurfacePatches), for blended binding.
+extern const char* const PatchName;
+extern const char* const PatchDomainName;
+extern const char* const PatchOffsetsName;
+extern const char* const PatchCornersName;
+// A blended binding: K anchors a point (vtkFFDBlendedBinding).
+extern const char* const BlendTriangleName;
+extern const char* const BlendBarycentricName;
+extern const char* const BlendLocalName;
+extern const char* const BlendWeightName;
 
 /** The signature string stored in `data`'s field data, or "" when there is none. */
 std::string GetSignature(vtkDataObject* data);
@@ -93,6 +103,34 @@ struct Arrays
  * converting other numeric types. On failure returns the message and leaves `arrays` partial.
  */
 std::string GetArrays(vtkPointSet* object, Arrays& arrays);
+
+/** The arrays of a blended binding: K = Anchors slots a point. */
+struct BlendedArrays
+{
+  int Anchors = 0;
+  vtkSmartPointer<vtkIdTypeArray> Triangle;
+  vtkSmartPointer<vtkDoubleArray> Barycentric;
+  vtkSmartPointer<vtkDoubleArray> Local;
+  vtkSmartPointer<vtkDoubleArray> Weight;
+};
+
+/**
+ * Check the patch arrays of `surface` that blended binding and its deformation read: integer
+ * cell array `FFDPatch` and 6-component cell array `FFDPatchDomain` with one tuple per
+ * triangle, integer field arrays `FFDPatchOffsets` (from 0 to the corner count, at least 3
+ * corners a patch) and `FFDPatchCorners` (surface point ids), patch ids in range.
+ */
+std::string CheckPatches(vtkPolyData* surface);
+
+/** Whether `object` carries a blended binding (an `FFDBlendTriangle` point array). */
+bool HasBlendedArrays(vtkPointSet* object);
+
+/**
+ * Find and check the blended binding arrays of `object`: K components of `FFDBlendTriangle`
+ * and `FFDBlendWeight`, 2 K of `FFDBlendBarycentric`, 3 K of `FFDBlendLocal`, one tuple per
+ * point, converting other numeric types. On failure returns the message.
+ */
+std::string GetBlendedArrays(vtkPointSet* object, BlendedArrays& arrays);
 }
 
 #endif

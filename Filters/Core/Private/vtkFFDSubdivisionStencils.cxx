@@ -185,6 +185,81 @@ vtkFFDSparseRows Composed(const std::vector<vtkFFDSparseRows>& steps)
   return rows;
 }
 
+/// The faces of a level of `refiner`.
+vtkFFDPolygons LevelPolygons(const Far::TopologyLevel& level)
+{
+  vtkFFDPolygons polygons;
+  polygons.NumberOfPoints = level.GetNumVertices();
+  for (int f = 0; f < level.GetNumFaces(); ++f)
+  {
+    const Far::ConstIndexArray corners = level.GetFaceVertices(f);
+    polygons.AddFace(std::vector<vtkIdType>(corners.begin(), corners.end()));
+  }
+  return polygons;
+}
+
+/// How `vertex` of the next level refines `face` of `coarse`: the child of a corner, of an edge
+/// (named by its first corner) or of the face (vtkFFDSurfacePatches::Refine's rules).
+int CornerRule(const Far::TopologyLevel& coarse, int face, int vertex)
+{
+  const Far::ConstIndexArray corners = coarse.GetFaceVertices(face);
+  const Far::ConstIndexArray edges = coarse.GetFaceEdges(face);
+  const int n = corners.size();
+  for (int k = 0; k < n; ++k)
+  {
+    if (coarse.GetVertexChildVertex(corners[k]) == vertex)
+    {
+      return vtkFFDSurfacePatches::VertexChild(k);
+    }
+  }
+  for (int e = 0; e < edges.size(); ++e)
+  {
+    if (coarse.GetEdgeChildVertex(edges[e]) != vertex)
+    {
+      continue;
+    }
+    const Far::ConstIndexArray ends = coarse.GetEdgeVertices(edges[e]);
+    for (int k = 0; k < n; ++k)
+    {
+      const int a = corners[k], b = corners[(k + 1) % n];
+      if ((a == ends[0] && b == ends[1]) || (a == ends[1] && b == ends[0]))
+      {
+        return vtkFFDSurfacePatches::EdgeChild(k);
+      }
+    }
+  }
+  return vtkFFDSurfacePatches::FaceChild;
+}
+
+/// The patches of the last level: each level's faces lie in a parent face of the level before.
+vtkFFDSurfacePatches PatchesOf(const Far::TopologyRefiner& refiner, int level)
+{
+  vtkFFDSurfacePatches patches;
+  vtkFFDPolygons parent = LevelPolygons(refiner.GetLevel(0));
+  patches.SetToPolygons(parent);
+  for (int l = 1; l <= level; ++l)
+  {
+    const Far::TopologyLevel& coarse = refiner.GetLevel(l - 1);
+    const Far::TopologyLevel& fine = refiner.GetLevel(l);
+    vtkFFDPolygons child = LevelPolygons(fine);
+    std::vector<vtkIdType> childParent(fine.GetNumFaces());
+    std::vector<int> rules;
+    rules.reserve(child.Points.size());
+    for (int f = 0; f < fine.GetNumFaces(); ++f)
+    {
+      const int p = fine.GetFaceParentFace(f);
+      childParent[f] = p;
+      for (const int vertex : fine.GetFaceVertices(f))
+      {
+        rules.push_back(CornerRule(coarse, p, vertex));
+      }
+    }
+    patches.Refine(parent, child, childParent, rules);
+    parent = std::move(child);
+  }
+  return patches;
+}
+
 double CountTriangles(const vtkFFDControlMeshTopology& topology, Scheme scheme, int level)
 {
   const auto& offsets = topology.GetFaceOffsets();
@@ -268,6 +343,7 @@ bool vtkFFDSubdivisionStencils::Build(const vtkFFDControlMeshTopology& topology,
     this->RefineLevelByLevel(topology, scheme, level);
   }
   this->Triangulate();
+  this->Patches.Triangulate(this->Polygons);
   this->BuildVertexTriangles();
   return true;
 }
@@ -277,6 +353,7 @@ void vtkFFDSubdivisionStencils::RefineLevelByLevel(
 {
   const bool triangles = scheme == Scheme::Loop || scheme == Scheme::ModifiedButterfly;
   this->Polygons = ControlPolygons(topology, triangles);
+  this->Patches.SetToPolygons(this->Polygons);
   // Each step's rows are over the previous level's points; the first over the control points.
   this->LevelSteps.clear();
   if (level == 0)
@@ -298,9 +375,15 @@ void vtkFFDSubdivisionStencils::RefineLevelByLevel(
     else
     {
       vtkFFDButterflyRefinement::Refine(this->Polygons, finer, weights);
+      this->Patches.SplitTriangles(this->Polygons, finer);
     }
     this->Polygons = std::move(finer);
     this->LevelSteps.push_back(std::move(weights));
+  }
+  if (scheme == Scheme::DooSabin)
+  {
+    // Doo-Sabin makes faces of vertices and edges too: each polygon is its own patch.
+    this->Patches.SetToPolygons(this->Polygons);
   }
   this->Positions = Composed(this->LevelSteps);
 }
@@ -335,6 +418,7 @@ bool vtkFFDSubdivisionStencils::RefineWithOpenSubdiv(
     refiner->RefineUniform(uniform);
   }
   this->LevelSteps = StepsBetweenLevels(*refiner, faces.Original, level);
+  this->Patches = PatchesOf(*refiner, level);
   // Rows of the last level's vertices over the control points (original ids).
   const vtkFFDSparseRows levelRows = Composed(this->LevelSteps);
 

@@ -24,6 +24,7 @@
 
 #include "vtkFFDPolygons.h"
 #include "vtkFFDSparseRows.h"
+#include "vtkFFDSurfacePatches.h"
 #include "vtkType.h"
 
 #include <string>
@@ -64,6 +65,8 @@ public:
   const vtkFFDPolygons& GetPolygons() const { return this->Polygons; }
   /** Their triangulation: three point ids per triangle. */
   const std::vector<vtkIdType>& GetTriangles() const { return this->Triangles; }
+  /** The control face each triangle refines, and where in it (for blended binding). */
+  const vtkFFDSurfacePatches& GetPatches() const { return this->Patches; }
 
 private:
   bool CheckSize(
@@ -101,6 +104,7 @@ private:
 
   vtkFFDPolygons Polygons;
   std::vector<vtkIdType> Triangles;
+  vtkFFDSurfacePatches Patches;
   // Triangles around each vertex, compressed rows.
   std::vector<vtkIdType> VertexTriangleOffsets;
   std::vector<vtkIdType> VertexTriangles;

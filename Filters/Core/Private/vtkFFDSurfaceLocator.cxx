@@ -343,3 +343,58 @@ bool vtkFFDSurfaceLocator::Search(const double p[3], float radius, Nearest& near
   return nearest.Triangle >= 0 && vtkMath::IsFinite(nearest.Distance2) &&
     vtkMath::IsFinite(nearest.Weights[0]) && vtkMath::IsFinite(nearest.Weights[1]);
 }
+
+/// The state of one FindWithin() query, passed to Embree's callback.
+struct vtkFFDSurfaceLocator::Gather
+{
+  const vtkFFDSurfaceLocator* Locator;
+  double Point[3];
+  double Radius2;
+  std::vector<Nearest>* Found;
+};
+
+bool vtkFFDSurfaceLocator::GatherTriangle(RTCPointQueryFunctionArguments* args)
+{
+  auto* gather = static_cast<Gather*>(args->userPtr);
+  const vtkFFDSurfaceLocator* self = gather->Locator;
+  const vtkIdType t = static_cast<vtkIdType>(args->primID);
+  if (!self->HasArea[t])
+  {
+    return false;
+  }
+  double weights[3];
+  const double distance2 = self->Distance2ToTriangle(gather->Point, t, weights);
+  if (distance2 <= gather->Radius2)
+  {
+    Nearest found;
+    found.Triangle = t;
+    found.Weights[0] = weights[0];
+    found.Weights[1] = weights[1];
+    found.Distance2 = distance2;
+    gather->Found->push_back(found);
+  }
+  return false;
+}
+
+void vtkFFDSurfaceLocator::FindWithin(
+  const double p[3], double radius, std::vector<Nearest>& found) const
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!(std::abs(p[i] - this->Center[i]) < MaximumExtent))
+    {
+      return;
+    }
+  }
+  Gather gather{ this, { p[0], p[1], p[2] }, radius * radius, &found };
+  RTCPointQuery embreeQuery;
+  embreeQuery.x = static_cast<float>(p[0] - this->Center[0]);
+  embreeQuery.y = static_cast<float>(p[1] - this->Center[1]);
+  embreeQuery.z = static_cast<float>(p[2] - this->Center[2]);
+  embreeQuery.time = 0.0f;
+  embreeQuery.radius = this->PaddedRadius(radius * radius);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(
+    this->Scene, &embreeQuery, &context, &vtkFFDSurfaceLocator::GatherTriangle, &gather);
+}

@@ -50,12 +50,20 @@ public:
    */
   bool FindNearest(const double p[3], vtkIdType hint, Nearest& nearest) const;
 
+  /**
+   * Every triangle within `radius` of `p`, with its nearest point to `p`, appended to `found`
+   * in no particular order (a blended binding's candidates).
+   */
+  void FindWithin(const double p[3], double radius, std::vector<Nearest>& found) const;
+
   const double* GetPoint(vtkIdType id) const { return &this->Points[3 * id]; }
   const vtkIdType* GetTriangle(vtkIdType t) const { return &this->Triangles[3 * t]; }
 
 private:
   struct Query;
+  struct Gather;
   static bool VisitTriangle(struct RTCPointQueryFunctionArguments* args);
+  static bool GatherTriangle(struct RTCPointQueryFunctionArguments* args);
   bool Search(const double p[3], float radius, Nearest& nearest) const;
   float PaddedRadius(double distance2) const;
   double Distance2ToTriangle(const double p[3], vtkIdType t, double weights[3]) const;

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFFDBlendedDeformation.h"
+
+#include "vtkFFDBindingArrays.h"
+#include "vtkFFDSurfacePatches.h"
+#include "vtkFFDThreading.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkPolyData.h"
+
+#include <atomic>
+#include <cmath>
+
+namespace
+{
+using namespace vtkFFDBlendedDeformation;
+
+FFD_HEAVY_LOOP void MoveRange(const Surface& surface, const Binding& binding, vtkIdType first,
+  vtkIdType last, double* moved, Problems& problems)
+{
+  const double* points = surface.Points;
+  const vtkIdType* corners = surface.Corners;
+  const int anchors = binding.Anchors;
+  for (vtkIdType i = first; i < last; ++i)
+  {
+    const vtkIdType* triangle = binding.Triangle + anchors * i;
+    const double* barycentric = binding.Barycentric + 2 * anchors * i;
+    const double* local = binding.Local + 3 * anchors * i;
+    const double* weight = binding.Weight + anchors * i;
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    for (int j = 0; j < anchors && triangle[j] != -1; ++j)
+    {
+      const vtkIdType t = triangle[j];
+      if (t < 0 || t >= surface.NumberOfTriangles)
+      {
+        ++problems.BadTriangles;
+        break;
+      }
+      const vtkIdType* corner = corners + 3 * t;
+      const double* frame = surface.PatchFrames + 9 * surface.TrianglePatch[t];
+      const double b0 = barycentric[2 * j], b1 = barycentric[2 * j + 1], b2 = 1.0 - b0 - b1;
+      const double* l = local + 3 * j;
+      for (int c = 0; c < 3; ++c)
+      {
+        sum[c] += weight[j] *
+          (b0 * points[3 * corner[0] + c] + b1 * points[3 * corner[1] + c] +
+            b2 * points[3 * corner[2] + c] + l[0] * frame[c] + l[1] * frame[3 + c] +
+            l[2] * frame[6 + c]);
+      }
+    }
+    moved[3 * i] = sum[0];
+    moved[3 * i + 1] = sum[1];
+    moved[3 * i + 2] = sum[2];
+    if (!std::isfinite(sum[0] + sum[1] + sum[2]))
+    {
+      ++problems.NonFinite;
+    }
+  }
+}
+}
+
+Problems vtkFFDBlendedDeformation::Move(
+  const Surface& surface, const Binding& binding, vtkIdType count, double* moved)
+{
+  std::atomic<vtkIdType> badTriangles{ 0 }, nonFinite{ 0 };
+  // A point costs about K times a nearest one: threads pay off from fewer points.
+  vtkFFDThreading::For(0, count,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      Problems local;
+      MoveRange(surface, binding, first, last, moved, local);
+      badTriangles += local.BadTriangles;
+      nonFinite += local.NonFinite;
+    });
+  Problems problems;
+  problems.BadTriangles = badTriangles;
+  problems.NonFinite = nonFinite;
+  return problems;
+}
+
+void vtkFFDBlendedDeformation::PatchFrames(
+  vtkPolyData* surface, std::vector<double>& frames, std::vector<vtkIdType>& patch)
+{
+  vtkDataArray* offsets = vtkDataArray::SafeDownCast(
+    surface->GetFieldData()->GetAbstractArray(vtkFFDBindingArrays::PatchOffsetsName));
+  vtkDataArray* corners = vtkDataArray::SafeDownCast(
+    surface->GetFieldData()->GetAbstractArray(vtkFFDBindingArrays::PatchCornersName));
+  const vtkIdType patches = offsets->GetNumberOfTuples() - 1;
+  frames.assign(9 * patches, 0.0);
+  for (vtkIdType p = 0; p < patches; ++p)
+  {
+    const vtkIdType begin = static_cast<vtkIdType>(offsets->GetComponent(p, 0));
+    const vtkIdType end = static_cast<vtkIdType>(offsets->GetComponent(p + 1, 0));
+    double c0[3], c1[3], cLast[3];
+    surface->GetPoint(static_cast<vtkIdType>(corners->GetComponent(begin, 0)), c0);
+    surface->GetPoint(static_cast<vtkIdType>(corners->GetComponent(begin + 1, 0)), c1);
+    surface->GetPoint(static_cast<vtkIdType>(corners->GetComponent(end - 1, 0)), cLast);
+    vtkFFDSurfacePatches::Frame(c0, c1, cLast, &frames[9 * p]);
+  }
+  vtkDataArray* cellPatch = surface->GetCellData()->GetArray(vtkFFDBindingArrays::PatchName);
+  patch.resize(cellPatch->GetNumberOfTuples());
+  for (vtkIdType t = 0; t < cellPatch->GetNumberOfTuples(); ++t)
+  {
+    patch[t] = static_cast<vtkIdType>(cellPatch->GetComponent(t, 0));
+  }
+}
