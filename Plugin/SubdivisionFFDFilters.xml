@@ -160,6 +160,56 @@
         </Documentation>
       </InputProperty>
 
+      <IntVectorProperty name="BindingMode"
+                         command="SetBindingMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Nearest" />
+          <Entry value="1" text="Blended" />
+        </EnumerationDomain>
+        <Documentation>
+          How object points are bound. Nearest (default, the paper's rule): one anchor, the
+          nearest surface point ("FFDTriangle", "FFDBarycentric", "FFDLocal"); an object deep
+          inside a loose control mesh (the middle of a Box) can tear where two sides of the
+          surface are about equally near. Blended: up to Maximum Anchors anchors with smooth
+          weights ("FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal",
+          "FFDBlendWeight"), continuous everywhere, no tears, for 56 bytes an anchor slot and
+          about as many times the deformation cost.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="BlendWidth"
+                            command="SetBlendWidth"
+                            number_of_elements="1"
+                            default_values="2">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BindingMode" value="1" />
+        </Hints>
+        <Documentation>
+          Blended binding: the band of anchors, relative to a point's nearest distance (anchors
+          up to 1 + Blend Width times as far count, with weights falling to zero at the band's
+          edge). Wider is smoother and uses more anchors.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaximumAnchors"
+                         command="SetMaximumAnchors"
+                         number_of_elements="1"
+                         default_values="16">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BindingMode" value="1" />
+        </Hints>
+        <Documentation>
+          Blended binding: the most anchors a point keeps, which fixes the number of components
+          of its arrays (56 bytes a point per anchor, whatever the control mesh).
+        </Documentation>
+      </IntVectorProperty>
+
       <IdTypeVectorProperty name="InfluenceControlPoint"
                             command="SetInfluenceControlPoint"
                             number_of_elements="1"

@@ -146,6 +146,27 @@ if (SUBDIVFFD_PVBATCH_EXECUTABLE)
         FIXTURES_REQUIRED ffd_mpi_reference
         ENVIRONMENT       "${_ffd_mpi_environment}"
         PROCESSORS        2)
+    # The same with a blended binding (FFD Bind's BindingMode drop-down): its anchors are plain
+    # point arrays too, so each rank binds its piece as the serial run binds the whole.
+    set(_ffd_mpi_blended "${_ffd_temp_dir}/TestPVFFDMPI-serial-blended.vtp")
+    add_test(
+      NAME    ParaView.MPISerialReferenceBlended
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMPI.py" ${_ffd_plugin_args}
+              --write "${_ffd_mpi_blended}" --binding Blended)
+    add_test(
+      NAME    ParaView.MPITwoRanksBlended
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_MPIEXEC_EXECUTABLE}" -n 2
+              "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMPI.py" ${_ffd_plugin_args}
+              --compare "${_ffd_mpi_blended}" --ranks 2 --binding Blended)
+    set_tests_properties(ParaView.MPISerialReferenceBlended
+      PROPERTIES FIXTURES_SETUP ffd_mpi_blended)
+    set_tests_properties(ParaView.MPITwoRanksBlended
+      PROPERTIES
+        FIXTURES_REQUIRED ffd_mpi_blended
+        ENVIRONMENT       "${_ffd_mpi_environment}"
+        PROCESSORS        2)
   endif ()
 endif ()
 

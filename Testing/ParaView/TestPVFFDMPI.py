@@ -40,16 +40,18 @@ def parse_arguments():
     parser.add_argument("--write", help="save the deformed object here (serial run)")
     parser.add_argument("--compare", help="compare the gathered result with this reference")
     parser.add_argument("--ranks", type=int, default=2, help="ranks expected with --compare")
+    parser.add_argument("--binding", default="Nearest", choices=("Nearest", "Blended"),
+                        help="FFD Bind's BindingMode (its drop-down)")
     args, _ = parser.parse_known_args()
     return args
 
 
-def build_pipeline():
+def build_pipeline(binding):
     sphere = Sphere(Radius=0.7, ThetaResolution=48, PhiResolution=32)
     tagged = Calculator(Input=ProcessIdScalars(Input=sphere), ResultArrayName="Rest",
                         Function="coords")
     control = Clean(Input=Box(XLength=2.0, YLength=2.0, ZLength=2.0))
-    bind = FFDBind(Input=tagged, Surface=FFDControlSurface(Input=control))
+    bind = FFDBind(Input=tagged, Surface=FFDControlSurface(Input=control), BindingMode=binding)
     move = FFDMoveControlPoints(Input=control)
     move.PointIds = [6, 7]  # the two top corners at y > 0 of the cleaned box
     move.HandlePosition = [0.3, 0.5, 0.8]
@@ -117,7 +119,7 @@ def main():
     args = parse_arguments()
     checker = Checker()
     LoadPlugin(args.plugin_file, ns=globals())
-    deform = build_pipeline()
+    deform = build_pipeline(args.binding)
     data = servermanager.Fetch(deform)
     checker.check(data.GetNumberOfPoints() > 0,
                   "the deformed object has %d points" % data.GetNumberOfPoints())

@@ -46,7 +46,7 @@ from ._check import ControlMeshReport, check_control_mesh
 __version__ = "0.1.0"
 
 _PYVISTA_HELPERS = (
-    "SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control",
+    "SCHEMES", "BINDINGS", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control",
     "primitive_control_mesh", "revolution_control_mesh", "sweep_control_mesh", "extrude_faces",
 )
 
@@ -70,7 +70,7 @@ else:
         revolution_control_mesh,
         sweep_control_mesh,
     )
-    from ._ffd import SCHEMES, Binding, bind, control_surface, refine_control
+    from ._ffd import BINDINGS, SCHEMES, Binding, bind, control_surface, refine_control
     from ._accessor import FFDAccessor
 
 __all__ = sorted(

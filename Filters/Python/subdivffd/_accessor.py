@@ -49,7 +49,7 @@ class FFDAccessor:
         return self._binding
 
     def bind(self, control, scheme="loop", level=3, limit=False, influence=None, *,
-             progress_bar=False):
+             binding="nearest", blend_width=None, max_anchors=None, progress_bar=False):
         """Bind this mesh to the subdivision surface of ``control``.
 
         Parameters
@@ -65,6 +65,11 @@ class FFDAccessor:
         influence : int, optional
             A control point whose influence to write as ``FFDInfluence``, see
             :func:`subdivffd.bind`.
+        binding : str, default: "nearest"
+            ``"nearest"`` or ``"blended"`` (no tears in loose control meshes), see
+            :func:`subdivffd.bind`, which also explains ``blend_width`` and ``max_anchors``.
+        blend_width, max_anchors : float, int, optional
+            Blended binding's settings.
         progress_bar : bool, default: False
             Show the progress of the subdivision and of the binding.
 
@@ -82,10 +87,11 @@ class FFDAccessor:
         >>> same = binding.deform(box.points)
         """
         return Binding(self._mesh, control, scheme=scheme, level=level, limit=limit,
-                       influence=influence, progress_bar=progress_bar)
+                       influence=influence, binding=binding, blend_width=blend_width,
+                       max_anchors=max_anchors, progress_bar=progress_bar)
 
     def deform(self, control, moved_control, scheme="loop", level=3, limit=False, *,
-               progress_bar=False):
+               binding="nearest", progress_bar=False):
         """Return this mesh deformed from ``control`` to ``moved_control``.
 
         The binding is kept in the accessor and reused while this mesh, ``control`` (the same
@@ -105,6 +111,8 @@ class FFDAccessor:
             Subdivision level.
         limit : bool, default: False
             Use the exact limit surface.
+        binding : str, default: "nearest"
+            ``"nearest"`` or ``"blended"``, see :func:`subdivffd.bind`.
         progress_bar : bool, default: False
             Show the progress of the binding (when it is made) and of the deformation.
 
@@ -131,10 +139,11 @@ class FFDAccessor:
             _scheme_name(scheme),
             level,
             bool(limit),
+            binding,
         )
         if key != self._binding_key:
             self._binding = self.bind(control, scheme=scheme, level=level, limit=limit,
-                                      progress_bar=progress_bar)
+                                      binding=binding, progress_bar=progress_bar)
             self._binding_key = key
         return self._binding.deform(moved_control, progress_bar=progress_bar)
 

@@ -29,7 +29,11 @@ _SCHEME_ALIASES = {
 }
 
 #: Point arrays written by vtkFFDBind; the field-data array is the surface signature.
-BINDING_POINT_ARRAYS = ("FFDTriangle", "FFDBarycentric", "FFDLocal")
+BINDING_POINT_ARRAYS = ("FFDTriangle", "FFDBarycentric", "FFDLocal",
+                        "FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal",
+                        "FFDBlendWeight")
+#: The binding modes of :func:`bind`.
+BINDINGS = ("nearest", "blended")
 SIGNATURE_ARRAY = "FFDSignature"
 #: Point array of the influence of one control point, written when ``influence=`` is given.
 INFLUENCE_ARRAY = "FFDInfluence"
@@ -179,6 +183,24 @@ def refine_control(control, scheme="loop", *, progress_bar=False):
                            progress_bar=progress_bar)
 
 
+def _set_binding_mode(bind_filter, binding, blend_width, max_anchors):
+    """Set the binding mode of a vtkFFDBind from the Python names; ValueError on a bad one."""
+    if binding not in BINDINGS:
+        raise ValueError(f"unknown binding {binding!r}: choose one of {', '.join(BINDINGS)}")
+    if binding == "nearest":
+        bind_filter.SetBindingModeToNearest()
+        return
+    bind_filter.SetBindingModeToBlended()
+    if blend_width is not None:
+        if not 0.0 <= float(blend_width) <= 100.0:
+            raise ValueError(f"blend_width must be between 0 and 100, not {blend_width}")
+        bind_filter.SetBlendWidth(float(blend_width))
+    if max_anchors is not None:
+        if int(max_anchors) != max_anchors or not 1 <= int(max_anchors) <= 64:
+            raise ValueError(f"max_anchors must be an integer from 1 to 64, not {max_anchors}")
+        bind_filter.SetMaximumAnchors(int(max_anchors))
+
+
 def _check_control_point_id(point_id, count):
     """Return ``point_id`` as an int, or raise naming it and the control point count."""
     try:
@@ -216,6 +238,10 @@ class Binding:
         Use the exact limit surface.
     influence : int, optional
         A control point id: :attr:`bound` then also holds ``FFDInfluence``, see :func:`bind`.
+    binding : str, default: "nearest"
+        ``"nearest"`` or ``"blended"``, see :func:`bind`.
+    blend_width, max_anchors : float, int, optional
+        Blended binding's band width and most anchors a point, see :func:`bind`.
     progress_bar : bool, default: False
         Show the progress of the subdivision and of the binding, see :func:`bind`.
 
@@ -248,8 +274,10 @@ class Binding:
     """
 
     def __init__(self, obj, control, scheme="loop", level=3, limit=False, influence=None, *,
-                 progress_bar=False):
+                 binding="nearest", blend_width=None, max_anchors=None, progress_bar=False):
         self._scheme = _scheme_name(scheme)
+        self._binding_settings = dict(binding=binding, blend_width=blend_width,
+                                      max_anchors=max_anchors)
         mesh = _as_point_set(obj)
         self._control = _as_control_mesh(control).copy(deep=True)
         self._moved_control = self._control.copy(deep=True)
@@ -264,6 +292,7 @@ class Binding:
         self._surface = _output_copy(self.surface_filter)
 
         self.bind_filter = vtkFFDBind()
+        _set_binding_mode(self.bind_filter, binding, blend_width, max_anchors)
         self.bind_filter.SetInputData(mesh)
         self.bind_filter.SetSurfaceData(self._surface)
         if influence is not None:
@@ -466,7 +495,7 @@ class Binding:
         deformed.point_data.pop(INFLUENCE_ARRAY, None)
         refined = refine_control(self.moved_control, self._scheme, progress_bar=progress_bar)
         return Binding(deformed, refined, scheme=self._scheme, level=max(self.level - 1, 1),
-                       limit=self.limit, progress_bar=progress_bar)
+                       limit=self.limit, progress_bar=progress_bar, **self._binding_settings)
 
     def influence(self, point_id):
         """Return the rest object with the influence of one control point, ``FFDInfluence``.
@@ -562,7 +591,7 @@ class Binding:
 
 
 def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
-         progress_bar=False):
+         binding="nearest", blend_width=None, max_anchors=None, progress_bar=False):
     """Bind an object to the subdivision surface of a control mesh, once, to deform it later.
 
     The free-form deformation of Feng et al. (2005): the control mesh is subdivided into a
@@ -604,6 +633,18 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
         anchor on the surface, zero where it has none (colour by it to see the region the
         control point moves). :meth:`Binding.influence` gives it for any control point
         without binding again.
+    binding : str, default: "nearest"
+        How points are bound, one of :data:`BINDINGS`. ``"nearest"`` (the paper's rule): one
+        anchor, the nearest surface point, 48 bytes a point; an object deep inside a loose
+        control mesh (the middle of a box) can tear there under a non-rigid edit.
+        ``"blended"``: up to ``max_anchors`` anchors with smooth weights, continuous
+        everywhere, no tears, for 56 bytes an anchor slot and about as many times the
+        deformation cost. See ``Documentation/binding-modes.md``.
+    blend_width : float, optional
+        Blended mode: the band of anchors, relative to the nearest distance (default 2, from
+        0 to 100); wider is smoother and uses more anchors.
+    max_anchors : int, optional
+        Blended mode: the most anchors a point keeps (default 16, from 1 to 64).
     progress_bar : bool, default: False
         Show the progress of the subdivision and of the binding (pyvista's tqdm progress bar,
         as its own filters show with ``progress_bar=True``; a plain progress line on stderr
@@ -695,4 +736,5 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
     RuntimeError: subdividing the control mesh failed: ...
     """
     return Binding(obj, control, scheme=scheme, level=level, limit=limit, influence=influence,
+                   binding=binding, blend_width=blend_width, max_anchors=max_anchors,
                    progress_bar=progress_bar)
