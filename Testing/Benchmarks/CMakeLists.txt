@@ -11,8 +11,11 @@ target_link_libraries(ffd_benchmark PRIVATE
   VTK::CommonMath
   VTK::FiltersCore
   VTK::FiltersGeneral
+  VTK::FiltersModeling
   VTK::FiltersSources
   VTK::IOGeometry)
+# The tear measurement is shared with Cxx.TestFFDBlendedBinding.
+target_include_directories(ffd_benchmark PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
 target_compile_definitions(ffd_benchmark PRIVATE
   SUBDIVFFD_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 

@@ -18,6 +18,12 @@
 //                       per-point cost of each kind of point
 //                c      a 100k-point sphere in boxes of about 100, 2,000 and 20,000 vertices,
 //                       Loop level 2
+//                tears  issue 15: the largest and 99.9th-percentile edge stretch of the spot
+//                       edit (FFDTestTears.h) at L0, L1, L2 for nearest and blended binding, and
+//                       blended over BlendWidth 1, 2, 3 and MaximumAnchors 8, 16, 24: anchors,
+//                       bytes per point, bind and deform time
+//                b, c and bunny also run blended binding (Loop; rows b:blend, c:blend,
+//                       bunny:blend, with Catmull-Clark too for the bunny)
 //                bunny  the 35,947-vertex Stanford bunny (DIR/stanford-bunny.obj) in a 98-vertex
 //                       box cage (4 divisions per edge, margin 5% of the diagonal), the cage top
 //                       moved, against Blender's Surface Deform figures (80 ms bind, 4.5 ms update)
@@ -56,6 +62,7 @@
 //             and of vtkDeformPointSet's weights (measured when it ran, else 8 x control points)
 // A closing section checks the targets of issue 8 against the figures.
 
+#include "FFDTestTears.h"
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
 #include "vtkFFDDeform.h"
@@ -433,6 +440,7 @@ struct Config
   int Level = 3;
   bool Limit = false;
   bool WithDPS = true;
+  bool Blended = false; // vtkFFDBind::SetBindingModeToBlended, default settings
 };
 
 struct DPSFigures
@@ -477,7 +485,8 @@ std::string SchemeLabel(const Config& c)
   {
     name = "Butterfly";
   }
-  return c.Limit ? name + "+lim" : name;
+  name = c.Limit ? name + "+lim" : name;
+  return c.Blended ? name + "+blend" : name;
 }
 
 /// Flat copies of the moved surface for the floor loops.
@@ -664,7 +673,8 @@ DPSFigures MeasureDPS(vtkPolyData* object, vtkPolyData* quadControl, const Mover
 double BindingBytes(vtkPointSet* bound)
 {
   double bytes = 0.0;
-  for (const char* name : { "FFDTriangle", "FFDBarycentric", "FFDLocal" })
+  for (const char* name : { "FFDTriangle", "FFDBarycentric", "FFDLocal", "FFDBlendTriangle",
+         "FFDBlendBarycentric", "FFDBlendLocal", "FFDBlendWeight" })
   {
     vtkDataArray* array = bound->GetPointData()->GetArray(name);
     if (array)
@@ -700,6 +710,10 @@ Row MeasureOurs(const Config& setup, int threads, vtkPolyData* object, vtkPolyDa
   vtkNew<vtkFFDBind> bind;
   bind->SetInputData(object);
   bind->SetSurfaceConnection(surfaceA->GetOutputPort());
+  if (setup.Blended)
+  {
+    bind->SetBindingModeToBlended();
+  }
   vtkNew<vtkFFDDeform> deform;
   deform->SetInputConnection(bind->GetOutputPort());
   deform->SetSurfaceConnection(surfaceB->GetOutputPort());
@@ -726,7 +740,7 @@ Row MeasureOurs(const Config& setup, int threads, vtkPolyData* object, vtkPolyDa
     row.Skipped = errors->Errors;
     return row;
   }
-  const int bindRuns = binds[0] < 100.0 ? 11 : (binds[0] < 1000.0 ? 5 : 3);
+  const int bindRuns = binds[0] < 100.0 ? 11 : (binds[0] < 1000.0 ? 5 : (binds[0] < 10000.0 ? 3 : 1));
   for (int r = 1; r < bindRuns; ++r)
   {
     // A modified object binds anew (a re-run on unchanged inputs keeps the last binding).
@@ -1031,7 +1045,8 @@ struct Benchmark
               << control->GetNumberOfPoints() << " points" << std::endl;
     PrintHeader();
     this->Run({ { "b", vtkFFDControlSurface::LOOP, 3, false, true },
-                { "b", vtkFFDControlSurface::CATMULL_CLARK, 3, false, true } },
+                { "b", vtkFFDControlSurface::CATMULL_CLARK, 3, false, true },
+                { "b:blend", vtkFFDControlSurface::LOOP, 3, false, true, true } },
       object, control, PointMover{ 3, 0.05 });
 
     // Subsets: the bind cost per kind of point.
@@ -1063,8 +1078,9 @@ struct Benchmark
     for (int n : sizes)
     {
       auto control = MakeCubeBox(n, 1.3);
-      this->Run({ { "c", vtkFFDControlSurface::LOOP, 2, false, true } }, object, control,
-        PointMover{ 1, 0.2 / n });
+      this->Run({ { "c", vtkFFDControlSurface::LOOP, 2, false, true },
+                  { "c:blend", vtkFFDControlSurface::LOOP, 2, false, false, true } },
+        object, control, PointMover{ 1, 0.2 / n });
     }
   }
 
@@ -1106,8 +1122,83 @@ struct Benchmark
       {
         configs.push_back({ "bunny", scheme, level, false, true });
       }
+      configs.push_back({ "bunny:blend", scheme, 3, false, true, true });
     }
     this->Run(configs, object, control, TopMover{ hi[2], 0.1 * (hi[2] - lo[2]) });
+  }
+
+  /// The tear measurement of issue 15 (FFDTestTears.h), and the frontier of blended binding:
+  /// largest and 99.9th-percentile edge stretch against anchors, bytes, bind and update time.
+  void CaseTears()
+  {
+    std::string name;
+    auto object = ffdtears::LoadObject(this->Opts.DataDir, name);
+    if (this->Opts.Quick)
+    {
+      object = ffdtears::Refined(object, 0);
+    }
+    auto control = ffdtears::MakeBox(object);
+    auto rest = ffdtears::Surface(control);
+    auto moved = ffdtears::Surface(ffdtears::IssueEdit(control, ffdtears::Diagonal(object)));
+    const int threads = *std::max_element(this->Opts.Threads.begin(), this->Opts.Threads.end());
+    this->SetThreads(threads);
+    std::cout << "\n(tears) " << name << " in a box of " << control->GetNumberOfPoints()
+              << " control points, Loop level 3, the edit of ffd_band_blend_study.py (ties by "
+                 "point id), " << threads << " thread(s); L1, L2 = the object split 1-to-4 once, "
+                 "twice" << std::endl;
+    std::cout << std::left << std::setw(24) << "binding" << std::right << std::setw(4) << "L"
+              << std::setw(8) << "points" << std::setw(9) << "max" << std::setw(9) << "99.9%"
+              << std::setw(9) << "anchors" << std::setw(7) << "B/pt" << std::setw(10)
+              << "bind us/pt" << std::setw(11) << "deform ms" << std::endl;
+    struct Setting
+    {
+      int Mode;
+      double Width;
+      int Anchors;
+    };
+    vtkNew<vtkFFDBind> defaults;
+    std::vector<Setting> settings = { { vtkFFDBind::NEAREST, 0.0, 1 },
+      { vtkFFDBind::BLENDED, defaults->GetBlendWidth(), defaults->GetMaximumAnchors() } };
+    if (!this->Opts.Quick)
+    {
+      for (double width : { 1.0, 2.0, 3.0 })
+      {
+        for (int anchors : { 8, 16, 24 })
+        {
+          if (width != defaults->GetBlendWidth() || anchors != defaults->GetMaximumAnchors())
+          {
+            settings.push_back({ vtkFFDBind::BLENDED, width, anchors });
+          }
+        }
+      }
+    }
+    const int levels = this->Opts.Quick ? 1 : 3;
+    std::vector<vtkSmartPointer<vtkPolyData>> objects;
+    for (int level = 0; level < levels; ++level)
+    {
+      objects.push_back(ffdtears::Refined(object, level));
+    }
+    for (const Setting& setting : settings)
+    {
+      std::ostringstream label;
+      label << (setting.Mode == vtkFFDBind::NEAREST ? "nearest" : "blended");
+      if (setting.Mode == vtkFFDBind::BLENDED)
+      {
+        label << " w " << setting.Width << " K " << setting.Anchors;
+      }
+      for (int level = 0; level < levels; ++level)
+      {
+        const ffdtears::Figures f = ffdtears::Measure(
+          objects[level], rest, moved, setting.Mode, setting.Width, setting.Anchors);
+        const vtkIdType n = objects[level]->GetNumberOfPoints();
+        std::cout << std::left << std::setw(24) << label.str() << std::right << std::setw(4)
+                  << level << std::setw(8) << n << std::setw(9) << Fmt(f.MaxStretch)
+                  << std::setw(9) << Fmt(f.P999Stretch) << std::setw(9)
+                  << Fmt(f.AnchorsPerPoint) << std::setw(7) << Fmt(f.BytesPerPoint)
+                  << std::setw(10) << Fmt(1000.0 * f.BindMs / static_cast<double>(n))
+                  << std::setw(11) << Fmt(f.UpdateMs) << std::endl;
+      }
+    }
   }
 
   void Summary()
@@ -1235,6 +1326,40 @@ struct Benchmark
         break;
       }
     }
+    // Issue 15: blended binding's cost and memory.
+    std::cout << "\nTargets of issue 15 (blended binding, default settings)" << std::endl;
+    for (const Row* r : rows("b:blend", maxThreads))
+    {
+      const double bind = r->Build + r->Bind;
+      std::cout << verdict(bind <= 2000.0) << " (b) " << r->Points << " points, " << maxThreads
+                << " thr: blended build + bind " << Fmt(bind) << " ms (target <= 2000)"
+                << std::endl;
+      std::cout << verdict(r->UpdateTotal <= 100.0) << " (b) blended update " << Fmt(r->UpdateTotal)
+                << " ms (target <= 100; Blender Surface Deform 292, vtkDeformPointSet "
+                << Fmt(r->DPS.Deform, r->DPS.Estimated) << " here)" << std::endl;
+    }
+    for (const Row* r : rows("bunny:blend", maxThreads))
+    {
+      std::cout << verdict(r->UpdateTotal <= 4.5) << " bunny " << SchemeLabel(r->Setup) << " L"
+                << r->Setup.Level << ", " << maxThreads << " thr: blended update "
+                << Fmt(r->UpdateTotal) << " ms (target <= 4.5, Surface Deform's)" << std::endl;
+    }
+    {
+      std::ostringstream sizes;
+      std::vector<double> bytes;
+      for (const Row* r : rows("c:blend", maxThreads))
+      {
+        bytes.push_back(r->BytesPerPoint);
+        sizes << " " << r->ControlPoints << " ctrl: " << Fmt(r->BytesPerPoint) << " B/pt";
+      }
+      if (!bytes.empty())
+      {
+        const bool same = *std::min_element(bytes.begin(), bytes.end()) ==
+          *std::max_element(bytes.begin(), bytes.end());
+        std::cout << verdict(same) << " (c) blended bytes per point the same at every control "
+                  << "size:" << sizes.str() << std::endl;
+      }
+    }
     for (const std::string& note : this->Notes)
     {
       std::cout << "note: " << note << std::endl;
@@ -1268,6 +1393,9 @@ void PrintUsage()
        "              b: ~1M points incl. far and medial-axis points, 98-vertex box, level 3\n"
        "              c: 100k points, boxes of ~100, 2,000, 20,000 vertices, Loop level 2\n"
        "              bunny: Stanford bunny in a 98-vertex cage vs Blender's 80 ms / 4.5 ms\n"
+       "              tears: edge stretch of nearest and blended binding (issue 15), and the\n"
+       "              blended frontier over BlendWidth and MaximumAnchors\n"
+       "  b, c and bunny also run blended binding (rows b:blend, c:blend, bunny:blend)\n"
        "  --threads   thread counts (default 1,2; STDThread unless VTK_SMP_BACKEND_IN_USE)\n"
        "  --updates   control-point moves timed per configuration (default 20)\n"
        "  --dps-cap   skip vtkDeformPointSet above this many seconds (default 120), estimate\n"
@@ -1350,7 +1478,7 @@ int main(int argc, char* argv[])
   if (options.Cases.empty() ||
     std::find(options.Cases.begin(), options.Cases.end(), "all") != options.Cases.end())
   {
-    options.Cases = { "a", "b", "c", "bunny" };
+    options.Cases = { "a", "b", "c", "bunny", "tears" };
   }
   if (options.Quick)
   {
@@ -1409,9 +1537,13 @@ int main(int argc, char* argv[])
     {
       benchmark.CaseBunny();
     }
+    else if (c == "tears")
+    {
+      benchmark.CaseTears();
+    }
     else
     {
-      std::cerr << "unknown case " << c << " (a, b, c, bunny, all)" << std::endl;
+      std::cerr << "unknown case " << c << " (a, b, c, bunny, tears, all)" << std::endl;
       return 2;
     }
   }
