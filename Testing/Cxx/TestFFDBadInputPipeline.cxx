@@ -15,6 +15,7 @@
 #include "FFDTestUtilities.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
@@ -654,12 +655,94 @@ bool TestAccepted()
 }
 }
 
+/// Blended binding: a surface without its patch arrays (on either port), and blended bound
+/// objects damaged the way a file can be.
+bool TestBlendedFaults()
+{
+  bool ok = true;
+  const auto withoutPatches = [](vtkPolyData* surface)
+  { surface->GetCellData()->RemoveArray("FFDPatch"); };
+  {
+    Pipeline pipeline;
+    pipeline.Bind->SetBindingModeToBlended();
+    ok &= pipeline.Good("blended, a surface without FFDPatch");
+    pipeline.Bind->SetSurfaceData(SurfaceWith(withoutPatches));
+    pipeline.Observer->Clear();
+    const std::string what = "blended vtkFFDBind, a surface without FFDPatch";
+    ok &= Check(pipeline.Bind->GetExecutive()->Update() == 0, what + ": fails");
+    ok &= Says(pipeline.Observer, { "blended binding needs the patch arrays", "'FFDPatch'" }, what);
+    ok &= Check(IsEmpty(pipeline.Bind->GetOutputDataObject(0)), what + ": the output is empty");
+    ++ErrorCases;
+  }
+  {
+    Pipeline pipeline;
+    pipeline.Bind->SetBindingModeToBlended();
+    ok &= pipeline.Good("blended, a moved surface without FFDPatch");
+    auto moved = vtkSmartPointer<vtkPolyData>::New();
+    moved->DeepCopy(pipeline.MovedSurface->GetOutput());
+    withoutPatches(moved);
+    pipeline.Deform->SetSurfaceData(moved);
+    pipeline.Observer->Clear();
+    const std::string what = "vtkFFDDeform of a blended binding, a surface without FFDPatch";
+    ok &= Check(pipeline.Deform->GetExecutive()->Update() == 0, what + ": fails");
+    ok &= Says(pipeline.Observer, { "'FFDPatch'" }, what);
+    ok &= Check(IsEmpty(pipeline.Deform->GetOutputDataObject(0)), what + ": the output is empty");
+    ++ErrorCases;
+  }
+  struct BoundFault
+  {
+    std::string Name;
+    std::function<void(vtkPointSet*)> Change;
+    Words Message;
+  };
+  const std::vector<BoundFault> faults = {
+    { "no FFDBlendWeight", [](vtkPointSet* b) { b->GetPointData()->RemoveArray("FFDBlendWeight"); },
+      { "no point array 'FFDBlendWeight'" } },
+    { "FFDBlendLocal with 3 components",
+      [](vtkPointSet* b)
+      {
+        vtkNew<vtkDoubleArray> local;
+        local->SetName("FFDBlendLocal");
+        local->SetNumberOfComponents(3);
+        local->SetNumberOfTuples(b->GetNumberOfPoints());
+        local->Fill(0.0);
+        b->GetPointData()->AddArray(local);
+      },
+      { "'FFDBlendLocal' has 3 components, expected 48" } },
+    { "an FFDBlendTriangle outside the surface",
+      [](vtkPointSet* b) { b->GetPointData()->GetArray("FFDBlendTriangle")->SetComponent(3, 0, 1e6); },
+      { "1 points of 'FFDBlendTriangle' name a triangle outside" } },
+    { "a NaN in FFDBlendWeight",
+      [](vtkPointSet* b)
+      {
+        b->GetPointData()->GetArray("FFDBlendWeight")->SetComponent(
+          5, 0, std::numeric_limits<double>::quiet_NaN());
+      },
+      { "1 points would move to NaN or infinite positions" } },
+  };
+  for (const auto& fault : faults)
+  {
+    Pipeline pipeline;
+    pipeline.Bind->SetBindingModeToBlended();
+    ok &= pipeline.Good(fault.Name);
+    pipeline.Deform->SetInputData(BoundWith(pipeline, fault.Change));
+    pipeline.Observer->Clear();
+    const std::string what = "vtkFFDDeform, blended bound object with " + fault.Name;
+    ok &= Check(pipeline.Deform->GetExecutive()->Update() == 0, what + ": fails");
+    ok &= Says(pipeline.Observer, fault.Message, what);
+    ok &= Check(IsEmpty(pipeline.Deform->GetOutputDataObject(0)), what + ": the output is empty");
+    ++ErrorCases;
+  }
+  return ok;
+}
+
 int TestFFDBadInputPipeline(int, char*[])
 {
   bool ok = TestControlFaults();
   ok &= TestSurfaceFaults();
   ok &= TestObjectFaults();
   ok &= TestAccepted();
+  ok &= TestBlendedFaults();
   std::cout << "bad-input cases: " << ErrorCases << " refused with an error and an empty output, "
             << AcceptedCases << " accepted without error" << std::endl;
   std::cout << (ok ? "TestFFDBadInputPipeline passed" : "TestFFDBadInputPipeline FAILED")

@@ -456,23 +456,37 @@ void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
   {
     Broken("the bound object has another number of points");
   }
-  vtkDataArray* triangle = bound->GetPointData()->GetArray("FFDTriangle");
-  vtkDataArray* barycentric = bound->GetPointData()->GetArray("FFDBarycentric");
-  vtkDataArray* local = bound->GetPointData()->GetArray("FFDLocal");
-  if (!triangle || !barycentric || !local || triangle->GetNumberOfTuples() != n ||
-    barycentric->GetNumberOfTuples() != n || local->GetNumberOfTuples() != n)
+  // A nearest binding, or a blended one (K anchors, unused slots -1 after the used ones).
+  const bool blended = bound->GetPointData()->GetArray("FFDBlendTriangle") != nullptr;
+  const std::string prefix = blended ? "FFDBlend" : "FFD";
+  vtkDataArray* triangle = bound->GetPointData()->GetArray((prefix + "Triangle").c_str());
+  vtkDataArray* barycentric = bound->GetPointData()->GetArray((prefix + "Barycentric").c_str());
+  vtkDataArray* local = bound->GetPointData()->GetArray((prefix + "Local").c_str());
+  vtkDataArray* weight = bound->GetPointData()->GetArray("FFDBlendWeight");
+  if (!triangle || !barycentric || !local || (blended && !weight) ||
+    triangle->GetNumberOfTuples() != n || barycentric->GetNumberOfTuples() != n ||
+    local->GetNumberOfTuples() != n || (blended && weight->GetNumberOfTuples() != n))
   {
     Broken("the bound object lacks binding arrays covering its points");
   }
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const double t = triangle->GetComponent(i, 0);
-    if (t < 0 || t >= triangles)
+    double sum = 0.0;
+    for (int j = 0; j < triangle->GetNumberOfComponents(); ++j)
     {
-      Broken("a bound point names a triangle outside the surface");
+      const double t = triangle->GetComponent(i, j);
+      if ((j == 0 || t != -1) && (t < 0 || t >= triangles))
+      {
+        Broken("a bound point names a triangle outside the surface");
+      }
+      sum += blended ? weight->GetComponent(i, j) : 1.0;
+    }
+    if (blended && !(std::abs(sum - 1.0) < 1e-9))
+    {
+      Broken("the weights of a blended point do not sum to 1");
     }
   }
-  if (!AllFinite(barycentric) || !AllFinite(local))
+  if (!AllFinite(barycentric) || !AllFinite(local) || (blended && !AllFinite(weight)))
   {
     Broken("the binding holds non-finite numbers");
   }
@@ -604,6 +618,12 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
   if (in.Chance(4))
   {
     bind->SetInfluenceControlPoint(in.Int(0, static_cast<int>(mesh.NumberOfPoints()) + 1));
+  }
+  if (in.Chance(3))
+  {
+    bind->SetBindingModeToBlended();
+    bind->SetMaximumAnchors(in.Int(1, 8));
+    bind->SetBlendWidth(in.Byte() / 32.0);
   }
   const bool bound = Run(bind, messages, "vtkFFDBind");
   if (bound)
