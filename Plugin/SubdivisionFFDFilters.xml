@@ -198,7 +198,7 @@
       <IntVectorProperty name="MaximumAnchors"
                          command="SetMaximumAnchors"
                          number_of_elements="1"
-                         default_values="16">
+                         default_values="24">
         <IntRangeDomain name="range" min="1" max="64" />
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

@@ -26,7 +26,7 @@
  * loop over points runs through vtkSMPTools (the STDThread backend is selected when the user
  * has chosen none) and reports progress.
  *
- * Properties (defaults): BindingMode (NEAREST), BlendWidth (2), MaximumAnchors (16),
+ * Properties (defaults): BindingMode (NEAREST), BlendWidth (2), MaximumAnchors (24),
  * InfluenceControlPoint (-1, off). Read-only counters for tests:
  * NumberOfBindings, NumberOfLocatorBuilds. Ports: see vtkFFDSurfaceInputAlgorithm (port 1 is a
  * vtkFFDControlSurface output; InfluenceControlPoint also reads its stencil arrays
@@ -119,7 +119,7 @@ public:
   /**
    * Blended mode: the most anchors a point keeps (K, the components of its arrays); beyond K
    * the band narrows to the (K+1)-th nearest, so anchors still enter with zero weight. Memory is
-   * 56 K bytes a point whatever the control mesh. Default 16, range 1 to 64.
+   * 56 K bytes a point whatever the control mesh. Default 24, range 1 to 64.
    */
   vtkSetClampMacro(MaximumAnchors, int, 1, 64);
   vtkGetMacro(MaximumAnchors, int);
@@ -161,7 +161,7 @@ protected:
 
   int BindingMode = NEAREST;
   double BlendWidth = 2.0;
-  int MaximumAnchors = 16;
+  int MaximumAnchors = 24;
   vtkIdType InfluenceControlPoint = -1;
   vtkIdType NumberOfBindings = 0;
   vtkIdType NumberOfLocatorBuilds = 0;

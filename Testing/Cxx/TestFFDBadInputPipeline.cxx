@@ -708,7 +708,7 @@ bool TestBlendedFaults()
         local->Fill(0.0);
         b->GetPointData()->AddArray(local);
       },
-      { "'FFDBlendLocal' has 3 components, expected 48" } },
+      { "'FFDBlendLocal' has 3 components, expected 72" } },
     { "an FFDBlendTriangle outside the surface",
       [](vtkPointSet* b) { b->GetPointData()->GetArray("FFDBlendTriangle")->SetComponent(3, 0, 1e6); },
       { "1 points of 'FFDBlendTriangle' name a triangle outside" } },

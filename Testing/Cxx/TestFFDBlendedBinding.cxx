@@ -3,9 +3,9 @@
 // - no tears: on the tear measurement of FFDTestTears.h (spot, or a generated ellipsoid without
 //   ../shared/data, in a loose 98-point box, the study's edit), the nearest rule's largest edge
 //   stretch grows with the object's refinement L0 -> L2 (it tears: x3.8 on spot), the blended
-//   one's stays within 1.3x its L0 value, under 3.5 (99.9th percentile under 2.7). The edit's
-//   20 % of the points break ties by point id; the study's numpy argsort breaks them otherwise,
-//   and on its edit (ffd_benchmark --case tears) the largest stretch is lower;
+//   one's stays within 1.2x its L0 value, under 3.2 (99.9th percentile under 2.7), the targets
+//   of issue 15. The edit's 20 % of the points break ties by point id (the study's numpy
+//   argsort breaks them otherwise);
 // - exactness: identity within 1e-9 and a rigid motion within 1e-7 of the diagonal, for every
 //   scheme (and Limit), on a closed and an open control mesh, for points on, inside, outside
 //   and far from the surface;
@@ -227,14 +227,14 @@ bool CheckTears()
   bool ok = Check(nearest[2].MaxStretch > 1.5 * nearest[0].MaxStretch,
     "nearest tears: largest stretch " + Format(nearest[0].MaxStretch) + " at L0, " +
       Format(nearest[2].MaxStretch) + " at L2");
-  ok &= Check(blended[2].MaxStretch <= 1.3 * blended[0].MaxStretch,
+  ok &= Check(blended[2].MaxStretch <= 1.2 * blended[0].MaxStretch,
     "blended does not: largest stretch " + Format(blended[0].MaxStretch) + " at L0, " +
-      Format(blended[2].MaxStretch) + " at L2 (at most 1.3x)");
+      Format(blended[2].MaxStretch) + " at L2 (at most 1.2x)");
   for (int level = 0; level < 3; ++level)
   {
-    ok &= Check(blended[level].MaxStretch <= 3.5 && blended[level].P999Stretch <= 2.7,
+    ok &= Check(blended[level].MaxStretch <= 3.2 && blended[level].P999Stretch <= 2.7,
       "blended L" + std::to_string(level) + ": largest stretch " +
-        Format(blended[level].MaxStretch) + " (at most 3.5), 99.9th percentile " +
+        Format(blended[level].MaxStretch) + " (at most 3.2), 99.9th percentile " +
         Format(blended[level].P999Stretch) + " (at most 2.7)");
   }
   return ok;

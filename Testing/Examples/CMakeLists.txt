@@ -19,6 +19,7 @@ set(_ffd_examples
   interactive_control
   multiresolution
   compare_schemes
+  binding_modes
   teapot_control_mesh)
 if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
   list(APPEND _ffd_examples ffd_pvpython make_ffd_state)

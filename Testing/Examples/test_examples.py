@@ -125,6 +125,15 @@ def test_compare_schemes(tmp_path):
         assert row.search(output), f"no table row for {label}:\n{output}"
 
 
+def test_binding_modes(tmp_path):
+    output = python_example("binding_modes", "--output-dir", tmp_path, "--off-screen")
+    assert_picture(tmp_path / "binding-modes.png", min_width=800)
+    # The nearest rule tears this loose-box edit; blended binding does not.
+    nearest = figure(r"nearest binding: largest edge stretch ([0-9.]+)", output)
+    blended = figure(r"blended binding: largest edge stretch ([0-9.]+)", output)
+    assert nearest > 2.0 * blended, output
+
+
 TEAPOT_PICTURES = ("teapot_pieces.png", "teapot_deform.png", "teapot_recipe.png")
 
 

@@ -644,7 +644,7 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
         Blended mode: the band of anchors, relative to the nearest distance (default 2, from
         0 to 100); wider is smoother and uses more anchors.
     max_anchors : int, optional
-        Blended mode: the most anchors a point keeps (default 16, from 1 to 64).
+        Blended mode: the most anchors a point keeps (default 24, from 1 to 64).
     progress_bar : bool, default: False
         Show the progress of the subdivision and of the binding (pyvista's tqdm progress bar,
         as its own filters show with ``progress_bar=True``; a plain progress line on stderr
