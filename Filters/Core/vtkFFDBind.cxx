@@ -347,7 +347,6 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
     {
       return false;
     }
-    vtkFFDThreading::UseThreadsUnlessChosen();
     const vtkFFDBlendedBinding::Anchors all{ arrays.Triangle->GetPointer(0),
       arrays.Barycentric->GetPointer(0), arrays.Local->GetPointer(0),
       arrays.Weight->GetPointer(0) };
@@ -397,7 +396,6 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
     {
       return false;
     }
-    vtkFFDThreading::UseThreadsUnlessChosen();
     const std::vector<vtkIdType> order = SpatialOrder(object->GetPoints()->GetData());
     BindPoints bind{ order.data(), object->GetPoints()->GetData(), internals.Locator.get(),
       internals.Normals->GetPointer(0),

@@ -171,8 +171,12 @@ struct vtkFFDControlSurface::vtkInternals
 vtkFFDControlSurface::vtkFFDControlSurface()
   : Internals(new vtkInternals)
 {
+}
+
+vtkExecutive* vtkFFDControlSurface::CreateDefaultExecutive()
+{
   // A failed update, here or upstream, leaves an empty output rather than a stale one.
-  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
+  return vtkFFDEmptyOnFailurePipeline::New();
 }
 
 vtkFFDControlSurface::~vtkFFDControlSurface() = default;
@@ -333,7 +337,6 @@ int vtkFFDControlSurface::RequestData(
   {
     return 0;
   }
-  vtkFFDThreading::UseThreadsUnlessChosen();
   if (!this->UpdateTopology(control))
   {
     return 0;

@@ -206,7 +206,6 @@ int vtkFFDDeform::RequestData(
 
   MovedSurface movedSurface(surface);
   vtkDoubleArray* movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
-  vtkFFDThreading::UseThreadsUnlessChosen();
   MovePoints move{ movedSurface, nullptr, nullptr, nullptr, movedPoints->GetPointer(0) };
   if (isBlended)
   {

@@ -13,7 +13,8 @@ target_link_libraries(ffd_benchmark PRIVATE
   VTK::FiltersGeneral
   VTK::FiltersModeling
   VTK::FiltersSources
-  VTK::IOGeometry)
+  VTK::IOGeometry
+  TBB::tbb)
 # The tear measurement is shared with Cxx.TestFFDBlendedBinding.
 target_include_directories(ffd_benchmark PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
 target_compile_definitions(ffd_benchmark PRIVATE
