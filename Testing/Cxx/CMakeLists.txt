@@ -7,6 +7,7 @@ set(cxx_tests
   TestFFDBadInputPipeline
   TestFFDBadInputRefine
   TestFFDBindProgress
+  TestFFDBlendedBinding
   TestFFDCheckControlMesh
   TestFFDControlMeshToolsBadInput
   TestFFDDeterminism

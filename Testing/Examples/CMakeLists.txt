@@ -19,6 +19,7 @@ set(_ffd_examples
   interactive_control
   multiresolution
   adaptive_refine
+  binding_modes
   compare_schemes)
 # The teapot's recipe unites its pieces with vtkFFDBooleanUnion.
 if (SUBDIVFFD_WITH_CGAL)
