@@ -90,9 +90,11 @@ FFD_HEAVY_LOOP void ApplyRows(const vtkIdType* offsets, const vtkIdType* indices
 void vtkFFDSparseRows::Apply(const double* in, double* out) const
 {
   vtkFFDThreading::For(0, this->GetNumberOfRows(),
-    [&](vtkIdType first, vtkIdType last)
-    {
-      ApplyRows(
-        this->Offsets.data(), this->Indices.data(), this->Weights.data(), in, out, first, last);
-    });
+    [&](vtkIdType first, vtkIdType last) { this->ApplyRange(in, out, first, last); });
+}
+
+void vtkFFDSparseRows::ApplyRange(
+  const double* in, double* out, vtkIdType first, vtkIdType last) const
+{
+  ApplyRows(this->Offsets.data(), this->Indices.data(), this->Weights.data(), in, out, first, last);
 }

@@ -34,6 +34,9 @@ public:
   vtkIdType GetIndex(vtkIdType entry) const { return this->Indices[entry]; }
   double GetWeight(vtkIdType entry) const { return this->Weights[entry]; }
   vtkIdType GetNumberOfEntries() const { return static_cast<vtkIdType>(this->Indices.size()); }
+  /** Row r's entries are GetOffsets()[r] .. GetOffsets()[r + 1] - 1 of GetIndices(). */
+  const vtkIdType* GetOffsets() const { return this->Offsets.data(); }
+  const vtkIdType* GetIndices() const { return this->Indices.data(); }
 
   /**
    * this = step x coarse: rows of `step` are over the rows of `coarse`; the result's rows are
@@ -44,6 +47,8 @@ public:
 
   /** out[3 * row + c] = sum of weight * in[3 * source + c], for 3-component points. */
   void Apply(const double* in, double* out) const;
+  /** The same for rows first .. last - 1 only, in the calling thread (a local update). */
+  void ApplyRange(const double* in, double* out, vtkIdType first, vtkIdType last) const;
 
 private:
   std::vector<vtkIdType> Offsets;

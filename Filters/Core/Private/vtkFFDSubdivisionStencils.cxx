@@ -452,14 +452,15 @@ const double* vtkFFDSubdivisionStencils::RefinePoints(
   const double* controlPoints, double* lastLevel) const
 {
   const double* points = controlPoints;
+  this->LevelPoints.resize(this->LevelSteps.size());
   for (std::size_t k = 0; k < this->LevelSteps.size(); ++k)
   {
     double* finer = lastLevel;
     if (!lastLevel || k + 1 < this->LevelSteps.size())
     {
-      std::vector<double>& scratch = this->LevelPoints[k % 2];
-      scratch.resize(3 * this->LevelSteps[k].GetNumberOfRows());
-      finer = scratch.data();
+      std::vector<double>& level = this->LevelPoints[k];
+      level.resize(3 * this->LevelSteps[k].GetNumberOfRows());
+      finer = level.data();
     }
     this->LevelSteps[k].Apply(points, finer);
     points = finer;
@@ -496,38 +497,43 @@ void vtkFFDSubdivisionStencils::AverageTriangleNormals(const double* points, dou
   // so threads never write to the same vertex and the result does not depend on the number of
   // threads. The sum runs in the order AverageNormalAt uses, so both give the same bits.
   const vtkIdType numberOfTriangles = static_cast<vtkIdType>(this->Triangles.size() / 3);
-  std::vector<double>& crosses = this->TriangleCrosses;
-  crosses.resize(3 * numberOfTriangles);
+  this->TriangleCrosses.resize(3 * numberOfTriangles);
   vtkFFDThreading::For(
     0, numberOfTriangles,
-    [&](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType t = first; t < last; ++t)
-      {
-        const vtkIdType* corner = &this->Triangles[3 * t];
-        TriangleCross(
-          points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2], &crosses[3 * t]);
-      }
-    },
+    [&](vtkIdType first, vtkIdType last) { this->CrossTriangles(points, first, last); },
     // A cross product is a fraction of a vertex's sum: thread when the vertex loop does.
     2 * vtkFFDThreading::Grain);
   vtkFFDThreading::For(0, this->GetNumberOfVertices(),
-    [&](vtkIdType first, vtkIdType last)
+    [&](vtkIdType first, vtkIdType last) { this->SumCrosses(normals, first, last); });
+}
+
+void vtkFFDSubdivisionStencils::CrossTriangles(
+  const double* points, vtkIdType first, vtkIdType last) const
+{
+  double* crosses = this->TriangleCrosses.data();
+  for (vtkIdType t = first; t < last; ++t)
+  {
+    const vtkIdType* corner = &this->Triangles[3 * t];
+    TriangleCross(
+      points + 3 * corner[0], points + 3 * corner[1], points + 3 * corner[2], crosses + 3 * t);
+  }
+}
+
+void vtkFFDSubdivisionStencils::SumCrosses(double* normals, vtkIdType first, vtkIdType last) const
+{
+  const double* crosses = this->TriangleCrosses.data();
+  for (vtkIdType v = first; v < last; ++v)
+  {
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType k = this->VertexTriangleOffsets[v]; k < this->VertexTriangleOffsets[v + 1]; ++k)
     {
-      for (vtkIdType v = first; v < last; ++v)
-      {
-        double sum[3] = { 0.0, 0.0, 0.0 };
-        for (vtkIdType k = this->VertexTriangleOffsets[v]; k < this->VertexTriangleOffsets[v + 1];
-             ++k)
-        {
-          const double* cross = &crosses[3 * this->VertexTriangles[k]];
-          sum[0] += cross[0];
-          sum[1] += cross[1];
-          sum[2] += cross[2];
-        }
-        Normalize(sum, normals + 3 * v);
-      }
-    });
+      const double* cross = crosses + 3 * this->VertexTriangles[k];
+      sum[0] += cross[0];
+      sum[1] += cross[1];
+      sum[2] += cross[2];
+    }
+    Normalize(sum, normals + 3 * v);
+  }
 }
 
 void vtkFFDSubdivisionStencils::AverageNormalAt(
@@ -589,18 +595,25 @@ void vtkFFDSubdivisionStencils::EvaluateAtLimit(
 {
   vtkFFDThreading::For(0, this->GetNumberOfVertices(),
     [&](vtkIdType first, vtkIdType last)
-    {
-      EvaluateLimitRows(this->LimitOffsets.data(), this->LimitIndices.data(),
-        this->LimitEntryWeights.data(), points, surfacePoints, normals, first, last);
-    });
+    { this->EvaluateLimitRange(points, surfacePoints, normals, first, last); });
   // Where the tangents are degenerate: the average of the triangle normals around the vertex,
   // which needs the positions of its neighbours, all known now.
+  this->VanishedLimitNormals.resize(this->GetNumberOfVertices());
   for (vtkIdType v = 0; v < this->GetNumberOfVertices(); ++v)
   {
     double* normal = normals + 3 * v;
-    if (normal[0] == 0.0 && normal[1] == 0.0 && normal[2] == 0.0)
+    const bool vanished = normal[0] == 0.0 && normal[1] == 0.0 && normal[2] == 0.0;
+    this->VanishedLimitNormals[v] = vanished;
+    if (vanished)
     {
       this->AverageNormalAt(surfacePoints, v, normal);
     }
   }
+}
+
+void vtkFFDSubdivisionStencils::EvaluateLimitRange(const double* points, double* surfacePoints,
+  double* normals, vtkIdType first, vtkIdType last) const
+{
+  EvaluateLimitRows(this->LimitOffsets.data(), this->LimitIndices.data(),
+    this->LimitEntryWeights.data(), points, surfacePoints, normals, first, last);
 }

@@ -17,6 +17,12 @@
  * limit normals from the two limit tangents. Doo-Sabin and modified Butterfly steps come from
  * vtkFFDDooSabinRefinement and vtkFFDButterflyRefinement. Without Limit the normals are the
  * unit, area-weighted averages of the triangle normals.
+ *
+ * Everything an evaluation computes stays until the next one (every level's points, the
+ * triangles' cross products, which limit normals vanished), so vtkFFDLocalSurfaceUpdate can
+ * recompute the part that moved control points reach, through the same range functions
+ * (vtkFFDSparseRows::ApplyRange, CrossTriangles, SumCrosses, EvaluateLimitRange) a full
+ * evaluation runs: the same bits.
  */
 
 #ifndef vtkFFDSubdivisionStencils_h
@@ -66,6 +72,8 @@ public:
   const std::vector<vtkIdType>& GetTriangles() const { return this->Triangles; }
 
 private:
+  friend class vtkFFDLocalSurfaceUpdate;
+
   bool CheckSize(
     const vtkFFDControlMeshTopology& topology, Scheme scheme, int level, double memoryBudget);
   bool RefineWithOpenSubdiv(
@@ -74,6 +82,10 @@ private:
   void Triangulate();
   void BuildVertexTriangles();
   void AverageTriangleNormals(const double* surfacePoints, double* normals) const;
+  /** TriangleCrosses of triangles first .. last - 1 from the surface points. */
+  void CrossTriangles(const double* surfacePoints, vtkIdType first, vtkIdType last) const;
+  /** Normals of vertices first .. last - 1: their triangles' TriangleCrosses summed, unit. */
+  void SumCrosses(double* normals, vtkIdType first, vtkIdType last) const;
   void AverageNormalAt(const double* surfacePoints, vtkIdType vertex, double normal[3]) const;
   void MergeLimitRows(const vtkFFDSparseRows& position, const vtkFFDSparseRows& first,
     const vtkFFDSparseRows& second);
@@ -84,6 +96,9 @@ private:
   const double* RefinePoints(const double* controlPoints, double* lastLevel) const;
   /** Limit points and normals from the last level's points. */
   void EvaluateAtLimit(const double* lastLevel, double* surfacePoints, double* normals) const;
+  /** The limit rows of vertices first .. last - 1 (zero normals where the tangents vanish). */
+  void EvaluateLimitRange(const double* lastLevel, double* surfacePoints, double* normals,
+    vtkIdType first, vtkIdType last) const;
 
   // The rows of the surface vertices over the control points: the stencil table the output
   // carries. An update does not use them: it refines level by level (LevelSteps[k] gives level
@@ -104,10 +119,11 @@ private:
   // Triangles around each vertex, compressed rows.
   std::vector<vtkIdType> VertexTriangleOffsets;
   std::vector<vtkIdType> VertexTriangles;
-  // Scratch space of Evaluate(), kept between updates so an edit does not allocate (and the
-  // kernel does not zero) fresh pages.
+  // What Evaluate() computed, kept between updates so an edit does not allocate (and the kernel
+  // does not zero) fresh pages, and a local update has the last evaluation to build on.
   mutable std::vector<double> TriangleCrosses;
-  mutable std::vector<double> LevelPoints[2]; // with Limit: two levels' points, in turns
+  mutable std::vector<std::vector<double>> LevelPoints; // of each step (not the last without Limit)
+  mutable std::vector<unsigned char> VanishedLimitNormals; // with Limit: replaced by averages
 
   std::string ErrorMessage;
 };
