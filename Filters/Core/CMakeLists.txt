@@ -13,9 +13,11 @@ set(classes
 set(private_classes
   vtkFFDBindingArrays
   vtkFFDButterflyRefinement
+  vtkFFDChangedIds
   vtkFFDDooSabinRefinement
   vtkFFDEmptyOnFailurePipeline
   vtkFFDLocalFrame
+  vtkFFDLocalSurfaceUpdate
   vtkFFDSparseRows
   vtkFFDSubdivisionStencils
   vtkFFDSurfaceLocator

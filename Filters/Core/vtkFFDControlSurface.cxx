@@ -4,6 +4,7 @@
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDControlMeshTopology.h"
 #include "vtkFFDEmptyOnFailurePipeline.h"
+#include "vtkFFDLocalSurfaceUpdate.h"
 #include "vtkFFDRecycledArray.h"
 #include "vtkFFDSubdivisionStencils.h"
 #include "vtkFFDThreading.h"
@@ -103,6 +104,7 @@ struct vtkFFDControlSurface::vtkInternals
   std::string Signature; // what the cache was built for (the output's FFDSignature); empty: none
   vtkFFDRecycledArray SurfacePoints;
   vtkFFDRecycledArray SurfaceNormals;
+  vtkFFDLocalSurfaceUpdate LocalUpdate; // the last evaluation, for edits of a few points
 
   // The polygons Topology was last built from: when the same cell array comes back unmodified
   // with as many points, only the coordinates need checking.
@@ -207,6 +209,7 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
     return true;
   }
   internals.Signature.clear();
+  internals.LocalUpdate.Reset();
 
   const vtkFFDSubdivisionStencils::Scheme schemes[] = { vtkFFDSubdivisionStencils::Scheme::Loop,
     vtkFFDSubdivisionStencils::Scheme::CatmullClark, vtkFFDSubdivisionStencils::Scheme::DooSabin,
@@ -239,11 +242,24 @@ bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   }
 
   const vtkIdType numberOfVertices = internals.Stencils.GetNumberOfVertices();
-  vtkDoubleArray* surfacePoints = internals.SurfacePoints.Get(numberOfVertices, 3);
-  vtkDoubleArray* normals =
-    internals.SurfaceNormals.Get(numberOfVertices, 3, vtkFFDBindingArrays::NormalsName);
-  internals.Stencils.Evaluate(
-    controlPoints.data(), surfacePoints->GetPointer(0), normals->GetPointer(0));
+  vtkDoubleArray* surfacePoints = nullptr;
+  vtkDoubleArray* normals = nullptr;
+  if (internals.LocalUpdate.Update(internals.Stencils, controlPoints, internals.SurfacePoints,
+        internals.SurfaceNormals, vtkFFDBindingArrays::NormalsName))
+  {
+    surfacePoints = internals.LocalUpdate.GetPoints();
+    normals = internals.LocalUpdate.GetNormals();
+    this->NumberOfUpdatedVertices = internals.LocalUpdate.GetNumberOfUpdatedVertices();
+  }
+  else
+  {
+    surfacePoints = internals.SurfacePoints.Get(numberOfVertices, 3);
+    normals = internals.SurfaceNormals.Get(numberOfVertices, 3, vtkFFDBindingArrays::NormalsName);
+    internals.Stencils.Evaluate(
+      controlPoints.data(), surfacePoints->GetPointer(0), normals->GetPointer(0));
+    internals.LocalUpdate.Remember(controlPoints);
+    this->NumberOfUpdatedVertices = numberOfVertices;
+  }
   // Finite control points can still overflow: coordinates near 1e154 square to infinity in the
   // normals. Such a surface is refused, never passed on.
   const vtkIdType badPoint = vtkFFDBindingArrays::FirstNonFinite(surfacePoints);
@@ -270,6 +286,8 @@ bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   output->GetPointData()->SetNormals(normals);
   vtkFFDBindingArrays::SetSignature(output, internals.Signature);
   vtkFFDBindingArrays::SetStencils(output, internals.StencilArrays);
+  internals.SurfacePoints.Seal();
+  internals.SurfaceNormals.Seal();
   return true;
 }
 
@@ -279,17 +297,13 @@ int vtkFFDControlSurface::RequestData(
   vtkPolyData* control = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
-  if (!control || !this->CheckSettings())
-  {
-    return 0;
-  }
   vtkFFDThreading::UseThreadsUnlessChosen();
-  if (!this->UpdateTopology(control))
+  // A failed execution leaves nothing a local update could build on.
+  if (!control || !this->CheckSettings() || !this->UpdateTopology(control) ||
+    !this->FillOutput(control, output))
   {
-    return 0;
-  }
-  if (!this->FillOutput(control, output))
-  {
+    this->Internals->LocalUpdate.Reset();
+    this->NumberOfUpdatedVertices = 0;
     output->Initialize();
     return 0;
   }
@@ -304,4 +318,5 @@ void vtkFFDControlSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Limit: " << (this->Limit ? "On" : "Off") << "\n";
   os << indent << "OutputTriangles: " << (this->OutputTriangles ? "On" : "Off") << "\n";
   os << indent << "NumberOfTopologyBuilds: " << this->NumberOfTopologyBuilds << "\n";
+  os << indent << "NumberOfUpdatedVertices: " << this->NumberOfUpdatedVertices << "\n";
 }

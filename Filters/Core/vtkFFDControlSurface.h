@@ -14,6 +14,14 @@
  * connectivity are built once per control connectivity, scheme and level; a re-execution after
  * only the control point positions changed costs one sparse product and the normals.
  *
+ * Local updates (paper section 3.4): a control point influences a finite region of the surface.
+ * A re-execution compares the control points with those of the last execution and, when at most
+ * half of them changed, recomputes only the surface points and normals that depend on a changed
+ * one (level by level, then the normals one ring further), bit for bit what a full evaluation
+ * gives. The output arrays are updated in place when nothing downstream holds them, otherwise
+ * copied first, so whoever kept the last output never sees it change.
+ * NumberOfUpdatedVertices says how many surface vertices the last execution computed.
+ *
  * The schemes (paper section 3.2, figure 11):
  * - Loop (approximating, splits triangles): through OpenSubdiv. Other polygons are first split
  *   into a fan from their first vertex.
@@ -171,6 +179,13 @@ public:
    */
   vtkGetMacro(NumberOfTopologyBuilds, vtkIdType);
 
+  /**
+   * How many surface vertices (point or normal) the last execution computed: all of them after a
+   * full evaluation (the first one, a new topology, most control points moved), only those that
+   * depend on the moved control points after a local update, none when no control point moved.
+   */
+  vtkGetMacro(NumberOfUpdatedVertices, vtkIdType);
+
 protected:
   vtkFFDControlSurface();
   ~vtkFFDControlSurface() override;
@@ -182,6 +197,7 @@ protected:
   bool Limit = false;
   bool OutputTriangles = true;
   vtkIdType NumberOfTopologyBuilds = 0;
+  vtkIdType NumberOfUpdatedVertices = 0;
 
 private:
   vtkFFDControlSurface(const vtkFFDControlSurface&) = delete;

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFFDChangedIds.h"
+
+#include <bitset>
+
+void vtkFFDChangedIds::Reset(vtkIdType size)
+{
+  this->Size = size;
+  const vtkIdType words = (size + 63) / 64;
+  this->Words.assign(words, 0);
+  this->Summary.assign((words + 63) / 64, 0);
+  this->Listed.clear();
+}
+
+vtkIdType vtkFFDChangedIds::ListWords()
+{
+  this->Listed.clear();
+  for (std::size_t s = 0; s < this->Summary.size(); ++s)
+  {
+    for (std::uint64_t in = this->Summary[s]; in; in &= in - 1)
+    {
+      this->Listed.push_back(static_cast<vtkIdType>(64 * s) + LowestBit(in));
+    }
+  }
+  return static_cast<vtkIdType>(this->Listed.size());
+}
+
+vtkIdType vtkFFDChangedIds::Count() const
+{
+  vtkIdType count = 0;
+  for (std::size_t s = 0; s < this->Summary.size(); ++s)
+  {
+    for (std::uint64_t in = this->Summary[s]; in; in &= in - 1)
+    {
+      count += static_cast<vtkIdType>(std::bitset<64>(this->Words[64 * s + LowestBit(in)]).count());
+    }
+  }
+  return count;
+}
+
+void vtkFFDChangedIds::Clear()
+{
+  for (std::size_t s = 0; s < this->Summary.size(); ++s)
+  {
+    for (std::uint64_t bits = this->Summary[s]; bits; bits &= bits - 1)
+    {
+      this->Words[64 * s + LowestBit(bits)] = 0;
+    }
+    this->Summary[s] = 0;
+  }
+  this->Listed.clear();
+}
