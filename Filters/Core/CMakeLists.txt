@@ -11,12 +11,14 @@ set(classes
 # Private helpers, plain C++ in Private/: OpenSubdiv and Embree types stay in there, never in
 # the public, wrapped headers.
 set(private_classes
+  vtkFFDAnchorIndex
   vtkFFDBindingArrays
   vtkFFDButterflyRefinement
   vtkFFDChangedIds
   vtkFFDDooSabinRefinement
   vtkFFDEmptyOnFailurePipeline
   vtkFFDLocalFrame
+  vtkFFDLocalPlacement
   vtkFFDLocalSurfaceUpdate
   vtkFFDSparseRows
   vtkFFDSubdivisionStencils

@@ -3,6 +3,7 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDLocalFrame.h"
+#include "vtkFFDLocalPlacement.h"
 #include "vtkFFDRecycledArray.h"
 #include "vtkFFDThreading.h"
 
@@ -25,6 +26,7 @@ vtkStandardNewMacro(vtkFFDDeform);
 
 vtkFFDDeform::vtkFFDDeform()
   : MovedPoints(new vtkFFDRecycledArray)
+  , LocalPlacement(new vtkFFDLocalPlacement)
 {
 }
 
@@ -131,10 +133,48 @@ struct MovePoints
         ++nonFinite;
       }
     }
-    this->BadTriangles += badTriangles;
-    this->NonFinite += nonFinite;
+    // Atomics only when there is something to count: a local update calls this once per run of
+    // points, from several threads.
+    if (badTriangles)
+    {
+      this->BadTriangles += badTriangles;
+    }
+    if (nonFinite)
+    {
+      this->NonFinite += nonFinite;
+    }
   }
 };
+
+/// What a local update compares and indexes: the surface's vertices and triangles,
+vtkFFDLocalPlacement::Surface MakeLocalSurface(const MovedSurface& moved, vtkPolyData* surface)
+{
+  vtkFFDLocalPlacement::Surface local;
+  local.Points = moved.Points->GetPointer(0);
+  local.Normals = moved.Normals->GetPointer(0);
+  local.NumberOfVertices = moved.Points->GetNumberOfTuples();
+  local.AnchorVertices = moved.Corners;
+  local.VerticesPerAnchor = 3;
+  local.NumberOfAnchors = moved.GetNumberOfTriangles();
+  local.Connectivity = surface->GetPolys()->GetConnectivityArray();
+  return local;
+}
+
+/// and the binding: one anchor triangle a point, read from these arrays.
+vtkFFDLocalPlacement::Binding MakeLocalBinding(
+  vtkPointSet* object, const vtkFFDBindingArrays::Arrays& binding, vtkIdType numberOfPoints)
+{
+  vtkFFDLocalPlacement::Binding local;
+  local.Anchors = binding.Triangle->GetPointer(0);
+  local.AnchorsPerPoint = 1;
+  local.NumberOfPoints = numberOfPoints;
+  for (const char* name : { vtkFFDBindingArrays::TriangleName, vtkFFDBindingArrays::BarycentricName,
+         vtkFFDBindingArrays::LocalName })
+  {
+    local.Arrays.push_back(object->GetPointData()->GetArray(name));
+  }
+  return local;
+}
 }
 
 int vtkFFDDeform::RequestData(
@@ -144,6 +184,7 @@ int vtkFFDDeform::RequestData(
   vtkPolyData* surface = vtkPolyData::GetData(inputVector[1]);
   vtkPointSet* output = vtkPointSet::GetData(outputVector);
   output->Initialize();
+  this->NumberOfPlacedPoints = 0;
 
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   if (numberOfPoints == 0)
@@ -174,14 +215,31 @@ int vtkFFDDeform::RequestData(
   }
 
   MovedSurface movedSurface(surface);
-  vtkDoubleArray* movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
+  // Local update (paper section 3.4): when only some anchor triangles moved, the last output
+  // with only their points placed again.
+  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(MakeLocalSurface(movedSurface, surface),
+    MakeLocalBinding(object, binding, numberOfPoints), *this->MovedPoints);
+  const bool local = movedPoints != nullptr;
+  if (!local)
+  {
+    movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
+  }
   vtkFFDThreading::UseThreadsUnlessChosen();
   MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
     binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
-  // One loop, no progress blocks: a million points move in a few milliseconds, and every block
-  // would start the threads anew. A point takes about 10 ns, so threads (60-90 us to start)
-  // pay off from some 65,000 points: the bunny's 35,000 move faster in the calling thread.
-  vtkFFDThreading::For(0, numberOfPoints, move, 4 * vtkFFDThreading::Grain);
+  if (local)
+  {
+    this->NumberOfPlacedPoints = this->LocalPlacement->PlaceChanged(move);
+  }
+  else
+  {
+    // One loop, no progress blocks: a million points move in a few milliseconds, and every
+    // block would start the threads anew. A point takes about 10 ns, so threads (60-90 us to
+    // start) pay off from some 65,000 points: the bunny's 35,000 move faster in the calling
+    // thread.
+    vtkFFDThreading::For(0, numberOfPoints, move, 4 * vtkFFDThreading::Grain);
+    this->NumberOfPlacedPoints = numberOfPoints;
+  }
   this->UpdateProgress(1.0);
   if (move.BadTriangles > 0)
   {
@@ -202,10 +260,13 @@ int vtkFFDDeform::RequestData(
   vtkNew<vtkPoints> points;
   points->SetData(movedPoints);
   output->SetPoints(points);
+  this->MovedPoints->Seal();
+  this->LocalPlacement->End(true);
   return 1;
 }
 
 void vtkFFDDeform::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfPlacedPoints: " << this->NumberOfPlacedPoints << "\n";
 }

@@ -11,12 +11,22 @@
  * p' = q' + uU' + vV' + wW'. Every cell and every array of the object passes through; the
  * output points are double precision.
  *
- * It has no properties: its interface is its two ports. Port 1 needs what vtkFFDControlSurface
- * writes: triangles, the point array `Normals` and the field-data `FFDSignature`.
+ * It has no settings: its interface is its two ports (and the read-only counter
+ * NumberOfPlacedPoints). Port 1 needs what vtkFFDControlSurface writes: triangles, the point
+ * array `Normals` and the field-data `FFDSignature`.
  *
  * The work per point is a handful of multiply-adds on three surface vertices, threaded through
  * vtkSMPTools in one loop (a million points move in a few milliseconds, so progress is reported
  * once, at the end). Nothing is searched: the surface is never re-bound.
+ *
+ * Local updates (paper section 3.4): when the surface on port 1 changed only in part (a few
+ * control points moved) and the binding is the one of the last update, only the points whose
+ * anchor triangle has a moved vertex (position or normal, compared bit for bit with the last
+ * update's surface) are placed again, into the last output's point array: in place when nothing
+ * downstream holds it, otherwise into a copy, so whoever kept the last output never sees it
+ * change. The result is bit for bit that of a full update. NumberOfPlacedPoints says how many
+ * points the last update placed. The first local update of a binding indexes the points by
+ * triangle (one pass over them; a few bytes a point).
  *
  * Errors, each with an empty output and a message that names the problem: a missing binding
  * array, one with the wrong number of components or of tuples (both counts are given), a
@@ -47,6 +57,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkFFDLocalPlacement;
 class vtkFFDRecycledArray;
 
 class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDDeform : public vtkFFDSurfaceInputAlgorithm
@@ -56,17 +67,28 @@ public:
   vtkTypeMacro(vtkFFDDeform, vtkFFDSurfaceInputAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /**
+   * How many object points the last update placed: all of them after a full update (the first
+   * one, a new binding or surface connectivity, most of the surface moved), only those anchored
+   * to a moved part of the surface after a local one, none after a failure or when the surface
+   * did not change.
+   */
+  vtkGetMacro(NumberOfPlacedPoints, vtkIdType);
+
 protected:
   vtkFFDDeform();
   ~vtkFFDDeform() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  vtkIdType NumberOfPlacedPoints = 0;
+
 private:
   vtkFFDDeform(const vtkFFDDeform&) = delete;
   void operator=(const vtkFFDDeform&) = delete;
 
   std::unique_ptr<vtkFFDRecycledArray> MovedPoints;
+  std::unique_ptr<vtkFFDLocalPlacement> LocalPlacement;
 };
 
 #endif
