@@ -11,6 +11,7 @@ set(cxx_tests
   TestFFDIdentity
   TestFFDLimit
   TestFFDLocality
+  TestFFDLocalUpdates
   TestFFDMoveControlPoints
   TestFFDMultiresolution
   TestFFDReExecution
