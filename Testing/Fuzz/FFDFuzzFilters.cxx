@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -553,6 +554,57 @@ void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
       break;
   }
 }
+
+/// Whether two arrays hold the same doubles, bit for bit.
+bool SameBits(vtkDataArray* a, vtkDataArray* b)
+{
+  auto* x = vtkDoubleArray::SafeDownCast(a);
+  auto* y = vtkDoubleArray::SafeDownCast(b);
+  return x && y && x->GetNumberOfValues() == y->GetNumberOfValues() &&
+    std::memcmp(x->GetPointer(0), y->GetPointer(0), sizeof(double) * x->GetNumberOfValues()) == 0;
+}
+
+/// The surface and the deformation a pipeline just updated against a fresh, full evaluation of
+/// the same inputs: a local update must give the same bits.
+void CheckAgainstFullUpdate(vtkFFDControlSurface* surface, vtkFFDDeform* deform)
+{
+  vtkNew<vtkPolyData> control;
+  control->DeepCopy(surface->GetInputDataObject(0, 0));
+  vtkNew<vtkFFDControlSurface> freshSurface;
+  freshSurface->SetInputData(control);
+  freshSurface->SetScheme(surface->GetScheme());
+  freshSurface->SetLevel(surface->GetLevel());
+  freshSurface->SetLimit(surface->GetLimit());
+  freshSurface->SetOutputTriangles(surface->GetOutputTriangles());
+  vtkSmartPointer<vtkDataObject> bound;
+  bound.TakeReference(deform->GetInputDataObject(0, 0)->NewInstance());
+  bound->DeepCopy(deform->GetInputDataObject(0, 0));
+  vtkNew<vtkFFDDeform> freshDeform;
+  freshDeform->SetInputData(bound);
+  freshDeform->SetSurfaceConnection(freshSurface->GetOutputPort());
+  vtkNew<Messages> messages;
+  messages->Watch(freshSurface);
+  messages->Watch(freshDeform);
+  if (!Run(freshDeform, messages, "vtkFFDDeform (fresh, full)"))
+  {
+    Broken("a local update succeeded where a full one fails: " + messages->Errors);
+  }
+  vtkPolyData* live = surface->GetOutput();
+  vtkPolyData* fresh = freshSurface->GetOutput();
+  if (!SameBits(live->GetPoints()->GetData(), fresh->GetPoints()->GetData()) ||
+    !SameBits(
+      live->GetPointData()->GetArray("Normals"), fresh->GetPointData()->GetArray("Normals")))
+  {
+    Broken("a local update of the surface differs from a full one");
+  }
+  auto* moved = vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0));
+  auto* full = vtkPointSet::SafeDownCast(freshDeform->GetOutputDataObject(0));
+  if (moved->GetNumberOfPoints() > 0 &&
+    !SameBits(moved->GetPoints()->GetData(), full->GetPoints()->GetData()))
+  {
+    Broken("a local update of the deformation differs from a full one");
+  }
+}
 }
 
 const FFDFuzzCounts& FFDFuzzGetCounts()
@@ -630,7 +682,8 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
   }
   vtkNew<vtkFFDControlSurface> movedSurface;
   messages->Watch(movedSurface);
-  movedSurface->SetInputData(ToPolyData(movedMesh, scale, in));
+  auto movedControl = ToPolyData(movedMesh, scale, in);
+  movedSurface->SetInputData(movedControl);
   movedSurface->SetScheme(in.Chance(8) ? in.Int(0, 3) : surface->GetScheme());
   movedSurface->SetLevel(in.Chance(8) ? std::max(0, level - 1) : level);
   movedSurface->SetLimit(surface->GetLimit());
@@ -660,7 +713,8 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     deform->SetInputConnection(bind->GetOutputPort());
     deform->SetSurfaceConnection(movedSurface->GetOutputPort());
   }
-  if (Run(deform, messages, "vtkFFDDeform"))
+  const bool deformed = Run(deform, messages, "vtkFFDDeform");
+  if (deformed)
   {
     ++Counts.Deformed;
     auto* output = vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0));
@@ -683,6 +737,23 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     if (output->GetNumberOfCells() != input->GetNumberOfCells())
     {
       Broken("the deformed object lost cells");
+    }
+  }
+
+  // Local updates: a few points of the moved control mesh move in place, as a drag moves them;
+  // every result must hold the bits of a fresh, full evaluation.
+  for (int round = deformed && !corrupt ? in.Int(0, 3) : 0; round > 0; --round)
+  {
+    const vtkIdType points = movedControl->GetNumberOfPoints();
+    for (int k = in.Int(1, 3); k > 0 && points > 0; --k)
+    {
+      movedControl->GetPoints()->SetPoint(in.Byte() % points, scale * in.Coordinate(),
+        scale * in.Coordinate(), scale * in.Coordinate());
+    }
+    movedControl->Modified();
+    if (Run(deform, messages, "vtkFFDDeform (a local update)"))
+    {
+      CheckAgainstFullUpdate(movedSurface, deform);
     }
   }
 
