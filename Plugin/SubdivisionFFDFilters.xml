@@ -229,6 +229,20 @@
         </Documentation>
       </InputProperty>
 
+      <IdTypeVectorProperty name="NumberOfPlacedPoints"
+                            label="Number Of Placed Points"
+                            command="GetNumberOfPlacedPoints"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values="0">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Read only: how many object points the last update placed. After a drag of a few
+          control points only the points anchored to the moved part of the surface are placed
+          again (a local update, bit for bit a full one); a full update places them all.
+        </Documentation>
+      </IdTypeVectorProperty>
+
       <Hints>
         <ShowInMenu category="Subdivision FFD" />
       </Hints>
