@@ -3,7 +3,7 @@
 // SPEC section 4), measured in one run on the same object and the same control mesh.
 //
 // Usage:
-//   ffd_benchmark [--quick] [--case a|b|c|bunny|all[,...]] [--threads 1,2] [--updates N]
+//   ffd_benchmark [--quick] [--case a|b|c|bunny|drag|all[,...]] [--threads 1,2] [--updates N]
 //                 [--dps-cap SECONDS] [--dps-mem GB] [--data DIR] [--help]
 //
 //   --quick      small sizes (a smoke run of every case, a few seconds; what ctest runs)
@@ -19,8 +19,16 @@
 //                c      a 100k-point sphere in boxes of about 100, 2,000 and 20,000 vertices,
 //                       Loop level 2
 //                bunny  the 35,947-vertex Stanford bunny (DIR/stanford-bunny.obj) in a 98-vertex
-//                       box cage (4 divisions per edge, margin 5% of the diagonal), the cage top
-//                       moved, against Blender's Surface Deform figures (80 ms bind, 4.5 ms update)
+//                       box cage (4 divisions per edge, margin 5% of the diagonal), the cage
+//                       stretched up, against Blender's Surface Deform figures (80 ms bind, 4.5 ms
+//                       update)
+//                drag   local updates (issue 17): case b's object at 1M and 5M points in its
+//                       98-vertex box, Loop and CatmullClark level 3, through 5 rounds of 10
+//                       updates of each edit: every vertex moved (the full update), a drag of one
+//                       vertex (a corner, edge, face point: one a round, further out at each
+//                       update), a drag of the 10 vertices nearest to it, and the one-vertex drag
+//                       while a reference to the last output's points is held (a ParaView
+//                       representation does: the update copies the array first)
 //   --threads    thread counts to run every measurement with (default 1,2). The SMP backend is
 //                STDThread unless VTK_SMP_BACKEND_IN_USE names another one.
 //   --updates    control-point moves timed per configuration (default 20)
@@ -38,8 +46,9 @@
 //   bind      vtkFFDBind re-executed on that surface after the object was marked modified
 //             (median of 3 to 11): the BVH is kept while the surface is unchanged, so this is
 //             the binding alone (an unmodified object keeps its binding)
-//   surf upd  vtkFFDControlSurface of the moved control mesh after one control point moved
-//             (re-uses the cached stencil table)
+//   surf upd  vtkFFDControlSurface of the moved control mesh after every control point moved
+//             (a whole-mesh edit: the full update, on the cached stencil table; the drag case
+//             times local updates, when a few control points move)
 //   deform    vtkFFDDeform after that surface update
 //   upd total surf upd + deform of the same update (the moves run in rounds of --updates; a
 //             round whose median exceeds twice its minimum was disturbed by other load, so up to
@@ -49,12 +58,17 @@
 //             they index, writes 24 bytes per point (q' + w n', no frame); def/floor = deform /
 //             floor. stream: a contiguous read of the 48 binding bytes and write of 24 per point
 //   DPS bind  vtkDeformPointSet's first update (InitializeWeightsOn), on the triangulated
-//             control mesh; DPS def its later updates after moving a control point
+//             control mesh; DPS def its later updates after moving the control points
 //   bind x    DPS bind / (build + bind): how many times faster our whole bind is
 //   def x     DPS def / upd total: how many times faster our whole update is
 //   B/pt      bytes per object point of the binding (FFDTriangle + FFDBarycentric + FFDLocal)
 //             and of vtkDeformPointSet's weights (measured when it ran, else 8 x control points)
-// A closing section checks the targets of issue 8 against the figures.
+// The drag table: surf ms, deform, total (medians), placed = vtkFFDDeform's
+// NumberOfPlacedPoints (median, then min-max), x full = the full update's median total / this
+// edit's, ns/placed = deform time per placed point (median); below each, the first local update
+// (it builds the binding's anchor index), a least-squares fit of the local updates' total time
+// against the points placed, and a bitwise comparison of the last output with a fresh full update.
+// A closing section checks the targets of issues 8 and 17 against the figures.
 
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
@@ -87,6 +101,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -377,44 +392,72 @@ double Diagonal(vtkDataSet* data)
     (b[5] - b[4]) * (b[5] - b[4]));
 }
 
-/// The edit of update number `step`: a control point moves out by `amount` and back.
-struct PointMover
+/// Case b's object: `sphere` plus `extra` points far away and `extra` on the medial axis of the
+/// cube box [-half, half]^3.
+vtkSmartPointer<vtkPolyData> CaseBObject(
+  vtkPolyData* sphere, vtkIdType extra, double half, vtkMinimalStandardRandomSequence* random)
 {
-  vtkIdType Point;
+  std::vector<double> extraPoints = FarPoints(extra, random);
+  const std::vector<double> medial = MedialPoints(extra, half);
+  extraPoints.insert(extraPoints.end(), medial.begin(), medial.end());
+  return WithExtraPoints(sphere, extraPoints);
+}
+
+/// The edit of update number `step`: every control point moves (a whole-mesh edit, the full
+/// update), scaled by 1 + `amount` and back about a point away from the mesh, so that none stays.
+struct ScaleMover
+{
+  double Origin[3];
   double Amount;
+  ScaleMover(vtkPolyData* rest, double amount)
+    : Amount(amount)
+  {
+    double b[6];
+    rest->GetBounds(b);
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Origin[c] = 2.0 * b[2 * c] - b[2 * c + 1];
+    }
+  }
   void operator()(vtkPolyData* control, int step) const
   {
     vtkPoints* points = control->GetPoints();
-    const vtkIdType id = (this->Point + 7 * (step / 2)) % points->GetNumberOfPoints();
-    double p[3];
-    points->GetPoint(id, p);
-    const double sign = (step % 2 == 0) ? 1.0 : -1.0;
-    p[0] += sign * this->Amount;
-    p[2] += 0.5 * sign * this->Amount;
-    points->SetPoint(id, p);
+    const double scale = (step % 2 == 0) ? 1.0 + this->Amount : 1.0 / (1.0 + this->Amount);
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      points->GetPoint(i, p);
+      for (int c = 0; c < 3; ++c)
+      {
+        p[c] = this->Origin[c] + scale * (p[c] - this->Origin[c]);
+      }
+      points->SetPoint(i, p);
+    }
     points->Modified();
     control->Modified();
   }
 };
 
-/// The bunny's edit: every cage point at the top moves up, then back.
+/// The bunny's edit: the cage stretched up from below its bottom (the top moves most, every
+/// point moves), then back.
 struct TopMover
 {
+  double Bottom;
   double Top;
   double Amount;
   void operator()(vtkPolyData* control, int step) const
   {
     vtkPoints* points = control->GetPoints();
-    const double sign = (step % 2 == 0) ? 1.0 : -1.0;
+    const double below = this->Bottom - (this->Top - this->Bottom);
+    const double height = this->Top - below;
+    const double scale = (step % 2 == 0) ? 1.0 + this->Amount / height
+                                         : 1.0 / (1.0 + this->Amount / height);
     for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
     {
       double p[3];
       points->GetPoint(i, p);
-      if (p[2] > this->Top - 1e-9 * std::abs(this->Top) - 1e-12)
-      {
-        p[2] += sign * this->Amount;
-        points->SetPoint(i, p);
-      }
+      p[2] = below + scale * (p[2] - below);
+      points->SetPoint(i, p);
     }
     points->Modified();
     control->Modified();
@@ -923,12 +966,321 @@ void PrintRow(const Row& row)
 }
 
 // ------------------------------------------------------------------------------------------
+// The drag case (issue 17): local updates against the full update of the same run
+
+/// The edits of the drag case. Each changes the moved control mesh (no update is a cache hit).
+struct DragEdits
+{
+  vtkPolyData* Rest;
+  std::vector<vtkIdType> Handles; // the dragged vertices: a corner, edge and face points
+
+  /// Every control point moves: a scaling by 1 +- 1e-3 about a point outside the mesh.
+  static void Whole(vtkPolyData* moved, int step)
+  {
+    vtkPoints* points = moved->GetPoints();
+    const double scale = step % 2 ? 1.0 / 1.001 : 1.001;
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      points->GetPoint(i, p);
+      points->SetPoint(i, -5.0 + scale * (p[0] + 5.0), -4.0 + scale * (p[1] + 4.0),
+        -3.0 + scale * (p[2] + 3.0));
+    }
+  }
+
+  /// The dragged vertex of drag event `step` and where it is: each handle is dragged for ten
+  /// events, a little further out each time, then the next one.
+  void One(vtkPolyData* moved, int step) const
+  {
+    const vtkIdType handle = this->Handles[(step / 10) % this->Handles.size()];
+    this->Translate(moved, { handle }, step);
+  }
+
+  /// The 10 control points nearest to the dragged vertex move with it (a falloff drag).
+  void Ten(vtkPolyData* moved, int step) const
+  {
+    const vtkIdType handle = this->Handles[(step / 10) % this->Handles.size()];
+    double h[3];
+    this->Rest->GetPoint(handle, h);
+    this->Translate(moved, this->Nearest(h, 10), step);
+  }
+
+  void Translate(vtkPolyData* moved, const std::vector<vtkIdType>& ids, int step) const
+  {
+    const double along = 0.002 * (step % 10 + 1);
+    for (vtkIdType id : ids)
+    {
+      double p[3];
+      this->Rest->GetPoint(id, p);
+      moved->GetPoints()->SetPoint(id, p[0] + along, p[1] + 0.5 * along, p[2] - along);
+    }
+  }
+
+  /// The `count` control points nearest to `h`.
+  std::vector<vtkIdType> Nearest(const double h[3], std::size_t count) const
+  {
+    std::vector<std::pair<double, vtkIdType>> byDistance;
+    for (vtkIdType i = 0; i < this->Rest->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      this->Rest->GetPoint(i, p);
+      byDistance.emplace_back(vtkMath::Distance2BetweenPoints(p, h), i);
+    }
+    std::sort(byDistance.begin(), byDistance.end());
+    std::vector<vtkIdType> ids;
+    for (std::size_t k = 0; k < count && k < byDistance.size(); ++k)
+    {
+      ids.push_back(byDistance[k].second);
+    }
+    return ids;
+  }
+};
+
+/// The figures of one kind of edit over its updates.
+struct DragSeries
+{
+  std::string Edit;
+  std::vector<double> Surface, Deform, Total, Placed, Updated;
+  void Add(double surface, double deform, vtkIdType placed, vtkIdType updated)
+  {
+    this->Surface.push_back(surface);
+    this->Deform.push_back(deform);
+    this->Total.push_back(surface + deform);
+    this->Placed.push_back(static_cast<double>(placed));
+    this->Updated.push_back(static_cast<double>(updated));
+  }
+};
+
+struct DragRow
+{
+  Config Setup;
+  int Threads = 1;
+  vtkIdType Points = 0, SurfaceVertices = 0;
+  double FirstLocal = NAN; // the first local update: builds the binding's anchor index
+  std::vector<DragSeries> Series;
+  bool Bitwise = false;
+  std::string Skipped;
+};
+
+/// Whether two point sets hold the same point doubles, bit for bit.
+bool SamePointBits(vtkPointSet* a, vtkPointSet* b)
+{
+  auto* x = vtkDoubleArray::SafeDownCast(a->GetPoints()->GetData());
+  auto* y = vtkDoubleArray::SafeDownCast(b->GetPoints()->GetData());
+  return x && y && x->GetNumberOfValues() == y->GetNumberOfValues() &&
+    std::equal(x->GetPointer(0), x->GetPointer(0) + x->GetNumberOfValues(), y->GetPointer(0),
+      [](double u, double v) { return std::memcmp(&u, &v, sizeof(double)) == 0; });
+}
+
+/// One configuration of the drag case at one thread count: rounds of 10 whole-mesh edits, 10
+/// drag events of one vertex, 10 of ten vertices and 10 of one vertex with the last output held
+/// (as a ParaView representation holds it), the dragged vertex changing each round.
+DragRow MeasureDrag(const Config& setup, int threads, vtkPolyData* object, const DragEdits& edits,
+  int rounds)
+{
+  DragRow row;
+  row.Setup = setup;
+  row.Threads = threads;
+  row.Points = object->GetNumberOfPoints();
+  vtkNew<vtkPolyData> rest, moved;
+  rest->DeepCopy(edits.Rest);
+  moved->DeepCopy(edits.Rest);
+  vtkNew<vtkFFDControlSurface> surfaceA, surfaceB;
+  for (auto* surface : { surfaceA.Get(), surfaceB.Get() })
+  {
+    surface->SetScheme(setup.Scheme);
+    surface->SetLevel(setup.Level);
+    surface->SetLimit(setup.Limit);
+  }
+  surfaceA->SetInputData(rest);
+  surfaceB->SetInputData(moved);
+  vtkNew<vtkFFDBind> bind;
+  bind->SetInputData(object);
+  bind->SetSurfaceConnection(surfaceA->GetOutputPort());
+  vtkNew<vtkFFDDeform> deform;
+  deform->SetInputConnection(bind->GetOutputPort());
+  deform->SetSurfaceConnection(surfaceB->GetOutputPort());
+  vtkNew<ErrorCollector> errors;
+  for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(surfaceA.Get()),
+         static_cast<vtkAlgorithm*>(surfaceB.Get()), static_cast<vtkAlgorithm*>(bind.Get()),
+         static_cast<vtkAlgorithm*>(deform.Get()) })
+  {
+    errors->Watch(a);
+  }
+  deform->Update();
+  if (!errors->Errors.empty())
+  {
+    row.Skipped = errors->Errors;
+    return row;
+  }
+  row.SurfaceVertices = surfaceB->GetOutput()->GetNumberOfPoints();
+
+  auto update = [&](DragSeries* series)
+  {
+    moved->GetPoints()->Modified();
+    moved->Modified();
+    const double s = TimeMs([&] { surfaceB->Update(); });
+    const double d = TimeMs([&] { deform->Update(); });
+    if (surfaceB->GetNumberOfUpdatedVertices() == 0 && row.Skipped.empty())
+    {
+      row.Skipped = "an edit changed no surface vertex (a cache hit)";
+    }
+    if (series)
+    {
+      series->Add(s, d, deform->GetNumberOfPlacedPoints(), surfaceB->GetNumberOfUpdatedVertices());
+    }
+    return s + d;
+  };
+  edits.One(moved, 0);
+  row.FirstLocal = update(nullptr);
+
+  DragSeries whole{ "every vertex (full)" }, one{ "1 vertex" }, ten{ "10 vertices" },
+    held{ "1 vertex, held" };
+  for (int round = 0; round < rounds; ++round)
+  {
+    for (int k = 0; k < 10; ++k)
+    {
+      DragEdits::Whole(moved, 10 * round + k);
+      update(&whole);
+    }
+    for (int k = 0; k < 10; ++k)
+    {
+      edits.One(moved, 10 * round + k);
+      update(&one);
+    }
+    for (int k = 0; k < 10; ++k)
+    {
+      edits.Ten(moved, 10 * round + k);
+      update(&ten);
+    }
+    for (int k = 0; k < 10; ++k)
+    {
+      // A reference to the last output's points, as a downstream holder keeps it.
+      vtkSmartPointer<vtkDataArray> kept =
+        vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0))->GetPoints()->GetData();
+      edits.One(moved, 10 * round + k);
+      update(&held);
+    }
+  }
+  row.Series = { whole, one, ten, held };
+  if (!errors->Errors.empty())
+  {
+    row.Skipped = errors->Errors;
+    return row;
+  }
+
+  // The last output against a fresh, full evaluation of the same moved control mesh.
+  vtkNew<vtkPolyData> movedCopy;
+  movedCopy->DeepCopy(moved);
+  vtkNew<vtkFFDControlSurface> fresh;
+  fresh->SetScheme(setup.Scheme);
+  fresh->SetLevel(setup.Level);
+  fresh->SetLimit(setup.Limit);
+  fresh->SetInputData(movedCopy);
+  vtkSmartPointer<vtkDataObject> bound;
+  bound.TakeReference(bind->GetOutputDataObject(0)->NewInstance());
+  bound->ShallowCopy(bind->GetOutputDataObject(0));
+  vtkNew<vtkFFDDeform> freshDeform;
+  freshDeform->SetInputData(bound);
+  freshDeform->SetSurfaceConnection(fresh->GetOutputPort());
+  freshDeform->Update();
+  row.Bitwise = SamePointBits(vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0)),
+    vtkPointSet::SafeDownCast(freshDeform->GetOutputDataObject(0)));
+  return row;
+}
+
+/// Least squares y = a + b x.
+std::pair<double, double> FitLine(const std::vector<double>& x, const std::vector<double>& y)
+{
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < x.size(); ++k)
+  {
+    sx += x[k];
+    sy += y[k];
+    sxx += x[k] * x[k];
+    sxy += x[k] * y[k];
+  }
+  const double d = n * sxx - sx * sx;
+  const double b = d != 0.0 ? (n * sxy - sx * sy) / d : NAN;
+  return { (sy - b * sx) / n, b };
+}
+
+const std::vector<std::pair<std::string, int>> DragColumns = { { "case", -5 }, { "scheme", -9 },
+  { "L", 2 }, { "points", 8 }, { "thr", 3 }, { "edit", -20 }, { "surf ms", 8 }, { "deform", 8 },
+  { "total", 8 }, { "placed", 8 }, { "min-max placed", 17 }, { "x full", 7 }, { "ns/placed", 9 } };
+
+void PrintDragCells(const std::vector<std::string>& cells)
+{
+  std::ostringstream line;
+  for (std::size_t k = 0; k < cells.size(); ++k)
+  {
+    const int width = DragColumns[k].second;
+    line << (width < 0 ? std::left : std::right) << std::setw(std::abs(width)) << cells[k]
+         << (k + 1 < cells.size() ? " " : "");
+  }
+  std::cout << line.str() << std::endl;
+}
+
+void PrintDragHeader()
+{
+  std::vector<std::string> cells;
+  std::size_t width = 0;
+  for (const auto& column : DragColumns)
+  {
+    cells.push_back(column.first);
+    width += std::abs(column.second) + 1;
+  }
+  PrintDragCells(cells);
+  std::cout << std::string(width - 1, '-') << std::endl;
+}
+
+void PrintDragRow(const DragRow& row)
+{
+  if (!row.Skipped.empty())
+  {
+    std::cout << "drag  " << SchemeLabel(row.Setup) << " L" << row.Setup.Level << " thr "
+              << row.Threads << "  SKIPPED: " << row.Skipped << std::endl;
+    return;
+  }
+  const double full = Median(row.Series[0].Total);
+  for (const DragSeries& s : row.Series)
+  {
+    const auto range = std::minmax_element(s.Placed.begin(), s.Placed.end());
+    const double total = Median(s.Total);
+    std::vector<double> perPoint;
+    for (std::size_t k = 0; k < s.Total.size(); ++k)
+    {
+      perPoint.push_back(s.Placed[k] > 0 ? 1e6 * s.Deform[k] / s.Placed[k] : NAN);
+    }
+    PrintDragCells({ "drag", SchemeLabel(row.Setup), std::to_string(row.Setup.Level),
+      std::to_string(row.Points), std::to_string(row.Threads), s.Edit, Fmt(Median(s.Surface)),
+      Fmt(Median(s.Deform)), Fmt(total), Fmt(Median(s.Placed)),
+      Fmt(*range.first) + "-" + Fmt(*range.second), Fmt(full / total), Fmt(Median(perPoint)) });
+  }
+  // Local edits: time against points placed.
+  std::vector<double> placed, total;
+  for (std::size_t k = 1; k < 3; ++k)
+  {
+    placed.insert(placed.end(), row.Series[k].Placed.begin(), row.Series[k].Placed.end());
+    total.insert(total.end(), row.Series[k].Total.begin(), row.Series[k].Total.end());
+  }
+  const auto fit = FitLine(placed, total);
+  std::cout << "      first local update (builds the anchor index) " << Fmt(row.FirstLocal)
+            << " ms; 1- and 10-vertex updates fit " << Fmt(1e3 * fit.first) << " us + "
+            << Fmt(1e6 * fit.second) << " ns x placed; last output "
+            << (row.Bitwise ? "bitwise equal to" : "DIFFERS from") << " a fresh full update"
+            << std::endl;
+}
+
+// ------------------------------------------------------------------------------------------
 // The cases
 
 struct Benchmark
 {
   Options Opts;
   std::vector<Row> Rows;
+  std::vector<DragRow> DragRows;
   std::vector<std::string> Notes;
   int Failures = 0;
 
@@ -1009,7 +1361,7 @@ struct Benchmark
         }
       }
     }
-    this->Run(configs, object, control, PointMover{ 5, 0.05 });
+    this->Run(configs, object, control, ScaleMover(control, 0.02));
   }
 
   void CaseB()
@@ -1021,10 +1373,7 @@ struct Benchmark
     vtkNew<vtkMinimalStandardRandomSequence> random;
     random->SetSeed(8);
     auto sphere = MakeSphereWithPoints(quick ? 10000 : 1000000);
-    std::vector<double> extraPoints = FarPoints(extra, random);
-    const std::vector<double> medial = MedialPoints(extra, half);
-    extraPoints.insert(extraPoints.end(), medial.begin(), medial.end());
-    auto object = WithExtraPoints(sphere, extraPoints);
+    auto object = CaseBObject(sphere, extra, half, random);
     std::cout << "\n(b) " << object->GetNumberOfPoints() << " points (a sphere of "
               << sphere->GetNumberOfPoints() << ", " << extra << " at 10x the object size, "
               << extra << " on the medial axis: centre and diagonals) in a box of "
@@ -1032,7 +1381,7 @@ struct Benchmark
     PrintHeader();
     this->Run({ { "b", vtkFFDControlSurface::LOOP, 3, false, true },
                 { "b", vtkFFDControlSurface::CATMULL_CLARK, 3, false, true } },
-      object, control, PointMover{ 3, 0.05 });
+      object, control, ScaleMover(control, 0.02));
 
     // Subsets: the bind cost per kind of point.
     const vtkIdType subset = quick ? 2000 : 50000;
@@ -1047,7 +1396,7 @@ struct Benchmark
     for (const auto& s : subsets)
     {
       this->Run({ { s.first, vtkFFDControlSurface::LOOP, 3, false, false } }, s.second, control,
-        PointMover{ 3, 0.05 });
+        ScaleMover(control, 0.02));
     }
   }
 
@@ -1064,7 +1413,54 @@ struct Benchmark
     {
       auto control = MakeCubeBox(n, 1.3);
       this->Run({ { "c", vtkFFDControlSurface::LOOP, 2, false, true } }, object, control,
-        PointMover{ 1, 0.2 / n });
+        ScaleMover(control, 0.1 / n));
+    }
+  }
+
+  /// Local updates (issue 17): drags of one and of ten control vertices of case b's box, on case
+  /// b's object at 1M and 5M points, against whole-mesh edits (full updates) of the same run.
+  void CaseDrag()
+  {
+    const bool quick = this->Opts.Quick;
+    const double half = 1.3;
+    auto control = MakeCubeBox(4, half);
+    // The dragged vertices: a corner (valence 3), an edge point, a face centre, two face points.
+    DragEdits edits{ control, {} };
+    const double at[5][3] = { { 1, 1, 1 }, { 1, 1, 0 }, { 1, 0, 0 }, { 0.5, -0.5, 1 },
+      { -1, 0.5, 0 } };
+    for (const auto& p : at)
+    {
+      const double target[3] = { half * p[0], half * p[1], half * p[2] };
+      edits.Handles.push_back(edits.Nearest(target, 1)[0]);
+    }
+    const int rounds = quick ? 1 : 5;
+    const std::vector<vtkIdType> sizes =
+      quick ? std::vector<vtkIdType>{ 20000, 80000 } : std::vector<vtkIdType>{ 1000000, 5000000 };
+    for (vtkIdType size : sizes)
+    {
+      vtkNew<vtkMinimalStandardRandomSequence> random;
+      random->SetSeed(8);
+      const vtkIdType extra = quick ? 200 : 10000;
+      auto object = CaseBObject(MakeSphereWithPoints(size), extra, half, random);
+      std::cout << "\n(drag) " << object->GetNumberOfPoints() << " points (case b's object) in the "
+                << control->GetNumberOfPoints() << "-point box; " << 10 * rounds
+                << " updates of each edit" << std::endl;
+      PrintDragHeader();
+      for (int threads : this->Opts.Threads)
+      {
+        this->SetThreads(threads);
+        for (int scheme : { vtkFFDControlSurface::LOOP, vtkFFDControlSurface::CATMULL_CLARK })
+        {
+          DragRow row = MeasureDrag({ "drag", scheme, 3, false, false }, threads, object, edits,
+            rounds);
+          if (!row.Skipped.empty() || !row.Bitwise)
+          {
+            ++this->Failures;
+          }
+          PrintDragRow(row);
+          this->DragRows.push_back(row);
+        }
+      }
     }
   }
 
@@ -1107,12 +1503,67 @@ struct Benchmark
         configs.push_back({ "bunny", scheme, level, false, true });
       }
     }
-    this->Run(configs, object, control, TopMover{ hi[2], 0.1 * (hi[2] - lo[2]) });
+    this->Run(configs, object, control, TopMover{ lo[2], hi[2], 0.1 * (hi[2] - lo[2]) });
+  }
+
+  /// Issue 17: a dragged vertex of case b's box costs the points it moves.
+  void DragSummary(int threads)
+  {
+    auto verdict = [](bool ok) { return ok ? "MET    " : "NOT MET"; };
+    std::map<std::string, std::vector<const DragRow*>> byScheme;
+    for (const DragRow& r : this->DragRows)
+    {
+      if (r.Skipped.empty() && r.Threads == threads)
+      {
+        byScheme[SchemeLabel(r.Setup)].push_back(&r);
+      }
+    }
+    for (const auto& scheme : byScheme)
+    {
+      for (const DragRow* r : scheme.second)
+      {
+        const double full = Median(r->Series[0].Total);
+        const double one = Median(r->Series[1].Total);
+        const double target = r->Points >= 4000000 ? 5.0 : 1.0;
+        const bool sized = r->Points >= 1000000;
+        std::cout << (sized ? verdict(one <= target) : "n/a    ") << " (drag) " << r->Points
+                  << " points, " << scheme.first << " L3, " << threads
+                  << " thr: one vertex dragged " << Fmt(one) << " ms <= " << Fmt(target)
+                  << " ms (full update " << Fmt(full) << " ms, x" << Fmt(full / one)
+                  << "; placed " << Fmt(Median(r->Series[1].Placed)) << " points)" << std::endl;
+      }
+      if (scheme.second.size() >= 2)
+      {
+        // The same edits on a larger object: the time per placed point and the fixed part.
+        std::ostringstream fits;
+        std::vector<std::pair<double, double>> lines;
+        for (const DragRow* r : scheme.second)
+        {
+          std::vector<double> placed, total;
+          for (std::size_t k = 1; k < 3; ++k)
+          {
+            placed.insert(placed.end(), r->Series[k].Placed.begin(), r->Series[k].Placed.end());
+            total.insert(total.end(), r->Series[k].Total.begin(), r->Series[k].Total.end());
+          }
+          lines.push_back(FitLine(placed, total));
+          fits << " " << r->Points << " points: " << Fmt(1e3 * lines.back().first) << " us + "
+               << Fmt(1e6 * lines.back().second) << " ns x placed;";
+        }
+        const double slopes = lines.back().second / lines.front().second;
+        const double fixed = lines.back().first - lines.front().first;
+        std::cout << verdict(slopes <= 1.5 && fixed <= 0.2) << " (drag) " << scheme.first
+                  << ", " << threads
+                  << " thr: the update grows with the points placed, not with the object "
+                     "(slopes x"
+                  << Fmt(slopes) << " <= 1.5, fixed part +" << Fmt(fixed) << " ms <= 0.2):"
+                  << fits.str() << std::endl;
+      }
+    }
   }
 
   void Summary()
   {
-    std::cout << "\nTargets of issue 8 (from the rows above; 'n/a' where a case did not run)"
+    std::cout << "\nTargets of issues 8 and 17 (from the rows above; 'n/a' where a case did not run)"
               << std::endl;
     auto rows = [&](const std::string& name, int threads)
     {
@@ -1235,6 +1686,7 @@ struct Benchmark
         break;
       }
     }
+    this->DragSummary(maxThreads);
     for (const std::string& note : this->Notes)
     {
       std::cout << "note: " << note << std::endl;
@@ -1261,13 +1713,14 @@ void PrintUsage()
 {
   std::cout
     << "ffd_benchmark: SubdivisionFFD against vtkDeformPointSet (issue 8)\n"
-       "  ffd_benchmark [--quick] [--case a|b|c|bunny|all[,...]] [--threads 1,2]\n"
+       "  ffd_benchmark [--quick] [--case a|b|c|bunny|drag|all[,...]] [--threads 1,2]\n"
        "                [--updates N] [--dps-cap SECONDS] [--dps-mem GB] [--data DIR]\n"
        "  --quick     small sizes (the ctest smoke run)\n"
        "  --case      a: ~16k points, 44-vertex box, levels 1-4, every scheme (+Limit)\n"
        "              b: ~1M points incl. far and medial-axis points, 98-vertex box, level 3\n"
        "              c: 100k points, boxes of ~100, 2,000, 20,000 vertices, Loop level 2\n"
        "              bunny: Stanford bunny in a 98-vertex cage vs Blender's 80 ms / 4.5 ms\n"
+       "              drag: local updates, 1 and 10 vertices dragged, 1M and 5M points\n"
        "  --threads   thread counts (default 1,2; STDThread unless VTK_SMP_BACKEND_IN_USE)\n"
        "  --updates   control-point moves timed per configuration (default 20)\n"
        "  --dps-cap   skip vtkDeformPointSet above this many seconds (default 120), estimate\n"
@@ -1275,7 +1728,7 @@ void PrintUsage()
        "  --data      directory of stanford-bunny.obj (default " SUBDIVFFD_SHARED_DATA ")\n"
        "Columns (ms are medians): build = first control-surface execution, bind1 = first\n"
        "vtkFFDBind (builds the surface's BVH), bind = vtkFFDBind of a modified object (BVH kept),\n"
-       "surf upd / deform / upd total = one update after a control point moved, floor = plain\n"
+       "surf upd / deform / upd total = one update after every control point moved, floor = plain\n"
        "pass over the deform's bytes, stream = contiguous 48 B read + 24 B write per point,\n"
        "DPS = vtkDeformPointSet (~ = estimated from a subsample, not run), bind x = DPS bind /\n"
        "(build + bind), def x = DPS def / upd total, B/pt = binding bytes per point.\n";
@@ -1350,7 +1803,7 @@ int main(int argc, char* argv[])
   if (options.Cases.empty() ||
     std::find(options.Cases.begin(), options.Cases.end(), "all") != options.Cases.end())
   {
-    options.Cases = { "a", "b", "c", "bunny" };
+    options.Cases = { "a", "b", "c", "bunny", "drag" };
   }
   if (options.Quick)
   {
@@ -1409,9 +1862,13 @@ int main(int argc, char* argv[])
     {
       benchmark.CaseBunny();
     }
+    else if (c == "drag")
+    {
+      benchmark.CaseDrag();
+    }
     else
     {
-      std::cerr << "unknown case " << c << " (a, b, c, bunny, all)" << std::endl;
+      std::cerr << "unknown case " << c << " (a, b, c, bunny, drag, all)" << std::endl;
       return 2;
     }
   }
