@@ -4,8 +4,13 @@
 A quad box around the object (pyvista's airplane, or any mesh pyvista reads) is the control
 mesh; the object is bound once to its Catmull-Clark surface (a kept ``subdivffd.Binding``).
 Every control vertex gets a sphere widget (``Plotter.add_sphere_widget``): drag one and, when
-you let go, the callback moves that control vertex and deforms the object through the kept
-binding (nothing is bound again), and the control mesh's wireframe follows. Press ``q`` to quit.
+you let go, the callback moves that control vertex and re-runs the binding's two filters (the
+surface and the deformation; nothing is bound again), and the object and the control mesh's
+wireframe follow. Each drag event prints the time the filters took and how many object points
+they placed: moving one control vertex re-evaluates only the surface around it and places only
+the points anchored there (a local update), so a drag costs the points it moves, not the whole
+object. ``--subdivide N`` splits every triangle of the object into 4, N times, for a large
+object: 5 times turns the airplane's 1,335 points into about 1.25 million. Press ``q`` to quit.
 
 With ``--screenshot out.png`` nothing waits for the mouse: the script moves a few control
 vertices itself (lifts the box's two x ends, which bend the wings up, and pulls the centre of
@@ -16,6 +21,7 @@ Run from the repository root, after ``Scripts/setup.sh``::
 
     .venv/bin/python Examples/interactive_control.py
     .venv/bin/python Examples/interactive_control.py --screenshot Examples/output/interactive.png
+    .venv/bin/python Examples/interactive_control.py --subdivide 5 --screenshot big.png
 
 The interactive mode needs a display; ``--screenshot`` re-runs itself under ``xvfb-run`` when
 there is none.
@@ -25,6 +31,7 @@ import argparse
 import os
 import shutil
 import sys
+import time
 
 import numpy as np
 import pyvista as pv
@@ -44,6 +51,9 @@ def parse_arguments():
     parser.add_argument("--level", type=int, default=3, help="subdivision level")
     parser.add_argument("--divisions", type=int, default=2,
                         help="control faces per box edge (default 2: 26 control points)")
+    parser.add_argument("--subdivide", type=int, default=0, metavar="N",
+                        help="split the object's triangles into 4, N times (5: about 1.25M "
+                             "points from the airplane)")
     return parser.parse_args()
 
 
@@ -59,12 +69,15 @@ def rerun_under_xvfb_without_display(arguments):
                         *sys.argv])
 
 
-def load_object(path):
-    """Read ``path`` with pyvista, or load pyvista's airplane when no path is given."""
-    if path is None:
-        return examples.load_airplane()
-    mesh = pv.read(path)
-    return mesh.combine() if isinstance(mesh, pv.MultiBlock) else mesh
+def load_object(path, subdivide):
+    """Read ``path`` with pyvista (pyvista's airplane when no path is given), then split its
+    triangles ``subdivide`` times (linear subdivision: the shape stays, the points multiply)."""
+    mesh = examples.load_airplane() if path is None else pv.read(path)
+    if isinstance(mesh, pv.MultiBlock):
+        mesh = mesh.combine()
+    if subdivide > 0:
+        mesh = mesh.extract_surface().triangulate().subdivide(subdivide, "linear")
+    return mesh
 
 
 def box_control_mesh(mesh, divisions):
@@ -75,7 +88,7 @@ def box_control_mesh(mesh, divisions):
 
 
 class ControlEditor:
-    """The scene and the callback: a kept binding, the shown object and control mesh.
+    """The scene and the callback: a kept binding, the moved control mesh and its filters.
 
     Parameters
     ----------
@@ -89,24 +102,40 @@ class ControlEditor:
 
     def __init__(self, mesh, control, scheme, level):
         self.binding = subdivffd.bind(mesh, control, scheme, level)
-        self.moved = control.points.copy()
-        self.shown = mesh.copy()               # the deformed object on screen
-        self.shown_control = control.copy()    # the moved control mesh on screen
+        self.n_points = mesh.n_points
+        # The moved control mesh, edited in place: its surface filter and the deform filter
+        # re-run on each drag, and the deform filter's output is what the plotter shows.
+        self.moved = control.copy()
+        self.binding.surface_filter.SetInputData(self.moved)
+        self.deform = self.binding.deform_filter
+        self.deform.Update()
+        self.drag_events = []  # (control vertex, filter milliseconds, points placed)
         self.widgets = []
 
     def move_control_point(self, center, index):
         """The sphere widget callback: control vertex ``index`` moves to ``center``."""
-        self.moved[index] = center
-        self.shown.points = self.binding.deform(self.moved).points
-        self.shown_control.points = self.moved
+        self.moved.points[index] = center  # marks the control mesh modified
+        start = time.perf_counter()
+        self.deform.Update()  # the surface of the moved control mesh, then the deformation
+        milliseconds = 1e3 * (time.perf_counter() - start)
+        placed = self.deform.GetNumberOfPlacedPoints()
+        self.drag_events.append((index, milliseconds, placed))
+        print(f"drag event {len(self.drag_events)}: control vertex {index}, filters "
+              f"{milliseconds:.2f} ms, {placed} of {self.n_points} points placed", flush=True)
+
+    def deformed(self):
+        """pyvista mesh: a copy of the deformed object as it is now."""
+        return pv.wrap(self.deform.GetOutputDataObject(0)).copy(deep=True)
 
     def add_to(self, plotter, radius):
         """Show the object, the control wireframe and one sphere widget per control vertex."""
-        plotter.add_mesh(self.shown, color="lightsteelblue", smooth_shading=True)
-        plotter.add_mesh(self.shown_control, style="wireframe", color="black", line_width=1.5)
+        # Smooth shading computes normals on every change: worth it for small objects only.
+        plotter.add_mesh(self.deform, color="lightsteelblue",
+                         smooth_shading=self.n_points < 200_000)
+        plotter.add_mesh(self.moved, style="wireframe", color="black", line_width=1.5)
         widgets = plotter.add_sphere_widget(
-            self.move_control_point, center=self.moved.copy(), radius=radius, color="crimson",
-            selected_color="gold", test_callback=False,
+            self.move_control_point, center=self.moved.points.copy(), radius=radius,
+            color="crimson", selected_color="gold", test_callback=False,
         )
         self.widgets = widgets if isinstance(widgets, list) else [widgets]
 
@@ -143,7 +172,7 @@ def main():
     """Bind, show, and either wait for the mouse or edit by program and save a picture."""
     arguments = parse_arguments()
     rerun_under_xvfb_without_display(arguments)
-    mesh = load_object(arguments.mesh)
+    mesh = load_object(arguments.mesh, arguments.subdivide)
     control = box_control_mesh(mesh, arguments.divisions)
     editor = ControlEditor(mesh, control, arguments.scheme, arguments.level)
 
@@ -158,7 +187,7 @@ def main():
         plotter.show()
         return
     moved_ids = scripted_edit(editor, control)
-    distance = np.linalg.norm(editor.shown.points - mesh.points, axis=1)
+    distance = np.linalg.norm(editor.deformed().points - mesh.points, axis=1)
     os.makedirs(os.path.dirname(arguments.screenshot), exist_ok=True)
     plotter.show(interactive=False, auto_close=False)
     plotter.screenshot(arguments.screenshot)
@@ -167,6 +196,10 @@ def main():
     print(f"moved control points {moved_ids}")
     print(f"the object moved by up to {distance.max() / mesh.length:.4f} of its diagonal, "
           f"{int((distance > 1e-9 * mesh.length).sum())} of {mesh.n_points} points moved")
+    times = [milliseconds for _, milliseconds, _ in editor.drag_events]
+    placed = [count for _, _, count in editor.drag_events]
+    print(f"filters per drag event: median {np.median(times):.2f} ms, "
+          f"{int(np.median(placed))} of {mesh.n_points} points placed (median)")
     print(f"wrote {arguments.screenshot}")
 
 

@@ -85,14 +85,25 @@ def test_animate_bend(tmp_path):
 
 
 def test_interactive_control(tmp_path):
+    # A large object (the airplane subdivided 5 times: over a million points), as a scan is.
     picture = tmp_path / "interactive.png"
-    output = python_example("interactive_control", "--screenshot", picture, "--level", "2")
+    output = python_example("interactive_control", "--screenshot", picture, "--level", "2",
+                            "--subdivide", "5")
     assert_picture(picture, min_width=800)
     moved_ids = re.search(r"moved control points \[([0-9, ]+)\]", output)
     assert moved_ids and len(moved_ids.group(1).split(",")) >= 3, output
     assert figure(r"moved by up to ([0-9.]+) of its diagonal", output) > 0.05
     moved, total = map(int, re.search(r"(\d+) of (\d+) points moved", output).groups())
-    assert 0 < moved <= total
+    assert 0 < moved <= total and total >= 1_000_000, output
+    # Every drag event reports its filter time; dragging one vertex places only the points
+    # anchored near it: no event places them all, and some place a few.
+    events = re.findall(r"drag event \d+: control vertex (\d+), filters ([0-9.]+) ms, "
+                        r"(\d+) of (\d+) points placed", output)
+    assert len(events) == len(moved_ids.group(1).split(",")), output
+    for _, milliseconds, placed, points in events:
+        assert float(milliseconds) > 0 and int(placed) < int(points) == total, output
+    assert any(int(placed) > 0 for _, _, placed, _ in events), output
+    assert "filters per drag event: median" in output
 
 
 def test_multiresolution(tmp_path):
