@@ -9,8 +9,9 @@ surface and the deformation; nothing is bound again), and the object and the con
 wireframe follow. Each drag event prints the time the filters took and how many object points
 they placed: moving one control vertex re-evaluates only the surface around it and places only
 the points anchored there (a local update), so a drag costs the points it moves, not the whole
-object. ``--subdivide N`` splits every triangle of the object into 4, N times, for a large
-object: 5 times turns the airplane's 1,335 points into about 1.25 million. Press ``q`` to quit.
+object. ``--subdivide N`` splits every triangle of the object into 4 at its edge midpoints, N
+times, for a large object: 5 times turns the airplane's 1,335 points into about 1.3 million.
+Press ``q`` to quit.
 
 With ``--screenshot out.png`` nothing waits for the mouse: the script moves a few control
 vertices itself (lifts the box's two x ends, which bend the wings up, and pulls the centre of
@@ -52,7 +53,7 @@ def parse_arguments():
     parser.add_argument("--divisions", type=int, default=2,
                         help="control faces per box edge (default 2: 26 control points)")
     parser.add_argument("--subdivide", type=int, default=0, metavar="N",
-                        help="split the object's triangles into 4, N times (5: about 1.25M "
+                        help="split the object's triangles into 4, N times (5: about 1.3M "
                              "points from the airplane)")
     return parser.parse_args()
 
@@ -71,13 +72,31 @@ def rerun_under_xvfb_without_display(arguments):
 
 def load_object(path, subdivide):
     """Read ``path`` with pyvista (pyvista's airplane when no path is given), then split its
-    triangles ``subdivide`` times (linear subdivision: the shape stays, the points multiply)."""
+    triangles ``subdivide`` times."""
     mesh = examples.load_airplane() if path is None else pv.read(path)
     if isinstance(mesh, pv.MultiBlock):
         mesh = mesh.combine()
-    if subdivide > 0:
-        mesh = mesh.extract_surface().triangulate().subdivide(subdivide, "linear")
-    return mesh
+    return split_triangles(mesh.extract_surface().triangulate(), subdivide) if subdivide else mesh
+
+
+def split_triangles(mesh, times):
+    """``mesh`` with each triangle split into 4 at its edge midpoints, ``times`` times: the same
+    shape with about 4 times the points each time (any triangles, manifold or not)."""
+    points = np.asarray(mesh.points, dtype=float)
+    faces = np.asarray(mesh.faces).reshape(-1, 4)[:, 1:]
+    for _ in range(times):
+        edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]),
+                        axis=1)
+        keys, first, index = np.unique(edges[:, 0] * len(points) + edges[:, 1],
+                                       return_index=True, return_inverse=True)
+        ends = edges[first]
+        middle = (len(points) + index).reshape(3, -1)  # per face: edges 01, 12, 20
+        points = np.vstack([points, 0.5 * (points[ends[:, 0]] + points[ends[:, 1]])])
+        a, b, c = faces.T
+        ab, bc, ca = middle
+        faces = np.concatenate([np.stack(corners, axis=1) for corners in
+                                ((a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca))])
+    return pv.PolyData.from_regular_faces(points, faces)
 
 
 def box_control_mesh(mesh, divisions):

@@ -29,9 +29,9 @@ def run_example(command, timeout=300):
     return completed.stdout
 
 
-def python_example(name, *arguments):
+def python_example(name, *arguments, timeout=300):
     """Run Examples/<name>.py with the test's Python (the venv with pyvista)."""
-    return run_example([sys.executable, EXAMPLES / f"{name}.py", *arguments])
+    return run_example([sys.executable, EXAMPLES / f"{name}.py", *arguments], timeout=timeout)
 
 
 def assert_picture(path, min_width=400, min_colours=50):
@@ -85,10 +85,11 @@ def test_animate_bend(tmp_path):
 
 
 def test_interactive_control(tmp_path):
-    # A large object (the airplane subdivided 5 times: over a million points), as a scan is.
+    # A large object (the airplane's triangles split 5 times: over a million points), as a scan
+    # is, in a box of 4 faces per edge, whose vertices each move a part of it.
     picture = tmp_path / "interactive.png"
     output = python_example("interactive_control", "--screenshot", picture, "--level", "2",
-                            "--subdivide", "5")
+                            "--subdivide", "5", "--divisions", "4", timeout=560)
     assert_picture(picture, min_width=800)
     moved_ids = re.search(r"moved control points \[([0-9, ]+)\]", output)
     assert moved_ids and len(moved_ids.group(1).split(",")) >= 3, output
