@@ -129,8 +129,12 @@ struct vtkFFDControlSurface::vtkInternals
 vtkFFDControlSurface::vtkFFDControlSurface()
   : Internals(new vtkInternals)
 {
+}
+
+vtkExecutive* vtkFFDControlSurface::CreateDefaultExecutive()
+{
   // A failed update, here or upstream, leaves an empty output rather than a stale one.
-  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
+  return vtkFFDEmptyOnFailurePipeline::New();
 }
 
 vtkFFDControlSurface::~vtkFFDControlSurface() = default;
@@ -297,7 +301,6 @@ int vtkFFDControlSurface::RequestData(
   vtkPolyData* control = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
-  vtkFFDThreading::UseThreadsUnlessChosen();
   // A failed execution leaves nothing a local update could build on.
   if (!control || !this->CheckSettings() || !this->UpdateTopology(control) ||
     !this->FillOutput(control, output))

@@ -224,7 +224,6 @@ int vtkFFDDeform::RequestData(
   {
     movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   }
-  vtkFFDThreading::UseThreadsUnlessChosen();
   MovePoints move{ movedSurface, binding.Triangle->GetPointer(0),
     binding.Barycentric->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
   if (local)
