@@ -12,13 +12,17 @@ set(classes
 # Private helpers, plain C++ in Private/: OpenSubdiv and Embree types stay in there, never in
 # the public, wrapped headers.
 set(private_classes
+  vtkFFDAnchorIndex
   vtkFFDBindingArrays
   vtkFFDBlendedBinding
   vtkFFDBlendedDeformation
   vtkFFDButterflyRefinement
+  vtkFFDChangedIds
   vtkFFDDooSabinRefinement
   vtkFFDEmptyOnFailurePipeline
   vtkFFDLocalFrame
+  vtkFFDLocalPlacement
+  vtkFFDLocalSurfaceUpdate
   vtkFFDRefinementForest
   vtkFFDSparseRows
   vtkFFDSubdivisionStencils

@@ -14,6 +14,7 @@ set(cxx_tests
   TestFFDIdentity
   TestFFDLimit
   TestFFDLocality
+  TestFFDLocalUpdates
   TestFFDMoveControlPoints
   TestFFDMultiresolution
   TestFFDReExecution
