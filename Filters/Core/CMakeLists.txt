@@ -5,6 +5,7 @@ set(classes
   vtkFFDBind
   vtkFFDControlSurface
   vtkFFDDeform
+  vtkFFDFreeFormDeformation
   vtkFFDMoveControlPoints
   vtkFFDSurfaceInputAlgorithm)
 
@@ -16,6 +17,8 @@ set(private_classes
   vtkFFDDooSabinRefinement
   vtkFFDEmptyOnFailurePipeline
   vtkFFDLocalFrame
+  vtkFFDOwnedFilterMessages
+  vtkFFDPipelineRequests
   vtkFFDSparseRows
   vtkFFDSubdivisionStencils
   vtkFFDSurfaceLocator

@@ -3,11 +3,13 @@
 # driver runs any of them by name. Any "ERROR:" line fails a test, as in VTK's own suite.
 set(cxx_tests
   TestFFDBadInput
+  TestFFDBadInputFreeFormDeformation
   TestFFDBadInputPipeline
   TestFFDBindProgress
   TestFFDCheckControlMesh
   TestFFDControlMeshToolsBadInput
   TestFFDDeterminism
+  TestFFDFreeFormDeformation
   TestFFDIdentity
   TestFFDLimit
   TestFFDLocality
