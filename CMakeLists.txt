@@ -32,8 +32,8 @@ endif ()
 find_package(ParaView REQUIRED COMPONENTS RemotingServerManager RemotingApplication)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath vtksys FiltersGeometry
-  FiltersCore FiltersGeneral FiltersModeling FiltersSources IOGeometry IOXML IOLegacy
-  RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering
+  FiltersCore FiltersExtraction FiltersGeneral FiltersModeling FiltersSources IOGeometry IOXML
+  IOLegacy RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering
   ${_ffd_python_components})
 find_package(OpenSubdiv REQUIRED)
 find_package(embree 3 REQUIRED)

@@ -19,6 +19,7 @@ set(private_classes
   vtkFFDLocalFrame
   vtkFFDOwnedFilterMessages
   vtkFFDPipelineRequests
+  vtkFFDSelectedPoints
   vtkFFDSparseRows
   vtkFFDSubdivisionStencils
   vtkFFDSurfaceLocator

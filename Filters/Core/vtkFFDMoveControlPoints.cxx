@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDMoveControlPoints.h"
 
+#include "vtkFFDSelectedPoints.h"
 #include "vtkFFDThreading.h"
 
 #include "vtkDoubleArray.h"
@@ -11,6 +12,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSelection.h"
 #include "vtkStaticPointLocator.h"
 
 #include <cmath>
@@ -26,8 +28,33 @@ bool IsFinite(const double v[3])
 }
 }
 
-vtkFFDMoveControlPoints::vtkFFDMoveControlPoints() = default;
+vtkFFDMoveControlPoints::vtkFFDMoveControlPoints()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
 vtkFFDMoveControlPoints::~vtkFFDMoveControlPoints() = default;
+
+void vtkFFDMoveControlPoints::SetSelectionConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkFFDMoveControlPoints::SetSelectionData(vtkSelection* selection)
+{
+  this->SetInputData(1, selection);
+}
+
+int vtkFFDMoveControlPoints::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkSelection");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
 
 void vtkFFDMoveControlPoints::AddPointId(vtkIdType id)
 {
@@ -93,9 +120,11 @@ int vtkFFDMoveControlPoints::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkSelection* selection = vtkSelection::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
   this->ChosenCenter[0] = this->ChosenCenter[1] = this->ChosenCenter[2] = 0.0;
+  this->NumberOfChosenPoints = 0;
 
   const struct
   {
@@ -126,9 +155,17 @@ int vtkFFDMoveControlPoints::RequestData(
     return 1;
   }
 
-  // The chosen points, each once.
+  // The chosen points, each once: the selected ones, then those listed.
   std::vector<char> chosen(n, 0);
-  std::vector<vtkIdType> ids;
+  if (selection)
+  {
+    const std::string problem = vtkFFDSelectedPoints::Mark(input, selection, chosen);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< problem);
+      return 0;
+    }
+  }
   for (vtkIdType i = 0; i < this->PointIds->GetNumberOfIds(); ++i)
   {
     const vtkIdType id = this->PointIds->GetId(i);
@@ -138,12 +175,17 @@ int vtkFFDMoveControlPoints::RequestData(
                                 << n << " points of the control mesh (0 to " << n - 1 << ")");
       return 0;
     }
-    if (!chosen[id])
+    chosen[id] = 1;
+  }
+  std::vector<vtkIdType> ids;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (chosen[i])
     {
-      chosen[id] = 1;
-      ids.push_back(id);
+      ids.push_back(i);
     }
   }
+  this->NumberOfChosenPoints = static_cast<vtkIdType>(ids.size());
 
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);
@@ -248,6 +290,7 @@ void vtkFFDMoveControlPoints::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HandleOrigin: (" << this->HandleOrigin[0] << ", " << this->HandleOrigin[1]
      << ", " << this->HandleOrigin[2] << ")\n";
   os << indent << "FalloffRadius: " << this->FalloffRadius << "\n";
+  os << indent << "NumberOfChosenPoints: " << this->NumberOfChosenPoints << "\n";
   os << indent << "ChosenCenter: (" << this->ChosenCenter[0] << ", " << this->ChosenCenter[1]
      << ", " << this->ChosenCenter[2] << ")\n";
 }

@@ -8,18 +8,22 @@
  * vtkFFDDeform. Connectivity, every point, cell and field array pass through unchanged; only
  * the point coordinates are new (double precision).
  *
- * The chosen points (PointIds) move by the displacement
+ * The chosen points are the points a selection on the optional second input picks
+ * (SetSelectionConnection: ParaView's point selection, copied into the filter's Selection input,
+ * or any vtkSelection: ids, a frustum, locations, values, points of selected cells) together
+ * with the ids in PointIds. They move by the displacement
  *
  *     D = Translation + (HandlePosition - HandleOrigin).
  *
  * Translation is the plain way, for scripts. HandlePosition and HandleOrigin are for a dragged
  * 3D handle: the handle starts where HandlePosition equals HandleOrigin (D = Translation) and
- * the chosen points follow it by exactly the distance it was dragged. In ParaView the proxy
- * FFDMoveControlPoints binds HandlePosition to an interactive handle widget in the render
- * view, and sets both to the centre of the input's bounds when the filter is created, so a
- * first Apply moves nothing; dragging the handle then deforms the object live. ChosenCenter
- * (the centroid of the chosen points at rest, computed on every update) is where a script may
- * put the handle: set HandleOrigin and HandlePosition to it.
+ * the chosen points follow it by exactly the distance it was dragged. ChosenCenter, the
+ * centroid of the chosen points at rest (computed on every update), is where the handle
+ * belongs: in ParaView the proxy FFDMoveControlPoints binds HandlePosition to an interactive
+ * handle in the render view, and the panel moves HandleOrigin to ChosenCenter and
+ * HandlePosition to ChosenCenter + (HandlePosition - HandleOrigin) after an update that chose
+ * other points, so the handle sits at the chosen points and nothing jumps; dragging it then
+ * deforms the object live. A script does the same by setting both to ChosenCenter.
  *
  * With FalloffRadius r > 0, the other points move too: a point at distance d (Euclidean, rest
  * positions) from the nearest chosen point moves by D * w(d / r), with w(t) = (1 - t^2)^2 for
@@ -27,21 +31,26 @@
  * moved mesh is continuous with a continuous first derivative across the edge of the region
  * (C1). With r = 0 (default) only the chosen points move.
  *
- * Properties and defaults:
- * - PointIds (empty): the control point ids to move (AddPointId, SetPointIds,
- *   RemoveAllPointIds). Repeated ids count once. With no ids the mesh passes unchanged.
+ * Inputs and properties, with defaults:
+ * - port 1, Selection (optional, none): a vtkSelection of points or cells of the control mesh,
+ *   evaluated on the whole control mesh (its ids are those of the mesh on port 0, piece 0);
+ * - PointIds (empty): more control point ids to move (AddPointId, SetPointIds,
+ *   RemoveAllPointIds). Repeated ids count once. With no ids and no selection the mesh passes
+ *   unchanged.
  * - Translation (0, 0, 0), HandlePosition (0, 0, 0), HandleOrigin (0, 0, 0).
  * - FalloffRadius (0): the radius of the smooth falloff, in the units of the mesh.
  *
  * Errors, each with an empty output: a point id outside 0..N-1 (the id and N are named), a
- * NaN or infinite displacement (which of the three vectors), a negative or NaN FalloffRadius.
+ * NaN or infinite displacement (which of the three vectors), a negative or NaN FalloffRadius, a
+ * selection of other elements than points or cells (rows, edges, ...) or one VTK cannot
+ * evaluate (its error is passed on).
  * An empty input gives an empty output and no error.
  *
- * Example (C++):
+ * Example (C++; `ids` a vtkSelectionSource of point indices, or list them with AddPointId):
  * @code
  * vtkNew<vtkFFDMoveControlPoints> move;
  * move->SetInputConnection(controlMesh->GetOutputPort());
- * move->AddPointId(3);
+ * move->SetSelectionConnection(ids->GetOutputPort());
  * move->AddPointId(7);
  * move->SetTranslation(0.0, 0.0, 0.5);
  * move->SetFalloffRadius(1.5);
@@ -59,6 +68,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkIdList;
+class vtkSelection;
 
 class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDMoveControlPoints : public vtkPolyDataAlgorithm
 {
@@ -77,6 +87,14 @@ public:
   void RemoveAllPointIds();
   vtkIdList* GetPointIds();
   vtkIdType GetNumberOfPointIds();
+  ///@}
+
+  ///@{
+  /**
+   * Port 1 (optional): a selection of the control points to move, added to PointIds.
+   */
+  void SetSelectionConnection(vtkAlgorithmOutput* output);
+  void SetSelectionData(vtkSelection* selection);
   ///@}
 
   ///@{
@@ -119,6 +137,11 @@ public:
   vtkGetVector3Macro(ChosenCenter, double);
 
   /**
+   * How many points were chosen (selected or listed, each once) in the last update.
+   */
+  vtkGetMacro(NumberOfChosenPoints, vtkIdType);
+
+  /**
    * The falloff weight w(t) = (1 - t^2)^2 for 0 <= t < 1, 0 for t >= 1.
    */
   static double FalloffWeight(double t);
@@ -127,6 +150,7 @@ protected:
   vtkFFDMoveControlPoints();
   ~vtkFFDMoveControlPoints() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkNew<vtkIdList> PointIds;
@@ -135,6 +159,7 @@ protected:
   double HandleOrigin[3] = { 0.0, 0.0, 0.0 };
   double FalloffRadius = 0.0;
   double ChosenCenter[3] = { 0.0, 0.0, 0.0 };
+  vtkIdType NumberOfChosenPoints = 0;
 
 private:
   vtkFFDMoveControlPoints(const vtkFFDMoveControlPoints&) = delete;

@@ -8,6 +8,10 @@
 // an id out of range (named in the error), a NaN translation, handle or radius, a negative
 // radius: error, empty output. An empty input is no error. Finally the edit feeds a
 // deformation: moving one corner of a cube control mesh moves the bound object.
+// The Selection input: point ids, a threshold on a point array, cell ids (their points), an
+// inverted selection, each with PointIds added, choose exactly the expected points and give
+// bitwise the output of the same points listed in PointIds (NumberOfChosenPoints and
+// ChosenCenter too). Bad selections (of rows; with point and cell nodes mixed): named errors.
 
 #include "FFDTestUtilities.h"
 
@@ -20,12 +24,17 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
+#include "vtkSelection.h"
+#include "vtkSelectionNode.h"
+#include "vtkSelectionSource.h"
 #include "vtkSphereSource.h"
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 namespace
 {
@@ -219,6 +228,107 @@ bool TestFalloff(vtkPolyData* control)
   return ok;
 }
 
+/// A selection of one node: `content` of `field` elements.
+vtkSmartPointer<vtkSelectionSource> MakeSelection(int content, int field)
+{
+  auto source = vtkSmartPointer<vtkSelectionSource>::New();
+  source->SetContentType(content);
+  source->SetFieldType(field);
+  return source;
+}
+
+/// The points `selection` (plus PointIds `extra`) chooses must be `expected`, and the output
+/// must equal bitwise the one of `expected` listed in PointIds.
+bool ChoosesExactly(vtkPolyData* control, vtkAlgorithm* selection, const std::set<vtkIdType>& extra,
+  const std::set<vtkIdType>& expected, const std::string& what)
+{
+  vtkNew<vtkFFDMoveControlPoints> selected, listed;
+  selected->SetInputData(control);
+  selected->SetSelectionConnection(selection->GetOutputPort());
+  for (vtkIdType id : extra)
+  {
+    selected->AddPointId(id);
+  }
+  listed->SetInputData(control);
+  for (vtkIdType id : expected)
+  {
+    listed->AddPointId(id);
+  }
+  for (vtkFFDMoveControlPoints* move : { selected.Get(), listed.Get() })
+  {
+    move->SetTranslation(0.2, -0.4, 0.3);
+    move->SetFalloffRadius(0.8);
+    move->Update();
+  }
+  vtkPolyData* a = selected->GetOutput();
+  vtkPolyData* b = listed->GetOutput();
+  bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints();
+  for (vtkIdType i = 0; same && i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    same = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+  }
+  double ca[3], cb[3];
+  selected->GetChosenCenter(ca);
+  listed->GetChosenCenter(cb);
+  const bool centers = ca[0] == cb[0] && ca[1] == cb[1] && ca[2] == cb[2];
+  return Check(selected->GetNumberOfChosenPoints() == static_cast<vtkIdType>(expected.size()) &&
+      same && centers,
+    what + ": " + std::to_string(selected->GetNumberOfChosenPoints()) + " points chosen (" +
+      std::to_string(expected.size()) +
+      " expected), output and ChosenCenter bitwise those of the same ids in PointIds");
+}
+
+bool TestSelection(vtkPolyData* control)
+{
+  bool ok = true;
+  const vtkIdType n = control->GetNumberOfPoints();
+  auto ids = MakeSelection(vtkSelectionNode::INDICES, vtkSelectionNode::POINT);
+  ids->AddID(-1, 4);
+  ids->AddID(-1, 11);
+  ok &= ChoosesExactly(control, ids, { 4, 20 }, { 4, 11, 20 }, "point ids 4, 11 and PointIds 4, 20");
+
+  // PointTag is 7 i: the threshold [70, 91] picks points 10 to 13.
+  auto values = MakeSelection(vtkSelectionNode::THRESHOLDS, vtkSelectionNode::POINT);
+  values->SetArrayName("PointTag");
+  values->AddThreshold(70.0, 91.0);
+  ok &= ChoosesExactly(control, values, {}, { 10, 11, 12, 13 }, "a threshold on PointTag");
+
+  auto cells = MakeSelection(vtkSelectionNode::INDICES, vtkSelectionNode::CELL);
+  cells->AddID(-1, 5);
+  std::set<vtkIdType> corners;
+  vtkNew<vtkIdList> face;
+  control->GetCellPoints(5, face);
+  for (vtkIdType k = 0; k < face->GetNumberOfIds(); ++k)
+  {
+    corners.insert(face->GetId(k));
+  }
+  ok &= ChoosesExactly(control, cells, {}, corners, "cell 5: its corners");
+
+  auto inverse = MakeSelection(vtkSelectionNode::INDICES, vtkSelectionNode::POINT);
+  inverse->AddID(-1, 0);
+  inverse->SetInverse(1);
+  std::set<vtkIdType> allButFirst;
+  for (vtkIdType i = 1; i < n; ++i)
+  {
+    allButFirst.insert(i);
+  }
+  ok &= ChoosesExactly(control, inverse, {}, allButFirst, "point 0 inverted: every other point");
+
+  auto nothing = MakeSelection(vtkSelectionNode::INDICES, vtkSelectionNode::POINT);
+  vtkNew<vtkFFDMoveControlPoints> still;
+  still->SetInputData(control);
+  still->SetSelectionConnection(nothing->GetOutputPort());
+  still->SetTranslation(1.0, 0.0, 0.0);
+  still->Update();
+  ok &= Check(still->GetNumberOfChosenPoints() == 0 &&
+      ffdtest::MaxDistance(still->GetOutput(), control) == 0.0,
+    "an empty selection chooses nothing: every point stays (bitwise)");
+  return ok;
+}
+
 bool ExpectError(vtkFFDMoveControlPoints* move, const std::string& words, const std::string& what)
 {
   vtkNew<ffdtest::MessageObserver> messages;
@@ -262,6 +372,30 @@ bool TestBadInput(vtkPolyData* control)
   ok &= ExpectError(move, "FalloffRadius", "a negative falloff radius");
   move->SetFalloffRadius(nan);
   ok &= ExpectError(move, "FalloffRadius", "a NaN falloff radius");
+
+  move->SetFalloffRadius(0.0);
+  auto rows = MakeSelection(vtkSelectionNode::INDICES, vtkSelectionNode::ROW);
+  rows->AddID(-1, 1);
+  move->SetSelectionConnection(rows->GetOutputPort());
+  ok &= ExpectError(move, "the Selection picks ROW elements (node 0): select points or cells",
+    "a selection of rows");
+  vtkNew<vtkSelection> mixed;
+  for (int field : { vtkSelectionNode::POINT, vtkSelectionNode::CELL })
+  {
+    vtkNew<vtkSelectionNode> node;
+    node->SetContentType(vtkSelectionNode::INDICES);
+    node->SetFieldType(field);
+    vtkNew<vtkIdTypeArray> list;
+    list->InsertNextValue(1);
+    node->SetSelectionList(list);
+    mixed->AddNode(node);
+  }
+  move->SetSelectionData(mixed);
+  ok &= ExpectError(move, "the Selection: Selection contains mismatched attribute types",
+    "a selection of points and cells at once");
+  move->SetSelectionConnection(nullptr);
+  move->Update();
+  ok &= Check(move->GetOutput()->GetNumberOfPoints() == n, "no selection again: a result");
 
   // Empty input: empty output, no error.
   vtkNew<vtkPolyData> empty;
@@ -329,6 +463,7 @@ int TestFFDMoveControlPoints(int, char*[])
   bool ok = true;
   ok &= TestNoFalloff(control);
   ok &= TestFalloff(control);
+  ok &= TestSelection(control);
   ok &= TestBadInput(control);
   ok &= TestDrivesDeformation();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -8,7 +8,7 @@
 if (BUILD_TESTING)
   add_executable(ffd_fuzz_replay FFDFuzzReplay.cxx FFDFuzzFilters.cxx)
   target_link_libraries(ffd_fuzz_replay PRIVATE SubdivisionFFD::Filters SubdivisionFFD::ControlMesh VTK::CommonCore
-    VTK::CommonDataModel VTK::CommonExecutionModel)
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersSources)
   add_test(NAME Fuzz.Regressions
     COMMAND ffd_fuzz_replay "${CMAKE_CURRENT_SOURCE_DIR}/regressions"
       "${CMAKE_CURRENT_SOURCE_DIR}/seeds")
@@ -20,6 +20,6 @@ endif ()
 if (SUBDIVFFD_BUILD_FUZZER)
   add_executable(ffd_fuzz FFDFuzzTarget.cxx FFDFuzzFilters.cxx)
   target_link_libraries(ffd_fuzz PRIVATE SubdivisionFFD::Filters SubdivisionFFD::ControlMesh VTK::CommonCore
-    VTK::CommonDataModel VTK::CommonExecutionModel)
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersSources)
   target_link_options(ffd_fuzz PRIVATE -fsanitize=fuzzer)
 endif ()

@@ -9,6 +9,8 @@
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
 #include "vtkFFDDeform.h"
+#include "vtkFFDFreeFormDeformation.h"
+#include "vtkFFDMoveControlPoints.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
@@ -19,6 +21,8 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSelectionNode.h"
+#include "vtkSelectionSource.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -553,6 +557,131 @@ void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
       break;
   }
 }
+
+bool SamePoints(vtkPointSet* a, vtkPointSet* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The one-step vtkFFDFreeFormDeformation against a fresh chain of the three filters on the same
+/// inputs and settings: both fail, or both succeed with bitwise the same points (except that
+/// the one-step filter refuses mismatched control meshes even for an empty object); then an
+/// edit of the moved mesh's points only, which must keep the binding.
+void FuzzOneStep(Reader& in, Messages* messages, vtkPointSet* object, vtkPolyData* control,
+  vtkPolyData* moved, vtkFFDControlSurface* settings)
+{
+  vtkNew<vtkFFDFreeFormDeformation> ffd;
+  messages->Watch(ffd);
+  ffd->SetInputData(object);
+  ffd->SetControlMeshData(control);
+  ffd->SetMovedControlMeshData(moved);
+  ffd->SetScheme(settings->GetScheme());
+  ffd->SetLevel(settings->GetLevel());
+  ffd->SetLimit(settings->GetLimit());
+
+  vtkNew<vtkFFDControlSurface> surface, movedSurface;
+  vtkNew<vtkFFDBind> bind;
+  vtkNew<vtkFFDDeform> deform;
+  for (vtkFFDControlSurface* each : { surface.Get(), movedSurface.Get() })
+  {
+    messages->Watch(each);
+    each->SetScheme(settings->GetScheme());
+    each->SetLevel(settings->GetLevel());
+    each->SetLimit(settings->GetLimit());
+  }
+  messages->Watch(bind);
+  messages->Watch(deform);
+  surface->SetInputData(control);
+  movedSurface->SetInputData(moved);
+  bind->SetInputData(object);
+  bind->SetSurfaceConnection(surface->GetOutputPort());
+  deform->SetInputConnection(bind->GetOutputPort());
+  deform->SetSurfaceConnection(movedSurface->GetOutputPort());
+
+  for (int round = 0; round < 2; ++round)
+  {
+    const bool done = Run(ffd, messages, "vtkFFDFreeFormDeformation");
+    // An empty object deforms without a look at the signatures in the chain; the one-step
+    // filter compares the two control meshes itself and names a mismatch.
+    const bool mismatchNamed =
+      messages->Errors.find("the Moved Control Mesh has ") != std::string::npos;
+    const bool chained = Run(deform, messages, "vtkFFDDeform (the chain of the one-step filter)");
+    const bool emptyObjectMismatch = object->GetNumberOfPoints() == 0 && !done && mismatchNamed;
+    if (done != chained && !emptyObjectMismatch)
+    {
+      Broken(std::string("vtkFFDFreeFormDeformation ") + (done ? "succeeded" : "failed") +
+        " where the chain of the three filters " + (chained ? "succeeded" : "failed"));
+    }
+    if (done && !SamePoints(ffd->GetOutput(), deform->GetOutput()))
+    {
+      Broken("vtkFFDFreeFormDeformation differs from the chain of the three filters");
+    }
+    if (done && round == 1 && ffd->GetNumberOfBindings() != 1)
+    {
+      Broken("vtkFFDFreeFormDeformation bound again after an edit of the moved mesh only");
+    }
+    if (!done || moved->GetNumberOfPoints() == 0)
+    {
+      return;
+    }
+    ++Counts.OneStepDeformed;
+    moved->GetPoints()->SetPoint(in.Byte() % moved->GetNumberOfPoints(), in.Coordinate(),
+      in.Coordinate(), in.Coordinate());
+    moved->Modified();
+  }
+}
+
+/// vtkFFDMoveControlPoints with a selection made of the bytes: ids in and out of range, points,
+/// cells or other elements, inverted or not, plus a typed id and a falloff.
+void FuzzSelectionMove(Reader& in, Messages* messages, vtkPolyData* control)
+{
+  vtkNew<vtkSelectionSource> selection;
+  selection->SetContentType(vtkSelectionNode::INDICES);
+  const int field = in.Int(0, 5); // CELL, POINT, FIELD, VERTEX, EDGE, ROW
+  selection->SetFieldType(field);
+  const vtkIdType elements =
+    field == vtkSelectionNode::CELL ? control->GetNumberOfCells() : control->GetNumberOfPoints();
+  for (int k = in.Int(0, 4); k > 0; --k)
+  {
+    selection->AddID(-1, in.Id(elements));
+  }
+  selection->SetInverse(in.Chance(4));
+  vtkNew<vtkFFDMoveControlPoints> move;
+  messages->Watch(move);
+  move->SetInputData(control);
+  move->SetSelectionConnection(selection->GetOutputPort());
+  if (in.Chance(3))
+  {
+    move->AddPointId(in.Id(control->GetNumberOfPoints()));
+  }
+  move->SetTranslation(in.Coordinate(), in.Coordinate(), in.Coordinate());
+  move->SetFalloffRadius(in.Chance(2) ? 0.0 : in.Coordinate());
+  if (Run(move, messages, "vtkFFDMoveControlPoints (selection)"))
+  {
+    ++Counts.SelectionMoves;
+    if (move->GetOutput()->GetNumberOfPoints() != control->GetNumberOfPoints() ||
+      move->GetOutput()->GetNumberOfCells() != control->GetNumberOfCells() ||
+      move->GetNumberOfChosenPoints() > control->GetNumberOfPoints())
+    {
+      Broken("vtkFFDMoveControlPoints changed the number of points or cells, or chose more "
+             "points than there are");
+    }
+  }
+}
 }
 
 const FFDFuzzCounts& FFDFuzzGetCounts()
@@ -630,7 +759,8 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
   }
   vtkNew<vtkFFDControlSurface> movedSurface;
   messages->Watch(movedSurface);
-  movedSurface->SetInputData(ToPolyData(movedMesh, scale, in));
+  auto movedControl = ToPolyData(movedMesh, scale, in);
+  movedSurface->SetInputData(movedControl);
   movedSurface->SetScheme(in.Chance(8) ? in.Int(0, 3) : surface->GetScheme());
   movedSurface->SetLevel(in.Chance(8) ? std::max(0, level - 1) : level);
   movedSurface->SetLimit(surface->GetLimit());
@@ -701,5 +831,9 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
       Run(deform, messages, "vtkFFDDeform (after the control points moved)");
     }
   }
+
+  // The one-step filter and the selection input of the control-point move (issue 19).
+  FuzzOneStep(in, messages, object, control, movedControl, surface);
+  FuzzSelectionMove(in, messages, control);
   return 0;
 }

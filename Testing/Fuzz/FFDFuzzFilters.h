@@ -2,9 +2,11 @@
 // The fuzzing entry point shared by the libFuzzer target (FFDFuzzTarget.cxx, clang) and the
 // replay driver of the normal build (FFDFuzzReplay.cxx, any compiler): one input of bytes
 // becomes a control mesh, settings, an object and a moved control mesh, run through
-// vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform. A broken contract (a failure without an
-// error message, a non-empty output after a failure, non-finite or out-of-range output after a
-// success) aborts, so the fuzzer records the input as a crash.
+// vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform, then vtkFFDFreeFormDeformation against the
+// same chain and vtkFFDMoveControlPoints with a selection. A broken contract (a failure without
+// an error message, a non-empty output after a failure, non-finite or out-of-range output after
+// a success, a one-step result other than the chain's) aborts, so the fuzzer records the input
+// as a crash.
 
 #ifndef FFDFuzzFilters_h
 #define FFDFuzzFilters_h
@@ -22,6 +24,8 @@ struct FFDFuzzCounts
   long SurfacesMade = 0;
   long Bound = 0;
   long Deformed = 0;
+  long OneStepDeformed = 0;
+  long SelectionMoves = 0;
 };
 const FFDFuzzCounts& FFDFuzzGetCounts();
 

@@ -50,6 +50,7 @@ int main(int argc, char* argv[])
   const FFDFuzzCounts& counts = FFDFuzzGetCounts();
   std::cout << "replayed " << counts.Runs << " inputs: " << counts.SurfacesMade
             << " control surfaces made, " << counts.Bound << " objects bound, " << counts.Deformed
-            << " deformed; every contract held" << std::endl;
+            << " deformed, " << counts.OneStepDeformed << " one-step deformations, "
+            << counts.SelectionMoves << " selections moved; every contract held" << std::endl;
   return 0;
 }
