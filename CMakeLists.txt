@@ -35,6 +35,19 @@ find_package(VTK REQUIRED COMPONENTS
   FiltersCore FiltersExtraction FiltersGeneral FiltersModeling FiltersSources IOGeometry IOXML
   IOLegacy RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering
   ${_ffd_python_components})
+if (SUBDIVFFD_BUILD_PLUGIN AND PARAVIEW_USE_QT)
+  # The plugin's GUI part (Plugin/) links ParaView's Qt client libraries: first the Qt modules
+  # they name in their link interfaces. VTK::hdf5 and VTK::netcdf name the CMake targets of the
+  # system HDF5 and NetCDF among their private dependencies, which CMake resolves for anything
+  # linking them indirectly; Debian installs those libraries without their CMake files (the
+  # -dev packages), and the plugin does not use them: empty stand-ins suffice.
+  find_package(Qt5 REQUIRED COMPONENTS Core Gui Help Network OpenGL Svg Widgets)
+  foreach (system_target IN ITEMS hdf5::hdf5 hdf5::hdf5_hl NetCDF::NetCDF)
+    if (NOT TARGET ${system_target})
+      add_library(${system_target} INTERFACE IMPORTED)
+    endif ()
+  endforeach ()
+endif ()
 find_package(OpenSubdiv REQUIRED)
 find_package(embree 3 REQUIRED)
 # CGAL's corefinement, alpha wrap and simplification are GPL-3.0-or-later: with the CGAL module the

@@ -7,10 +7,12 @@
     Pipeline:   control mesh       -> FFD Control Surface -> FFD Bind (Input = object)
                 control mesh -> FFD Move Control Points (drag the handle)
                              -> FFD Control Surface -> FFD Deform (Input = FFD Bind)
+    or in one step:
+                object, control mesh, FFD Move Control Points -> FFD Free Form Deformation
 
     The labels are the pvpython function names (FFDControlSurface, FFDBind, FFDDeform,
-    FFDMoveControlPoints). The ShowInMenu hints put every filter of the plugin together in the
-    "Subdivision FFD" category of the Filters menu.
+    FFDFreeFormDeformation, FFDMoveControlPoints). The ShowInMenu hints put every filter of the
+    plugin together in the "Subdivision FFD" category of the Filters menu.
   -->
   <ProxyGroup name="filters">
 
@@ -235,23 +237,150 @@
     </SourceProxy>
 
     <!-- ================================================================================== -->
+    <SourceProxy name="FFDFreeFormDeformation"
+                 class="vtkFFDFreeFormDeformation"
+                 label="FFD Free Form Deformation">
+      <Documentation
+          short_help="Deform an object with a control mesh and its moved copy, in one filter."
+          long_help="Binds an object to the subdivision surface of a control mesh and moves it with the surface of the moved control mesh: FFD Control Surface, FFD Bind and FFD Deform in one filter.">
+        FFD Free Form Deformation is the whole deformation in one filter. Its three inputs are
+        the Object (any point set), the Control Mesh it is bound to and the Moved Control Mesh
+        (the same mesh with moved points, typically FFD Move Control Points on the Control
+        Mesh). Scheme, Level and Limit apply to the subdivision surfaces of both control
+        meshes, so the two always agree. The output is the object with moved points, its cells
+        and arrays unchanged. The binding is kept while the Object, the Control Mesh and the
+        settings are unchanged: dragging control points only re-runs the deformation, exactly
+        (bitwise) as FFD Control Surface, FFD Bind and FFD Deform would. Use those three filters
+        to keep, look at or save the binding. Errors name the input they concern.
+      </Documentation>
+
+      <InputProperty name="Object"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>
+          The object to deform: any point set (polygonal data, unstructured grid, point
+          cloud, structured grid).
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="ControlMesh"
+                     label="Control Mesh"
+                     command="SetInputConnection"
+                     port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control mesh at rest, the one the object is bound to: polygons whose faces share
+          their points (use Clean after a source that duplicates them), every edge in one or
+          two faces, e.g. FFD Primitive Control Mesh on the object.
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="MovedControlMesh"
+                     label="Moved Control Mesh"
+                     command="SetInputConnection"
+                     port_index="2">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The control mesh with moved points and the same faces: FFD Move Control Points on
+          the Control Mesh, a Transform of it, a file series of edits.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="Scheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Loop" />
+          <Entry value="1" text="Catmull-Clark" />
+          <Entry value="2" text="Doo-Sabin" />
+          <Entry value="3" text="Modified Butterfly" />
+        </EnumerationDomain>
+        <Documentation>
+          The subdivision scheme of both control surfaces (see FFD Control Surface): Loop
+          (default), Catmull-Clark, Doo-Sabin or Modified Butterfly.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Level"
+                         command="SetLevel"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Subdivision steps of both control surfaces, 0 to 10 (default 3; 2 to 4 is usual).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Limit"
+                         command="SetLimit"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Exact limit-surface positions and normals for both control surfaces (Loop and
+          Catmull-Clark only; default off).
+        </Documentation>
+      </IntVectorProperty>
+
+      <!-- The binding settings of FFD Bind go here when vtkFFDBind has them (BindingMode). -->
+
+      <IdTypeVectorProperty name="NumberOfBindings"
+                            label="Number Of Bindings"
+                            command="GetNumberOfBindings"
+                            information_only="1"
+                            panel_visibility="advanced"
+                            number_of_elements="1"
+                            default_values="0">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Read only: how many times the object was bound. Moving control points leaves it
+          unchanged.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Subdivision FFD" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================================== -->
     <SourceProxy name="FFDMoveControlPoints"
                  class="vtkFFDMoveControlPoints"
                  label="FFD Move Control Points">
       <Documentation
-          short_help="Move chosen control points with a 3D handle, with an optional smooth falloff."
-          long_help="Moves chosen points of a control mesh by the distance a 3D handle is dragged (plus an optional typed translation); neighbours within a falloff radius follow smoothly.">
-        FFD Move Control Points edits a control mesh: the points listed in Point Ids move by
-        Translation + (Handle Position - Handle Origin). Handle Position is the interactive
-        handle in the render view: drag it (or type its coordinates) and the chosen points
-        follow by exactly the distance it moved; with FFD Control Surface and FFD Deform
-        downstream, the bound object follows live. Handle Position and Handle Origin both
-        start at the centre of the control mesh's bounds, so the first Apply moves nothing.
-        With a Falloff Radius r above 0, the other points move too, by the same displacement
-        times (1 - (d/r)^2)^2, d being their distance to the nearest chosen point at rest: a
-        smooth (C1) bump instead of a single moved vertex. Connectivity and every array pass
-        through unchanged. Point ids are shown by the spreadsheet view, or by hovering over
-        points (Hover Points On toolbar button). Undo and redo cover every change.
+          short_help="Move the selected control points with a 3D handle, with an optional smooth falloff."
+          long_help="Moves the selected points of a control mesh by the distance a 3D handle is dragged (plus an optional typed translation); neighbours within a falloff radius follow smoothly.">
+        FFD Move Control Points edits a control mesh: pick points on it in the render view
+        (Select Points On, or any selection), then add this filter to the mesh; it takes the
+        active selection (later, Copy Active Selection takes a new one). After Apply the 3D
+        handle sits at the centroid of the chosen points: drag it and they follow by exactly
+        the distance it moved, Translation + (Handle Position - Handle Origin); with FFD Free
+        Form Deformation (or FFD Control Surface and FFD Deform) downstream, the bound object
+        follows live. With a Falloff Radius r above 0, the other points move too, by the same
+        displacement times (1 - (d/r)^2)^2, d being their distance to the nearest chosen point
+        at rest: a smooth (C1) bump instead of a single moved vertex; the radius shows as a
+        sphere around the handle. Point Ids adds points by id. Connectivity and every array
+        pass through unchanged. Undo and redo cover every change.
       </Documentation>
 
       <InputProperty name="Input"
@@ -264,9 +393,30 @@
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
         <Documentation>
-          The control mesh to edit (the same one the object was bound to, through FFD Control
-          Surface and FFD Bind).
+          The control mesh to edit (the same one the object was bound to).
         </Documentation>
+      </InputProperty>
+
+      <InputProperty name="Selection"
+                     command="SetInputConnection"
+                     port_index="1"
+                     panel_visibility="default">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkSelection" />
+        </DataTypeDomain>
+        <Documentation>
+          The control points to move: a selection of points (or cells, for their points) of the
+          control mesh. The selection active when the filter is created is copied in; Copy
+          Active Selection replaces it with the current one.
+        </Documentation>
+        <Hints>
+          <!-- The selection panel of Extract Selection: Copy Active Selection. -->
+          <SelectionInput />
+        </Hints>
       </InputProperty>
 
       <IntVectorProperty name="PointIds"
@@ -278,9 +428,9 @@
                          number_of_elements="0">
         <IntRangeDomain name="range" min="0" />
         <Documentation>
-          The ids of the control points to move (0 to the number of control points minus one;
-          default: none, the mesh passes unchanged). An id out of range is reported as an
-          error naming it, with an empty output.
+          More control points to move, by id, besides the selected ones (0 to the number of
+          control points minus one; default: none). An id out of range is reported as an error
+          naming it, with an empty output.
         </Documentation>
       </IntVectorProperty>
 
@@ -296,8 +446,9 @@
         </BoundsDomain>
         <Documentation>
           Where the 3D handle is. The chosen points move by Handle Position - Handle Origin
-          (plus Translation). Default: the centre of the control mesh's bounds, the same as
-          Handle Origin, so nothing moves until the handle is dragged.
+          (plus Translation). Both start at the centre of the control mesh's bounds, so
+          nothing moves; after an Apply that chose other points, the panel moves both to the
+          centroid of the chosen points (keeping their difference).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -314,12 +465,15 @@
         </BoundsDomain>
         <Documentation>
           Where the handle was when nothing had moved: the reference of the handle's
-          displacement. Default: the centre of the control mesh's bounds. To start the handle
-          at the chosen points, set both Handle Origin and Handle Position to Chosen Center.
+          displacement. The panel keeps it at Chosen Center; in a script, set Handle Origin
+          and Handle Position to Chosen Center to start the handle at the chosen points.
         </Documentation>
       </DoubleVectorProperty>
 
-      <PropertyGroup label="Handle" panel_widget="InteractiveHandle">
+      <!-- The plugin's handle widget (pqFFDMoveHandlePropertyWidget): ParaView's point
+           handle, placed at Chosen Center after an update that chose other points, with the
+           falloff radius drawn as a sphere around it. -->
+      <PropertyGroup label="Handle" panel_widget="FFDMoveHandle">
         <Property function="WorldPosition" name="HandlePosition" />
         <Property function="Input" name="Input" />
       </PropertyGroup>
@@ -353,6 +507,7 @@
                             label="Chosen Center"
                             command="GetChosenCenter"
                             information_only="1"
+                            panel_visibility="advanced"
                             number_of_elements="3"
                             default_values="0.0 0.0 0.0">
         <SimpleDoubleInformationHelper />
@@ -361,9 +516,24 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IdTypeVectorProperty name="NumberOfChosenPoints"
+                            label="Number Of Chosen Points"
+                            command="GetNumberOfChosenPoints"
+                            information_only="1"
+                            panel_visibility="advanced"
+                            number_of_elements="1"
+                            default_values="0">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Read only: how many points the selection and Point Ids chose, after the last Apply.
+        </Documentation>
+      </IdTypeVectorProperty>
+
       <Hints>
         <ShowInMenu category="Subdivision FFD" />
         <RepresentationType view="RenderView" type="Wireframe" />
+        <!-- Extract Selection's helper: the active selection is copied in at creation. -->
+        <InitializationHelper class="vtkSMExtractSelectionProxyInitializationHelper" />
       </Hints>
     </SourceProxy>
 

@@ -151,10 +151,12 @@ endif ()
 
 # The GUI test: ParaView's own test driver starts the paraview client with the plugin loaded
 # and plays TestPVFFDGUI.xml (this Debian build plays XML event scripts only), which builds
-# the whole pipeline from the menus, drags the handle of FFD Move Control Points with the mouse
-# and saves a state; the view is compared with the baseline at the end. The X server writes
-# its screen to a file (-fbdir) from which ffd_gui_driver.py keeps a screenshot of the whole
-# window (the picture in Documentation/). ParaView.GUIState then checks the saved state.
+# the one-step workflow from the menus, picks control points with the mouse, drags the handle
+# of FFD Move Control Points and saves a state; the view is compared with the baseline at the
+# end. The X server writes its screen to a file (-fbdir) from which ffd_gui_driver.py keeps a
+# screenshot of the whole window (Documentation/paraview-gui.png); the screen (1600 x 1000)
+# is larger than ParaView's window (1152 x 762), so the window is whole. ParaView.GUIState
+# then checks the saved state.
 find_program(SUBDIVFFD_SMTESTDRIVER_EXECUTABLE NAMES smTestDriver-pv5.11 smTestDriver
   HINTS "${_ffd_paraview_bindir}"
   DOC   "ParaView's test driver, for the GUI test")
@@ -176,7 +178,7 @@ if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
   add_test(
     NAME    ParaView.GUI
     COMMAND "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -n ${_ffd_display}
-            -s "-screen 0 1024x768x24 -fbdir ${_ffd_gui_framebuffer}"
+            -s "-screen 0 1600x1000x24 -fbdir ${_ffd_gui_framebuffer}"
             "${_ffd_python}" "${CMAKE_CURRENT_SOURCE_DIR}/ffd_gui_driver.py"
             --framebuffer "${_ffd_gui_framebuffer}/Xvfb_screen0"
             --screenshot "${_ffd_gui_dir}/TestPVFFDGUI-window.png"

@@ -20,8 +20,8 @@ through the server manager and checks, on the fetched data:
   moved control mesh again re-runs the deformation but not the binding;
 - a control mesh from a piece-aware source (split across ranks under mpiexec) deforms the
   object exactly like the same mesh made whole on every rank;
-- FFDMoveControlPoints: documented, in the menu, its handle group is ParaView's
-  InteractiveHandle widget bound to HandlePosition, the handle starts at the centre of the
+- FFDMoveControlPoints: documented, in the menu, its handle group is the plugin's
+  FFDMoveHandle widget bound to HandlePosition, the handle starts at the centre of the
   control mesh (nothing moves on a first Apply); dragging the handle by (0, 0, 0.7) with the
   two top corners at x > 0 chosen deforms the object exactly (1e-12) like lifting those corners
   with a Calculator; a falloff radius moves the neighbours too; an id out of range empties the
@@ -172,11 +172,11 @@ def check_move(checker):
                   % (list(move.HandlePosition), list(move.HandleOrigin)))
     groups = [move.SMProxy.GetPropertyGroup(i)
               for i in range(move.SMProxy.GetNumberOfPropertyGroups())]
-    handles = [g for g in groups if g.GetPanelWidget() == "InteractiveHandle"]
+    handles = [g for g in groups if g.GetPanelWidget() == "FFDMoveHandle"]
     checker.check(
         len(handles) == 1
         and handles[0].GetProperty("WorldPosition") is move.GetProperty("HandlePosition").SMProperty,
-        "the property group 'InteractiveHandle' binds ParaView's handle widget to HandlePosition",
+        "the property group 'FFDMoveHandle' binds the plugin's handle widget to HandlePosition",
     )
     for name, domain_class in (("PointIds", "vtkSMIntRangeDomain"),
                                ("FalloffRadius", "vtkSMDoubleRangeDomain"),

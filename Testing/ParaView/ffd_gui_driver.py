@@ -3,7 +3,7 @@
 
 Usage (inside xvfb-run, whose server writes its screen to a file with -fbdir):
 
-    xvfb-run -a -s "-screen 0 1024x768x24 -fbdir DIR" python3 ffd_gui_driver.py \\
+    xvfb-run -a -s "-screen 0 1600x1000x24 -fbdir DIR" python3 ffd_gui_driver.py \\
         --framebuffer DIR/Xvfb_screen0 --screenshot out.png -- smTestDriver-pv5.11 ...
 
 The command's exit status is returned. While it runs, the framebuffer file (XWD format) is read
@@ -44,8 +44,12 @@ def parse_xwd(data):
 
 
 def crop(width, rows):
-    """Rows and columns that differ from the top-left (background) pixel."""
-    background = rows[0][0:3]
+    """Rows and columns that differ from the bottom-right (background) pixel.
+
+    The window opens at the top-left corner of a screen larger than it, so the bottom-right
+    corner is the screen's background and the crop keeps the whole window.
+    """
+    background = rows[-1][3 * (width - 1):3 * width]
     blank = background * width
     used = [y for y, row in enumerate(rows) if row != blank]
     if not used:
