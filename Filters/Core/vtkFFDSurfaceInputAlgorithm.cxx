@@ -5,14 +5,17 @@
 #include "vtkFFDPipelineRequests.h"
 #include "vtkInformation.h"
 #include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 vtkFFDSurfaceInputAlgorithm::vtkFFDSurfaceInputAlgorithm()
 {
   this->SetNumberOfInputPorts(2);
+}
+
+vtkExecutive* vtkFFDSurfaceInputAlgorithm::CreateDefaultExecutive()
+{
   // A failed update, here or upstream, leaves an empty output rather than a stale one.
-  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
+  return vtkFFDEmptyOnFailurePipeline::New();
 }
 
 void vtkFFDSurfaceInputAlgorithm::SetSurfaceConnection(vtkAlgorithmOutput* output)
