@@ -6,6 +6,7 @@ set(classes
   vtkFFDBind
   vtkFFDControlSurface
   vtkFFDDeform
+  vtkFFDFreeFormDeformation
   vtkFFDMoveControlPoints
   vtkFFDSurfaceInputAlgorithm)
 
@@ -23,7 +24,10 @@ set(private_classes
   vtkFFDLocalFrame
   vtkFFDLocalPlacement
   vtkFFDLocalSurfaceUpdate
+  vtkFFDOwnedFilterMessages
+  vtkFFDPipelineRequests
   vtkFFDRefinementForest
+  vtkFFDSelectedPoints
   vtkFFDSparseRows
   vtkFFDSubdivisionStencils
   vtkFFDSurfaceLocator

@@ -4,6 +4,7 @@
 set(cxx_tests
   TestFFDAdaptiveRefine
   TestFFDBadInput
+  TestFFDBadInputFreeFormDeformation
   TestFFDBadInputPipeline
   TestFFDBadInputRefine
   TestFFDBindProgress
@@ -11,6 +12,7 @@ set(cxx_tests
   TestFFDCheckControlMesh
   TestFFDControlMeshToolsBadInput
   TestFFDDeterminism
+  TestFFDFreeFormDeformation
   TestFFDIdentity
   TestFFDLimit
   TestFFDLocality

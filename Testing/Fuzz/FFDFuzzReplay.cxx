@@ -50,6 +50,8 @@ int main(int argc, char* argv[])
   const FFDFuzzCounts& counts = FFDFuzzGetCounts();
   std::cout << "replayed " << counts.Runs << " inputs: " << counts.SurfacesMade
             << " control surfaces made, " << counts.Bound << " objects bound, " << counts.Deformed
-            << " deformed, " << counts.Refined << " refined; every contract held" << std::endl;
+            << " deformed, " << counts.Refined << " refined, " << counts.OneStepDeformed
+            << " one-step deformations, " << counts.SelectionMoves
+            << " selections moved; every contract held" << std::endl;
   return 0;
 }
