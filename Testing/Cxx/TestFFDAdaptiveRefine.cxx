@@ -479,6 +479,7 @@ bool TestPassThroughCells()
   vtkNew<vtkCellArray> lines;
   lines->InsertNextCell(equator);
   object->SetLines(lines);
+  object->BuildCells(); // the cell ids below count the new lines first
   // The triangle nearest +x and its neighbour across its first edge, as one strip.
   vtkIdType nearest = 0;
   double best = -1.0;
@@ -503,6 +504,7 @@ bool TestPassThroughCells()
   vtkNew<vtkCellArray> strips;
   strips->InsertNextCell(3, strip);
   object->SetStrips(strips);
+  object->BuildCells();
   object->GetCellData()->Initialize();
   ffdrefine::Pipeline pipe(object, setup.Control, 2);
   pipe.Moved->SetInputData(setup.Bump(XAxis));
