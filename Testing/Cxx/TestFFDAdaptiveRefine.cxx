@@ -43,6 +43,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <limits>
 
 namespace
 {
@@ -464,16 +465,25 @@ bool TestPassThroughCells()
 {
   Setup setup;
   auto object = ffdrefine::Copy(setup.Object);
-  // A polyline along the equator (z = 0) and a strip over two triangles facing the bump.
+  // A closed polyline along the ring of points nearest the equator (the sphere has no point at
+  // z = 0) and a strip over the triangle facing the bump.
+  double ringHeight = std::numeric_limits<double>::max();
+  for (vtkIdType i = 0; i < object->GetNumberOfPoints(); ++i)
+  {
+    const double z = object->GetPoint(i)[2];
+    ringHeight = std::abs(z) < std::abs(ringHeight) ? z : ringHeight;
+  }
   vtkNew<vtkIdList> equator;
   for (vtkIdType i = 0; i < object->GetNumberOfPoints(); ++i)
   {
-    double p[3];
-    object->GetPoint(i, p);
-    if (std::abs(p[2]) < 1e-12)
+    if (std::abs(object->GetPoint(i)[2] - ringHeight) < 1e-12)
     {
       equator->InsertNextId(i);
     }
+  }
+  if (!ffdtest::Check(equator->GetNumberOfIds() > 2, "the sphere has a ring of points"))
+  {
+    return false;
   }
   equator->InsertNextId(equator->GetId(0));
   vtkNew<vtkCellArray> lines;
