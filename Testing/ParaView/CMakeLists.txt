@@ -247,6 +247,42 @@ if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
             "--test-directory=${_ffd_gui_dir}"
             "--test-baseline=${_ffd_baseline_dir}/TestPVFFDGUILoadState.png"
             --dr --exit)
+
+  # The menus: TestPVFFDGUIMenus.py writes the inputs, TestPVFFDGUIMenus.xml creates every
+  # filter of the plugin from Filters > Subdivision FFD with its input selected (the CGAL
+  # filters included) and the primitive source from Sources, and saves a state that
+  # TestPVFFDGUIMenus.py then checks.
+  if (SUBDIVFFD_WITH_CGAL)
+    set(_ffd_gui_menus_dir "${_ffd_temp_dir}/GUIMenus")
+    file(MAKE_DIRECTORY "${_ffd_gui_menus_dir}")
+    add_test(
+      NAME    ParaView.GUIMenusInputs
+      COMMAND "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUIMenus.py" ${_ffd_plugin_args}
+              --write-inputs "${_ffd_gui_menus_dir}")
+    add_test(
+      NAME    ParaView.GUIMenus
+      COMMAND ${_ffd_launcher}
+              "${SUBDIVFFD_SMTESTDRIVER_EXECUTABLE}" --enable-bt
+              --client "${SUBDIVFFD_PARAVIEW_EXECUTABLE}" --enable-bt
+              "--plugin-search-paths=${_ffd_plugin_dir}"
+              --plugins=SubdivisionFFD
+              "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUIMenus.xml"
+              "--test-directory=${_ffd_gui_menus_dir}"
+              --dr --exit)
+    add_test(
+      NAME    ParaView.GUIMenusState
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDGUIMenus.py" ${_ffd_plugin_args}
+              --state "${_ffd_gui_menus_dir}/menus.pvsm")
+    set_tests_properties(ParaView.GUIMenusInputs PROPERTIES FIXTURES_SETUP ffd_gui_menus_inputs)
+    set_tests_properties(ParaView.GUIMenus PROPERTIES
+      FIXTURES_REQUIRED ffd_gui_menus_inputs
+      FIXTURES_SETUP    ffd_gui_menus_state)
+    set_tests_properties(ParaView.GUIMenusState PROPERTIES FIXTURES_REQUIRED ffd_gui_menus_state)
+  else ()
+    ffd_add_skipped_test(ParaView.GUIMenus "needs CGAL (it creates the CGAL filters)")
+  endif ()
 endif ()
 
 if (SKBUILD)
