@@ -130,6 +130,7 @@ class ControlEditor:
         self.deform.Update()
         self.drag_events = []  # (control vertex, filter milliseconds, points placed)
         self.widgets = []
+        self.object_actor = None  # the deformed object in the plotter, once shown
 
     def move_control_point(self, center, index):
         """The sphere widget callback: control vertex ``index`` moves to ``center``."""
@@ -149,8 +150,8 @@ class ControlEditor:
     def add_to(self, plotter, radius):
         """Show the object, the control wireframe and one sphere widget per control vertex."""
         # Smooth shading computes normals on every change: worth it for small objects only.
-        plotter.add_mesh(self.deform, color="lightsteelblue",
-                         smooth_shading=self.n_points < 200_000)
+        self.object_actor = plotter.add_mesh(self.deform, color="lightsteelblue",
+                                             smooth_shading=self.n_points < 200_000)
         plotter.add_mesh(self.moved, style="wireframe", color="black", line_width=1.5)
         widgets = plotter.add_sphere_widget(
             self.move_control_point, center=self.moved.points.copy(), radius=radius,
@@ -210,6 +211,9 @@ def main():
     os.makedirs(os.path.dirname(arguments.screenshot), exist_ok=True)
     plotter.show(interactive=False, auto_close=False)
     plotter.screenshot(arguments.screenshot)
+    # Closing switches every sphere widget off, and each renders the scene: without the object,
+    # those renders take no time.
+    plotter.remove_actor(editor.object_actor, render=False)
     plotter.close()
     print(f"object:          {mesh.n_points} points; control mesh {control.n_points} points")
     print(f"moved control points {moved_ids}")
