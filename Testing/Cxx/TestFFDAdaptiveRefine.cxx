@@ -48,6 +48,8 @@
 namespace
 {
 constexpr double Tolerance = 1e-3;
+// The fine reference: the sphere split 1-to-4 this many times (92,162 points from 362).
+constexpr int ReferenceSplits = 4;
 const double XAxis[3] = { 1.0, 0.0, 0.0 };
 const double YAxis[3] = { 0.0, 1.0, 0.0 };
 
@@ -136,9 +138,9 @@ bool SameCells(vtkPolyData* a, vtkPolyData* b)
 bool TestShow()
 {
   auto object = ffdrefine::MakeSphere(20, 20);
-  const auto figures = ffdrefine::MeasureBump(object, 2, 0.15, Tolerance, 5, NowMs);
+  const auto figures = ffdrefine::MeasureBump(object, 2, 0.15, Tolerance, ReferenceSplits, NowMs);
   std::cout << "sphere of " << figures.InputPoints << " points, bump of 0.15 x diagonal, "
-            << "Tolerance " << Tolerance << ", reference: split 5 times\n"
+            << "Tolerance " << Tolerance << ", reference: split " << ReferenceSplits << " times\n"
             << "  unrefined:          " << figures.InputPoints << " points, distance "
             << ffdtest::Format(figures.UnrefinedDistance) << "\n"
             << "  adaptive:           " << figures.AdaptivePoints << " points, distance "
