@@ -189,6 +189,7 @@ struct vtkFFDAdaptiveRefine::vtkInternals
   vtkNew<vtkFFDDeform> NewPointDeformer;
   vtkNew<vtkFFDDeform> KnownPointDeformer;
   vtkNew<ErrorCollector> Errors;
+  const double DefaultBlendWidth = this->Binder->GetBlendWidth();
 
   vtkInternals()
   {
@@ -206,6 +207,23 @@ struct vtkFFDAdaptiveRefine::vtkInternals
 
   /// The kept points and cells are not to be trusted (after a failure).
   void Forget() { this->Object = nullptr; }
+
+  /// New points get the binding rule of `object`'s points: nearest, or blended with the same
+  /// number of anchors and BlendWidth (which vtkFFDBind stores with the binding).
+  void BindLikeObject(vtkPointSet* object)
+  {
+    vtkFFDBindingArrays::BlendedArrays blended;
+    if (!vtkFFDBindingArrays::HasBlendedArrays(object) ||
+      !vtkFFDBindingArrays::GetBlendedArrays(object, blended).empty())
+    {
+      this->Binder->SetBindingModeToNearest();
+      return;
+    }
+    this->Binder->SetBindingModeToBlended();
+    this->Binder->SetMaximumAnchors(blended.Anchors);
+    this->Binder->SetBlendWidth(
+      vtkFFDBindingArrays::GetBlendWidth(object, this->DefaultBlendWidth));
+  }
 
   /// The forest's points as a point set with their arrays, for the deformation filters.
   vtkSmartPointer<vtkPolyData> PointsAsData(vtkIdType first, vtkIdType last)
@@ -289,8 +307,17 @@ bool vtkFFDAdaptiveRefine::CheckSettings()
 
 bool vtkFFDAdaptiveRefine::CheckInputs(vtkPointSet* object, vtkPolyData* restSurface)
 {
-  vtkFFDBindingArrays::Arrays binding;
-  const std::string unbound = vtkFFDBindingArrays::GetArrays(object, binding);
+  std::string unbound;
+  if (vtkFFDBindingArrays::HasBlendedArrays(object))
+  {
+    vtkFFDBindingArrays::BlendedArrays blended;
+    unbound = vtkFFDBindingArrays::GetBlendedArrays(object, blended);
+  }
+  else
+  {
+    vtkFFDBindingArrays::Arrays nearest;
+    unbound = vtkFFDBindingArrays::GetArrays(object, nearest);
+  }
   if (!unbound.empty())
   {
     vtkErrorMacro(<< unbound);
@@ -468,6 +495,7 @@ bool vtkFFDAdaptiveRefine::PrepareCells(vtkPointSet* object, vtkPolyData* restSu
     internals.Forest.ResetPoints(rest);
     internals.PointData->DeepCopy(object->GetPointData());
     internals.Signature = vtkFFDBindingArrays::GetSignature(object);
+    internals.BindLikeObject(object);
     this->NumberOfBoundPoints = 0;
   }
   else if (!this->Coarsen && this->MaximumLevel >= internals.Forest.GetMaximumLevel())

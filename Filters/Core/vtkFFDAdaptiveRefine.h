@@ -32,8 +32,9 @@
  * cell keeps its parent's orientation. So no crack, no T-junction, no non-manifold edge is made.
  *
  * New points are bound like every other point: at their rest position (the mean of the rest
- * positions of their edge's ends), by a vtkFFDBind on the rest surface, which writes the same
- * binding arrays. The output carries them, the interpolated point arrays (the mean of the two
+ * positions of their edge's ends), by a vtkFFDBind on the rest surface with the object's rule
+ * (nearest, or blended with the object's MaximumAnchors and the BlendWidth vtkFFDBind stored in
+ * the field data as `FFDBlendWidth`), which writes the same binding arrays. The output carries them, the interpolated point arrays (the mean of the two
  * ends), each new cell's parent's cell arrays and the object's field data, so it can be saved and
  * deformed later by vtkFFDDeform with its new points. Identity, rigid motions and parts of the
  * object the edit leaves alone have a deformed midpoint at the midpoint of the deformed ends

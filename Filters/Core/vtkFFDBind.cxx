@@ -444,6 +444,7 @@ int vtkFFDBind::RequestData(
     output->GetPointData()->AddArray(internals.Blended.Barycentric);
     output->GetPointData()->AddArray(internals.Blended.Local);
     output->GetPointData()->AddArray(internals.Blended.Weight);
+    vtkFFDBindingArrays::SetBlendWidth(output, this->BlendWidth);
   }
   else
   {

@@ -598,6 +598,61 @@ bool TestPassThroughCells()
 }
 }
 
+/// A blended binding: new points are bound blended too, with the object's anchors and width.
+bool TestBlendedObject()
+{
+  Setup setup;
+  setup.Pipe.Bind->SetBindingModeToBlended();
+  setup.Pipe.Bind->SetMaximumAnchors(12);
+  setup.Pipe.Bind->SetBlendWidth(1.5);
+  auto refined = setup.Run(setup.Bump(XAxis));
+  const vtkIdType first = setup.Object->GetNumberOfPoints();
+  vtkDataArray* anchors = refined->GetPointData()->GetArray("FFDBlendTriangle");
+  bool ok = ffdtest::Check(refined->GetNumberOfPoints() > first && anchors &&
+      anchors->GetNumberOfComponents() == 12 && !refined->GetPointData()->GetArray("FFDTriangle"),
+    "blended: refined, the output keeps a blended binding of 12 anchors");
+  if (!ok)
+  {
+    return false;
+  }
+  // The new points' rest positions bound afresh, blended (width 1.5, 12 anchors) and nearest,
+  // and deformed: the refined points are where the blended binding puts them.
+  auto rest = setup.AtRest(refined);
+  double differences[2] = { 0.0, 0.0 };
+  for (int blended = 0; blended < 2; ++blended)
+  {
+    vtkNew<vtkPolyData> points;
+    points->SetPoints(rest->GetPoints());
+    vtkNew<vtkFFDBind> bind;
+    bind->SetInputData(points);
+    bind->SetSurfaceConnection(setup.Pipe.Rest->GetOutputPort());
+    if (blended)
+    {
+      bind->SetBindingModeToBlended();
+      bind->SetMaximumAnchors(12);
+      bind->SetBlendWidth(1.5);
+    }
+    vtkNew<vtkFFDDeform> deform;
+    deform->SetInputConnection(bind->GetOutputPort());
+    deform->SetSurfaceConnection(setup.Pipe.Moved->GetOutputPort());
+    deform->Update();
+    vtkPointSet* expected = vtkPointSet::SafeDownCast(deform->GetOutput());
+    for (vtkIdType i = first; i < refined->GetNumberOfPoints(); ++i)
+    {
+      differences[blended] = std::max(differences[blended],
+        std::sqrt(vtkMath::Distance2BetweenPoints(expected->GetPoint(i), refined->GetPoint(i))));
+    }
+  }
+  const double diagonal = ffdtest::Diagonal(setup.Object);
+  std::cout << "blended: " << refined->GetNumberOfPoints() - first
+            << " new points, largest distance to a fresh blended binding "
+            << ffdtest::Format(differences[1] / diagonal) << ", to a nearest one "
+            << ffdtest::Format(differences[0] / diagonal) << " (x diagonal)" << std::endl;
+  ok &= ffdtest::Check(differences[1] <= 1e-9 * diagonal && differences[0] > 1e-6 * diagonal,
+    "blended: new points are bound blended, with the object's anchors and width");
+  return ok;
+}
+
 int TestFFDAdaptiveRefine(int, char*[])
 {
   bool ok = TestShow();
@@ -606,5 +661,6 @@ int TestFFDAdaptiveRefine(int, char*[])
   ok &= TestBindingOfNewPoints();
   ok &= TestKeptBetweenEdits();
   ok &= TestPassThroughCells();
+  ok &= TestBlendedObject();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

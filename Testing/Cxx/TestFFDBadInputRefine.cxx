@@ -10,7 +10,10 @@
 #include "FFDTestRefinement.h"
 #include "FFDTestUtilities.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkFFDAdaptiveRefine.h"
+#include "vtkFFDBind.h"
+#include "vtkPointData.h"
 
 #include <functional>
 #include <limits>
@@ -104,6 +107,21 @@ int TestFFDBadInputRefine(int, char*[])
     [&f] { f.Refine->SetRestSurfaceConnection(f.Pipe.Rest->GetOutputPort()); });
   ok &= f.Fails("object without binding arrays", { "FFDTriangle" },
     [&] { refine->SetInputData(f.Object); },
+    [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });
+  // A blended binding whose weights lost their anchors' components.
+  vtkNew<vtkFFDBind> blendedBind;
+  blendedBind->SetInputData(f.Object);
+  blendedBind->SetSurfaceConnection(f.Pipe.Rest->GetOutputPort());
+  blendedBind->SetBindingModeToBlended();
+  blendedBind->Update();
+  auto badBlend = ffdrefine::Copy(vtkPolyData::SafeDownCast(blendedBind->GetOutput()));
+  vtkNew<vtkDoubleArray> oneWeight;
+  oneWeight->SetName("FFDBlendWeight");
+  oneWeight->SetNumberOfTuples(badBlend->GetNumberOfPoints());
+  oneWeight->Fill(1.0);
+  badBlend->GetPointData()->AddArray(oneWeight);
+  ok &= f.Fails("blended binding with 1-component weights", { "FFDBlendWeight" },
+    [&] { refine->SetInputData(badBlend); },
     [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });
   auto badCell = ffdrefine::Copy(f.Bound);
   const vtkIdType outside[3] = { 0, 1, badCell->GetNumberOfPoints() + 5 };

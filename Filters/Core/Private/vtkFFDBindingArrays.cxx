@@ -15,6 +15,7 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <sstream>
@@ -37,6 +38,7 @@ const char* const vtkFFDBindingArrays::BlendTriangleName = "FFDBlendTriangle";
 const char* const vtkFFDBindingArrays::BlendBarycentricName = "FFDBlendBarycentric";
 const char* const vtkFFDBindingArrays::BlendLocalName = "FFDBlendLocal";
 const char* const vtkFFDBindingArrays::BlendWeightName = "FFDBlendWeight";
+const char* const vtkFFDBindingArrays::BlendWidthName = "FFDBlendWidth";
 
 std::string vtkFFDBindingArrays::GetSignature(vtkDataObject* data)
 {
@@ -418,4 +420,22 @@ std::string vtkFFDBindingArrays::GetStencils(vtkPolyData* surface, Stencils& ste
     }
   }
   return "";
+}
+
+void vtkFFDBindingArrays::SetBlendWidth(vtkPointSet* object, double width)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(BlendWidthName);
+  array->InsertNextValue(width);
+  object->GetFieldData()->AddArray(array);
+}
+
+double vtkFFDBindingArrays::GetBlendWidth(vtkPointSet* object, double fallback)
+{
+  vtkDataArray* array = object->GetFieldData()->GetArray(BlendWidthName);
+  const double width = array && array->GetNumberOfTuples() == 1 &&
+      array->GetNumberOfComponents() == 1
+    ? array->GetComponent(0, 0)
+    : fallback;
+  return std::isfinite(width) && width >= 0.0 ? width : fallback;
 }

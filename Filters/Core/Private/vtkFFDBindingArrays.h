@@ -47,6 +47,9 @@ extern const char* const BlendTriangleName;
 extern const char* const BlendBarycentricName;
 extern const char* const BlendLocalName;
 extern const char* const BlendWeightName;
+// Field data of a blended binding: the BlendWidth it was made with, so that points added later
+// (vtkFFDAdaptiveRefine) are bound with the same rule.
+extern const char* const BlendWidthName;
 
 /** The signature string stored in `data`'s field data, or "" when there is none. */
 std::string GetSignature(vtkDataObject* data);
@@ -131,6 +134,13 @@ bool HasBlendedArrays(vtkPointSet* object);
  * point, converting other numeric types. On failure returns the message.
  */
 std::string GetBlendedArrays(vtkPointSet* object, BlendedArrays& arrays);
+
+/** Store the BlendWidth of a blended binding in `object`'s field data. */
+void SetBlendWidth(vtkPointSet* object, double width);
+
+/** The BlendWidth stored in `object`'s field data, or `fallback` when there is none (or it is
+ * not one finite, non-negative number). */
+double GetBlendWidth(vtkPointSet* object, double fallback);
 }
 
 #endif
