@@ -178,6 +178,29 @@ if (SUBDIVFFD_PVBATCH_EXECUTABLE)
         ENVIRONMENT       "${_ffd_mpi_environment}"
         PROCESSORS        2)
   endif ()
+
+  # Client/server: pvpython as the client of a pvserver on localhost, serial and on 2 ranks;
+  # the results bitwise the built-in session's.
+  find_program(SUBDIVFFD_PVSERVER_EXECUTABLE NAMES pvserver-pv5.11 pvserver
+    HINTS "${_ffd_paraview_bindir}"
+    DOC   "pvserver, for the client/server test")
+  mark_as_advanced(SUBDIVFFD_PVSERVER_EXECUTABLE)
+  if (SUBDIVFFD_PVSERVER_EXECUTABLE)
+    set(_ffd_client_server
+      "${SUBDIVFFD_PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDClientServer.py"
+      ${_ffd_plugin_args} --pvserver "${SUBDIVFFD_PVSERVER_EXECUTABLE}")
+    add_test(NAME ParaView.ClientServer COMMAND ${_ffd_client_server})
+    if (SUBDIVFFD_MPIEXEC_EXECUTABLE)
+      add_test(
+        NAME    ParaView.ClientServerTwoRanks
+        COMMAND ${_ffd_client_server} --mpiexec "${SUBDIVFFD_MPIEXEC_EXECUTABLE}" --ranks 2)
+      set_tests_properties(ParaView.ClientServerTwoRanks PROPERTIES
+        ENVIRONMENT "${_ffd_mpi_environment}"
+        PROCESSORS  3)
+    endif ()
+  else ()
+    ffd_add_skipped_test(ParaView.ClientServer "needs pvserver")
+  endif ()
 endif ()
 
 # The GUI test: ParaView's own test driver starts the paraview client with the plugin loaded
