@@ -5,36 +5,14 @@
     section 3.1 that need only VTK, and the control-mesh check. Filters sit in the "Subdivision
     FFD" category of the Filters menu, the primitive source in the Sources menu.
   -->
-  <ProxyGroup name="filters">
+  <ProxyGroup name="internal_sources">
     <!-- ================================================================================== -->
-    <!-- Control-mesh tools (paper section 3.1) and the control-mesh check.                   -->
-    <SourceProxy name="FFDPrimitiveControlMesh"
-                 class="vtkFFDPrimitiveControlMesh"
-                 label="FFD Primitive Control Mesh">
-      <Documentation
-          short_help="A box, sphere or cylinder control mesh around the input."
-          long_help="Makes a closed box, sphere or cylinder control mesh sized to the bounds of the input plus a margin.">
-        FFD Primitive Control Mesh makes the simplest control meshes of the paper (figure 4): a
-        box, a sphere or a cylinder whose bounds are the input's bounds grown on every side by
-        Margin times their diagonal, with the segment counts you choose. The result is closed,
-        outward, with shared points: give it to FFD Control Surface, FFD Extrude Faces or FFD
-        Check Control Mesh. Quads where natural; the sphere's poles and the cylinder's ends are
-        triangle fans to one vertex. Use FFD Primitive Control Mesh Source for explicit bounds.
-      </Documentation>
-
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources" />
-          <Group name="filters" />
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkDataSet" />
-          <DataType value="vtkCompositeDataSet" />
-        </DataTypeDomain>
-        <Documentation>
-          The object the control mesh goes around: any data set; only its bounds are used.
-        </Documentation>
-      </InputProperty>
+    <!-- The properties that the primitive filter and the primitive source share. Not in any
+         menu: FFDPrimitiveControlMesh and FFDPrimitiveControlMeshSource inherit them through
+         base_proxygroup/base_proxyname and add their own (Input and Margin, or Bounds). -->
+    <SourceProxy name="FFDPrimitiveControlMeshBase"
+                 class="vtkFFDPrimitiveControlMesh">
+      <Documentation>The shape and resolution properties of the primitive control meshes.</Documentation>
 
       <IntVectorProperty name="Shape" command="SetShape" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -110,6 +88,42 @@
           Sphere and cylinder: the axis of the poles and of the cylinder (default Z).
         </Documentation>
       </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <!-- ================================================================================== -->
+    <!-- Control-mesh tools (paper section 3.1) and the control-mesh check.                   -->
+    <SourceProxy name="FFDPrimitiveControlMesh"
+                 class="vtkFFDPrimitiveControlMesh"
+                 label="FFD Primitive Control Mesh"
+                 base_proxygroup="internal_sources"
+                 base_proxyname="FFDPrimitiveControlMeshBase">
+      <Documentation
+          short_help="A box, sphere or cylinder control mesh around the input."
+          long_help="Makes a closed box, sphere or cylinder control mesh sized to the bounds of the input plus a margin.">
+        FFD Primitive Control Mesh makes the simplest control meshes of the paper (figure 4): a
+        box, a sphere or a cylinder whose bounds are the input's bounds grown on every side by
+        Margin times their diagonal, with the segment counts you choose. The result is closed,
+        outward, with shared points: give it to FFD Control Surface, FFD Extrude Faces or FFD
+        Check Control Mesh. Quads where natural; the sphere's poles and the cylinder's ends are
+        triangle fans to one vertex. Use FFD Primitive Control Mesh Source for explicit bounds.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+          <DataType value="vtkCompositeDataSet" />
+        </DataTypeDomain>
+        <Documentation>
+          The object the control mesh goes around: any data set; only its bounds are used.
+        </Documentation>
+      </InputProperty>
+
 
       <DoubleVectorProperty name="Margin" command="SetMargin" number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0" max="1" />
@@ -386,7 +400,9 @@
     <!-- ================================================================================== -->
     <SourceProxy name="FFDPrimitiveControlMeshSource"
                  class="vtkFFDPrimitiveControlMesh"
-                 label="FFD Primitive Control Mesh Source">
+                 label="FFD Primitive Control Mesh Source"
+                 base_proxygroup="internal_sources"
+                 base_proxyname="FFDPrimitiveControlMeshBase">
       <Documentation
           short_help="A box, sphere or cylinder control mesh with given bounds."
           long_help="Makes a closed box, sphere or cylinder control mesh whose bounds are the ones given.">
@@ -396,80 +412,6 @@
         filter on the object instead.
       </Documentation>
 
-      <IntVectorProperty name="Shape" command="SetShape" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Box" />
-          <Entry value="1" text="Sphere" />
-          <Entry value="2" text="Cylinder" />
-        </EnumerationDomain>
-        <Documentation>
-          The primitive (paper figure 4). Box (default): a lattice of quads on the six sides.
-          Sphere: a latitude-longitude sphere of quads with triangle fans at the two poles.
-          Cylinder: quads around, each end a fan of triangles to a centre vertex.
-        </Documentation>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="3" default_values="2 2 2">
-        <IntRangeDomain name="range" min="1 1 1" max="64 64 64" />
-        <Documentation>
-          Box: the number of quads along x, y and z (each at least 1; default 2 2 2).
-        </Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shape" value="0" />
-        </Hints>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="LongitudeResolution" command="SetLongitudeResolution" number_of_elements="1" default_values="8">
-        <IntRangeDomain name="range" min="3" max="128" />
-        <Documentation>
-          Sphere: the number of quads around the axis (at least 3; default 8).
-        </Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shape" value="1" />
-        </Hints>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="LatitudeResolution" command="SetLatitudeResolution" number_of_elements="1" default_values="4">
-        <IntRangeDomain name="range" min="2" max="128" />
-        <Documentation>
-          Sphere: the number of rows from pole to pole (at least 2; default 4); the two pole rows
-          are triangle fans.
-        </Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shape" value="1" />
-        </Hints>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="CircumferentialResolution" command="SetCircumferentialResolution" number_of_elements="1" default_values="8">
-        <IntRangeDomain name="range" min="3" max="128" />
-        <Documentation>
-          Cylinder: the number of quads around the axis (at least 3; default 8).
-        </Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shape" value="2" />
-        </Hints>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="AxialResolution" command="SetAxialResolution" number_of_elements="1" default_values="2">
-        <IntRangeDomain name="range" min="1" max="128" />
-        <Documentation>
-          Cylinder: the number of rows of quads along the axis (at least 1; default 2).
-        </Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shape" value="2" />
-        </Hints>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="Axis" command="SetAxis" number_of_elements="1" default_values="2">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="X" />
-          <Entry value="1" text="Y" />
-          <Entry value="2" text="Z" />
-        </EnumerationDomain>
-        <Documentation>
-          Sphere and cylinder: the axis of the poles and of the cylinder (default Z).
-        </Documentation>
-      </IntVectorProperty>
 
       <DoubleVectorProperty name="Bounds" command="SetBounds" number_of_elements="6" default_values="-1 1 -1 1 -1 1">
         <Documentation>
