@@ -8,6 +8,7 @@ set(python_files
   _accessor.py
   _check.py
   _control_mesh.py
+  _control_mesh_cgal.py
   _ffd.py
   _vtk.py)
 

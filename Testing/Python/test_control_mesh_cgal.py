@@ -2,7 +2,9 @@
 """The CGAL control-mesh tools from Python: vtkFFDAutoControlMesh and vtkFFDBooleanUnion.
 
 pyvista meshes go in (they are VTK objects), the outputs wrap back into pyvista meshes, and a
-control mesh made automatically drives a deformation through ``subdivffd.bind``.
+control mesh made automatically drives a deformation through ``subdivffd.bind``. The helpers
+``subdivffd.boolean_union`` and ``subdivffd.auto_control_mesh`` (and the accessor methods) give
+the filters' outputs and raise their errors. Skipped in a build without the CGAL module.
 """
 
 import numpy as np
@@ -15,6 +17,9 @@ from vtkmodules.vtkFiltersModeling import vtkSelectEnclosedPoints
 from vtkmodules.util.vtkConstants import VTK_STRING
 
 import subdivffd
+
+pytest.importorskip("subdivffd.SubdivisionFFDControlMeshCGAL",
+                    reason="the build has no SubdivisionFFD::ControlMeshCGAL module")
 
 
 def auto_control(obj, target=200, **settings):
@@ -139,3 +144,80 @@ def test_auto_control_mesh_refuses_a_target_below_four(airplane):
     errors = run_collecting_errors(control)
     assert any("TargetVertexCount is 3" in text for text in errors)
     assert control.GetOutput().GetNumberOfPoints() == 0
+
+
+def overlapping_spheres():
+    first = pv.Sphere(radius=1.0, theta_resolution=20, phi_resolution=14).clean()
+    second = pv.Sphere(radius=0.7, center=(0.9, 0.2, 0.0), theta_resolution=20,
+                       phi_resolution=14).clean()
+    return first, second
+
+
+@pytest.mark.parametrize("remove_slivers", [True, False])
+def test_boolean_union_helper_gives_the_filters_output(remove_slivers):
+    first, second = overlapping_spheres()
+    union = subdivffd.vtkFFDBooleanUnion()
+    union.SetInputData(0, first)
+    union.SetSourceData(second)
+    union.SetRemoveSlivers(remove_slivers)
+    union.Update()
+    helper = subdivffd.boolean_union(first, second, remove_slivers=remove_slivers)
+    assert isinstance(helper, pv.PolyData)
+    assert_closed_control_mesh(helper)
+    np.testing.assert_array_equal(helper.points, pv.wrap(union.GetOutput()).points)
+    np.testing.assert_array_equal(helper.faces, pv.wrap(union.GetOutput()).faces)
+    # The helper's output is a copy: a later update of a filter does not change it.
+    assert helper.GetPoints() is not union.GetOutput().GetPoints()
+
+
+def test_boolean_union_slivers_option_changes_the_result():
+    first, second = overlapping_spheres()
+    clean = subdivffd.boolean_union(first, second)
+    raw = subdivffd.boolean_union(first, second, remove_slivers=False)
+    assert clean.n_points < raw.n_points
+    assert clean.volume == pytest.approx(raw.volume, rel=1e-3)
+
+
+def test_boolean_union_helper_raises_the_filters_error():
+    closed = pv.Box(level=1, quads=True).clean()
+    with pytest.raises(RuntimeError, match=r"boolean_union failed: .*second input \(port 1\) is not closed"):
+        subdivffd.boolean_union(closed, closed.remove_cells([0]))
+    with pytest.raises(TypeError, match="control mesh must be a pyvista.PolyData"):
+        subdivffd.boolean_union(closed, np.zeros((4, 3)))
+
+
+def test_boolean_union_accessor_is_the_helper():
+    first, second = overlapping_spheres()
+    np.testing.assert_array_equal(first.ffd.boolean_union(second).points,
+                                  subdivffd.boolean_union(first, second).points)
+
+
+def test_auto_control_mesh_helper_gives_the_filters_output_and_report(airplane):
+    control, filter_ = auto_control(airplane, target=120, RelativeAlpha=0.08, SingleComponent=True)
+    helper, report = subdivffd.auto_control_mesh(airplane, target_vertices=120, alpha=0.08,
+                                                 single_component=True, report=True)
+    np.testing.assert_array_equal(helper.points, control.points)
+    np.testing.assert_array_equal(helper.faces, control.faces)
+    assert report == subdivffd.AutoControlMeshReport(
+        alpha=filter_.GetAlphaUsed(), attempts=filter_.GetNumberOfAttempts(),
+        wrap_vertices=filter_.GetWrapVertexCount(), object_distance=filter_.GetObjectDistance(),
+        points_outside=filter_.GetNumberOfPointsOutside())
+    assert report.alpha >= 0.08 * airplane.length * (1 - 1e-12)
+    assert report.attempts >= 1 and report.wrap_vertices >= helper.n_points
+    assert helper.connectivity().point_data["RegionId"].max() == 0
+
+
+def test_auto_control_mesh_accessor_is_the_helper(point_cloud):
+    helper = subdivffd.auto_control_mesh(point_cloud, target_vertices=60, single_component=True)
+    accessor = point_cloud.ffd.auto_control_mesh(target_vertices=60, single_component=True)
+    np.testing.assert_array_equal(accessor.points, helper.points)
+    assert_closed_control_mesh(helper)
+
+
+def test_auto_control_mesh_helper_refuses_bad_settings(airplane):
+    with pytest.raises(ValueError, match="alpha must be between 0.001 and 10"):
+        subdivffd.auto_control_mesh(airplane, alpha=0.0)
+    with pytest.raises(ValueError, match="attempts must be between 1 and 10"):
+        subdivffd.auto_control_mesh(airplane, attempts=0)
+    with pytest.raises(RuntimeError, match="auto_control_mesh failed: .*TargetVertexCount is 3"):
+        subdivffd.auto_control_mesh(airplane, target_vertices=3)

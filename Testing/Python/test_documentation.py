@@ -39,11 +39,30 @@ WITH_PROGRESS_BAR = [
 ]
 
 
-@pytest.mark.parametrize(
-    "module", [subdivffd, _ffd, _control_mesh, _accessor], ids=lambda module: module.__name__
-)
+#: Docstrings whose examples need the CGAL module: not run in a build without it.
+CGAL_EXAMPLES = ("FFDAccessor.boolean_union", "FFDAccessor.auto_control_mesh")
+
+DOCUMENTED_MODULES = [subdivffd, _ffd, _control_mesh, _accessor]
+if subdivffd.HAS_CGAL:
+    from subdivffd import _control_mesh_cgal
+
+    DOCUMENTED_MODULES.append(_control_mesh_cgal)
+    PUBLIC += [
+        subdivffd.boolean_union,
+        subdivffd.auto_control_mesh,
+        subdivffd.FFDAccessor.boolean_union,
+        subdivffd.FFDAccessor.auto_control_mesh,
+    ]
+
+
+@pytest.mark.parametrize("module", DOCUMENTED_MODULES, ids=lambda module: module.__name__)
 def test_docstring_examples_run(module):
-    result = doctest.testmod(module, optionflags=doctest.ELLIPSIS, raise_on_error=False)
+    tests = [test for test in doctest.DocTestFinder().find(module) if test.examples
+             and (subdivffd.HAS_CGAL or not test.name.endswith(CGAL_EXAMPLES))]
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    for test in tests:
+        runner.run(test)
+    result = runner.summarize(verbose=False)
     assert result.failed == 0
     assert result.attempted > 0
 
@@ -71,10 +90,8 @@ def test_bind_help_answers_the_usual_questions():
         assert topic in text, f"help(subdivffd.bind) does not mention {topic!r}"
 
 
-def test_version_and_wrapped_classes_are_exported():
+def test_version_is_exported():
     assert subdivffd.__version__.count(".") == 2
-    for name in ("vtkFFDControlSurface", "vtkFFDBind", "vtkFFDDeform"):
-        assert getattr(subdivffd, name).__name__ == name
 
 
 def test_filter_warnings_become_python_warnings(box, capfd):

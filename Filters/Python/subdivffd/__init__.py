@@ -7,15 +7,17 @@ Computer, 2005). The control mesh is subdivided (Loop or Catmull-Clark) into a s
 every object point is frozen in a local frame on that surface (binding); when control points
 move, the surface of the moved control mesh carries the object along (deformation).
 
-Two levels of interface live here:
+What is here:
 
-- the wrapped VTK filters ``vtkFFDControlSurface``, ``vtkFFDBind`` and ``vtkFFDDeform``, for
-  VTK pipelines (the same classes serve the ParaView plugin);
+- the wrapped VTK filters ``vtkFFDControlSurface``, ``vtkFFDBind``, ``vtkFFDDeform`` and
+  ``vtkFFDMoveControlPoints``, for VTK pipelines (the same classes serve the ParaView plugin);
 - control-mesh tools (paper 3.1) ``vtkFFDPrimitiveControlMesh``, ``vtkFFDRevolutionControlMesh``,
   ``vtkFFDSweepControlMesh``, ``vtkFFDExtrudeFaces`` and the check ``vtkFFDCheckControlMesh``,
   with :func:`check_control_mesh` (plain VTK) and the pyvista helpers
   :func:`primitive_control_mesh`, :func:`revolution_control_mesh`, :func:`sweep_control_mesh`,
   :func:`extrude_faces`;
+- with CGAL (``HAS_CGAL``), ``vtkFFDBooleanUnion`` and ``vtkFFDAutoControlMesh`` and their
+  pyvista helpers :func:`boolean_union` and :func:`auto_control_mesh`;
 - pyvista helpers: :func:`control_surface`, :func:`refine_control`, :func:`bind` and
   :class:`Binding` (with :meth:`Binding.refine` for multiresolution editing and
   :meth:`Binding.influence` for the region a control point moves), which take and return
@@ -35,12 +37,27 @@ Examples
 
 from importlib.util import find_spec as _find_spec
 
-# The wrapped VTK classes of the three modules; the CGAL one is absent from a build without CGAL.
-from .SubdivisionFFDFilters import *  # noqa: F401,F403
-from .SubdivisionFFDControlMesh import *  # noqa: F401,F403
+# The wrapped VTK classes of the three modules, by name (Testing/Python/test_exports.py holds
+# them and __all__ against the modules). The CGAL module is absent from a build without CGAL.
+from .SubdivisionFFDFilters import (
+    vtkFFDBind,
+    vtkFFDControlSurface,
+    vtkFFDDeform,
+    vtkFFDMoveControlPoints,
+    vtkFFDSurfaceInputAlgorithm,
+)
+from .SubdivisionFFDControlMesh import (
+    vtkFFDCheckControlMesh,
+    vtkFFDExtrudeFaces,
+    vtkFFDPrimitiveControlMesh,
+    vtkFFDRevolutionControlMesh,
+    vtkFFDSweepControlMesh,
+)
 
-if _find_spec(f"{__name__}.SubdivisionFFDControlMeshCGAL") is not None:
-    from .SubdivisionFFDControlMeshCGAL import *  # noqa: F401,F403
+HAS_CGAL = _find_spec(f"{__name__}.SubdivisionFFDControlMeshCGAL") is not None
+if HAS_CGAL:
+    from .SubdivisionFFDControlMeshCGAL import vtkFFDAutoControlMesh, vtkFFDBooleanUnion
+
 from ._check import ControlMeshReport, check_control_mesh
 
 __version__ = "0.1.0"
@@ -49,20 +66,13 @@ _PYVISTA_HELPERS = (
     "SCHEMES", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control",
     "primitive_control_mesh", "revolution_control_mesh", "sweep_control_mesh", "extrude_faces",
 )
+_CGAL_CLASSES = ("vtkFFDAutoControlMesh", "vtkFFDBooleanUnion")
+_CGAL_HELPERS = ("AutoControlMeshReport", "auto_control_mesh", "boolean_union")
 
 try:
     import pyvista as _pyvista  # noqa: F401
 except ImportError:
-    # Plain VTK Python and pvpython have no pyvista: the filters alone are importable, and the
-    # helpers say what they need when used.
-    def __getattr__(name):
-        if name in _PYVISTA_HELPERS:
-            raise ImportError(
-                f"subdivffd.{name} needs pyvista (0.48 for this VTK 9.2); the VTK filters "
-                "vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform work without it"
-            )
-        raise AttributeError(f"module 'subdivffd' has no attribute '{name}'")
-
+    _pyvista = None
 else:
     from ._control_mesh import (
         extrude_faces,
@@ -73,7 +83,45 @@ else:
     from ._ffd import SCHEMES, Binding, bind, control_surface, refine_control
     from ._accessor import FFDAccessor
 
-__all__ = sorted(
-    [name for name in globals() if name.startswith("vtkFFD")]
-    + ["ControlMeshReport", "check_control_mesh", *_PYVISTA_HELPERS]
-)
+    if HAS_CGAL:
+        from ._control_mesh_cgal import AutoControlMeshReport, auto_control_mesh, boolean_union
+
+
+def __getattr__(name):
+    # Plain VTK Python and pvpython have no pyvista, a build without CGAL has no CGAL module:
+    # what is missing says what it needs when asked for.
+    if name in _CGAL_CLASSES + _CGAL_HELPERS and not HAS_CGAL:
+        raise ImportError(
+            f"subdivffd.{name} needs the SubdivisionFFD::ControlMeshCGAL module, which this "
+            "build does not have (CGAL was not found, or SUBDIVFFD_ENABLE_CGAL is OFF)"
+        )
+    if name in _PYVISTA_HELPERS + _CGAL_HELPERS and _pyvista is None:
+        raise ImportError(
+            f"subdivffd.{name} needs pyvista (0.48 for this VTK 9.2); the VTK filters "
+            "vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform work without it"
+        )
+    raise AttributeError(f"module 'subdivffd' has no attribute '{name}'")
+
+
+__all__ = [
+    # SubdivisionFFD::Filters
+    "vtkFFDBind",
+    "vtkFFDControlSurface",
+    "vtkFFDDeform",
+    "vtkFFDMoveControlPoints",
+    "vtkFFDSurfaceInputAlgorithm",
+    # SubdivisionFFD::ControlMesh
+    "vtkFFDCheckControlMesh",
+    "vtkFFDExtrudeFaces",
+    "vtkFFDPrimitiveControlMesh",
+    "vtkFFDRevolutionControlMesh",
+    "vtkFFDSweepControlMesh",
+    # Python
+    "HAS_CGAL",
+    "ControlMeshReport",
+    "check_control_mesh",
+]
+if _pyvista is not None:
+    __all__ += _PYVISTA_HELPERS
+if HAS_CGAL:
+    __all__ += _CGAL_CLASSES + (_CGAL_HELPERS if _pyvista is not None else ())

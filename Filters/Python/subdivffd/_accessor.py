@@ -193,3 +193,75 @@ class FFDAccessor:
         98
         """
         return refine_control(self._mesh, scheme, progress_bar=progress_bar)
+
+    def boolean_union(self, other, remove_slivers=True):
+        """Return the union of this closed mesh and ``other``, as one closed control mesh.
+
+        Needs the CGAL module of the build (``subdivffd.HAS_CGAL``).
+
+        Parameters
+        ----------
+        other : pyvista.PolyData or vtkPolyData
+            The second closed surface.
+        remove_slivers : bool, default: True
+            Remove the slivers along the intersection curve, see
+            :func:`subdivffd.boolean_union`.
+
+        Returns
+        -------
+        pyvista.PolyData
+            The same as ``subdivffd.boolean_union(mesh, other, remove_slivers)``.
+
+        Examples
+        --------
+        >>> import subdivffd
+        >>> body = subdivffd.primitive_control_mesh(bounds=(-1, 1, -1, 1, -1, 1))
+        >>> arm = subdivffd.primitive_control_mesh(bounds=(0.5, 2.5, -0.5, 0.5, -0.5, 0.5))
+        >>> union = body.ffd.boolean_union(arm)
+        >>> union.n_open_edges
+        0
+        """
+        from . import boolean_union
+
+        return boolean_union(self._mesh, other, remove_slivers=remove_slivers)
+
+    def auto_control_mesh(self, target_vertices=200, alpha=0.05, offset=0.02, attempts=4,
+                          single_component=False, report=False):
+        """Return a coarse closed control mesh around this dataset (alpha wrap, simplification).
+
+        Needs the CGAL module of the build (``subdivffd.HAS_CGAL``).
+
+        Parameters
+        ----------
+        target_vertices : int, default: 200
+            The largest number of vertices.
+        alpha : float, default: 0.05
+            Gaps narrower than about ``alpha`` times the bounding-box diagonal are closed over.
+        offset : float, default: 0.02
+            Distance of the wrap from the object, relative to the diagonal.
+        attempts : int, default: 4
+            Wraps to try, doubling alpha each time.
+        single_component : bool, default: False
+            Retry until the control mesh is one connected surface.
+        report : bool, default: False
+            Also return a :class:`subdivffd.AutoControlMeshReport`.
+
+        Returns
+        -------
+        pyvista.PolyData or tuple
+            See :func:`subdivffd.auto_control_mesh`.
+
+        Examples
+        --------
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> cloud = pv.PolyData(pv.Sphere(radius=0.5).points)
+        >>> cage = cloud.ffd.auto_control_mesh(target_vertices=40, alpha=0.3)
+        >>> cage.n_points <= 40, cage.is_manifold
+        (True, True)
+        """
+        from . import auto_control_mesh
+
+        return auto_control_mesh(self._mesh, target_vertices=target_vertices, alpha=alpha,
+                                 offset=offset, attempts=attempts,
+                                 single_component=single_component, report=report)
