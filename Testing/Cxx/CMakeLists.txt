@@ -80,6 +80,17 @@ foreach (source IN LISTS cxx_test_sources)
   endif ()
   set_tests_properties(Cxx.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
 endforeach ()
+# The cases that read ../shared/data run as tests of their own, which CTest reports as skipped
+# (VTK_SKIP_RETURN_CODE) when the data is absent (ffdtest::SharedDataCases).
+foreach (test IN ITEMS TestFFDAutoControlMesh TestFFDReferenceSchemes)
+  if (TEST Cxx.${test} AND SUBDIVFFD_WITH_CGAL)
+    add_test(NAME Cxx.${test}.SharedData COMMAND SubdivisionFFDCxxTests ${test} shared-data)
+    set_tests_properties(Cxx.${test}.SharedData PROPERTIES
+      FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:"
+      SKIP_RETURN_CODE        125
+      LABELS                  "SharedData")
+  endif ()
+endforeach ()
 # 5 million points: not in the default run (-LE long); `ctest -L scale` runs it.
 if (TEST Cxx.TestFFDScale)
   set_tests_properties(Cxx.TestFFDScale PROPERTIES LABELS "long;scale" TIMEOUT 900)

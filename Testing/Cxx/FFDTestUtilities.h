@@ -19,6 +19,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <cmath>
 #include <initializer_list>
@@ -277,6 +278,28 @@ inline bool Check(bool ok, const std::string& what)
 {
   std::cout << (ok ? "ok:     " : "FAILED: ") << what << std::endl;
   return ok;
+}
+
+/// The cases of a test that read the shared data folder (../shared/data beside the checkout)
+/// run on their own when the test's first argument is "shared-data": CTest runs them as
+/// Cxx.<Test>.SharedData (Testing/Cxx/CMakeLists.txt), which it reports as skipped when the
+/// folder or the file is absent.
+inline bool SharedDataCases(int argc, char* argv[])
+{
+  return argc > 1 && std::string(argv[1]) == "shared-data";
+}
+
+/// The path of `name` in the shared data folder, or an empty string, with a line saying that
+/// the cases are skipped, when the file is absent.
+inline std::string SharedDataFile(const std::string& name)
+{
+  const std::string path = std::string(SUBDIVFFD_SHARED_DATA) + "/" + name;
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    std::cout << "skipped: " << path << " is absent" << std::endl;
+    return std::string();
+  }
+  return path;
 }
 }
 

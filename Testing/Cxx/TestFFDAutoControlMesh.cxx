@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkFFDAutoControlMesh: for the Utah teapot (../shared/data/teapot.obj, several open pieces;
-// skipped with a message when the file is absent), for an object of three separate pieces
+// with the argument shared-data, Cxx.TestFFDAutoControlMesh.SharedData, which CTest reports as
+// skipped when the file is absent), for an object of three separate pieces
 // (two spheres and a box), for the same object as a point cloud without cells and as a volume
 // mesh, the output is a valid closed control mesh (no boundary or non-manifold edge,
 // consistent outward orientation, shared points) with at most the requested vertex count, the
@@ -19,8 +20,8 @@
 #include "vtkFFDAutoControlMesh.h"
 #include "vtkOBJReader.h"
 #include "vtkSphereSource.h"
+#include "vtkTesting.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtksys/SystemTools.hxx"
 
 #include <chrono>
 #include <cstdlib>
@@ -109,30 +110,36 @@ bool CheckAutoMesh(const Run& run, vtkPointSet* object, vtkIdType target, int co
   ok &= ffdtest::CheckBindAndDeform(mesh, object, shift, what);
   return ok;
 }
+
+/// The Utah teapot (lid, body, spout and handle, open pieces): EXIT_SUCCESS, EXIT_FAILURE or
+/// VTK_SKIP_RETURN_CODE (no file).
+int TeapotCases(ffdtest::MessageObserver* observer)
+{
+  const std::string teapotFile = ffdtest::SharedDataFile("teapot.obj");
+  if (teapotFile.empty())
+  {
+    return VTK_SKIP_RETURN_CODE;
+  }
+  vtkNew<vtkOBJReader> reader;
+  reader->SetFileName(teapotFile.c_str());
+  reader->Update();
+  vtkPolyData* teapot = reader->GetOutput();
+  // At alpha 0.05 the handle's hole is closed over (genus 0); at 0.03 it stays (genus 1).
+  bool ok = CheckAutoMesh(AutoControl(teapot, 200, false, observer), teapot, 200, 1, 2, 0.1, "teapot");
+  ok &= CheckAutoMesh(AutoControl(teapot, 200, false, observer, 0.03), teapot, 200, 1, 0, 0.1,
+    "teapot, alpha 0.03");
+  ok &= CheckAutoMesh(AutoControl(teapot, 40, false, observer), teapot, 40, 1, 2, 0.15, "teapot, 40 vertices");
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
 }
 
-int TestFFDAutoControlMesh(int, char*[])
+int TestFFDAutoControlMesh(int argc, char* argv[])
 {
   bool ok = true;
   vtkNew<ffdtest::MessageObserver> observer;
-
-  // The Utah teapot: lid, body, spout and handle, open pieces.
-  const std::string teapotFile = std::string(SUBDIVFFD_SHARED_DATA) + "/teapot.obj";
-  if (vtksys::SystemTools::FileExists(teapotFile))
+  if (ffdtest::SharedDataCases(argc, argv))
   {
-    vtkNew<vtkOBJReader> reader;
-    reader->SetFileName(teapotFile.c_str());
-    reader->Update();
-    vtkPolyData* teapot = reader->GetOutput();
-    // At alpha 0.05 the handle's hole is closed over (genus 0); at 0.03 it stays (genus 1).
-    ok &= CheckAutoMesh(AutoControl(teapot, 200, false, observer), teapot, 200, 1, 2, 0.1, "teapot");
-    ok &= CheckAutoMesh(AutoControl(teapot, 200, false, observer, 0.03), teapot, 200, 1, 0, 0.1,
-      "teapot, alpha 0.03");
-    ok &= CheckAutoMesh(AutoControl(teapot, 40, false, observer), teapot, 40, 1, 2, 0.15, "teapot, 40 vertices");
-  }
-  else
-  {
-    std::cout << "teapot: " << teapotFile << " is absent; the teapot cases are skipped" << std::endl;
+    return TeapotCases(observer);
   }
 
   // Three separate pieces in a row: two spheres and a box between them, gaps (0.8 and 0.9)

@@ -21,7 +21,8 @@
 //   face, and Butterfly one level at a time against VTK (its four-point rule on boundary edges
 //   and its substitutes for missing wing points) on that open cube, a 3x3 box without one side
 //   and a triangle torus with a strip cut out.
-// - When ../shared/data is present, spot.obj (a closed genus-0 cow, 5,856 triangles, irregular
+// - With the argument shared-data (Cxx.TestFFDReferenceSchemes.SharedData, skipped when
+//   ../shared/data is absent), spot.obj (a closed genus-0 cow, 5,856 triangles, irregular
 //   valences), merged with vtkCleanPolyData: Doo-Sabin against CGAL at levels 1 and 2,
 //   Butterfly against VTK one level at a time at levels 1 and 2.
 // Orderings differ between the implementations, so point sets are compared: same counts, and
@@ -35,7 +36,7 @@
 #include "vtkButterflySubdivisionFilter.h"
 #include "vtkCleanPolyData.h"
 #include "vtkOBJReader.h"
-#include "vtksys/SystemTools.hxx"
+#include "vtkTesting.h"
 
 #include <CGAL/subdivision_method_3.h>
 
@@ -235,14 +236,13 @@ vtkSmartPointer<vtkPolyData> WithoutFirstPolygons(vtkPolyData* mesh, vtkIdType c
   return open;
 }
 
-bool SharedDataModel()
+/// The spot.obj comparisons: EXIT_SUCCESS, EXIT_FAILURE or VTK_SKIP_RETURN_CODE (no file).
+int SharedDataModel()
 {
-  const std::string folder = SUBDIVFFD_SHARED_DATA;
-  const std::string file = folder + "/spot.obj";
-  if (!vtksys::SystemTools::FileExists(file, true))
+  const std::string file = ffdtest::SharedDataFile("spot.obj");
+  if (file.empty())
   {
-    std::cout << "skipped: spot.obj comparisons, " << file << " absent" << std::endl;
-    return true;
+    return VTK_SKIP_RETURN_CODE;
   }
   vtkNew<vtkOBJReader> reader;
   reader->SetFileName(file.c_str());
@@ -263,16 +263,20 @@ bool SharedDataModel()
       " edges not shared by exactly two triangles (expected 2930, 5856, 0)");
   if (!ok)
   {
-    return false;
+    return EXIT_FAILURE;
   }
   ok &= DooSabinAgainstCGAL("spot", spot, 2);
   ok &= ButterflyPerLevel("spot", spot, 2);
-  return ok;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 }
 
-int TestFFDReferenceSchemes(int, char*[])
+int TestFFDReferenceSchemes(int argc, char* argv[])
 {
+  if (ffdtest::SharedDataCases(argc, argv))
+  {
+    return SharedDataModel();
+  }
   auto cube = ffdtest::MakeCube();
   auto triangulatedCube = ffdtest::FanTriangulated(cube);
   auto quadTorus = ffdtest::MakeQuadTorus(8, 6);
@@ -316,7 +320,5 @@ int TestFFDReferenceSchemes(int, char*[])
   ok &= ButterflyPerLevel("open cube", openCube, 3);
   ok &= ButterflyPerLevel("open 3x3 box", WithoutFirstPolygons(ffdtest::MakeBox(3), 9), 3);
   ok &= ButterflyPerLevel("cut torus", WithoutFirstPolygons(torus, 16), 3);
-
-  ok &= SharedDataModel();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -24,17 +24,36 @@ if (SUBDIVFFD_PVPYTHON_EXECUTABLE)
   list(APPEND _ffd_examples ffd_pvpython make_ffd_state)
 endif ()
 
+# Example.<script> runs test_<script>; an example run on the shared data folder beside the
+# checkout is a test of its own, Example.<script>.SharedData, whose pytest case skips when the
+# data is absent: CTest reports it as skipped (a summary line of skipped cases alone).
+set(_ffd_example_tests)
 foreach (example IN LISTS _ffd_examples)
+  if (example STREQUAL "teapot_control_mesh")
+    list(APPEND _ffd_example_tests
+      "${example}|test_${example}[stand-in]" "${example}.SharedData|test_${example}[utah]")
+  else ()
+    list(APPEND _ffd_example_tests "${example}|test_${example}")
+  endif ()
+endforeach ()
+
+foreach (example_test IN LISTS _ffd_example_tests)
+  string(REPLACE "|" ";" example_test "${example_test}")
+  list(GET example_test 0 name)
+  list(GET example_test 1 case)
   add_test(
-    NAME    Example.${example}
+    NAME    Example.${name}
     COMMAND ${_ffd_example_launcher} "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q
-            -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py::test_${example}"
+            -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/test_examples.py::${case}"
     WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
-  set_tests_properties(Example.${example}
+  set_tests_properties(Example.${name}
     PROPERTIES
       LABELS      "Examples"
       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;SUBDIVFFD_PLUGIN_FILE=${SUBDIVFFD_PLUGIN_FILE};SUBDIVFFD_PVPYTHON=${SUBDIVFFD_PVPYTHON_EXECUTABLE}"
       TIMEOUT     600)
+  if (name MATCHES "[.]SharedData$")
+    set_tests_properties(Example.${name} PROPERTIES SKIP_REGULAR_EXPRESSION "\n[0-9]+ skipped in ")
+  endif ()
 endforeach ()
 
 ffd_lock_x_display_tests()
