@@ -5,7 +5,7 @@
  *
  * Subdivision is linear: every refined point is a weighted sum of coarser points. A refinement
  * step is a vtkFFDSparseRows over the parent level's points, and a positions-only edit applies
- * the steps one after the other (Apply, threaded with vtkSMPTools). Compose() chains steps into
+ * the steps one after the other (Apply, threaded by vtkFFDThreading). Compose() chains steps into
  * one table over the control points: the stencil table a surface carries for the influence of a
  * control point.
  */

@@ -9,8 +9,8 @@
  * of the original, uncompacted control points), the level-k polygons, their triangulation by
  * connectivity (a fan from each polygon's first vertex) and the triangles around each vertex.
  * Evaluate() is then the whole per-edit cost: the steps, level by level (fewer operations than
- * the composed table, whose rows widen with the level), and the vertex normals, threaded with
- * vtkSMPTools.
+ * the composed table, whose rows widen with the level), and the vertex normals, threaded by
+ * vtkFFDThreading.
  *
  * Loop and Catmull-Clark steps come from OpenSubdiv (PrimvarRefiner::Interpolate); with Limit,
  * its limit masks (PrimvarRefiner::Limit) follow the last step: exact limit positions, and exact
