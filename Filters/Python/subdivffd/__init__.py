@@ -9,7 +9,8 @@ move, the surface of the moved control mesh carries the object along (deformatio
 
 What is here:
 
-- the wrapped VTK filters ``vtkFFDControlSurface``, ``vtkFFDBind``, ``vtkFFDDeform`` and
+- the wrapped VTK filters ``vtkFFDControlSurface``, ``vtkFFDBind``, ``vtkFFDDeform``,
+  ``vtkFFDFreeFormDeformation`` (the three in one), ``vtkFFDAdaptiveRefine`` and
   ``vtkFFDMoveControlPoints``, for VTK pipelines (the same classes serve the ParaView plugin);
 - control-mesh tools (paper 3.1) ``vtkFFDPrimitiveControlMesh``, ``vtkFFDRevolutionControlMesh``,
   ``vtkFFDSweepControlMesh``, ``vtkFFDExtrudeFaces`` and the check ``vtkFFDCheckControlMesh``,
@@ -41,9 +42,11 @@ from importlib.util import find_spec as _find_spec
 # The wrapped VTK classes of the three modules, by name (Testing/Python/test_exports.py holds
 # them and __all__ against the modules). The CGAL module is absent from a build without CGAL.
 from .SubdivisionFFDFilters import (
+    vtkFFDAdaptiveRefine,
     vtkFFDBind,
     vtkFFDControlSurface,
     vtkFFDDeform,
+    vtkFFDFreeFormDeformation,
     vtkFFDMoveControlPoints,
     vtkFFDSurfaceInputAlgorithm,
 )
@@ -63,8 +66,9 @@ from ._check import ControlMeshReport, check_control_mesh
 from ._version import __version__
 
 _PYVISTA_HELPERS = (
-    "SCHEMES", "AdaptiveRefinement", "BINDINGS", "Binding", "FFDAccessor", "bind", "control_surface", "refine_control",
-    "primitive_control_mesh", "revolution_control_mesh", "sweep_control_mesh", "extrude_faces",
+    "SCHEMES", "BINDINGS", "AdaptiveRefinement", "Binding", "FFDAccessor", "bind",
+    "control_surface", "refine_control", "primitive_control_mesh", "revolution_control_mesh",
+    "sweep_control_mesh", "extrude_faces",
 )
 _CGAL_CLASSES = ("vtkFFDAutoControlMesh", "vtkFFDBooleanUnion")
 _CGAL_HELPERS = ("AutoControlMeshReport", "auto_control_mesh", "boolean_union")
@@ -106,9 +110,11 @@ def __getattr__(name):
 
 __all__ = [
     # SubdivisionFFD::Filters
+    "vtkFFDAdaptiveRefine",
     "vtkFFDBind",
     "vtkFFDControlSurface",
     "vtkFFDDeform",
+    "vtkFFDFreeFormDeformation",
     "vtkFFDMoveControlPoints",
     "vtkFFDSurfaceInputAlgorithm",
     # SubdivisionFFD::ControlMesh
