@@ -24,6 +24,10 @@ bash "$root/Scripts/make-venv.sh" "$venv"
 
 # shellcheck source=Scripts/ccache.sh
 source "$root/Scripts/ccache.sh"
+# The compilers CMake picks for build/: scikit-build-core would otherwise set CC and CXX from
+# Python's sysconfig (x86_64-linux-gnu-gcc, -g++), another compiler name for ccache, and no
+# object of build/ would be reused.
+export CC=${CC:-cc} CXX=${CXX:-c++}
 echo "== pip install . into $venv (build in $build, CGAL off, tests on)"
 # pip 23.0 (Debian 12) spells the scikit-build-core settings --config-settings (no -C).
 "$venv/bin/pip" install --no-warn-conflicts "$root" \
