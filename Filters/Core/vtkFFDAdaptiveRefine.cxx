@@ -115,7 +115,7 @@ InputCell::Kind KindOf(int type, const vtkIdType* ids, vtkIdType count)
   {
     case VTK_TRIANGLE:
       return count == 3 && !HasRepeatedPoint(ids, count, false) ? InputCell::TRIANGLE
-                                                                 : InputCell::FIXED;
+                                                                : InputCell::FIXED;
     case VTK_QUAD:
     case VTK_POLYGON:
       return count >= 3 && !HasRepeatedPoint(ids, count, false)
@@ -280,8 +280,8 @@ bool vtkFFDAdaptiveRefine::CheckSettings()
   }
   if (this->MaximumLevel < 0 || this->MaximumLevel > 10)
   {
-    vtkErrorMacro("MaximumLevel is " << this->MaximumLevel
-                                     << "; it must be between 0 (no refinement) and 10");
+    vtkErrorMacro(
+      "MaximumLevel is " << this->MaximumLevel << "; it must be between 0 (no refinement) and 10");
     return false;
   }
   return true;
@@ -392,8 +392,8 @@ private:
       if (ids[k] < 0 || ids[k] >= points)
       {
         std::ostringstream why;
-        why << "cell " << id << " of the object refers to point id " << ids[k]
-            << ", outside its " << points << " points";
+        why << "cell " << id << " of the object refers to point id " << ids[k] << ", outside its "
+            << points << " points";
         this->Problem = why.str();
         return false;
       }
@@ -482,6 +482,14 @@ bool vtkFFDAdaptiveRefine::PrepareCells(vtkPointSet* object, vtkPolyData* restSu
   {
     vtkErrorMacro(<< reader.Problem);
     return false;
+  }
+  const bool refinable =
+    vtkPolyData::SafeDownCast(object) || vtkUnstructuredGrid::SafeDownCast(object);
+  if (fresh && !refinable && object->GetNumberOfCells() > 0)
+  {
+    vtkWarningMacro(<< object->GetNumberOfCells() << " cells of this " << object->GetClassName()
+                    << " pass through unrefined: only the cells of vtkPolyData and "
+                    << "vtkUnstructuredGrid are refined");
   }
   if (fresh && !reader.Unrefined.empty())
   {
@@ -722,7 +730,8 @@ void vtkFFDAdaptiveRefine::WriteOutput(vtkPointSet* object, vtkPointSet* output)
     vtkNew<vtkCellArray> cells;
     for (std::size_t c = 0; c < list.Types.size(); ++c)
     {
-      cells->InsertNextCell(list.Offsets[c + 1] - list.Offsets[c], &list.Connectivity[list.Offsets[c]]);
+      cells->InsertNextCell(
+        list.Offsets[c + 1] - list.Offsets[c], &list.Connectivity[list.Offsets[c]]);
     }
     return vtkSmartPointer<vtkCellArray>(cells.Get());
   };
@@ -776,8 +785,7 @@ int vtkFFDAdaptiveRefine::RequestData(
   {
     return 0;
   }
-  if (!this->PrepareCells(object, restSurface) ||
-    !this->DeformKnownPoints(object, movedSurface) ||
+  if (!this->PrepareCells(object, restSurface) || !this->DeformKnownPoints(object, movedSurface) ||
     !this->Refine(object, restSurface, movedSurface))
   {
     this->Internals->Forget();

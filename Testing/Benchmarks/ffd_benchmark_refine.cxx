@@ -74,8 +74,8 @@ void TimeEdits(vtkPolyData* object, int uniformLevel, int edits, double& refineM
   const vtkIdType k = ffdrefine::FarthestAlong(control, x);
   double b[6];
   object->GetBounds(b);
-  const double diagonal =
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  const double diagonal = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   std::vector<double> r, u, p;
   for (int e = 0; e <= edits; ++e)
   {
@@ -118,25 +118,23 @@ void Report(const std::string& name, vtkPolyData* object, int referenceLevel, in
             << "  vtkFFDAdaptiveRefine      " << std::setw(8) << f.AdaptivePoints
             << " points  distance " << f.AdaptiveDistance << "  (" << f.BoundPoints
             << " points bound, first update " << f.Milliseconds << " ms)\n"
-            << "  uniform split, level " << std::setw(2) << f.UniformLevel << "   "
-            << std::setw(8) << f.UniformPoints << " points  distance " << f.UniformDistance
-            << "\n"
-            << "  adaptive / uniform points " << static_cast<double>(f.AdaptivePoints) /
-      std::max<vtkIdType>(1, f.UniformPoints)
+            << "  uniform split, level " << std::setw(2) << f.UniformLevel << "   " << std::setw(8)
+            << f.UniformPoints << " points  distance " << f.UniformDistance << "\n"
+            << "  adaptive / uniform points "
+            << static_cast<double>(f.AdaptivePoints) / std::max<vtkIdType>(1, f.UniformPoints)
             << "  (target <= 0.333)\n"
             << "  later edits (median of " << edits << "): vtkFFDAdaptiveRefine " << refineMs
             << " ms, vtkFFDDeform of the uniform split " << uniformMs
             << " ms, vtkFFDDeform of the unrefined object " << plainMs << " ms\n"
             << "  " << (within ? "ok  " : "MISS") << " distance <= Tolerance; "
-            << (third ? "ok  " : "MISS") << " at most a third of the uniform points"
-            << std::endl;
+            << (third ? "ok  " : "MISS") << " at most a third of the uniform points" << std::endl;
 }
 }
 
 void RunRefineCase(const std::string& dataDir, bool quick)
 {
-  Report("sphere (vtkSphereSource 20 x 20)", ffdrefine::MakeSphere(20, 20),
-    quick ? 4 : 5, quick ? 3 : 10);
+  Report("sphere (vtkSphereSource 20 x 20)", ffdrefine::MakeSphere(20, 20), quick ? 4 : 5,
+    quick ? 3 : 10);
   if (!quick)
   {
     const std::string spot = dataDir + "/spot.obj";

@@ -3,9 +3,9 @@
 // 1. The "Show" figures: a 362-point sphere in a twice-refined box (98 control points,
 //    Catmull-Clark level 2), the box point in the middle of the +x face pushed out by 15% of
 //    the diagonal (a multiresolution bump). The largest distance from the deformation of a
-//    fine reference (the sphere split uniformly 1-to-4 five times, 368,642 points) to the
-//    refined deformed mesh must be within Tolerance (1e-3 of the diagonal), with at most a
-//    third of the points of the first uniform split that gets within it. Printed.
+//    fine reference (the sphere split uniformly 1-to-4 four times, 92,162 points; the benchmark
+//    uses five) to the refined deformed mesh must be within Tolerance (1e-3 of the diagonal),
+//    with at most a third of the points of the first uniform split that gets within it.
 // 2. Nothing is refined where the deformation is rigid or absent: the unmoved control mesh
 //    and a rotated and translated one give the input's points and cells, at the positions
 //    vtkFFDDeform gives, bitwise; under the bump, no input cell is refined whose points and
@@ -35,8 +35,8 @@
 #include "vtkLine.h"
 #include "vtkMath.h"
 #include "vtkTransform.h"
-#include "vtkTriangle.h"
 #include "vtkTransformFilter.h"
+#include "vtkTriangle.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -70,9 +70,8 @@ struct Setup
 
   vtkSmartPointer<vtkPolyData> Bump(const double direction[3], double amount = 0.15)
   {
-    return ffdrefine::Bumped(this->Control,
-      ffdrefine::FarthestAlong(this->Control, direction), direction,
-      amount * ffdtest::Diagonal(this->Object));
+    return ffdrefine::Bumped(this->Control, ffdrefine::FarthestAlong(this->Control, direction),
+      direction, amount * ffdtest::Diagonal(this->Object));
   }
 
   /// The refined output for the moved control mesh `moved` (a detached copy).
@@ -135,9 +134,9 @@ bool SameCells(vtkPolyData* a, vtkPolyData* b)
 bool TestShow()
 {
   auto object = ffdrefine::MakeSphere(20, 20);
-  const auto figures = ffdrefine::MeasureBump(object, 2, 0.15, Tolerance, 5, NowMs);
+  const auto figures = ffdrefine::MeasureBump(object, 2, 0.15, Tolerance, 4, NowMs);
   std::cout << "sphere of " << figures.InputPoints << " points, bump of 0.15 x diagonal, "
-            << "Tolerance " << Tolerance << ", reference: split 5 times\n"
+            << "Tolerance " << Tolerance << ", reference: split 4 times\n"
             << "  unrefined:          " << figures.InputPoints << " points, distance "
             << ffdtest::Format(figures.UnrefinedDistance) << "\n"
             << "  adaptive:           " << figures.AdaptivePoints << " points, distance "
@@ -151,8 +150,9 @@ bool TestShow()
     "the bump is finer than the sphere (unrefined distance above the tolerance)");
   ok &= ffdtest::Check(
     figures.AdaptiveDistance <= Tolerance, "the refined sphere is within the tolerance");
-  ok &= ffdtest::Check(figures.UniformLevel > 0 && 3 * figures.AdaptivePoints <= figures.UniformPoints,
-    "at most a third of the points of the uniform split within the tolerance");
+  ok &=
+    ffdtest::Check(figures.UniformLevel > 0 && 3 * figures.AdaptivePoints <= figures.UniformPoints,
+      "at most a third of the points of the uniform split within the tolerance");
   return ok;
 }
 
@@ -282,8 +282,8 @@ bool TestValidMesh()
   bool ok = ffdtest::Check(counts.first == 0 && counts.second == 0,
     "closed sphere: no boundary and no non-manifold edge after refinement (" +
       std::to_string(counts.first) + ", " + std::to_string(counts.second) + ")");
-  ok &= ffdtest::Check(ffdrefine::OrientationConflicts(refined) == 0,
-    "closed sphere: consistent orientation");
+  ok &= ffdtest::Check(
+    ffdrefine::OrientationConflicts(refined) == 0, "closed sphere: consistent orientation");
   // An open half-sphere facing the bump: the boundary may be split, not opened.
   vtkNew<vtkSphereSource> half;
   half->SetThetaResolution(20);
@@ -308,8 +308,8 @@ bool TestValidMesh()
   const auto openCounts = ffdrefine::OpenAndNonManifoldEdges(openRefined);
   const auto inputCounts = ffdrefine::OpenAndNonManifoldEdges(open);
   std::cout << "half-sphere: " << open->GetNumberOfPoints() << " -> "
-            << openRefined->GetNumberOfPoints() << " points, boundary edges "
-            << inputCounts.first << " -> " << openCounts.first << std::endl;
+            << openRefined->GetNumberOfPoints() << " points, boundary edges " << inputCounts.first
+            << " -> " << openCounts.first << std::endl;
   ok &= ffdtest::Check(openRefined->GetNumberOfPoints() > open->GetNumberOfPoints() &&
       openCounts.second == 0 && ffdrefine::OrientationConflicts(openRefined) == 0 &&
       BoundaryOnInputBoundary(vtkPolyData::SafeDownCast(back->GetOutput()), open),
@@ -378,11 +378,13 @@ bool TestBindingOfNewPoints()
       std::abs(got->GetArray("Linear")->GetComponent(i, 0) - (p[0] + 2.0 * p[1] + 3.0 * p[2])));
   }
   std::cout << refined->GetNumberOfPoints() - first << " new points: " << triangleMismatches
-            << " other triangles (and " << ties << " ties between two equally near), largest binding difference " << ffdtest::Format(worst)
-            << ", largest Linear error " << ffdtest::Format(linearError) << std::endl;
-  bool ok = ffdtest::Check(refined->GetNumberOfPoints() > first && triangleMismatches == 0 &&
-      worst < 1e-9,
-    "new points are bound like vtkFFDBind binds their rest positions");
+            << " other triangles (and " << ties
+            << " ties between two equally near), largest binding difference "
+            << ffdtest::Format(worst) << ", largest Linear error " << ffdtest::Format(linearError)
+            << std::endl;
+  bool ok =
+    ffdtest::Check(refined->GetNumberOfPoints() > first && triangleMismatches == 0 && worst < 1e-9,
+      "new points are bound like vtkFFDBind binds their rest positions");
   ok &= ffdtest::Check(linearError < 1e-12, "point arrays are interpolated on new points");
   // Each output triangle lies in its input triangle at rest.
   auto* origin = vtkIdTypeArray::SafeDownCast(refined->GetCellData()->GetArray("InputCell"));
@@ -411,8 +413,8 @@ bool TestBindingOfNewPoints()
       outside = std::max(outside, std::sqrt(distance2));
     }
   }
-  ok &= ffdtest::Check(outside < 1e-12, "every output triangle lies in its InputCell at rest (" +
-      ffdtest::Format(outside) + ")");
+  ok &= ffdtest::Check(outside < 1e-12,
+    "every output triangle lies in its InputCell at rest (" + ffdtest::Format(outside) + ")");
   // Saved, read back and deformed by vtkFFDDeform: the same points.
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(refined);
@@ -525,7 +527,8 @@ bool TestPassThroughCells()
   {
     for (vtkIdType k = 0; k < count; ++k)
     {
-      edges.insert({ std::min(ids[k], ids[(k + 1) % count]), std::max(ids[k], ids[(k + 1) % count]) });
+      edges.insert(
+        { std::min(ids[k], ids[(k + 1) % count]), std::max(ids[k], ids[(k + 1) % count]) });
     }
   }
   bool stripEdgesWhole = true;

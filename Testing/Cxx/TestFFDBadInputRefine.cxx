@@ -39,8 +39,8 @@ struct Fixture
   Fixture()
   {
     const double x[3] = { 1.0, 0.0, 0.0 };
-    this->Pipe.Moved->SetInputData(ffdrefine::Bumped(
-      this->Control, ffdrefine::FarthestAlong(this->Control, x), x, 0.5));
+    this->Pipe.Moved->SetInputData(
+      ffdrefine::Bumped(this->Control, ffdrefine::FarthestAlong(this->Control, x), x, 0.5));
     this->Pipe.Bind->Update();
     this->Bound = ffdrefine::Copy(this->Pipe.Bind->GetOutput());
     this->Messages->Watch(this->Refine);
@@ -80,7 +80,8 @@ int TestFFDBadInputRefine(int, char*[])
   Fixture f;
   bool ok = true;
   vtkFFDAdaptiveRefine* refine = f.Refine;
-  auto tolerance = [refine](double value) { return [refine, value] { refine->SetTolerance(value); }; };
+  auto tolerance = [refine](double value)
+  { return [refine, value] { refine->SetTolerance(value); }; };
   auto goodTolerance = tolerance(1e-3);
   for (double bad : { 0.0, -1e-3, std::numeric_limits<double>::quiet_NaN(),
          std::numeric_limits<double>::infinity() })
@@ -90,30 +91,35 @@ int TestFFDBadInputRefine(int, char*[])
   }
   for (int bad : { -1, 11 })
   {
-    ok &= f.Fails("MaximumLevel " + std::to_string(bad), { "MaximumLevel is", "between 0" },
+    ok &= f.Fails(
+      "MaximumLevel " + std::to_string(bad), { "MaximumLevel is", "between 0" },
       [refine, bad] { refine->SetMaximumLevel(bad); }, [refine] { refine->SetMaximumLevel(4); });
   }
-  ok &= f.Fails("no rest surface", { "port 2" }, [refine] { refine->SetInputConnection(2, nullptr); },
+  ok &= f.Fails(
+    "no rest surface", { "port 2" }, [refine] { refine->SetInputConnection(2, nullptr); },
     [&f] { f.Refine->SetRestSurfaceConnection(f.Pipe.Rest->GetOutputPort()); });
   vtkNew<vtkFFDControlSurface> otherLevel;
   otherLevel->SetInputData(f.Control);
   otherLevel->SetSchemeToCatmullClark();
   otherLevel->SetLevel(1);
-  ok &= f.Fails("rest surface of another level", { "rest surface on port 2", "bound to" },
+  ok &= f.Fails(
+    "rest surface of another level", { "rest surface on port 2", "bound to" },
     [&] { refine->SetRestSurfaceConnection(otherLevel->GetOutputPort()); },
     [&f] { f.Refine->SetRestSurfaceConnection(f.Pipe.Rest->GetOutputPort()); });
-  ok &= f.Fails("object without binding arrays", { "FFDTriangle" },
-    [&] { refine->SetInputData(f.Object); },
+  ok &= f.Fails(
+    "object without binding arrays", { "FFDTriangle" }, [&] { refine->SetInputData(f.Object); },
     [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });
   auto badCell = ffdrefine::Copy(f.Bound);
   const vtkIdType outside[3] = { 0, 1, badCell->GetNumberOfPoints() + 5 };
   badCell->GetPolys()->InsertNextCell(3, outside);
-  ok &= f.Fails("cell with a point id out of range", { "refers to point id", "outside its" },
+  ok &= f.Fails(
+    "cell with a point id out of range", { "refers to point id", "outside its" },
     [&] { refine->SetInputData(badCell); },
     [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });
   auto badPoint = ffdrefine::Copy(f.Bound);
   badPoint->GetPoints()->SetPoint(3, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
-  ok &= f.Fails("NaN point", { "point 3", "NaN" }, [&] { refine->SetInputData(badPoint); },
+  ok &= f.Fails(
+    "NaN point", { "point 3", "NaN" }, [&] { refine->SetInputData(badPoint); },
     [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });
 
   // Accepted: an empty object, and no refinement at all.

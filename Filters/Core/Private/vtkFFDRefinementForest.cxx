@@ -62,8 +62,8 @@ vtkIdType vtkFFDRefinementForest::MidpointOf(vtkIdType a, vtkIdType b)
   this->Rest->GetTypedTuple(edge.A, p);
   this->Rest->GetTypedTuple(edge.B, q);
   const double middle[3] = { 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]) };
-  const vtkIdType point = this->NewPoint(
-    middle, edge.A, edge.B, std::max(this->PointLevel(a), this->PointLevel(b)) + 1);
+  const vtkIdType point =
+    this->NewPoint(middle, edge.A, edge.B, std::max(this->PointLevel(a), this->PointLevel(b)) + 1);
   this->Midpoints.emplace(edge, Midpoint{ point, false });
   return point;
 }
@@ -111,8 +111,7 @@ bool vtkFFDRefinementForest::IsFrozen(vtkIdType a, vtkIdType b) const
   return !this->Frozen.empty() && this->Frozen.count(Edge(a, b)) > 0;
 }
 
-bool vtkFFDRefinementForest::ParentEdge(
-  vtkIdType a, vtkIdType b, vtkIdType& p, vtkIdType& q) const
+bool vtkFFDRefinementForest::ParentEdge(vtkIdType a, vtkIdType b, vtkIdType& p, vtkIdType& q) const
 {
   for (int side = 0; side < 2; ++side)
   {
@@ -220,8 +219,7 @@ bool vtkFFDRefinementForest::CanRefine(const Triangle& triangle) const
     return false;
   }
   const vtkIdType* c = triangle.Corner;
-  return !this->IsFrozen(c[0], c[1]) && !this->IsFrozen(c[1], c[2]) &&
-    !this->IsFrozen(c[2], c[0]);
+  return !this->IsFrozen(c[0], c[1]) && !this->IsFrozen(c[1], c[2]) && !this->IsFrozen(c[2], c[0]);
 }
 
 bool vtkFFDRefinementForest::PrepareSplit(vtkIdType a, vtkIdType b)
@@ -285,8 +283,8 @@ bool vtkFFDRefinementForest::Refine(vtkIdType triangle)
   {
     return false;
   }
-  const vtkIdType c[3] = { this->Triangles[triangle].Corner[0],
-    this->Triangles[triangle].Corner[1], this->Triangles[triangle].Corner[2] };
+  const vtkIdType c[3] = { this->Triangles[triangle].Corner[0], this->Triangles[triangle].Corner[1],
+    this->Triangles[triangle].Corner[2] };
   for (int k = 0; k < 3; ++k)
   {
     if (!this->IsSplit(c[k], c[(k + 1) % 3]) && !this->PrepareSplit(c[k], c[(k + 1) % 3]))
@@ -341,8 +339,8 @@ void vtkFFDRefinementForest::SplitIntoFan(vtkIdType polygon)
   this->Polygons[polygon].FirstTriangle = first;
   for (vtkIdType k = 1; k + 1 < p.Count; ++k)
   {
-    const vtkIdType triangle = this->AddTriangle(
-      this->PolygonIds[p.Offset], this->PolygonIds[p.Offset + k], this->PolygonIds[p.Offset + k + 1]);
+    const vtkIdType triangle = this->AddTriangle(this->PolygonIds[p.Offset],
+      this->PolygonIds[p.Offset + k], this->PolygonIds[p.Offset + k + 1]);
     this->GreenQueue.push_back(triangle);
   }
 }
@@ -538,8 +536,8 @@ bool vtkFFDRefinementForest::IsBad(
   return midpoint && this->Strays(midpoint->Point, ends, 2, deformed, tolerance2);
 }
 
-bool vtkFFDRefinementForest::Strays(vtkIdType point, const vtkIdType* ids, int count,
-  const double* deformed, double tolerance2) const
+bool vtkFFDRefinementForest::Strays(
+  vtkIdType point, const vtkIdType* ids, int count, const double* deformed, double tolerance2) const
 {
   if (point >= this->FirstPending)
   {
@@ -626,7 +624,9 @@ vtkIdType vtkFFDRefinementForest::RefinePass(const double* deformed, double tole
     for (vtkIdType k = 0; k + 1 < line.Count; ++k)
     {
       this->ForEachPieceTest(this->PolylineIds[line.Offset + k],
-        this->PolylineIds[line.Offset + k + 1], [&](vtkIdType a, vtkIdType b) {
+        this->PolylineIds[line.Offset + k + 1],
+        [&](vtkIdType a, vtkIdType b)
+        {
           if (this->IsBad(a, b, deformed, tolerance2))
           {
             badPieces.emplace_back(a, b);

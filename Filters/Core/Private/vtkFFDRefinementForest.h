@@ -155,8 +155,8 @@ private:
   {
     std::size_t operator()(const Edge& e) const
     {
-      return std::hash<std::uint64_t>()(static_cast<std::uint64_t>(e.A) * 0x9E3779B97F4A7C15ull ^
-        static_cast<std::uint64_t>(e.B));
+      return std::hash<std::uint64_t>()(
+        static_cast<std::uint64_t>(e.A) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(e.B));
     }
   };
   struct Midpoint
@@ -211,13 +211,13 @@ private:
   int LeafPattern(const Triangle& triangle, vtkIdType corners[12]) const;
   void WriteChain(vtkIdType a, vtkIdType b, std::vector<vtkIdType>& ids) const;
   bool ChainIsBad(vtkIdType a, vtkIdType b, const double* deformed, double tolerance2);
-  void ForEachPolygonTest(const Polygon& polygon,
-    const std::function<void(vtkIdType, vtkIdType)>& visit) const;
+  void ForEachPolygonTest(
+    const Polygon& polygon, const std::function<void(vtkIdType, vtkIdType)>& visit) const;
   void ForEachLeafTest(const Triangle& triangle,
     const std::function<void(vtkIdType, vtkIdType)>& visit,
     const std::function<void(vtkIdType, vtkIdType, vtkIdType)>& visitTriangle) const;
-  void ForEachPieceTest(vtkIdType a, vtkIdType b,
-    const std::function<void(vtkIdType, vtkIdType)>& visit) const;
+  void ForEachPieceTest(
+    vtkIdType a, vtkIdType b, const std::function<void(vtkIdType, vtkIdType)>& visit) const;
   bool IsBad(vtkIdType a, vtkIdType b, const double* deformed, double tolerance2) const;
   /// Whether the test point `point` (bound, deformed) strays from the mean of `ids` (2 or 3).
   bool Strays(vtkIdType point, const vtkIdType* ids, int count, const double* deformed,
@@ -226,7 +226,7 @@ private:
   vtkNew<vtkDoubleArray> Rest;
   vtkIdType InputPoints = 0;
   vtkIdType FirstPending = 0;
-  std::vector<vtkIdType> Parents; // two per new point
+  std::vector<vtkIdType> Parents;    // two per new point
   std::vector<unsigned char> Levels; // per new point
   std::unordered_map<Edge, Midpoint, EdgeHash> Midpoints;
   std::unordered_map<Triple, vtkIdType, TripleHash> Centroids;
