@@ -12,6 +12,16 @@ function (ffd_lock_x_display_tests)
   endforeach ()
 endfunction ()
 
+# Tests that render start their own X server through ffd-xvfb-run.sh: xvfb-run -a, searching for
+# a free display from a random number (see there why).
+find_program(SUBDIVFFD_XVFB_RUN_EXECUTABLE xvfb-run
+  DOC "xvfb-run, to give the tests that render a display")
+mark_as_advanced(SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+set(_ffd_xvfb_run)
+if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+  set(_ffd_xvfb_run "${CMAKE_CURRENT_SOURCE_DIR}/ffd-xvfb-run.sh")
+endif ()
+
 # A test that cannot run in this build (one that needs CGAL, in a build without it) is still
 # listed, and CTest reports it as skipped, with the reason, rather than passed or missing.
 function (ffd_add_skipped_test name reason)

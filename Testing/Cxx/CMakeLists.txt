@@ -79,7 +79,7 @@ foreach (source IN LISTS cxx_test_sources)
   get_filename_component(test "${source}" NAME_WE)
   if (test STREQUAL "TestFFDRender")
     add_test(NAME Cxx.${test}
-      COMMAND xvfb-run -a -s "-screen 0 1024x768x24" $<TARGET_FILE:SubdivisionFFDCxxTests>
+      COMMAND ${_ffd_xvfb_run} -s "-screen 0 1024x768x24" $<TARGET_FILE:SubdivisionFFDCxxTests>
         ${test} -V "${baseline_dir}/${test}.png" -T "${temporary_dir}")
   else ()
     add_test(NAME Cxx.${test} COMMAND SubdivisionFFDCxxTests ${test})

@@ -4,13 +4,12 @@
 # folder) and checks what it wrote (pictures not blank, the object really moved). The checks are
 # the pytest functions of test_examples.py, one per example; the C++ example is Cxx.InstalledExample
 # (Testing/Cxx). They render: under `xvfb-run -a` with a 24-bit screen when that exists.
-# SUBDIVFFD_VENV_PYTHON and SUBDIVFFD_XVFB_RUN_EXECUTABLE come from Testing/Python,
+# SUBDIVFFD_VENV_PYTHON comes from Testing/Python, _ffd_xvfb_run from Testing,
 # SUBDIVFFD_PVPYTHON_EXECUTABLE from Testing/ParaView.
 
 set(_ffd_example_launcher)
-if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
-  set(_ffd_example_launcher
-    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -s "-screen 0 1024x768x24")
+if (_ffd_xvfb_run)
+  set(_ffd_example_launcher "${_ffd_xvfb_run}" -s "-screen 0 1024x768x24")
 endif ()
 
 set(_ffd_examples

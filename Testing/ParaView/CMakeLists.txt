@@ -14,27 +14,16 @@ find_program(SUBDIVFFD_PVPYTHON_EXECUTABLE pvpython
 find_program(SUBDIVFFD_PVBATCH_EXECUTABLE pvbatch
   HINTS "${_ffd_paraview_bindir}"
   DOC   "pvbatch, to run the ParaView plugin tests")
-find_program(SUBDIVFFD_XVFB_RUN_EXECUTABLE xvfb-run
-  DOC "xvfb-run, to give the ParaView tests a display")
 find_program(SUBDIVFFD_MPIEXEC_EXECUTABLE NAMES mpiexec mpirun
   DOC "mpiexec, to run the plugin test on several pvbatch ranks")
 mark_as_advanced(
   SUBDIVFFD_PVPYTHON_EXECUTABLE
   SUBDIVFFD_PVBATCH_EXECUTABLE
-  SUBDIVFFD_XVFB_RUN_EXECUTABLE
   SUBDIVFFD_MPIEXEC_EXECUTABLE)
 
-# xvfb-run -a takes the first free display from :99 on, and two xvfb-run started at the same
-# moment (other builds on the same machine) can both take :99: the loser's test then talks to
-# a server that goes away ("bad X server connection"). Each build tree starts its search at
-# its own number instead, from a hash of its path.
-string(MD5 _ffd_build_hash "${CMAKE_BINARY_DIR}")
-string(SUBSTRING "${_ffd_build_hash}" 0 3 _ffd_build_hash)
-math(EXPR _ffd_display "200 + 0x${_ffd_build_hash} % 700")
 set(_ffd_launcher)
-if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
-  set(_ffd_launcher
-    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -n ${_ffd_display} -s "-screen 0 1024x768x24")
+if (_ffd_xvfb_run)
+  set(_ffd_launcher "${_ffd_xvfb_run}" -s "-screen 0 1024x768x24")
 endif ()
 
 set(_ffd_plugin_args --plugin-file "${SUBDIVFFD_PLUGIN_FILE}")
@@ -232,7 +221,7 @@ if (SUBDIVFFD_SMTESTDRIVER_EXECUTABLE AND SUBDIVFFD_PARAVIEW_EXECUTABLE
   get_filename_component(_ffd_plugin_dir "${SUBDIVFFD_PLUGIN_FILE}" DIRECTORY)
   add_test(
     NAME    ParaView.GUI
-    COMMAND "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -n ${_ffd_display}
+    COMMAND "${_ffd_xvfb_run}"
             -s "-screen 0 1600x1000x24 -fbdir ${_ffd_gui_framebuffer}"
             "${_ffd_python}" "${CMAKE_CURRENT_SOURCE_DIR}/ffd_gui_driver.py"
             --framebuffer "${_ffd_gui_framebuffer}/Xvfb_screen0"

@@ -8,14 +8,11 @@
 
 set(SUBDIVFFD_VENV_PYTHON "${CMAKE_SOURCE_DIR}/.venv/bin/python"
   CACHE FILEPATH "Python of the venv with pyvista and pytest that imports subdivffd")
-find_program(SUBDIVFFD_XVFB_RUN_EXECUTABLE xvfb-run
-  DOC "xvfb-run, to give the rendering tests a display")
-mark_as_advanced(SUBDIVFFD_VENV_PYTHON SUBDIVFFD_XVFB_RUN_EXECUTABLE)
+mark_as_advanced(SUBDIVFFD_VENV_PYTHON)
 
 set(_ffd_pytest_launcher)
-if (SUBDIVFFD_XVFB_RUN_EXECUTABLE)
-  set(_ffd_pytest_launcher
-    "${SUBDIVFFD_XVFB_RUN_EXECUTABLE}" -a -s "-screen 0 1024x768x24")
+if (_ffd_xvfb_run)
+  set(_ffd_pytest_launcher "${_ffd_xvfb_run}" -s "-screen 0 1024x768x24")
 endif ()
 
 # sh script: $1 is the venv Python to check, the rest is the command to run.
