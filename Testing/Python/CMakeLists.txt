@@ -28,19 +28,23 @@ fi
 exec "$@"
 ]=])
 
-# The tests of the CGAL tools are a test of their own, skipped in a build without CGAL.
-set(_ffd_cgal_tests "${CMAKE_CURRENT_SOURCE_DIR}/test_control_mesh_cgal.py")
+# The tests of the CGAL tools (and of the manual's blocks that use them) are a test of their
+# own, skipped in a build without CGAL.
+set(_ffd_cgal_tests
+  "${CMAKE_CURRENT_SOURCE_DIR}/test_control_mesh_cgal.py"
+  "${CMAKE_CURRENT_SOURCE_DIR}/test_readme_cgal.py")
+list(TRANSFORM _ffd_cgal_tests PREPEND "--ignore=" OUTPUT_VARIABLE _ffd_cgal_ignores)
 add_test(
   NAME    Python.pytest
   COMMAND sh -c "${_ffd_check_venv}" check-venv "${SUBDIVFFD_VENV_PYTHON}"
           ${_ffd_pytest_launcher} "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q
-          -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}" --ignore "${_ffd_cgal_tests}"
+          -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}" ${_ffd_cgal_ignores}
   WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
 if (SUBDIVFFD_WITH_CGAL)
   add_test(
     NAME    Python.pytestCGAL
     COMMAND sh -c "${_ffd_check_venv}" check-venv "${SUBDIVFFD_VENV_PYTHON}"
-            "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q -p no:cacheprovider "${_ffd_cgal_tests}"
+            "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q -p no:cacheprovider ${_ffd_cgal_tests}
     WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
 else ()
   ffd_add_skipped_test(Python.pytestCGAL "needs CGAL")

@@ -25,8 +25,8 @@ RUN_BY = {
     ("README.md", 4): "test_readme_cxx_lines_are_the_manuals_program",
     ("Documentation/pyvista.md", 0): "test_pyvista_quick_start",
     ("Documentation/pyvista.md", 1): "test_pyvista_accessor",
-    ("Documentation/pyvista.md", 2): "test_pyvista_control_meshes",
-    ("Documentation/pyvista.md", 3): "test_pyvista_boolean_union",
+    ("Documentation/pyvista.md", 2): "Python.pytestCGAL (test_readme_cgal.py)",
+    ("Documentation/pyvista.md", 3): "Python.pytestCGAL (test_readme_cgal.py)",
     ("Documentation/pyvista.md", 4): "test_pyvista_multiresolution",
     ("Documentation/vtk-python.md", 0): "test_vtk_python_pipeline",
     ("Documentation/vtk-python.md", 1): "test_vtk_python_save_and_read_back",
@@ -124,17 +124,6 @@ def test_pyvista_quick_start(repo_root, tmp_path):
 def test_pyvista_accessor(repo_root, tmp_path):
     code = block(repo_root, "Documentation/pyvista.md", 1) + "print(taller.bounds.z_max)\n"
     assert abs(float(run_script(code, tmp_path)) - 1.0) < 0.01
-
-
-def test_pyvista_control_meshes(repo_root, tmp_path):
-    output = run_script(block(repo_root, "Documentation/pyvista.md", 2), tmp_path)
-    assert "no problems: a valid control mesh" in output
-    assert output.strip().splitlines()[-1] == "True True"
-
-
-def test_pyvista_boolean_union(repo_root, tmp_path):
-    assert run_script(block(repo_root, "Documentation/pyvista.md", 3), tmp_path).strip() == \
-        "True True"
 
 
 def test_pyvista_multiresolution(repo_root, tmp_path):
