@@ -14,9 +14,9 @@
  * It has no properties: its interface is its two ports. Port 1 needs what vtkFFDControlSurface
  * writes: triangles, the point array `Normals` and the field-data `FFDSignature`.
  *
- * The work per point is a handful of multiply-adds on three surface vertices, threaded through
- * vtkSMPTools in one loop (a million points move in a few milliseconds, so progress is reported
- * once, at the end). Nothing is searched: the surface is never re-bound.
+ * The work per point is a handful of multiply-adds on three surface vertices, threaded in one
+ * loop (on TBB, or through the application's vtkSMPTools backend when it chose one; a million
+ * points move in a few milliseconds, so progress is reported once, at the end). Nothing is searched: the surface is never re-bound.
  *
  * Errors, each with an empty output and a message that names the problem: a missing binding
  * array, one with the wrong number of components or of tuples (both counts are given), a
