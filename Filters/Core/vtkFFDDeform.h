@@ -15,9 +15,10 @@
  * NumberOfPlacedPoints). Port 1 needs what vtkFFDControlSurface writes: triangles, the point
  * array `Normals` and the field-data `FFDSignature`.
  *
- * The work per point is a handful of multiply-adds on three surface vertices, threaded through
- * vtkSMPTools in one loop (a million points move in a few milliseconds, so progress is reported
- * once, at the end). Nothing is searched: the surface is never re-bound.
+ * The work per point is a handful of multiply-adds on three surface vertices, threaded in one
+ * loop (on TBB, or through the application's vtkSMPTools backend when it chose one; a million
+ * points move in a few milliseconds, so progress is reported once, at the end). Nothing is
+ * searched: the surface is never re-bound.
  *
  * Local updates (paper section 3.4): when the surface on port 1 changed only in part (a few
  * control points moved) and the binding is the one of the last update, only the points whose
