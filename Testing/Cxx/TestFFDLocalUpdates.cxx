@@ -10,7 +10,8 @@
 // open control mesh. The counters say what was computed: nothing for an unchanged mesh,
 // everything for a whole-mesh edit, and for single-point edits less than everything.
 // Then the pipeline semantics: arrays a downstream holder keeps across a local edit keep their
-// bits; an output array someone changed is not built upon; a new binding, a failed update and a
+// bits, and a drag whose every output is held reuses the array handed out before; an output
+// array someone changed is not built upon; a new binding, a failed update and a
 // multi-threaded local update on 500,000 points all still give the full evaluation's bits.
 
 #include "FFDTestUtilities.h"
@@ -26,7 +27,9 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkWeakPointer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -361,6 +364,50 @@ bool TestHeldAndChangedOutputs(Pipeline& live)
   return ok;
 }
 
+/// A drag while each output is held until the next one replaces it (ParaView's representation
+/// does this): single-point, multi-point and whole-mesh edits all give the full evaluation's
+/// bits, and from the second edit on the filters hand out their two arrays in turn (the one
+/// handed out before is brought up to date, not a new copy).
+bool TestHeldDrag(Pipeline& live)
+{
+  bool ok = live.Update("before the held drag") && live.MatchesFresh("before the held drag");
+  // Weak: what the filters handed out, without holding it (an array freed is null here).
+  std::vector<vtkWeakPointer<vtkDataArray>> points{ PointsOf(live.Output()) };
+  std::vector<vtkWeakPointer<vtkDataArray>> surface{ PointsOf(live.Surface()) };
+  vtkSmartPointer<vtkDataArray> held = PointsOf(live.Output());
+  vtkSmartPointer<vtkDataArray> heldSurface = PointsOf(live.Surface());
+  const std::vector<std::vector<vtkIdType>> edits{ { 3 }, { 3 }, { 5, 9 }, { 3 }, {}, { 11 },
+    { 12 }, { 3 } };
+  for (std::size_t k = 0; k < edits.size(); ++k)
+  {
+    const double offset[3] = { 0.02 * (k + 1), -0.01, 0.03 };
+    const bool whole = edits[k].empty();
+    for (vtkIdType i = 0; i < live.Moved->GetNumberOfPoints(); ++i)
+    {
+      if (whole || std::find(edits[k].begin(), edits[k].end(), i) != edits[k].end())
+      {
+        MovePoint(live.Moved, i, offset);
+      }
+    }
+    live.Moved->Modified();
+    const std::string when = "held drag, edit " + std::to_string(k);
+    ok &= live.Update(when) && live.MatchesFresh(when);
+    points.emplace_back(PointsOf(live.Output()));
+    surface.emplace_back(PointsOf(live.Surface()));
+    ok &= Check(points.back().Get() != held && surface.back().Get() != heldSurface,
+      live.Name + ", " + when + ": the held arrays were not written");
+    if (points.size() > 2)
+    {
+      ok &= Check(points.back().Get() == points[points.size() - 3].Get() &&
+          surface.back().Get() == surface[surface.size() - 3].Get(),
+        live.Name + ", " + when + ": the arrays handed out before were reused");
+    }
+    held = PointsOf(live.Output()); // the holder lets go of the last output, keeps this one
+    heldSurface = PointsOf(live.Surface());
+  }
+  return ok;
+}
+
 /// A new binding (the object moved), then local edits on it.
 bool TestNewBinding(Pipeline& live)
 {
@@ -421,6 +468,7 @@ int TestFFDLocalUpdates(int, char*[])
       2, "open box");
     ok &= TestRandomEdits(open, 25, seed++);
     ok &= TestHeldAndChangedOutputs(open);
+    ok &= TestHeldDrag(open);
     ok &= TestNewBinding(open);
     ok &= TestAfterFailure(open);
   }

@@ -12,6 +12,18 @@ void vtkFFDChangedIds::Reset(vtkIdType size)
   this->Listed.clear();
 }
 
+void vtkFFDChangedIds::Merge(const vtkFFDChangedIds& other)
+{
+  for (std::size_t s = 0; s < other.Summary.size(); ++s)
+  {
+    for (std::uint64_t in = other.Summary[s]; in; in &= in - 1)
+    {
+      const vtkIdType word = static_cast<vtkIdType>(64 * s) + LowestBit(in);
+      this->InsertWord(word, other.Words[word]);
+    }
+  }
+}
+
 vtkIdType vtkFFDChangedIds::ListWords()
 {
   this->Listed.clear();

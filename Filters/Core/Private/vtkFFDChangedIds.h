@@ -40,6 +40,9 @@ public:
   }
   bool Contains(vtkIdType id) const { return (this->Words[id >> 6] >> (id & 63)) & 1; }
 
+  /** Insert every id of `other`, a set of the same size: one pass over its words in use. */
+  void Merge(const vtkFFDChangedIds& other);
+
   /** The number of ids in the set. */
   vtkIdType Count() const;
 

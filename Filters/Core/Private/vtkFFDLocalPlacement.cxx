@@ -195,7 +195,8 @@ vtkDoubleArray* vtkFFDLocalPlacement::Begin(
   }
   const bool few = this->FindChangedAnchors(surface) && this->FindChangedPoints(binding);
   this->ChangedAnchors.Clear();
-  vtkDoubleArray* last = few ? output.GetWithLastValues(binding.NumberOfPoints, 3) : nullptr;
+  vtkDoubleArray* last =
+    few ? output.GetWithLastValues(binding.NumberOfPoints, 3, &this->ChangedPoints) : nullptr;
   if (!last)
   {
     this->ChangedPoints.Clear();

@@ -10,8 +10,9 @@
  * vertex, then, through a vtkFFDAnchorIndex of the binding, the points with a changed anchor.
  * PlaceChanged() hands runs of those points to the same placement code a full update runs on
  * every point, so the output is bit for bit that of a full update. The rest of the output is the
- * last update's: the very array when nothing else holds it, else a copy (vtkFFDRecycledArray),
- * so a downstream filter that kept the last output never sees it change.
+ * last update's: the very array when nothing else holds it, else the one handed out before,
+ * brought up to date, or a copy (vtkFFDRecycledArray), so a downstream filter that kept the last
+ * output never sees it change.
  *
  * The dirty test is "a point has an anchor with a changed vertex", whatever the anchors are:
  * the triangle of the nearest binding (one anchor a point, three vertices an anchor), several

@@ -129,7 +129,8 @@ bool vtkFFDLocalSurfaceUpdate::Update(const vtkFFDSubdivisionStencils& stencils,
   }
   const vtkIdType vertices = stencils.GetNumberOfVertices();
   this->Points = points.GetWithLastValues(vertices, 3);
-  this->Normals = this->Points ? normals.GetWithLastValues(vertices, 3, normalsName) : nullptr;
+  this->Normals =
+    this->Points ? normals.GetWithLastValues(vertices, 3, nullptr, normalsName) : nullptr;
   if (!this->Points || !this->Normals)
   {
     this->Changed[0].Clear();
