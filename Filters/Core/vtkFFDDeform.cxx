@@ -21,6 +21,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -181,23 +182,81 @@ vtkFFDLocalPlacement::Binding MakeLocalBinding(
 
 namespace
 {
-/// Moves the points of a blended binding (vtkFFDBlendedDeformation) into `moved`; counts the
-/// problems into `move`, as the nearest loop does.
-void MoveBlended(vtkPolyData* input, const MovedSurface& surface,
-  const vtkFFDBindingArrays::BlendedArrays& arrays, vtkIdType count, double* moved,
-  MovePoints& move)
+/// Moves the points of a blended binding (vtkFFDBlendedDeformation), all of them or, in a local
+/// update, the runs of points vtkFFDLocalPlacement hands over; counts the problems as the
+/// nearest loop does.
+struct BlendedMove
 {
-  std::vector<double> frames;
-  std::vector<vtkIdType> patch;
-  vtkFFDBlendedDeformation::PatchFrames(input, frames, patch);
-  const vtkFFDBlendedDeformation::Surface on{ surface.Points->GetPointer(0), surface.Corners,
-    surface.GetNumberOfTriangles(), patch.data(), frames.data() };
-  const vtkFFDBlendedDeformation::Binding binding{ arrays.Anchors, arrays.Triangle->GetPointer(0),
-    arrays.Barycentric->GetPointer(0), arrays.Local->GetPointer(0), arrays.Weight->GetPointer(0) };
-  const vtkFFDBlendedDeformation::Problems problems =
-    vtkFFDBlendedDeformation::Move(on, binding, count, moved);
-  move.BadTriangles = problems.BadTriangles;
-  move.NonFinite = problems.NonFinite;
+  std::vector<double> Frames;
+  std::vector<vtkIdType> TrianglePatch;
+  std::vector<vtkIdType> AnchorVertices;
+  vtkFFDBlendedDeformation::Surface On;
+  vtkFFDBlendedDeformation::Binding Bound;
+  double* Moved = nullptr;
+  std::atomic<vtkIdType> BadTriangles{ 0 };
+  std::atomic<vtkIdType> NonFinite{ 0 };
+
+  BlendedMove(vtkPolyData* input, const MovedSurface& surface,
+    const vtkFFDBindingArrays::BlendedArrays& arrays)
+  {
+    vtkFFDBlendedDeformation::PatchFrames(input, this->Frames, this->TrianglePatch);
+    this->On = { surface.Points->GetPointer(0), surface.Corners, surface.GetNumberOfTriangles(),
+      this->TrianglePatch.data(), this->Frames.data() };
+    this->Bound = { arrays.Anchors, arrays.Triangle->GetPointer(0),
+      arrays.Barycentric->GetPointer(0), arrays.Local->GetPointer(0),
+      arrays.Weight->GetPointer(0) };
+  }
+
+  void MoveAll(vtkIdType count)
+  {
+    const vtkFFDBlendedDeformation::Problems problems =
+      vtkFFDBlendedDeformation::Move(this->On, this->Bound, count, this->Moved);
+    this->BadTriangles = problems.BadTriangles;
+    this->NonFinite = problems.NonFinite;
+  }
+
+  /** One run of a local update's points (called from several threads). */
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    vtkFFDBlendedDeformation::Problems problems;
+    vtkFFDBlendedDeformation::MoveRange(this->On, this->Bound, first, last, this->Moved, problems);
+    if (problems.BadTriangles)
+    {
+      this->BadTriangles += problems.BadTriangles;
+    }
+    if (problems.NonFinite)
+    {
+      this->NonFinite += problems.NonFinite;
+    }
+  }
+
+  /** What a local update compares and indexes: each triangle reads six surface points. */
+  vtkFFDLocalPlacement::Surface LocalSurface(const MovedSurface& moved, vtkPolyData* surface)
+  {
+    vtkFFDBlendedDeformation::AnchorVertices(
+      surface, moved.Corners, this->TrianglePatch, this->AnchorVertices);
+    vtkFFDLocalPlacement::Surface local = MakeLocalSurface(moved, surface);
+    local.AnchorVertices = this->AnchorVertices.data();
+    local.VerticesPerAnchor = 6;
+    return local;
+  }
+};
+
+/// The binding of a local update of a blended binding: K anchor triangles a point (-1: none).
+vtkFFDLocalPlacement::Binding MakeLocalBlendedBinding(
+  vtkPointSet* object, const vtkFFDBindingArrays::BlendedArrays& binding, vtkIdType numberOfPoints)
+{
+  vtkFFDLocalPlacement::Binding local;
+  local.Anchors = binding.Triangle->GetPointer(0);
+  local.AnchorsPerPoint = binding.Anchors;
+  local.NumberOfPoints = numberOfPoints;
+  for (const char* name :
+    { vtkFFDBindingArrays::BlendTriangleName, vtkFFDBindingArrays::BlendBarycentricName,
+      vtkFFDBindingArrays::BlendLocalName, vtkFFDBindingArrays::BlendWeightName })
+  {
+    local.Arrays.push_back(object->GetPointData()->GetArray(name));
+  }
+  return local;
 }
 }
 
@@ -246,11 +305,13 @@ int vtkFFDDeform::RequestData(
   }
 
   MovedSurface movedSurface(surface);
-  // Local update (paper section 3.4) of a nearest binding: when only some anchor triangles
-  // moved, the last output with only their points placed again. Blended bindings are placed
-  // whole.
+  // Local update (paper section 3.4): when only some anchor triangles moved, the last output
+  // with only their points placed again.
+  std::unique_ptr<BlendedMove> blendedMove =
+    isBlended ? std::make_unique<BlendedMove>(surface, movedSurface, blended) : nullptr;
   vtkDoubleArray* movedPoints = isBlended
-    ? nullptr
+    ? this->LocalPlacement->Begin(blendedMove->LocalSurface(movedSurface, surface),
+        MakeLocalBlendedBinding(object, blended, numberOfPoints), *this->MovedPoints)
     : this->LocalPlacement->Begin(MakeLocalSurface(movedSurface, surface),
         MakeLocalBinding(object, binding, numberOfPoints), *this->MovedPoints);
   const bool local = movedPoints != nullptr;
@@ -261,8 +322,18 @@ int vtkFFDDeform::RequestData(
   MovePoints move{ movedSurface, nullptr, nullptr, nullptr, movedPoints->GetPointer(0) };
   if (isBlended)
   {
-    MoveBlended(surface, movedSurface, blended, numberOfPoints, movedPoints->GetPointer(0), move);
-    this->NumberOfPlacedPoints = numberOfPoints;
+    blendedMove->Moved = movedPoints->GetPointer(0);
+    if (local)
+    {
+      this->NumberOfPlacedPoints = this->LocalPlacement->PlaceChanged(*blendedMove);
+    }
+    else
+    {
+      blendedMove->MoveAll(numberOfPoints);
+      this->NumberOfPlacedPoints = numberOfPoints;
+    }
+    move.BadTriangles = blendedMove->BadTriangles.load();
+    move.NonFinite = blendedMove->NonFinite.load();
   }
   else if (local)
   {
@@ -305,8 +376,7 @@ int vtkFFDDeform::RequestData(
   points->SetData(movedPoints);
   output->SetPoints(points);
   this->MovedPoints->Seal();
-  // A blended update leaves nothing for a local one to build on.
-  this->LocalPlacement->End(!isBlended);
+  this->LocalPlacement->End(true);
   return 1;
 }
 

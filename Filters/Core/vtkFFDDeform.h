@@ -23,9 +23,10 @@
  * Local updates (paper section 3.4): when the surface on port 1 changed only in part (a few
  * control points moved) and the binding is the one of the last update, only the points whose
  * anchor triangle has a moved vertex (position or normal, compared bit for bit with the last
- * update's surface) are placed again, into the last output's point array: in place when nothing
- * downstream holds it, otherwise into a copy, so whoever kept the last output never sees it
- * change. The result is bit for bit that of a full update. NumberOfPlacedPoints says how many
+ * update's surface; for a blended binding, any of its anchor triangles or the corners of that
+ * triangle's patch frame) are placed again, into the last output's point array: in place when
+ * nothing downstream holds it, otherwise into the array handed out before it (brought up to
+ * date) or a copy, so whoever kept the last output never sees it change. The result is bit for bit that of a full update. NumberOfPlacedPoints says how many
  * points the last update placed. The first local update of a binding indexes the points by
  * triangle (one pass over them; a few bytes a point).
  *

@@ -7,7 +7,7 @@
 // onto the origin (vanishing limit normals) and a return to rest. After each, surface B's points
 // and normals and the deformed points must hold the same bits as a fresh, full evaluation of the
 // same moved control mesh, for every scheme, Limit on and off, levels 0 and 2, a closed and an
-// open control mesh. The counters say what was computed: nothing for an unchanged mesh,
+// open control mesh, nearest and blended bindings. The counters say what was computed: nothing for an unchanged mesh,
 // everything for a whole-mesh edit, and for single-point edits less than everything.
 // Then the pipeline semantics: arrays a downstream holder keeps across a local edit keep their
 // bits, and a drag whose every output is held reuses the array handed out before; an output
@@ -120,11 +120,16 @@ struct Pipeline
   std::string Name;
 
   Pipeline(vtkPolyData* control, vtkPolyData* object, const Setting& setting, int level,
-    const std::string& name)
+    const std::string& name, bool blended = false)
     : Control(control)
     , Object(object)
-    , Name(name + " " + setting.Name() + " level " + std::to_string(level))
+    , Name(name + (blended ? " blended " : " ") + setting.Name() + " level " +
+        std::to_string(level))
   {
+    if (blended)
+    {
+      this->Bind->SetBindingModeToBlended();
+    }
     this->Moved->DeepCopy(control);
     this->SurfaceA->SetInputData(control);
     this->SurfaceB->SetInputData(this->Moved);
@@ -458,24 +463,31 @@ int TestFFDLocalUpdates(int, char*[])
   unsigned seed = 11;
   for (const Setting& setting : ffdtest::AllSettings)
   {
-    for (int level : { 0, 2 })
+    for (bool blended : { false, true })
     {
-      Pipeline closed(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0),
-        setting, level, "closed box");
-      ok &= TestRandomEdits(closed, 25, seed++);
+      for (int level : { 0, 2 })
+      {
+        Pipeline closed(ffdtest::MakeBox(4),
+          ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0), setting, level, "closed box",
+          blended);
+        ok &= TestRandomEdits(closed, 25, seed++);
+      }
+      Pipeline open(MakeOpenBox(4), ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0),
+        setting, 2, "open box", blended);
+      ok &= TestRandomEdits(open, 25, seed++);
+      ok &= TestHeldAndChangedOutputs(open);
+      ok &= TestHeldDrag(open);
+      ok &= TestNewBinding(open);
+      ok &= TestAfterFailure(open);
     }
-    Pipeline open(MakeOpenBox(4), ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0), setting,
-      2, "open box");
-    ok &= TestRandomEdits(open, 25, seed++);
-    ok &= TestHeldAndChangedOutputs(open);
-    ok &= TestHeldDrag(open);
-    ok &= TestNewBinding(open);
-    ok &= TestAfterFailure(open);
   }
   // Enough points for the threaded placement (vtkFFDThreading, from 65,536 points).
   Pipeline large(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 250000, 1.0),
     ffdtest::AllSettings[1], 3, "500,000 points");
   ok &= TestRandomEdits(large, 8, seed++);
+  Pipeline largeBlended(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0),
+    ffdtest::AllSettings[1], 3, "100,000 points", true);
+  ok &= TestRandomEdits(largeBlended, 8, seed++);
   std::cout << (ok ? "TestFFDLocalUpdates passed" : "TestFFDLocalUpdates FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -10,15 +10,42 @@
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
 namespace
 {
-using namespace vtkFFDBlendedDeformation;
+/// The field arrays of a surface's patches: corner offsets and corner point ids.
+struct PatchCornerArrays
+{
+  vtkDataArray* Offsets;
+  vtkDataArray* Corners;
 
-FFD_HEAVY_LOOP void MoveRange(const Surface& surface, const Binding& binding, vtkIdType first,
-  vtkIdType last, double* moved, Problems& problems)
+  explicit PatchCornerArrays(vtkPolyData* surface)
+    : Offsets(vtkDataArray::SafeDownCast(
+        surface->GetFieldData()->GetAbstractArray(vtkFFDBindingArrays::PatchOffsetsName)))
+    , Corners(vtkDataArray::SafeDownCast(
+        surface->GetFieldData()->GetAbstractArray(vtkFFDBindingArrays::PatchCornersName)))
+  {
+  }
+
+  vtkIdType GetNumberOfPatches() const { return this->Offsets->GetNumberOfTuples() - 1; }
+
+  /** The surface point ids of patch p's first, second and last corners: its frame's. */
+  void FrameCorners(vtkIdType p, vtkIdType ids[3]) const
+  {
+    const vtkIdType begin = static_cast<vtkIdType>(this->Offsets->GetComponent(p, 0));
+    const vtkIdType end = static_cast<vtkIdType>(this->Offsets->GetComponent(p + 1, 0));
+    ids[0] = static_cast<vtkIdType>(this->Corners->GetComponent(begin, 0));
+    ids[1] = static_cast<vtkIdType>(this->Corners->GetComponent(begin + 1, 0));
+    ids[2] = static_cast<vtkIdType>(this->Corners->GetComponent(end - 1, 0));
+  }
+};
+}
+
+FFD_HEAVY_LOOP void vtkFFDBlendedDeformation::MoveRange(const Surface& surface,
+  const Binding& binding, vtkIdType first, vtkIdType last, double* moved, Problems& problems)
 {
   const double* points = surface.Points;
   const vtkIdType* corners = surface.Corners;
@@ -59,9 +86,8 @@ FFD_HEAVY_LOOP void MoveRange(const Surface& surface, const Binding& binding, vt
     }
   }
 }
-}
 
-Problems vtkFFDBlendedDeformation::Move(
+vtkFFDBlendedDeformation::Problems vtkFFDBlendedDeformation::Move(
   const Surface& surface, const Binding& binding, vtkIdType count, double* moved)
 {
   std::atomic<vtkIdType> badTriangles{ 0 }, nonFinite{ 0 };
@@ -83,20 +109,16 @@ Problems vtkFFDBlendedDeformation::Move(
 void vtkFFDBlendedDeformation::PatchFrames(
   vtkPolyData* surface, std::vector<double>& frames, std::vector<vtkIdType>& patch)
 {
-  vtkDataArray* offsets = vtkDataArray::SafeDownCast(
-    surface->GetFieldData()->GetAbstractArray(vtkFFDBindingArrays::PatchOffsetsName));
-  vtkDataArray* corners = vtkDataArray::SafeDownCast(
-    surface->GetFieldData()->GetAbstractArray(vtkFFDBindingArrays::PatchCornersName));
-  const vtkIdType patches = offsets->GetNumberOfTuples() - 1;
-  frames.assign(9 * patches, 0.0);
-  for (vtkIdType p = 0; p < patches; ++p)
+  const PatchCornerArrays patches(surface);
+  frames.assign(9 * patches.GetNumberOfPatches(), 0.0);
+  for (vtkIdType p = 0; p < patches.GetNumberOfPatches(); ++p)
   {
-    const vtkIdType begin = static_cast<vtkIdType>(offsets->GetComponent(p, 0));
-    const vtkIdType end = static_cast<vtkIdType>(offsets->GetComponent(p + 1, 0));
+    vtkIdType ids[3];
+    patches.FrameCorners(p, ids);
     double c0[3], c1[3], cLast[3];
-    surface->GetPoint(static_cast<vtkIdType>(corners->GetComponent(begin, 0)), c0);
-    surface->GetPoint(static_cast<vtkIdType>(corners->GetComponent(begin + 1, 0)), c1);
-    surface->GetPoint(static_cast<vtkIdType>(corners->GetComponent(end - 1, 0)), cLast);
+    surface->GetPoint(ids[0], c0);
+    surface->GetPoint(ids[1], c1);
+    surface->GetPoint(ids[2], cLast);
     vtkFFDSurfacePatches::Frame(c0, c1, cLast, &frames[9 * p]);
   }
   vtkDataArray* cellPatch = surface->GetCellData()->GetArray(vtkFFDBindingArrays::PatchName);
@@ -104,5 +126,23 @@ void vtkFFDBlendedDeformation::PatchFrames(
   for (vtkIdType t = 0; t < cellPatch->GetNumberOfTuples(); ++t)
   {
     patch[t] = static_cast<vtkIdType>(cellPatch->GetComponent(t, 0));
+  }
+}
+
+void vtkFFDBlendedDeformation::AnchorVertices(vtkPolyData* surface,
+  const vtkIdType* triangleCorners, const std::vector<vtkIdType>& trianglePatch,
+  std::vector<vtkIdType>& vertices)
+{
+  const PatchCornerArrays patches(surface);
+  std::vector<vtkIdType> frameCorners(3 * patches.GetNumberOfPatches());
+  for (vtkIdType p = 0; p < patches.GetNumberOfPatches(); ++p)
+  {
+    patches.FrameCorners(p, &frameCorners[3 * p]);
+  }
+  vertices.resize(6 * trianglePatch.size());
+  for (std::size_t t = 0; t < trianglePatch.size(); ++t)
+  {
+    std::copy(triangleCorners + 3 * t, triangleCorners + 3 * t + 3, &vertices[6 * t]);
+    std::copy_n(&frameCorners[3 * trianglePatch[t]], 3, &vertices[6 * t + 3]);
   }
 }

@@ -57,6 +57,18 @@ struct Problems
 
 /** Move points 0 .. count - 1 into `moved` (3 doubles each). */
 Problems Move(const Surface& surface, const Binding& binding, vtkIdType count, double* moved);
+
+/** Move points first .. last - 1 only (a local update), adding their problems to `problems`. */
+void MoveRange(const Surface& surface, const Binding& binding, vtkIdType first, vtkIdType last,
+  double* moved, Problems& problems);
+
+/**
+ * The surface points each triangle's placement reads, 6 a triangle: its corners, then the
+ * three corners of its patch that make the patch's frame. A local update re-places a point
+ * when any of those moved for any of its anchors.
+ */
+void AnchorVertices(vtkPolyData* surface, const vtkIdType* triangleCorners,
+  const std::vector<vtkIdType>& trianglePatch, std::vector<vtkIdType>& vertices);
 }
 
 #endif
