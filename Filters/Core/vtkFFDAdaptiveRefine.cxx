@@ -312,6 +312,10 @@ bool vtkFFDAdaptiveRefine::CheckInputs(vtkPointSet* object, vtkPolyData* restSur
   {
     vtkFFDBindingArrays::BlendedArrays blended;
     unbound = vtkFFDBindingArrays::GetBlendedArrays(object, blended);
+    if (unbound.empty())
+    {
+      unbound = vtkFFDBindingArrays::CheckBlendWidth(object);
+    }
   }
   else
   {

@@ -34,11 +34,12 @@
  * New points are bound like every other point: at their rest position (the mean of the rest
  * positions of their edge's ends), by a vtkFFDBind on the rest surface with the object's rule
  * (nearest, or blended with the object's MaximumAnchors and the BlendWidth vtkFFDBind stored in
- * the field data as `FFDBlendWidth`), which writes the same binding arrays. The output carries them, the interpolated point arrays (the mean of the two
- * ends), each new cell's parent's cell arrays and the object's field data, so it can be saved and
- * deformed later by vtkFFDDeform with its new points. Identity, rigid motions and parts of the
- * object the edit leaves alone have a deformed midpoint at the midpoint of the deformed ends
- * (to rounding): nothing is refined there.
+ * the field data as `FFDBlendWidth`), which writes the same binding arrays. The output carries
+ * them, the interpolated point arrays (the mean of the two ends), each new cell's parent's cell
+ * arrays and the object's field data, so it can be saved and deformed later by vtkFFDDeform
+ * with its new points. Identity, rigid motions and parts of the object the edit leaves alone
+ * have a deformed midpoint at the midpoint of the deformed ends (to rounding): nothing is
+ * refined there.
  *
  * Refinement is kept between updates: after another edit of the control mesh, the filter
  * starts from the cells it wrote last and refines further only where the new deformation
@@ -55,8 +56,9 @@
  * Properties (defaults): `Tolerance` (1e-3, a fraction of the diagonal of the object's bounds
  * at rest, > 0), `MaximumLevel` (4, 0 to 10: the most times an input edge is halved),
  * `Coarsen` (off). A bad Tolerance or MaximumLevel, a rest surface whose `FFDSignature`
- * differs from the object's, an object cell whose point ids are out of range or object points
- * with NaN or infinite coordinates are errors with an empty output, as are the errors of
+ * differs from the object's, an object cell whose point ids are out of range, object points
+ * with NaN or infinite coordinates and a stored `FFDBlendWidth` that is not one finite number
+ * (0 or more) are errors with an empty output, as are the errors of
  * vtkFFDDeform (the binding arrays, the moved surface) and of vtkFFDBind (the rest surface).
  *
  * Example (`bind` the vtkFFDBind of the object, `surface` its vtkFFDControlSurface, `moved`

@@ -13,6 +13,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFFDAdaptiveRefine.h"
 #include "vtkFFDBind.h"
+#include "vtkFieldData.h"
 #include "vtkPointData.h"
 
 #include <functional>
@@ -127,6 +128,20 @@ int TestFFDBadInputRefine(int, char*[])
   ok &= f.Fails("blended binding with 1-component weights", { "FFDBlendWeight" },
     [&] { refine->SetInputData(badBlend); },
     [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });
+  // A blended binding whose stored BlendWidth is negative, or not one number.
+  for (const vtkIdType values : { 1, 2 })
+  {
+    auto badWidth = ffdrefine::Copy(vtkPolyData::SafeDownCast(blendedBind->GetOutput()));
+    vtkNew<vtkDoubleArray> width;
+    width->SetName("FFDBlendWidth");
+    width->SetNumberOfTuples(values);
+    width->Fill(values == 1 ? -2.0 : 2.0);
+    badWidth->GetFieldData()->AddArray(width);
+    ok &= f.Fails(values == 1 ? "blended binding with BlendWidth -2" : "two BlendWidths",
+      { "FFDBlendWidth", values == 1 ? "-2" : "holds 2 numbers" },
+      [&] { refine->SetInputData(badWidth); },
+      [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });
+  }
   auto badCell = ffdrefine::Copy(f.Bound);
   const vtkIdType outside[3] = { 0, 1, badCell->GetNumberOfPoints() + 5 };
   badCell->GetPolys()->InsertNextCell(3, outside);

@@ -439,3 +439,30 @@ double vtkFFDBindingArrays::GetBlendWidth(vtkPointSet* object, double fallback)
     : fallback;
   return std::isfinite(width) && width >= 0.0 ? width : fallback;
 }
+
+std::string vtkFFDBindingArrays::CheckBlendWidth(vtkPointSet* object)
+{
+  vtkAbstractArray* stored = object->GetFieldData()->GetAbstractArray(BlendWidthName);
+  if (!stored)
+  {
+    return {};
+  }
+  auto* array = vtkDataArray::SafeDownCast(stored);
+  std::ostringstream problem;
+  if (!array || array->GetNumberOfTuples() != 1 || array->GetNumberOfComponents() != 1)
+  {
+    problem << "the field data '" << BlendWidthName << "' must hold one number, the BlendWidth "
+            << "the object was bound with; it holds "
+            << (array ? array->GetNumberOfTuples() * array->GetNumberOfComponents() : 0)
+            << " numbers";
+    return problem.str();
+  }
+  const double width = array->GetComponent(0, 0);
+  if (!std::isfinite(width) || width < 0.0)
+  {
+    problem << "the field data '" << BlendWidthName << "' is " << width
+            << "; the BlendWidth the object was bound with is a finite number, 0 or more";
+    return problem.str();
+  }
+  return {};
+}
