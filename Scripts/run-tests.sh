@@ -12,6 +12,8 @@ cd "$root"
 
 bash "$root/Scripts/setup.sh"
 
+# Two tests at a time: most of them wait on a ParaView or Python start-up, or on Xvfb, and the
+# tests that start X take one lock (Testing/CMakeLists.txt), so those run one at a time.
 echo "== running the tests in $root/build"
 ctest --test-dir "$root/build" --output-on-failure --no-tests=error \
-  -LE long --timeout 600 "$@"
+  -LE long --timeout 600 --parallel 2 "$@"
