@@ -3,6 +3,7 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedDeformation.h"
+#include "vtkFFDCheckedTriangles.h"
 #include "vtkFFDLocalFrame.h"
 #include "vtkFFDLocalPlacement.h"
 #include "vtkFFDRecycledArray.h"
@@ -30,6 +31,7 @@ vtkStandardNewMacro(vtkFFDDeform);
 vtkFFDDeform::vtkFFDDeform()
   : MovedPoints(new vtkFFDRecycledArray)
   , LocalPlacement(new vtkFFDLocalPlacement)
+  , CheckedTriangles(new vtkFFDCheckedTriangles)
 {
 }
 
@@ -278,7 +280,8 @@ int vtkFFDDeform::RequestData(
   vtkFFDBindingArrays::Arrays binding;
   vtkFFDBindingArrays::BlendedArrays blended;
   const bool isBlended = vtkFFDBindingArrays::HasBlendedArrays(object);
-  std::string problem = vtkFFDBindingArrays::CheckSurface(surface);
+  std::string problem =
+    vtkFFDBindingArrays::CheckSurface(surface, !this->CheckedTriangles->Holds(surface));
   if (problem.empty())
   {
     problem = isBlended ? vtkFFDBindingArrays::GetBlendedArrays(object, blended)
@@ -290,9 +293,11 @@ int vtkFFDDeform::RequestData(
   }
   if (!problem.empty())
   {
+    this->CheckedTriangles->Forget();
     vtkErrorMacro(<< problem);
     return 0;
   }
+  this->CheckedTriangles->Remember(surface);
   const std::string bound = vtkFFDBindingArrays::GetSignature(object);
   const std::string moved = vtkFFDBindingArrays::GetSignature(surface);
   if (bound != moved)

@@ -59,6 +59,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkFFDCheckedTriangles;
 class vtkFFDLocalPlacement;
 class vtkFFDRecycledArray;
 
@@ -91,6 +92,7 @@ private:
 
   std::unique_ptr<vtkFFDRecycledArray> MovedPoints;
   std::unique_ptr<vtkFFDLocalPlacement> LocalPlacement;
+  std::unique_ptr<vtkFFDCheckedTriangles> CheckedTriangles;
 };
 
 #endif

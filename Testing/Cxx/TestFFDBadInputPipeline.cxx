@@ -370,6 +370,28 @@ bool TestSurfaceFaults()
   return ok;
 }
 
+/// Triangles edited in place after a good update (vtkFFDDeform checks a surface's triangles
+/// again only when its cell arrays changed): the edit, announced with Modified(), is refused.
+bool TestTrianglesEditedInPlace()
+{
+  Pipeline pipeline;
+  bool ok = pipeline.Good("triangles edited in place");
+  auto surface = SurfaceWith([](vtkPolyData*) {});
+  pipeline.Deform->SetSurfaceData(surface);
+  const std::string what = "vtkFFDDeform, a triangle of its surface edited in place";
+  ok &= Check(pipeline.Deform->GetExecutive()->Update() == 1, what + ": succeeds before");
+  vtkDataArray* connectivity = surface->GetPolys()->GetConnectivityArray();
+  connectivity->SetComponent(3 * 9 + 1, 0, 1e6);
+  connectivity->Modified();
+  surface->Modified();
+  pipeline.Observer->Clear();
+  ok &= Check(pipeline.Deform->GetExecutive()->Update() == 0, what + ": fails after");
+  ok &= Says(pipeline.Observer, { "triangle 9", "outside the surface's" }, what);
+  ok &= Check(IsEmpty(pipeline.Deform->GetOutputDataObject(0)), what + ": the output is empty");
+  ++ErrorCases;
+  return ok;
+}
+
 /// A bound object (a copy), changed by `change`.
 vtkSmartPointer<vtkPointSet> BoundWith(
   Pipeline& pipeline, const std::function<void(vtkPointSet*)>& change)
@@ -740,6 +762,7 @@ int TestFFDBadInputPipeline(int, char*[])
 {
   bool ok = TestControlFaults();
   ok &= TestSurfaceFaults();
+  ok &= TestTrianglesEditedInPlace();
   ok &= TestObjectFaults();
   ok &= TestAccepted();
   ok &= TestBlendedFaults();

@@ -113,7 +113,7 @@ vtkIdType FirstCellOutOfRange(vtkCellArray* cells, vtkIdType points)
 }
 }
 
-std::string vtkFFDBindingArrays::CheckSurface(vtkPolyData* surface)
+std::string vtkFFDBindingArrays::CheckSurface(vtkPolyData* surface, bool checkTriangles)
 {
   std::ostringstream why;
   if (!surface)
@@ -126,13 +126,13 @@ std::string vtkFFDBindingArrays::CheckSurface(vtkPolyData* surface)
   {
     return "the control surface on port 1 has no triangles";
   }
-  if (polys->IsHomogeneous() != 3)
+  if (checkTriangles && polys->IsHomogeneous() != 3)
   {
     return "the control surface on port 1 has polygons that are not triangles; turn "
            "OutputTriangles on in vtkFFDControlSurface";
   }
   const vtkIdType points = surface->GetNumberOfPoints();
-  const vtkIdType outside = FirstCellOutOfRange(polys, points);
+  const vtkIdType outside = checkTriangles ? FirstCellOutOfRange(polys, points) : -1;
   if (outside >= 0)
   {
     why << "triangle " << outside << " of the control surface on port 1 refers to a point id "

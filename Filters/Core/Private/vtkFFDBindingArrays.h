@@ -64,9 +64,10 @@ vtkIdType FirstNonFinite(vtkDataArray* array);
 /**
  * Check that `surface` can anchor a binding: triangles only, at least one, point ids in range,
  * finite coordinates, a finite 3-component `Normals` point array covering every point, and a
- * signature.
+ * signature. Without `checkTriangles` (triangles known to have passed, vtkFFDCheckedTriangles)
+ * the cells are only counted.
  */
-std::string CheckSurface(vtkPolyData* surface);
+std::string CheckSurface(vtkPolyData* surface, bool checkTriangles = true);
 
 /**
  * The surface's stencil table, as vtkFFDControlSurface stores it in field data: row v of
