@@ -47,7 +47,9 @@ rm -rf "$probe"
 # --- ASan + UBSan build and tests -----------------------------------------------------------
 echo "== building the module and C++ tests with -fsanitize=address,undefined in $build"
 mkdir -p "$build"
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
+# -g1: line tables only, enough for the file and line of every frame of a report, and a
+# quicker build than full debug information (CGAL's templates are most of the build).
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1 -O1"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
@@ -78,8 +80,16 @@ echo "== ASan + UBSan: all passed after $(($(date +%s) - start)) s"
 fi
 
 # --- Valgrind over the normal build ---------------------------------------------------------
+# To keep CI within its time, the slowest tests, whose time goes on data size rather than on
+# other code (each about 45 times slower under valgrind, over 15 minutes of CI on two workers
+# together), run without their large cases or not at all: TestFFDLocalUpdates with --small
+# (without its 500,000- and 100,000-point threaded cases), and neither TestFFDAdaptiveRefine
+# (most of its time in VTK's cell locator over a 92k-point reference sphere) nor
+# TestFFDBlendedBinding (stretch measurements on three refinements of spot), whose binding,
+# surface and placement code the other tests run; ASan + UBSan above run both in full.
 tests=$(sed -n '/^set(cxx_tests/,/)/p' "$root/Testing/Cxx/CMakeLists.txt" \
-  | grep -o 'TestFFD[A-Za-z0-9]*' | grep -vE '^TestFFD(Render|Determinism|Scale|AutoControlMesh|BooleanUnion)$')
+  | grep -o 'TestFFD[A-Za-z0-9]*' \
+  | grep -vE '^TestFFD(Render|Determinism|Scale|AutoControlMesh|BooleanUnion|AdaptiveRefine|BlendedBinding)$')
 # The slowest first, so that the two workers finish together.
 slow="TestFFDMultiresolution TestFFDLimit TestFFDIdentity"
 tests="$(for t in $slow; do grep -qx "$t" <<< "$tests" && echo "$t"; done) $(grep -vxF -f <(tr ' ' '\n' <<< "$slow") <<< "$tests")"
@@ -102,7 +112,8 @@ export logs root
 status=0
 {
   for test in $tests; do
-    echo "$test $root/build/bin/SubdivisionFFDCxxTests $test"
+    small=$([ "$test" = TestFFDLocalUpdates ] && echo --small || true)
+    echo "$test $root/build/bin/SubdivisionFFDCxxTests $test $small"
   done
   echo "FuzzRegressions $root/build/bin/ffd_fuzz_replay $root/Testing/Fuzz/regressions $root/Testing/Fuzz/seeds"
 } | xargs -P "$jobs" -L 1 bash -c 'run_valgrind "$@"' _ || status=1

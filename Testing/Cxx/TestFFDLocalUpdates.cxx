@@ -457,8 +457,10 @@ bool TestAfterFailure(Pipeline& live)
 }
 }
 
-int TestFFDLocalUpdates(int, char*[])
+int TestFFDLocalUpdates(int argc, char* argv[])
 {
+  // --small: without the large threaded cases (Scripts/sanitize.sh, under valgrind).
+  const bool small = std::find(argv + 1, argv + argc, std::string("--small")) != argv + argc;
   bool ok = true;
   unsigned seed = 11;
   for (const Setting& setting : ffdtest::AllSettings)
@@ -480,6 +482,12 @@ int TestFFDLocalUpdates(int, char*[])
       ok &= TestNewBinding(open);
       ok &= TestAfterFailure(open);
     }
+  }
+  if (small)
+  {
+    std::cout << (ok ? "TestFFDLocalUpdates passed" : "TestFFDLocalUpdates FAILED")
+              << " (--small: without the threaded cases)" << std::endl;
+    return ok ? EXIT_SUCCESS : EXIT_FAILURE;
   }
   // Enough points for the threaded placement (vtkFFDThreading, from 65,536 points).
   Pipeline large(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 250000, 1.0),
