@@ -26,6 +26,8 @@
 //                       edit (FFDTestTears.h) at L0, L1, L2 for nearest and blended binding, and
 //                       blended over BlendWidth 1, 2, 3 and MaximumAnchors 8, 16, 24: anchors,
 //                       bytes per point, bind and deform time
+//                blendcost  the cost side of that frontier: case b's 1M points and box, Loop
+//                       level 3, nearest and blended over the same BlendWidth and MaximumAnchors
 //                b, c and bunny also run blended binding (Loop; rows b:blend, c:blend,
 //                       bunny:blend, with Catmull-Clark too for the bunny)
 //                bunny  the 35,947-vertex Stanford bunny (DIR/stanford-bunny.obj) in a 98-vertex
@@ -495,7 +497,9 @@ struct Config
   int Level = 3;
   bool Limit = false;
   bool WithDPS = true;
-  bool Blended = false; // vtkFFDBind::SetBindingModeToBlended, default settings
+  bool Blended = false; // vtkFFDBind::SetBindingModeToBlended
+  double BlendWidth = 0.0; // 0: vtkFFDBind's default
+  int MaximumAnchors = 0;  // 0: vtkFFDBind's default
 };
 
 struct DPSFigures
@@ -776,6 +780,14 @@ Row MeasureOurs(const Config& setup, int threads, vtkPolyData* object, vtkPolyDa
   if (setup.Blended)
   {
     bind->SetBindingModeToBlended();
+    if (setup.BlendWidth > 0.0)
+    {
+      bind->SetBlendWidth(setup.BlendWidth);
+    }
+    if (setup.MaximumAnchors > 0)
+    {
+      bind->SetMaximumAnchors(setup.MaximumAnchors);
+    }
   }
   vtkNew<vtkFFDDeform> deform;
   deform->SetInputConnection(bind->GetOutputPort());
@@ -1441,6 +1453,40 @@ struct Benchmark
     }
   }
 
+  /// The cost side of blended binding's frontier (issue 15): case b's object and box, Loop
+  /// level 3, nearest and blended over BlendWidth 1, 2, 3 and MaximumAnchors 8, 16, 24, in one
+  /// run (the stretch side is case tears). No vtkDeformPointSet.
+  void CaseBlendCost()
+  {
+    const double half = 1.3;
+    auto control = MakeCubeBox(4, half);
+    vtkNew<vtkMinimalStandardRandomSequence> random;
+    random->SetSeed(8);
+    auto sphere = MakeSphereWithPoints(this->Opts.Quick ? 10000 : 1000000);
+    auto object = CaseBObject(sphere, this->Opts.Quick ? 200 : 10000, half, random);
+    std::cout << "\n(blendcost) case b's " << object->GetNumberOfPoints() << " points in its box of "
+              << control->GetNumberOfPoints() << " points, Loop level 3, blended rows b:w<BlendWidth>K<MaximumAnchors>"
+              << std::endl;
+    PrintHeader();
+    std::vector<Config> configs = { { "b", vtkFFDControlSurface::LOOP, 3, false, false } };
+    vtkNew<vtkFFDBind> defaults;
+    for (double width : { 1.0, 2.0, 3.0 })
+    {
+      for (int anchors : { 8, 16, 24 })
+      {
+        std::ostringstream name;
+        name << "b:w" << width << "K" << anchors;
+        if (width == defaults->GetBlendWidth() && anchors == defaults->GetMaximumAnchors())
+        {
+          name.str("b:blend"); // the row the summary reads
+        }
+        configs.push_back(
+          { name.str(), vtkFFDControlSurface::LOOP, 3, false, false, true, width, anchors });
+      }
+    }
+    this->Run(configs, object, control, ScaleMover(control, 0.02));
+  }
+
   void CaseC()
   {
     const bool quick = this->Opts.Quick;
@@ -1874,6 +1920,7 @@ void PrintUsage()
        "              refine: vtkFFDAdaptiveRefine on a sphere and spot vs a uniform split\n"
        "              tears: edge stretch of nearest and blended binding (issue 15), and the\n"
        "              blended frontier over BlendWidth and MaximumAnchors\n"
+       "              blendcost: bind and update time of that frontier on case b's 1M points\n"
        "  b, c and bunny also run blended binding (rows b:blend, c:blend, bunny:blend)\n"
        "              drag: local updates, 1 and 10 vertices dragged, 1M and 5M points\n"
        "  --threads   thread counts (default 1,2; STDThread unless VTK_SMP_BACKEND_IN_USE)\n"
@@ -2023,13 +2070,17 @@ int main(int argc, char* argv[])
     {
       benchmark.CaseTears();
     }
+    else if (c == "blendcost")
+    {
+      benchmark.CaseBlendCost();
+    }
     else if (c == "drag")
     {
       benchmark.CaseDrag();
     }
     else
     {
-      std::cerr << "unknown case " << c << " (a, b, c, bunny, refine, tears, drag, all)" << std::endl;
+      std::cerr << "unknown case " << c << " (a, b, c, bunny, refine, tears, blendcost, drag, all)" << std::endl;
       return 2;
     }
   }
