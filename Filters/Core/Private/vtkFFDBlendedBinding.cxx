@@ -35,22 +35,21 @@ void Barycentric2D(const double* d, const double x[2], double weights[3])
   weights[0] = 1.0 - weights[1] - weights[2];
 }
 
-/// Solve frame (columns U, V, W) x local = offset; false when the frame is degenerate.
-bool ToFrame(const double* frame, const double offset[3], double local[3])
+/// Candidate order: by rank, ties to the lower chord id.
+bool Before(const vtkFFDBlendedBinding::Candidate& a, const vtkFFDBlendedBinding::Candidate& b)
 {
-  double uxv[3], vxw[3], wxu[3];
-  vtkMath::Cross(frame, frame + 3, uxv);
-  vtkMath::Cross(frame + 3, frame + 6, vxw);
-  vtkMath::Cross(frame + 6, frame, wxu);
-  const double det = vtkMath::Dot(frame + 6, uxv);
-  if (!(std::abs(det) > 0.0))
+  return a.Rank < b.Rank || (a.Rank == b.Rank && a.Foot.Triangle < b.Foot.Triangle);
+}
+
+/// The ranking distance d (d / h)^4 of a chord at distance d, its plane at h.
+double RankOf(double d, double h)
+{
+  if (!(d > 0.0))
   {
-    return false;
+    return 0.0;
   }
-  local[0] = vtkMath::Dot(offset, vxw) / det;
-  local[1] = vtkMath::Dot(offset, wxu) / det;
-  local[2] = vtkMath::Dot(offset, uxv) / det;
-  return true;
+  const double ratio2 = h > 1e-6 * d ? (d * d) / (h * h) : 1e12;
+  return d * ratio2 * ratio2;
 }
 
 /// The grid cell range [first, last] of the interval [lo, hi] over [-1, 1] in `size` cells.
@@ -89,9 +88,135 @@ bool vtkFFDBlendedBinding::Prepare(vtkPolyData* surface)
   {
     return false;
   }
+  this->BuildPatchInverses();
   this->BuildDomainGrids();
+  double bounds[6];
+  surface->GetPoints()->GetBounds(bounds);
+  this->CoordinateScale = 0.0;
+  for (double b : bounds)
+  {
+    this->CoordinateScale = std::max(this->CoordinateScale, std::abs(b));
+  }
   return true;
 }
+
+void vtkFFDBlendedBinding::BuildPatchInverses()
+{
+  this->PatchInverses.resize(10 * this->NumberOfPatches);
+  for (vtkIdType p = 0; p < this->NumberOfPatches; ++p)
+  {
+    const double* frame = &this->PatchFrames[9 * p];
+    double* inverse = &this->PatchInverses[10 * p];
+    vtkMath::Cross(frame + 3, frame + 6, inverse);
+    vtkMath::Cross(frame + 6, frame, inverse + 3);
+    vtkMath::Cross(frame, frame + 3, inverse + 6);
+    inverse[9] = vtkMath::Dot(frame + 6, inverse + 6);
+  }
+}
+
+bool vtkFFDBlendedBinding::ToPatchFrame(
+  vtkIdType patch, const double offset[3], double local[3]) const
+{
+  const double* inverse = &this->PatchInverses[10 * patch];
+  const double det = inverse[9];
+  if (!(std::abs(det) > 0.0))
+  {
+    return false;
+  }
+  local[0] = vtkMath::Dot(offset, inverse) / det;
+  local[1] = vtkMath::Dot(offset, inverse + 3) / det;
+  local[2] = vtkMath::Dot(offset, inverse + 6) / det;
+  return true;
+}
+
+double vtkFFDBlendedBinding::PlaneDistance(const double p[3], vtkIdType chord) const
+{
+  const double* n = &this->ChordNormal[3 * chord];
+  const double* a = this->Chords.GetPoint(this->Chords.GetTriangle(chord)[0]);
+  return std::abs((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]);
+}
+
+/**
+ * The K + 1 best-ranked chord triangles within a radius of a point, and how many chords that
+ * radius holds, in one search that narrows as it goes: once K + 1 are kept, a chord farther
+ * than the worst of them ranks behind it (a rank is at least the distance), so the search
+ * shrinks to that distance and skips a chord whose plane is already too far before measuring
+ * it. The kept candidates are those a ranking of every chord in the radius would put first.
+ * The comparisons carry a slack far above the rounding of the distances, so that nothing a
+ * full ranking would keep is skipped.
+ */
+class vtkFFDBlendedBinding::CandidateSearch : public vtkFFDSurfaceLocator::Visitor
+{
+public:
+  CandidateSearch(const vtkFFDBlendedBinding& binding, const double p[3], double radius,
+    int maximumAnchors, std::vector<Candidate>& best)
+    : Binding(binding)
+    , Point(p)
+    , Radius(radius)
+    , Keep(static_cast<std::size_t>(maximumAnchors) + 1)
+    , Slack(1e-12 * (std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]) + binding.CoordinateScale))
+    , Best(best)
+  {
+    this->Best.clear();
+  }
+
+  double Visit(vtkIdType chord) override
+  {
+    const double h = this->Binding.PlaneDistance(this->Point, chord);
+    if (h > this->Reach())
+    {
+      return this->Reach();
+    }
+    Candidate candidate;
+    const double distance2 =
+      this->Binding.Chords.Distance2ToTriangle(this->Point, chord, this->Weights);
+    if (!(distance2 <= this->Radius * this->Radius))
+    {
+      return this->Reach();
+    }
+    ++this->InRadius;
+    candidate.Foot.Triangle = chord;
+    candidate.Foot.Weights[0] = this->Weights[0];
+    candidate.Foot.Weights[1] = this->Weights[1];
+    candidate.Foot.Distance2 = distance2;
+    candidate.Rank = RankOf(std::sqrt(distance2), h);
+    if (this->Best.size() < this->Keep)
+    {
+      this->Best.push_back(candidate);
+      std::push_heap(this->Best.begin(), this->Best.end(), Before);
+    }
+    else if (Before(candidate, this->Best.front()))
+    {
+      std::pop_heap(this->Best.begin(), this->Best.end(), Before);
+      this->Best.back() = candidate;
+      std::push_heap(this->Best.begin(), this->Best.end(), Before);
+    }
+    return this->Reach();
+  }
+
+  /** The kept candidates, best first. */
+  void Sort() { std::sort_heap(this->Best.begin(), this->Best.end(), Before); }
+
+  vtkIdType InRadius = 0;
+
+private:
+  /** How far a chord can be and still count: the radius, or the worst kept rank when full. */
+  double Reach() const
+  {
+    const double reach = this->Best.size() < this->Keep
+      ? this->Radius
+      : std::min(this->Radius, this->Best.front().Rank);
+    return reach + this->Slack;
+  }
+
+  const vtkFFDBlendedBinding& Binding;
+  const double* Point;
+  const double Radius;
+  const std::size_t Keep;
+  const double Slack;
+  std::vector<Candidate>& Best; // a max-heap under Before while searching
+  double Weights[3];
+};
 
 void vtkFFDBlendedBinding::BuildChords(vtkPolyData* surface)
 {
@@ -266,52 +391,30 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
   // a chord's edge or corner (h < d) ranks behind one inside its chord: the neighbours of a
   // point's own chord on one sheet, which would place it about alike, do not crowd out the
   // other sheets. Continuous in the point, like d and h.
-  const auto effective = [&](const vtkFFDSurfaceLocator::Nearest& chord)
+  const double nearestRank =
+    RankOf(std::sqrt(nearest.Distance2), this->PlaneDistance(p, nearest.Triangle));
+  std::vector<Candidate>& ranked = scratch.Best;
+  CandidateSearch search(*this, p, (1.0 + width) * nearestRank, maximumAnchors, ranked);
+  this->Chords.VisitWithin(p, (1.0 + width) * nearestRank, search);
+  search.Sort();
+  if (search.InRadius == 0)
   {
-    const double d = std::sqrt(chord.Distance2);
-    if (!(d > 0.0))
-    {
-      return 0.0;
-    }
-    const double* n = &this->ChordNormal[3 * chord.Triangle];
-    const double* a = this->Chords.GetPoint(this->Chords.GetTriangle(chord.Triangle)[0]);
-    const double h = std::abs((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]);
-    const double ratio2 = h > 1e-6 * d ? (d * d) / (h * h) : 1e12;
-    return d * ratio2 * ratio2;
-  };
-  std::vector<vtkFFDSurfaceLocator::Nearest>& found = scratch.Found;
-  std::vector<std::pair<double, std::size_t>>& ranked = scratch.Ranked;
-  found.clear();
-  this->Chords.FindWithin(p, (1.0 + width) * effective(nearest), found);
-  if (found.empty())
-  {
-    found.push_back(nearest);
+    ranked.assign(1, Candidate{ nearestRank, nearest });
   }
-  ranked.resize(found.size());
-  for (std::size_t j = 0; j < found.size(); ++j)
-  {
-    ranked[j] = { effective(found[j]), j };
-  }
-  std::sort(ranked.begin(), ranked.end(),
-    [&](const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b)
-    {
-      return a.first < b.first ||
-        (a.first == b.first && found[a.second].Triangle < found[b.second].Triangle);
-    });
-  const double d0 = ranked[0].first;
+  const double d0 = ranked[0].Rank;
   std::size_t count = ranked.size();
   double scale = width * d0;
-  if (count > static_cast<std::size_t>(maximumAnchors))
+  if (search.InRadius > maximumAnchors)
   {
-    scale = std::min(scale, ranked[maximumAnchors].first - d0);
+    scale = std::min(scale, ranked[maximumAnchors].Rank - d0);
     count = maximumAnchors;
   }
   int used = 0;
   double total = 0.0;
   for (std::size_t j = 0; j < count; ++j)
   {
-    const vtkFFDSurfaceLocator::Nearest& chord = found[ranked[j].second];
-    const double t = scale > 0.0 ? (ranked[j].first - d0) / scale : (ranked[j].first > d0 ? 1.0 : 0.0);
+    const vtkFFDSurfaceLocator::Nearest& chord = ranked[j].Foot;
+    const double t = scale > 0.0 ? (ranked[j].Rank - d0) / scale : (ranked[j].Rank > d0 ? 1.0 : 0.0);
     const double falloff = t < 1.0 ? (1.0 - t * t) * (1.0 - t * t) : 0.0;
     const double weight = this->ChordArea[chord.Triangle] * falloff;
     if (!(weight > 0.0))
@@ -339,8 +442,7 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
           onSurface[1] * this->Chords.GetPoint(corner[1])[i] +
           onSurface[2] * this->Chords.GetPoint(corner[2])[i]);
     }
-    if (!ToFrame(&this->PatchFrames[9 * this->ChordPatch[chord.Triangle]], offset,
-          anchors.Local + 3 * used))
+    if (!this->ToPatchFrame(this->ChordPatch[chord.Triangle], offset, anchors.Local + 3 * used))
     {
       continue;
     }

@@ -44,7 +44,6 @@
 #include "vtkType.h"
 
 #include <string>
-#include <utility>
 #include <vector>
 
 class vtkAlgorithm;
@@ -63,11 +62,17 @@ public:
     double* Weight;       // K
   };
 
+  /** A candidate chord triangle: its nearest point to the point bound, and its rank. */
+  struct Candidate
+  {
+    double Rank;
+    vtkFFDSurfaceLocator::Nearest Foot;
+  };
+
   /** Space one thread reuses from point to point. */
   struct Scratch
   {
-    std::vector<vtkFFDSurfaceLocator::Nearest> Found;
-    std::vector<std::pair<double, std::size_t>> Ranked;
+    std::vector<Candidate> Best; // the K + 1 best candidates
   };
 
   /**
@@ -95,7 +100,13 @@ public:
     vtkIdType& firstFailure) const;
 
 private:
+  class CandidateSearch;
   void BuildChords(vtkPolyData* surface);
+  void BuildPatchInverses();
+  /** Distance from `p` to the plane of chord triangle `chord`. */
+  double PlaneDistance(const double p[3], vtkIdType chord) const;
+  /** Solve the frame of `patch` x local = offset; false when the frame is degenerate. */
+  bool ToPatchFrame(vtkIdType patch, const double offset[3], double local[3]) const;
   void BuildDomainGrids();
   /** The surface triangle holding `domain` in `patch`, and its barycentric weights there. */
   vtkIdType Locate(vtkIdType patch, const double domain[2], double weights[3]) const;
@@ -110,12 +121,15 @@ private:
   std::vector<vtkIdType> TrianglePatch; // per surface triangle
   std::vector<double> TriangleDomain;   // per surface triangle, 6
   std::vector<double> PatchFrames;      // per patch, 9: U, V, W (vtkFFDSurfacePatches::Frame)
+  // Per patch, 10: V x W, W x U, U x V and det(U, V, W), the inverse of its frame.
+  std::vector<double> PatchInverses;
   // Per patch, a G x G grid over [-1, 1]^2 (the domain's bounds) listing the surface triangles
   // that may hold each cell's points: cells of patch p start at GridStart[p].
   std::vector<int> GridSize;
   std::vector<vtkIdType> GridStart;
   std::vector<vtkIdType> CellOffsets;
   std::vector<vtkIdType> CellTriangles;
+  double CoordinateScale = 0.0; // the largest absolute coordinate of the surface
   std::string ErrorMessage;
 };
 

@@ -398,3 +398,51 @@ void vtkFFDSurfaceLocator::FindWithin(
   rtcPointQuery(
     this->Scene, &embreeQuery, &context, &vtkFFDSurfaceLocator::GatherTriangle, &gather);
 }
+
+/// The state of one VisitWithin() query, passed to Embree's callback.
+struct vtkFFDSurfaceLocator::Narrowing
+{
+  const vtkFFDSurfaceLocator* Locator;
+  Visitor* Caller;
+  double Radius;
+};
+
+bool vtkFFDSurfaceLocator::NarrowTriangle(RTCPointQueryFunctionArguments* args)
+{
+  auto* narrowing = static_cast<Narrowing*>(args->userPtr);
+  const vtkIdType t = static_cast<vtkIdType>(args->primID);
+  if (!narrowing->Locator->HasArea[t])
+  {
+    return false;
+  }
+  const double radius = narrowing->Caller->Visit(t);
+  if (!(radius < narrowing->Radius))
+  {
+    return false;
+  }
+  narrowing->Radius = radius;
+  args->query->radius = narrowing->Locator->PaddedRadius(radius * radius);
+  return true;
+}
+
+void vtkFFDSurfaceLocator::VisitWithin(const double p[3], double radius, Visitor& visitor) const
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!(std::abs(p[i] - this->Center[i]) < MaximumExtent))
+    {
+      return;
+    }
+  }
+  Narrowing narrowing{ this, &visitor, radius };
+  RTCPointQuery embreeQuery;
+  embreeQuery.x = static_cast<float>(p[0] - this->Center[0]);
+  embreeQuery.y = static_cast<float>(p[1] - this->Center[1]);
+  embreeQuery.z = static_cast<float>(p[2] - this->Center[2]);
+  embreeQuery.time = 0.0f;
+  embreeQuery.radius = this->PaddedRadius(radius * radius);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(
+    this->Scene, &embreeQuery, &context, &vtkFFDSurfaceLocator::NarrowTriangle, &narrowing);
+}

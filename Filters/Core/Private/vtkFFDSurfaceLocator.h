@@ -56,17 +56,38 @@ public:
    */
   void FindWithin(const double p[3], double radius, std::vector<Nearest>& found) const;
 
+  /** What VisitWithin() calls for each triangle it meets. */
+  class Visitor
+  {
+  public:
+    virtual ~Visitor() = default;
+    /** Look at `triangle`; return the radius to search from now on (at most the last one). */
+    virtual double Visit(vtkIdType triangle) = 0;
+  };
+
+  /**
+   * Call `visitor` for every triangle with an area that may lie within `radius` of `p` (and
+   * for some farther: the visitor measures), in no particular order. The visitor narrows the
+   * search as it goes: a search for the few nearest by some measure at least the distance
+   * skips the triangles beyond the farthest it keeps.
+   */
+  void VisitWithin(const double p[3], double radius, Visitor& visitor) const;
+
+  /** Squared distance from `p` to triangle `t`; the barycentric weights of its nearest point. */
+  double Distance2ToTriangle(const double p[3], vtkIdType t, double weights[3]) const;
+
   const double* GetPoint(vtkIdType id) const { return &this->Points[3 * id]; }
   const vtkIdType* GetTriangle(vtkIdType t) const { return &this->Triangles[3 * t]; }
 
 private:
   struct Query;
   struct Gather;
+  struct Narrowing;
   static bool VisitTriangle(struct RTCPointQueryFunctionArguments* args);
   static bool GatherTriangle(struct RTCPointQueryFunctionArguments* args);
+  static bool NarrowTriangle(struct RTCPointQueryFunctionArguments* args);
   bool Search(const double p[3], float radius, Nearest& nearest) const;
   float PaddedRadius(double distance2) const;
-  double Distance2ToTriangle(const double p[3], vtkIdType t, double weights[3]) const;
 
   std::vector<double> Points;
   std::vector<vtkIdType> Triangles;
