@@ -129,6 +129,14 @@ bool vtkFFDBlendedBinding::ToPatchFrame(
   return true;
 }
 
+double vtkFFDBlendedBinding::RankBound(const double p[3], vtkIdType chord, double h, double slack) const
+{
+  const double* sphere = &this->ChordSphere[4 * chord];
+  const double beyondSphere =
+    std::sqrt(vtkMath::Distance2BetweenPoints(p, sphere)) - sphere[3];
+  return RankOf(std::max(0.0, std::max(h, beyondSphere) - slack), h);
+}
+
 double vtkFFDBlendedBinding::PlaneDistance(const double p[3], vtkIdType chord) const
 {
   const double* n = &this->ChordNormal[3 * chord];
@@ -141,7 +149,8 @@ double vtkFFDBlendedBinding::PlaneDistance(const double p[3], vtkIdType chord) c
  * radius holds, in one search that narrows as it goes: once K + 1 are kept, a chord farther
  * than the worst of them ranks behind it (a rank is at least the distance), so the search
  * shrinks to that distance and skips a chord whose plane is already too far before measuring
- * it. The kept candidates are those a ranking of every chord in the radius would put first.
+ * it, or whose rank, bounded below from its plane and its bounding sphere, is already too
+ * high. The kept candidates are those a ranking of every chord in the radius would put first.
  * The comparisons carry a slack far above the rounding of the distances, so that nothing a
  * full ranking would keep is skipped.
  */
@@ -163,7 +172,10 @@ public:
   double Visit(vtkIdType chord) override
   {
     const double h = this->Binding.PlaneDistance(this->Point, chord);
-    if (h > this->Reach())
+    if (h > this->Reach() ||
+      (this->Best.size() == this->Keep &&
+        this->Binding.RankBound(this->Point, chord, h, this->Slack) >
+          this->Best.front().Rank * (1.0 + 1e-9) + this->Slack))
     {
       return this->Reach();
     }
@@ -265,6 +277,7 @@ void vtkFFDBlendedBinding::BuildChords(vtkPolyData* surface)
   }
   this->ChordArea.resize(this->ChordPatch.size());
   this->ChordNormal.clear();
+  this->ChordSphere.resize(4 * this->ChordPatch.size());
   for (std::size_t c = 0; c < this->ChordPatch.size(); ++c)
   {
     const vtkIdType* corner = this->Chords.GetTriangle(static_cast<vtkIdType>(c));
@@ -277,6 +290,16 @@ void vtkFFDBlendedBinding::BuildChords(vtkPolyData* surface)
     this->ChordArea[c] = 0.5 * vtkMath::Norm(cross);
     vtkMath::Normalize(cross);
     this->ChordNormal.insert(this->ChordNormal.end(), cross, cross + 3);
+    double* sphere = &this->ChordSphere[4 * c];
+    sphere[3] = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      sphere[i] = (a[i] + b[i] + d[i]) / 3.0;
+    }
+    for (const double* corner : { a, b, d })
+    {
+      sphere[3] = std::max(sphere[3], std::sqrt(vtkMath::Distance2BetweenPoints(corner, sphere)));
+    }
   }
 }
 

@@ -105,6 +105,11 @@ private:
   void BuildPatchInverses();
   /** Distance from `p` to the plane of chord triangle `chord`. */
   double PlaneDistance(const double p[3], vtkIdType chord) const;
+  /**
+   * A lower bound of the rank of `chord` from `p`, from the plane distance `h` and the chord's
+   * bounding sphere, lowered by `slack` for rounding.
+   */
+  double RankBound(const double p[3], vtkIdType chord, double h, double slack) const;
   /** Solve the frame of `patch` x local = offset; false when the frame is degenerate. */
   bool ToPatchFrame(vtkIdType patch, const double offset[3], double local[3]) const;
   void BuildDomainGrids();
@@ -117,6 +122,7 @@ private:
   std::vector<double> ChordDomain;      // per chord triangle, 6: its corners in the domain
   std::vector<double> ChordArea;        // per chord triangle
   std::vector<double> ChordNormal;      // per chord triangle, its unit normal
+  std::vector<double> ChordSphere;      // per chord triangle, 4: a sphere around it
   std::vector<vtkIdType> Triangles;     // the surface triangles, 3 ids each
   std::vector<vtkIdType> TrianglePatch; // per surface triangle
   std::vector<double> TriangleDomain;   // per surface triangle, 6
