@@ -10,6 +10,7 @@
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -65,15 +66,20 @@ Problems vtkFFDBlendedDeformation::Move(
   const Surface& surface, const Binding& binding, vtkIdType count, double* moved)
 {
   std::atomic<vtkIdType> badTriangles{ 0 }, nonFinite{ 0 };
-  // A point costs about K times a nearest one: threads pay off from fewer points.
-  vtkFFDThreading::For(0, count,
+  // A point costs about K times a nearest one: threads pay off from K times fewer points, and
+  // chunks that small balance the threads (the bunny's 35k points made 3 chunks of the nearest
+  // grain, 2 of them on one thread).
+  const vtkIdType grain = std::max<vtkIdType>(256, vtkFFDThreading::Grain / std::max(1, binding.Anchors));
+  vtkFFDThreading::For(
+    0, count,
     [&](vtkIdType first, vtkIdType last)
     {
       Problems local;
       MoveRange(surface, binding, first, last, moved, local);
       badTriangles += local.BadTriangles;
       nonFinite += local.NonFinite;
-    });
+    },
+    grain);
   Problems problems;
   problems.BadTriangles = badTriangles;
   problems.NonFinite = nonFinite;
