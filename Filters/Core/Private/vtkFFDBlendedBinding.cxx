@@ -35,11 +35,15 @@ void Barycentric2D(const double* d, const double x[2], double weights[3])
   weights[0] = 1.0 - weights[1] - weights[2];
 }
 
-/// Candidate order: by rank, ties to the lower chord id.
-bool Before(const vtkFFDBlendedBinding::Candidate& a, const vtkFFDBlendedBinding::Candidate& b)
+/// Candidate order: by rank, ties to the lower chord id. A type, so the heap inlines it.
+struct Before
 {
-  return a.Rank < b.Rank || (a.Rank == b.Rank && a.Foot.Triangle < b.Foot.Triangle);
-}
+  bool operator()(
+    const vtkFFDBlendedBinding::Candidate& a, const vtkFFDBlendedBinding::Candidate& b) const
+  {
+    return a.Rank < b.Rank || (a.Rank == b.Rank && a.Foot.Triangle < b.Foot.Triangle);
+  }
+};
 
 /// The ranking distance d (d / h)^4 of a chord at distance d, its plane at h.
 double RankOf(double d, double h)
@@ -114,7 +118,7 @@ void vtkFFDBlendedBinding::BuildPatchInverses()
   }
 }
 
-bool vtkFFDBlendedBinding::ToPatchFrame(
+inline bool vtkFFDBlendedBinding::ToPatchFrame(
   vtkIdType patch, const double offset[3], double local[3]) const
 {
   const double* inverse = &this->PatchInverses[10 * patch];
@@ -129,7 +133,7 @@ bool vtkFFDBlendedBinding::ToPatchFrame(
   return true;
 }
 
-double vtkFFDBlendedBinding::RankBound(const double p[3], vtkIdType chord, double h, double slack) const
+inline double vtkFFDBlendedBinding::RankBound(const double p[3], vtkIdType chord, double h, double slack) const
 {
   const double* sphere = &this->ChordSphere[4 * chord];
   const double beyondSphere =
@@ -137,7 +141,7 @@ double vtkFFDBlendedBinding::RankBound(const double p[3], vtkIdType chord, doubl
   return RankOf(std::max(0.0, std::max(h, beyondSphere) - slack), h);
 }
 
-double vtkFFDBlendedBinding::PlaneDistance(const double p[3], vtkIdType chord) const
+inline double vtkFFDBlendedBinding::PlaneDistance(const double p[3], vtkIdType chord) const
 {
   const double* n = &this->ChordNormal[3 * chord];
   const double* a = this->Chords.GetPoint(this->Chords.GetTriangle(chord)[0]);
@@ -146,13 +150,14 @@ double vtkFFDBlendedBinding::PlaneDistance(const double p[3], vtkIdType chord) c
 
 /**
  * The K + 1 best-ranked chord triangles within a radius of a point, and how many chords that
- * radius holds, in one search that narrows as it goes: once K + 1 are kept, a chord farther
- * than the worst of them ranks behind it (a rank is at least the distance), so the search
- * shrinks to that distance and skips a chord whose plane is already too far before measuring
- * it, or whose rank, bounded below from its plane and its bounding sphere, is already too
- * high. The kept candidates are those a ranking of every chord in the radius would put first.
- * The comparisons carry a slack far above the rounding of the distances, so that nothing a
- * full ranking would keep is skipped.
+ * radius holds, in one search that narrows as it goes. Candidates are appended; when 2 (K + 1)
+ * have gathered, the best K + 1 stay and the worst of them bounds the rest: a chord farther
+ * than that rank ranks behind it (a rank is at least the distance), so the search shrinks to
+ * that distance and skips a chord whose plane is already too far, or whose rank, bounded below
+ * from its plane and its bounding sphere, is too high, before measuring it. The kept candidates
+ * are those a ranking of every chord in the radius would put first. The comparisons carry a
+ * slack far above the rounding of the distances, so that nothing a full ranking would keep is
+ * skipped.
  */
 class vtkFFDBlendedBinding::CandidateSearch : public vtkFFDSurfaceLocator::Visitor
 {
@@ -164,6 +169,7 @@ public:
     , Radius(radius)
     , Keep(static_cast<std::size_t>(maximumAnchors) + 1)
     , Slack(1e-12 * (std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]) + binding.CoordinateScale))
+    , Reach(radius + this->Slack)
     , Best(best)
   {
     this->Best.clear();
@@ -172,19 +178,18 @@ public:
   double Visit(vtkIdType chord) override
   {
     const double h = this->Binding.PlaneDistance(this->Point, chord);
-    if (h > this->Reach() ||
-      (this->Best.size() == this->Keep &&
-        this->Binding.RankBound(this->Point, chord, h, this->Slack) >
-          this->Best.front().Rank * (1.0 + 1e-9) + this->Slack))
+    if (h > this->Reach ||
+      (this->Bounded &&
+        this->Binding.RankBound(this->Point, chord, h, this->Slack) > this->WorstKept))
     {
-      return this->Reach();
+      return this->Reach;
     }
     Candidate candidate;
     const double distance2 =
       this->Binding.Chords.Distance2ToTriangle(this->Point, chord, this->Weights);
     if (!(distance2 <= this->Radius * this->Radius))
     {
-      return this->Reach();
+      return this->Reach;
     }
     ++this->InRadius;
     candidate.Foot.Triangle = chord;
@@ -192,33 +197,37 @@ public:
     candidate.Foot.Weights[1] = this->Weights[1];
     candidate.Foot.Distance2 = distance2;
     candidate.Rank = RankOf(std::sqrt(distance2), h);
-    if (this->Best.size() < this->Keep)
+    this->Best.push_back(candidate);
+    if (this->Best.size() == 2 * this->Keep)
     {
-      this->Best.push_back(candidate);
-      std::push_heap(this->Best.begin(), this->Best.end(), Before);
+      this->KeepBest();
+      const double worst = this->Best.back().Rank;
+      this->Bounded = true;
+      this->WorstKept = worst * (1.0 + 1e-9) + this->Slack;
+      this->Reach = std::min(this->Radius, worst) + this->Slack;
     }
-    else if (Before(candidate, this->Best.front()))
-    {
-      std::pop_heap(this->Best.begin(), this->Best.end(), Before);
-      this->Best.back() = candidate;
-      std::push_heap(this->Best.begin(), this->Best.end(), Before);
-    }
-    return this->Reach();
+    return this->Reach;
   }
 
   /** The kept candidates, best first. */
-  void Sort() { std::sort_heap(this->Best.begin(), this->Best.end(), Before); }
+  void Sort()
+  {
+    this->KeepBest();
+    std::sort(this->Best.begin(), this->Best.end(), Before());
+  }
 
   vtkIdType InRadius = 0;
 
 private:
-  /** How far a chord can be and still count: the radius, or the worst kept rank when full. */
-  double Reach() const
+  /** Keep the K + 1 best, the worst of them last. */
+  void KeepBest()
   {
-    const double reach = this->Best.size() < this->Keep
-      ? this->Radius
-      : std::min(this->Radius, this->Best.front().Rank);
-    return reach + this->Slack;
+    if (this->Best.size() > this->Keep)
+    {
+      std::nth_element(
+        this->Best.begin(), this->Best.begin() + (this->Keep - 1), this->Best.end(), Before());
+      this->Best.resize(this->Keep);
+    }
   }
 
   const vtkFFDBlendedBinding& Binding;
@@ -226,7 +235,10 @@ private:
   const double Radius;
   const std::size_t Keep;
   const double Slack;
-  std::vector<Candidate>& Best; // a max-heap under Before while searching
+  double Reach;             // how far a chord can be and still count, with the slack
+  bool Bounded = false;     // K + 1 are kept: WorstKept bounds the ranks that count
+  double WorstKept = 0.0;   // the worst kept rank, with the slack
+  std::vector<Candidate>& Best;
   double Weights[3];
 };
 
@@ -352,7 +364,7 @@ void vtkFFDBlendedBinding::BuildDomainGrids()
   }
 }
 
-vtkIdType vtkFFDBlendedBinding::Locate(
+inline vtkIdType vtkFFDBlendedBinding::Locate(
   vtkIdType patch, const double domain[2], double weights[3]) const
 {
   if (patch >= static_cast<vtkIdType>(this->GridSize.size()))
@@ -397,6 +409,28 @@ vtkIdType vtkFFDBlendedBinding::Locate(
   return best;
 }
 
+inline vtkIdType vtkFFDBlendedBinding::LocateFrom(
+  vtkIdType last, vtkIdType patch, const double domain[2], double weights[3]) const
+{
+  // Well inside `last`, the point is outside every other triangle of the patch (they do not
+  // overlap), so Locate() would pick `last` too, with these weights, which need no clamping.
+  constexpr double wellInside = 1e-9;
+  if (last >= 0)
+  {
+    Barycentric2D(&this->TriangleDomain[6 * last], domain, weights);
+    if (std::min({ weights[0], weights[1], weights[2] }) > wellInside)
+    {
+      const double sum = weights[0] + weights[1] + weights[2];
+      for (int k = 0; k < 3; ++k)
+      {
+        weights[k] /= sum;
+      }
+      return last;
+    }
+  }
+  return this->Locate(patch, domain, weights);
+}
+
 bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximumAnchors,
   vtkIdType& hint, Scratch& scratch, const Anchors& anchors) const
 {
@@ -410,6 +444,7 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
     return false;
   }
   hint = nearest.Triangle;
+  scratch.LastTriangle.resize(this->ChordPatch.size(), -1);
   // The ranking distance: d (d / h)^4, h the distance to the chord's plane. A foot clamped to
   // a chord's edge or corner (h < d) ranks behind one inside its chord: the neighbours of a
   // point's own chord on one sheet, which would place it about alike, do not crowd out the
@@ -451,11 +486,14 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
     const double domain[2] = { b[0] * d[0] + b[1] * d[2] + b[2] * d[4],
       b[0] * d[1] + b[1] * d[3] + b[2] * d[5] };
     double onSurface[3];
-    const vtkIdType triangle = this->Locate(this->ChordPatch[chord.Triangle], domain, onSurface);
+    vtkIdType& last = scratch.LastTriangle[chord.Triangle];
+    const vtkIdType triangle =
+      this->LocateFrom(last, this->ChordPatch[chord.Triangle], domain, onSurface);
     if (triangle < 0)
     {
       continue;
     }
+    last = triangle;
     const vtkIdType* corner = &this->Triangles[3 * triangle];
     double offset[3];
     for (int i = 0; i < 3; ++i)

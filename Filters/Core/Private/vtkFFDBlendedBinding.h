@@ -73,6 +73,9 @@ public:
   struct Scratch
   {
     std::vector<Candidate> Best; // the K + 1 best candidates
+    // Per chord triangle, the surface triangle its last foot fell in (or -1): nearby points'
+    // feet on a chord usually fall in the same one.
+    std::vector<vtkIdType> LastTriangle;
   };
 
   /**
@@ -115,6 +118,9 @@ private:
   void BuildDomainGrids();
   /** The surface triangle holding `domain` in `patch`, and its barycentric weights there. */
   vtkIdType Locate(vtkIdType patch, const double domain[2], double weights[3]) const;
+  /** Locate(), trying first `last`, a triangle of the patch that may hold `domain`. */
+  vtkIdType LocateFrom(
+    vtkIdType last, vtkIdType patch, const double domain[2], double weights[3]) const;
 
   vtkFFDSurfaceLocator Chords;          // the chord triangles over the surface's points
   vtkIdType NumberOfPatches = 0;
