@@ -1485,6 +1485,19 @@ struct Benchmark
       }
     }
     this->Run(configs, object, control, ScaleMover(control, 0.02));
+
+    // Memory (issue 15): binding bytes per point in boxes of 98, 1,946 and 20,186 control
+    // points, Loop level 2 as in case c, on a small sphere (the bytes do not depend on it).
+    auto small = MakeSphereWithPoints(this->Opts.Quick ? 200 : 1000);
+    std::cout << "\n(blendcost) bytes per point: a sphere of " << small->GetNumberOfPoints()
+              << " points in boxes of growing size (Loop level 2)" << std::endl;
+    PrintHeader();
+    for (int n : { 4, 18, 58 })
+    {
+      auto box = MakeCubeBox(n, half);
+      this->Run({ { "mem:blend", vtkFFDControlSurface::LOOP, 2, false, false, true } }, small, box,
+        ScaleMover(box, 0.1 / n));
+    }
   }
 
   void CaseC()
@@ -1875,11 +1888,16 @@ struct Benchmark
         bytes.push_back(r->BytesPerPoint);
         sizes << " " << r->ControlPoints << " ctrl: " << Fmt(r->BytesPerPoint) << " B/pt";
       }
+      for (const Row* r : rows("mem:blend", maxThreads))
+      {
+        bytes.push_back(r->BytesPerPoint);
+        sizes << " " << r->ControlPoints << " ctrl: " << Fmt(r->BytesPerPoint) << " B/pt";
+      }
       if (!bytes.empty())
       {
         const bool same = *std::min_element(bytes.begin(), bytes.end()) ==
           *std::max_element(bytes.begin(), bytes.end());
-        std::cout << verdict(same) << " (c) blended bytes per point the same at every control "
+        std::cout << verdict(same) << " (c, blendcost) blended bytes per point the same at every control "
                   << "size:" << sizes.str() << std::endl;
       }
     }
