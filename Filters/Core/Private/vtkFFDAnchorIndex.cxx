@@ -3,6 +3,29 @@
 
 #include "vtkFFDChangedIds.h"
 
+namespace
+{
+/// `visit(point, anchor)` for every slot of every point, in point order, skipping the ids
+/// outside 0 .. numberOfAnchors - 1 (unused slots).
+template <typename Visit>
+void ForEachAnchor(const vtkIdType* anchors, int anchorsPerPoint, vtkIdType numberOfPoints,
+  vtkIdType numberOfAnchors, Visit&& visit)
+{
+  const vtkIdType* anchor = anchors;
+  for (vtkIdType point = 0; point < numberOfPoints; ++point)
+  {
+    for (int k = 0; k < anchorsPerPoint; ++k)
+    {
+      const vtkIdType a = *anchor++;
+      if (a >= 0 && a < numberOfAnchors)
+      {
+        visit(point, a);
+      }
+    }
+  }
+}
+}
+
 void vtkFFDAnchorIndex::Build(const vtkIdType* anchors, int anchorsPerPoint,
   vtkIdType numberOfPoints, vtkIdType numberOfAnchors)
 {
@@ -11,25 +34,16 @@ void vtkFFDAnchorIndex::Build(const vtkIdType* anchors, int anchorsPerPoint,
   this->Offsets.assign(numberOfAnchors + 1, 0);
   this->PointCounts.assign(numberOfAnchors, 0);
   std::vector<vtkIdType> lastWord(numberOfAnchors, -1);
-  const vtkIdType* anchor = anchors;
-  for (vtkIdType point = 0; point < numberOfPoints; ++point)
-  {
-    const vtkIdType word = point >> 6;
-    for (int k = 0; k < anchorsPerPoint; ++k)
+  ForEachAnchor(anchors, anchorsPerPoint, numberOfPoints, numberOfAnchors,
+    [&](vtkIdType point, vtkIdType a)
     {
-      const vtkIdType a = *anchor++;
-      if (a < 0 || a >= numberOfAnchors)
-      {
-        continue;
-      }
       ++this->PointCounts[a];
-      if (lastWord[a] != word)
+      if (lastWord[a] != point >> 6)
       {
-        lastWord[a] = word;
+        lastWord[a] = point >> 6;
         ++this->Offsets[a + 1];
       }
-    }
-  }
+    });
   for (vtkIdType a = 0; a < numberOfAnchors; ++a)
   {
     this->Offsets[a + 1] += this->Offsets[a];
@@ -38,25 +52,16 @@ void vtkFFDAnchorIndex::Build(const vtkIdType* anchors, int anchorsPerPoint,
   this->WordBits.assign(this->Offsets[numberOfAnchors], 0);
   std::vector<vtkIdType> next(this->Offsets.begin(), this->Offsets.end() - 1);
   lastWord.assign(numberOfAnchors, -1);
-  anchor = anchors;
-  for (vtkIdType point = 0; point < numberOfPoints; ++point)
-  {
-    const vtkIdType word = point >> 6;
-    for (int k = 0; k < anchorsPerPoint; ++k)
+  ForEachAnchor(anchors, anchorsPerPoint, numberOfPoints, numberOfAnchors,
+    [&](vtkIdType point, vtkIdType a)
     {
-      const vtkIdType a = *anchor++;
-      if (a < 0 || a >= numberOfAnchors)
+      if (lastWord[a] != point >> 6)
       {
-        continue;
-      }
-      if (lastWord[a] != word)
-      {
-        lastWord[a] = word;
-        this->WordIds[next[a]++] = static_cast<std::uint32_t>(word);
+        lastWord[a] = point >> 6;
+        this->WordIds[next[a]++] = static_cast<std::uint32_t>(point >> 6);
       }
       this->WordBits[next[a] - 1] |= std::uint64_t(1) << (point & 63);
-    }
-  }
+    });
   this->Built = true;
 }
 
