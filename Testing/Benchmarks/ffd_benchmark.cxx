@@ -2023,7 +2023,7 @@ int main(int argc, char* argv[])
   if (options.Cases.empty() ||
     std::find(options.Cases.begin(), options.Cases.end(), "all") != options.Cases.end())
   {
-    options.Cases = { "a", "b", "c", "bunny", "refine", "tears", "drag" };
+    options.Cases = { "a", "b", "c", "bunny", "refine", "tears", "blendcost", "drag" };
   }
   if (options.Quick)
   {
