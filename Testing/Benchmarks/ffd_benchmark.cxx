@@ -1464,8 +1464,9 @@ struct Benchmark
     random->SetSeed(8);
     auto sphere = MakeSphereWithPoints(this->Opts.Quick ? 10000 : 1000000);
     auto object = CaseBObject(sphere, this->Opts.Quick ? 200 : 10000, half, random);
-    std::cout << "\n(blendcost) case b's " << object->GetNumberOfPoints() << " points in its box of "
-              << control->GetNumberOfPoints() << " points, Loop level 3, blended rows b:w<BlendWidth>K<MaximumAnchors>"
+    std::cout << "\n(blendcost) case b's " << object->GetNumberOfPoints()
+              << " points in its box of " << control->GetNumberOfPoints()
+              << " points, Loop level 3, blended rows b:w<BlendWidth>K<MaximumAnchors>"
               << std::endl;
     PrintHeader();
     std::vector<Config> configs = { { "b", vtkFFDControlSurface::LOOP, 3, false, false } };
@@ -1897,8 +1898,9 @@ struct Benchmark
       {
         const bool same = *std::min_element(bytes.begin(), bytes.end()) ==
           *std::max_element(bytes.begin(), bytes.end());
-        std::cout << verdict(same) << " (c, blendcost) blended bytes per point the same at every control "
-                  << "size:" << sizes.str() << std::endl;
+        std::cout << verdict(same)
+                  << " (c, blendcost) blended bytes per point the same at every control size:"
+                  << sizes.str() << std::endl;
       }
     }
     for (const std::string& note : this->Notes)
@@ -2098,7 +2100,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::cerr << "unknown case " << c << " (a, b, c, bunny, refine, tears, blendcost, drag, all)" << std::endl;
+      std::cerr << "unknown case " << c
+                << " (a, b, c, bunny, refine, tears, blendcost, drag, all)" << std::endl;
       return 2;
     }
   }

@@ -133,7 +133,8 @@ inline bool vtkFFDBlendedBinding::ToPatchFrame(
   return true;
 }
 
-inline double vtkFFDBlendedBinding::RankBound(const double p[3], vtkIdType chord, double h, double slack) const
+inline double vtkFFDBlendedBinding::RankBound(
+  const double p[3], vtkIdType chord, double h, double slack) const
 {
   const double* sphere = &this->ChordSphere[4 * chord];
   const double beyondSphere =
@@ -472,7 +473,8 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
   for (std::size_t j = 0; j < count; ++j)
   {
     const vtkFFDSurfaceLocator::Nearest& chord = ranked[j].Foot;
-    const double t = scale > 0.0 ? (ranked[j].Rank - d0) / scale : (ranked[j].Rank > d0 ? 1.0 : 0.0);
+    const double t =
+      scale > 0.0 ? (ranked[j].Rank - d0) / scale : (ranked[j].Rank > d0 ? 1.0 : 0.0);
     const double falloff = t < 1.0 ? (1.0 - t * t) * (1.0 - t * t) : 0.0;
     const double weight = this->ChordArea[chord.Triangle] * falloff;
     if (!(weight > 0.0))

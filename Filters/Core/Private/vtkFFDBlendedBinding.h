@@ -30,6 +30,9 @@
  *   Frame), not of q's surface triangle, so an anchor's placement does not jump where q
  *   crosses from one surface triangle to the next.
  * The weights are normalised; unused slots hold triangle -1 and weight 0, after the used ones.
+ * The search measures only the chords that can be among the K + 1 best ranked (a rank is at
+ * least the distance): the same anchors as ranking every chord within (1 + w) r0, bit for bit,
+ * at a cost that grows little with the control mesh's resolution.
  *
  * Prepare() reads the patch arrays vtkFFDControlSurface writes (cell `FFDPatch`,
  * `FFDPatchDomain`; field `FFDPatchOffsets`, `FFDPatchCorners`), checks them and builds the

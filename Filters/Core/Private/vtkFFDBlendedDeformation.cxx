@@ -69,7 +69,8 @@ Problems vtkFFDBlendedDeformation::Move(
   // A point costs about K times a nearest one: threads pay off from K times fewer points, and
   // chunks that small balance the threads (the bunny's 35k points made 3 chunks of the nearest
   // grain, 2 of them on one thread).
-  const vtkIdType grain = std::max<vtkIdType>(256, vtkFFDThreading::Grain / std::max(1, binding.Anchors));
+  const vtkIdType grain =
+    std::max<vtkIdType>(256, vtkFFDThreading::Grain / std::max(1, binding.Anchors));
   vtkFFDThreading::For(
     0, count,
     [&](vtkIdType first, vtkIdType last)
