@@ -35,22 +35,25 @@ void Barycentric2D(const double* d, const double x[2], double weights[3])
   weights[0] = 1.0 - weights[1] - weights[2];
 }
 
-/// Solve frame (columns U, V, W) x local = offset; false when the frame is degenerate.
-bool ToFrame(const double* frame, const double offset[3], double local[3])
+/// Candidate order: by rank, ties to the lower chord id. A type, so the heap inlines it.
+struct Before
 {
-  double uxv[3], vxw[3], wxu[3];
-  vtkMath::Cross(frame, frame + 3, uxv);
-  vtkMath::Cross(frame + 3, frame + 6, vxw);
-  vtkMath::Cross(frame + 6, frame, wxu);
-  const double det = vtkMath::Dot(frame + 6, uxv);
-  if (!(std::abs(det) > 0.0))
+  bool operator()(
+    const vtkFFDBlendedBinding::Candidate& a, const vtkFFDBlendedBinding::Candidate& b) const
   {
-    return false;
+    return a.Rank < b.Rank || (a.Rank == b.Rank && a.Foot.Triangle < b.Foot.Triangle);
   }
-  local[0] = vtkMath::Dot(offset, vxw) / det;
-  local[1] = vtkMath::Dot(offset, wxu) / det;
-  local[2] = vtkMath::Dot(offset, uxv) / det;
-  return true;
+};
+
+/// The ranking distance d (d / h)^4 of a chord at distance d, its plane at h.
+double RankOf(double d, double h)
+{
+  if (!(d > 0.0))
+  {
+    return 0.0;
+  }
+  const double ratio2 = h > 1e-6 * d ? (d * d) / (h * h) : 1e12;
+  return d * ratio2 * ratio2;
 }
 
 /// The grid cell range [first, last] of the interval [lo, hi] over [-1, 1] in `size` cells.
@@ -89,9 +92,156 @@ bool vtkFFDBlendedBinding::Prepare(vtkPolyData* surface)
   {
     return false;
   }
+  this->BuildPatchInverses();
   this->BuildDomainGrids();
+  double bounds[6];
+  surface->GetPoints()->GetBounds(bounds);
+  this->CoordinateScale = 0.0;
+  for (double b : bounds)
+  {
+    this->CoordinateScale = std::max(this->CoordinateScale, std::abs(b));
+  }
   return true;
 }
+
+void vtkFFDBlendedBinding::BuildPatchInverses()
+{
+  this->PatchInverses.resize(10 * this->NumberOfPatches);
+  for (vtkIdType p = 0; p < this->NumberOfPatches; ++p)
+  {
+    const double* frame = &this->PatchFrames[9 * p];
+    double* inverse = &this->PatchInverses[10 * p];
+    vtkMath::Cross(frame + 3, frame + 6, inverse);
+    vtkMath::Cross(frame + 6, frame, inverse + 3);
+    vtkMath::Cross(frame, frame + 3, inverse + 6);
+    inverse[9] = vtkMath::Dot(frame + 6, inverse + 6);
+  }
+}
+
+inline bool vtkFFDBlendedBinding::ToPatchFrame(
+  vtkIdType patch, const double offset[3], double local[3]) const
+{
+  const double* inverse = &this->PatchInverses[10 * patch];
+  const double det = inverse[9];
+  if (!(std::abs(det) > 0.0))
+  {
+    return false;
+  }
+  local[0] = vtkMath::Dot(offset, inverse) / det;
+  local[1] = vtkMath::Dot(offset, inverse + 3) / det;
+  local[2] = vtkMath::Dot(offset, inverse + 6) / det;
+  return true;
+}
+
+inline double vtkFFDBlendedBinding::RankBound(
+  const double p[3], vtkIdType chord, double h, double slack) const
+{
+  const double* sphere = &this->ChordSphere[4 * chord];
+  const double beyondSphere =
+    std::sqrt(vtkMath::Distance2BetweenPoints(p, sphere)) - sphere[3];
+  return RankOf(std::max(0.0, std::max(h, beyondSphere) - slack), h);
+}
+
+inline double vtkFFDBlendedBinding::PlaneDistance(const double p[3], vtkIdType chord) const
+{
+  const double* n = &this->ChordNormal[3 * chord];
+  const double* a = this->Chords.GetPoint(this->Chords.GetTriangle(chord)[0]);
+  return std::abs((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]);
+}
+
+/**
+ * The K + 1 best-ranked chord triangles within a radius of a point, and how many chords that
+ * radius holds, in one search that narrows as it goes. Candidates are appended; when 2 (K + 1)
+ * have gathered, the best K + 1 stay and the worst of them bounds the rest: a chord farther
+ * than that rank ranks behind it (a rank is at least the distance), so the search shrinks to
+ * that distance and skips a chord whose plane is already too far, or whose rank, bounded below
+ * from its plane and its bounding sphere, is too high, before measuring it. The kept candidates
+ * are those a ranking of every chord in the radius would put first. The comparisons carry a
+ * slack far above the rounding of the distances, so that nothing a full ranking would keep is
+ * skipped.
+ */
+class vtkFFDBlendedBinding::CandidateSearch : public vtkFFDSurfaceLocator::Visitor
+{
+public:
+  CandidateSearch(const vtkFFDBlendedBinding& binding, const double p[3], double radius,
+    int maximumAnchors, std::vector<Candidate>& best)
+    : Binding(binding)
+    , Point(p)
+    , Radius(radius)
+    , Keep(static_cast<std::size_t>(maximumAnchors) + 1)
+    , Slack(1e-12 * (std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]) + binding.CoordinateScale))
+    , Reach(radius + this->Slack)
+    , Best(best)
+  {
+    this->Best.clear();
+  }
+
+  double Visit(vtkIdType chord) override
+  {
+    const double h = this->Binding.PlaneDistance(this->Point, chord);
+    if (h > this->Reach ||
+      (this->Bounded &&
+        this->Binding.RankBound(this->Point, chord, h, this->Slack) > this->WorstKept))
+    {
+      return this->Reach;
+    }
+    Candidate candidate;
+    const double distance2 =
+      this->Binding.Chords.Distance2ToTriangle(this->Point, chord, this->Weights);
+    if (!(distance2 <= this->Radius * this->Radius))
+    {
+      return this->Reach;
+    }
+    ++this->InRadius;
+    candidate.Foot.Triangle = chord;
+    candidate.Foot.Weights[0] = this->Weights[0];
+    candidate.Foot.Weights[1] = this->Weights[1];
+    candidate.Foot.Distance2 = distance2;
+    candidate.Rank = RankOf(std::sqrt(distance2), h);
+    this->Best.push_back(candidate);
+    if (this->Best.size() == 2 * this->Keep)
+    {
+      this->KeepBest();
+      const double worst = this->Best.back().Rank;
+      this->Bounded = true;
+      this->WorstKept = worst * (1.0 + 1e-9) + this->Slack;
+      this->Reach = std::min(this->Radius, worst) + this->Slack;
+    }
+    return this->Reach;
+  }
+
+  /** The kept candidates, best first. */
+  void Sort()
+  {
+    this->KeepBest();
+    std::sort(this->Best.begin(), this->Best.end(), Before());
+  }
+
+  vtkIdType InRadius = 0;
+
+private:
+  /** Keep the K + 1 best, the worst of them last. */
+  void KeepBest()
+  {
+    if (this->Best.size() > this->Keep)
+    {
+      std::nth_element(
+        this->Best.begin(), this->Best.begin() + (this->Keep - 1), this->Best.end(), Before());
+      this->Best.resize(this->Keep);
+    }
+  }
+
+  const vtkFFDBlendedBinding& Binding;
+  const double* Point;
+  const double Radius;
+  const std::size_t Keep;
+  const double Slack;
+  double Reach;             // how far a chord can be and still count, with the slack
+  bool Bounded = false;     // K + 1 are kept: WorstKept bounds the ranks that count
+  double WorstKept = 0.0;   // the worst kept rank, with the slack
+  std::vector<Candidate>& Best;
+  double Weights[3];
+};
 
 void vtkFFDBlendedBinding::BuildChords(vtkPolyData* surface)
 {
@@ -140,6 +290,7 @@ void vtkFFDBlendedBinding::BuildChords(vtkPolyData* surface)
   }
   this->ChordArea.resize(this->ChordPatch.size());
   this->ChordNormal.clear();
+  this->ChordSphere.resize(4 * this->ChordPatch.size());
   for (std::size_t c = 0; c < this->ChordPatch.size(); ++c)
   {
     const vtkIdType* corner = this->Chords.GetTriangle(static_cast<vtkIdType>(c));
@@ -152,6 +303,16 @@ void vtkFFDBlendedBinding::BuildChords(vtkPolyData* surface)
     this->ChordArea[c] = 0.5 * vtkMath::Norm(cross);
     vtkMath::Normalize(cross);
     this->ChordNormal.insert(this->ChordNormal.end(), cross, cross + 3);
+    double* sphere = &this->ChordSphere[4 * c];
+    sphere[3] = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      sphere[i] = (a[i] + b[i] + d[i]) / 3.0;
+    }
+    for (const double* corner : { a, b, d })
+    {
+      sphere[3] = std::max(sphere[3], std::sqrt(vtkMath::Distance2BetweenPoints(corner, sphere)));
+    }
   }
 }
 
@@ -204,7 +365,7 @@ void vtkFFDBlendedBinding::BuildDomainGrids()
   }
 }
 
-vtkIdType vtkFFDBlendedBinding::Locate(
+inline vtkIdType vtkFFDBlendedBinding::Locate(
   vtkIdType patch, const double domain[2], double weights[3]) const
 {
   if (patch >= static_cast<vtkIdType>(this->GridSize.size()))
@@ -249,6 +410,28 @@ vtkIdType vtkFFDBlendedBinding::Locate(
   return best;
 }
 
+inline vtkIdType vtkFFDBlendedBinding::LocateFrom(
+  vtkIdType last, vtkIdType patch, const double domain[2], double weights[3]) const
+{
+  // Well inside `last`, the point is outside every other triangle of the patch (they do not
+  // overlap), so Locate() would pick `last` too, with these weights, which need no clamping.
+  constexpr double wellInside = 1e-9;
+  if (last >= 0)
+  {
+    Barycentric2D(&this->TriangleDomain[6 * last], domain, weights);
+    if (std::min({ weights[0], weights[1], weights[2] }) > wellInside)
+    {
+      const double sum = weights[0] + weights[1] + weights[2];
+      for (int k = 0; k < 3; ++k)
+      {
+        weights[k] /= sum;
+      }
+      return last;
+    }
+  }
+  return this->Locate(patch, domain, weights);
+}
+
 bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximumAnchors,
   vtkIdType& hint, Scratch& scratch, const Anchors& anchors) const
 {
@@ -262,56 +445,36 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
     return false;
   }
   hint = nearest.Triangle;
+  scratch.LastTriangle.resize(this->ChordPatch.size(), -1);
   // The ranking distance: d (d / h)^4, h the distance to the chord's plane. A foot clamped to
   // a chord's edge or corner (h < d) ranks behind one inside its chord: the neighbours of a
   // point's own chord on one sheet, which would place it about alike, do not crowd out the
   // other sheets. Continuous in the point, like d and h.
-  const auto effective = [&](const vtkFFDSurfaceLocator::Nearest& chord)
+  const double nearestRank =
+    RankOf(std::sqrt(nearest.Distance2), this->PlaneDistance(p, nearest.Triangle));
+  std::vector<Candidate>& ranked = scratch.Best;
+  CandidateSearch search(*this, p, (1.0 + width) * nearestRank, maximumAnchors, ranked);
+  this->Chords.VisitWithin(p, (1.0 + width) * nearestRank, search);
+  search.Sort();
+  if (search.InRadius == 0)
   {
-    const double d = std::sqrt(chord.Distance2);
-    if (!(d > 0.0))
-    {
-      return 0.0;
-    }
-    const double* n = &this->ChordNormal[3 * chord.Triangle];
-    const double* a = this->Chords.GetPoint(this->Chords.GetTriangle(chord.Triangle)[0]);
-    const double h = std::abs((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]);
-    const double ratio2 = h > 1e-6 * d ? (d * d) / (h * h) : 1e12;
-    return d * ratio2 * ratio2;
-  };
-  std::vector<vtkFFDSurfaceLocator::Nearest>& found = scratch.Found;
-  std::vector<std::pair<double, std::size_t>>& ranked = scratch.Ranked;
-  found.clear();
-  this->Chords.FindWithin(p, (1.0 + width) * effective(nearest), found);
-  if (found.empty())
-  {
-    found.push_back(nearest);
+    ranked.assign(1, Candidate{ nearestRank, nearest });
   }
-  ranked.resize(found.size());
-  for (std::size_t j = 0; j < found.size(); ++j)
-  {
-    ranked[j] = { effective(found[j]), j };
-  }
-  std::sort(ranked.begin(), ranked.end(),
-    [&](const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b)
-    {
-      return a.first < b.first ||
-        (a.first == b.first && found[a.second].Triangle < found[b.second].Triangle);
-    });
-  const double d0 = ranked[0].first;
+  const double d0 = ranked[0].Rank;
   std::size_t count = ranked.size();
   double scale = width * d0;
-  if (count > static_cast<std::size_t>(maximumAnchors))
+  if (search.InRadius > maximumAnchors)
   {
-    scale = std::min(scale, ranked[maximumAnchors].first - d0);
+    scale = std::min(scale, ranked[maximumAnchors].Rank - d0);
     count = maximumAnchors;
   }
   int used = 0;
   double total = 0.0;
   for (std::size_t j = 0; j < count; ++j)
   {
-    const vtkFFDSurfaceLocator::Nearest& chord = found[ranked[j].second];
-    const double t = scale > 0.0 ? (ranked[j].first - d0) / scale : (ranked[j].first > d0 ? 1.0 : 0.0);
+    const vtkFFDSurfaceLocator::Nearest& chord = ranked[j].Foot;
+    const double t =
+      scale > 0.0 ? (ranked[j].Rank - d0) / scale : (ranked[j].Rank > d0 ? 1.0 : 0.0);
     const double falloff = t < 1.0 ? (1.0 - t * t) * (1.0 - t * t) : 0.0;
     const double weight = this->ChordArea[chord.Triangle] * falloff;
     if (!(weight > 0.0))
@@ -325,11 +488,14 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
     const double domain[2] = { b[0] * d[0] + b[1] * d[2] + b[2] * d[4],
       b[0] * d[1] + b[1] * d[3] + b[2] * d[5] };
     double onSurface[3];
-    const vtkIdType triangle = this->Locate(this->ChordPatch[chord.Triangle], domain, onSurface);
+    vtkIdType& last = scratch.LastTriangle[chord.Triangle];
+    const vtkIdType triangle =
+      this->LocateFrom(last, this->ChordPatch[chord.Triangle], domain, onSurface);
     if (triangle < 0)
     {
       continue;
     }
+    last = triangle;
     const vtkIdType* corner = &this->Triangles[3 * triangle];
     double offset[3];
     for (int i = 0; i < 3; ++i)
@@ -339,8 +505,7 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
           onSurface[1] * this->Chords.GetPoint(corner[1])[i] +
           onSurface[2] * this->Chords.GetPoint(corner[2])[i]);
     }
-    if (!ToFrame(&this->PatchFrames[9 * this->ChordPatch[chord.Triangle]], offset,
-          anchors.Local + 3 * used))
+    if (!this->ToPatchFrame(this->ChordPatch[chord.Triangle], offset, anchors.Local + 3 * used))
     {
       continue;
     }

@@ -30,6 +30,9 @@
  *   Frame), not of q's surface triangle, so an anchor's placement does not jump where q
  *   crosses from one surface triangle to the next.
  * The weights are normalised; unused slots hold triangle -1 and weight 0, after the used ones.
+ * The search measures only the chords that can be among the K + 1 best ranked (a rank is at
+ * least the distance): the same anchors as ranking every chord within (1 + w) r0, bit for bit,
+ * at a cost that grows little with the control mesh's resolution.
  *
  * Prepare() reads the patch arrays vtkFFDControlSurface writes (cell `FFDPatch`,
  * `FFDPatchDomain`; field `FFDPatchOffsets`, `FFDPatchCorners`), checks them and builds the
@@ -44,7 +47,6 @@
 #include "vtkType.h"
 
 #include <string>
-#include <utility>
 #include <vector>
 
 class vtkAlgorithm;
@@ -63,11 +65,20 @@ public:
     double* Weight;       // K
   };
 
+  /** A candidate chord triangle: its nearest point to the point bound, and its rank. */
+  struct Candidate
+  {
+    double Rank;
+    vtkFFDSurfaceLocator::Nearest Foot;
+  };
+
   /** Space one thread reuses from point to point. */
   struct Scratch
   {
-    std::vector<vtkFFDSurfaceLocator::Nearest> Found;
-    std::vector<std::pair<double, std::size_t>> Ranked;
+    std::vector<Candidate> Best; // the K + 1 best candidates
+    // Per chord triangle, the surface triangle its last foot fell in (or -1): nearby points'
+    // feet on a chord usually fall in the same one.
+    std::vector<vtkIdType> LastTriangle;
   };
 
   /**
@@ -95,10 +106,24 @@ public:
     vtkIdType& firstFailure) const;
 
 private:
+  class CandidateSearch;
   void BuildChords(vtkPolyData* surface);
+  void BuildPatchInverses();
+  /** Distance from `p` to the plane of chord triangle `chord`. */
+  double PlaneDistance(const double p[3], vtkIdType chord) const;
+  /**
+   * A lower bound of the rank of `chord` from `p`, from the plane distance `h` and the chord's
+   * bounding sphere, lowered by `slack` for rounding.
+   */
+  double RankBound(const double p[3], vtkIdType chord, double h, double slack) const;
+  /** Solve the frame of `patch` x local = offset; false when the frame is degenerate. */
+  bool ToPatchFrame(vtkIdType patch, const double offset[3], double local[3]) const;
   void BuildDomainGrids();
   /** The surface triangle holding `domain` in `patch`, and its barycentric weights there. */
   vtkIdType Locate(vtkIdType patch, const double domain[2], double weights[3]) const;
+  /** Locate(), trying first `last`, a triangle of the patch that may hold `domain`. */
+  vtkIdType LocateFrom(
+    vtkIdType last, vtkIdType patch, const double domain[2], double weights[3]) const;
 
   vtkFFDSurfaceLocator Chords;          // the chord triangles over the surface's points
   vtkIdType NumberOfPatches = 0;
@@ -106,16 +131,20 @@ private:
   std::vector<double> ChordDomain;      // per chord triangle, 6: its corners in the domain
   std::vector<double> ChordArea;        // per chord triangle
   std::vector<double> ChordNormal;      // per chord triangle, its unit normal
+  std::vector<double> ChordSphere;      // per chord triangle, 4: a sphere around it
   std::vector<vtkIdType> Triangles;     // the surface triangles, 3 ids each
   std::vector<vtkIdType> TrianglePatch; // per surface triangle
   std::vector<double> TriangleDomain;   // per surface triangle, 6
   std::vector<double> PatchFrames;      // per patch, 9: U, V, W (vtkFFDSurfacePatches::Frame)
+  // Per patch, 10: V x W, W x U, U x V and det(U, V, W), the inverse of its frame.
+  std::vector<double> PatchInverses;
   // Per patch, a G x G grid over [-1, 1]^2 (the domain's bounds) listing the surface triangles
   // that may hold each cell's points: cells of patch p start at GridStart[p].
   std::vector<int> GridSize;
   std::vector<vtkIdType> GridStart;
   std::vector<vtkIdType> CellOffsets;
   std::vector<vtkIdType> CellTriangles;
+  double CoordinateScale = 0.0; // the largest absolute coordinate of the surface
   std::string ErrorMessage;
 };
 
