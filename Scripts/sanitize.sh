@@ -112,8 +112,9 @@ export logs root
 status=0
 {
   for test in $tests; do
-    small=$([ "$test" = TestFFDLocalUpdates ] && echo --small || true)
-    echo "$test $root/build/bin/SubdivisionFFDCxxTests $test $small"
+    # No trailing blank: xargs -L would join the next line to this one.
+    small=$([ "$test" = TestFFDLocalUpdates ] && echo " --small" || true)
+    echo "$test $root/build/bin/SubdivisionFFDCxxTests $test$small"
   done
   echo "FuzzRegressions $root/build/bin/ffd_fuzz_replay $root/Testing/Fuzz/regressions $root/Testing/Fuzz/seeds"
 } | xargs -P "$jobs" -L 1 bash -c 'run_valgrind "$@"' _ || status=1
