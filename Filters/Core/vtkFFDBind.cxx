@@ -3,6 +3,8 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedBinding.h"
+#include "vtkFFDLimitBinding.h"
+#include "vtkFFDLimitPatches.h"
 #include "vtkFFDLocalFrame.h"
 #include "vtkFFDSurfaceLocator.h"
 #include "vtkFFDThreading.h"
@@ -12,6 +14,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
@@ -135,6 +138,53 @@ std::vector<vtkIdType> SpatialOrder(vtkDataArray* coordinates)
   return order;
 }
 
+/// Binds a range of object points to the limit surface; records the lowest failure.
+struct BindLimitPoints
+{
+  const vtkIdType* Order;
+  vtkDataArray* Coordinates;
+  const vtkFFDLimitBinding* Binding;
+  int* Patch;
+  double* Parameter;
+  double* Local;
+  std::atomic<vtkIdType> FirstFailure{ VTK_ID_MAX };
+  std::atomic<vtkIdType> Failures{ 0 };
+
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    vtkIdType hint = -1;
+    for (vtkIdType k = first; k < last; ++k)
+    {
+      const vtkIdType i = this->Order[k];
+      double p[3];
+      this->Coordinates->GetTuple(i, p);
+      vtkFFDLimitBinding::Bound bound;
+      if (this->Binding->Bind(p, hint, bound))
+      {
+        this->Patch[i] = bound.Patch;
+        this->Parameter[2 * i] = bound.S;
+        this->Parameter[2 * i + 1] = bound.T;
+        std::copy(bound.Local, bound.Local + 3, this->Local + 3 * i);
+        continue;
+      }
+      ++this->Failures;
+      vtkIdType known = this->FirstFailure.load();
+      while (i < known && !this->FirstFailure.compare_exchange_weak(known, i))
+      {
+      }
+    }
+  }
+};
+
+/// How many segments a side the limit binding's tessellation of a ptex face has: about as many
+/// triangles as the level's surface.
+int SegmentsPerSide(vtkPolyData* surface, const vtkFFDLimitPatches& patches)
+{
+  const double perFace = static_cast<double>(surface->GetNumberOfPolys()) /
+    std::max(1, patches.GetNumberOfPtexFaces()) / (patches.IsTriangular() ? 1.0 : 2.0);
+  return std::max(2, std::min(64, static_cast<int>(std::lround(std::sqrt(perFace)))));
+}
+
 template <typename ArrayType>
 vtkNew<ArrayType> MakeArray(const char* name, int components, vtkIdType tuples)
 {
@@ -175,6 +225,7 @@ struct vtkFFDBind::vtkInternals
   vtkSmartPointer<vtkDoubleArray> Barycentric;
   vtkSmartPointer<vtkDoubleArray> Local;
   vtkFFDBindingArrays::BlendedArrays Blended; // instead, in blended mode
+  vtkFFDBindingArrays::LimitArrays Limit;     // instead, on a limit surface
   // What the arrays were made from: the same objects, unmodified since, and settings.
   vtkWeakPointer<vtkPointSet> Object;
   vtkWeakPointer<vtkPolyData> Surface;
@@ -189,6 +240,14 @@ struct vtkFFDBind::vtkInternals
   vtkWeakPointer<vtkPolyData> BlendedSurface;
   vtkMTimeType BlendedSurfaceTime = 0;
 
+  // The limit patches of the last limit surface (by signature) and the binding structure of
+  // that surface, kept like Locator below.
+  vtkFFDLimitPatches LimitPatches;
+  std::string LimitPatchesSignature;
+  std::unique_ptr<vtkFFDLimitBinding> LimitBinding;
+  vtkWeakPointer<vtkPolyData> LimitSurface;
+  vtkMTimeType LimitSurfaceTime = 0;
+
   // The closest-point structure of the last surface, kept while that surface is unchanged, so
   // a new or modified object (a time series of objects, another object on the same control
   // mesh) does not build it again.
@@ -202,7 +261,7 @@ struct vtkFFDBind::vtkInternals
     const bool sameSettings = this->Mode == bind->BindingMode &&
       (this->Mode == NEAREST ||
         (this->Width == bind->BlendWidth && this->Anchors == bind->MaximumAnchors));
-    return (this->Triangle || this->Blended.Triangle) && sameSettings && this->Object == object &&
+    return (this->Triangle || this->Blended.Triangle || this->Limit.Patch) && sameSettings && this->Object == object &&
       this->Surface == surface && this->ObjectTime == object->GetMTime() &&
       this->SurfaceTime == surface->GetMTime();
   }
@@ -366,15 +425,140 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
   return true;
 }
 
+bool vtkFFDBind::PrepareLimit(vtkPolyData* surface)
+{
+  vtkInternals& internals = *this->Internals;
+  if (internals.LimitBinding && internals.LimitSurface == surface &&
+    internals.LimitSurfaceTime == surface->GetMTime())
+  {
+    return true;
+  }
+  internals.LimitSurface = nullptr;
+  internals.LimitBinding.reset();
+  vtkFFDBindingArrays::LimitSurface limit;
+  const std::string problem = vtkFFDBindingArrays::GetLimitSurface(surface, limit);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  const std::string signature = vtkFFDBindingArrays::GetSignature(surface);
+  if (signature != internals.LimitPatchesSignature)
+  {
+    internals.LimitPatchesSignature.clear();
+    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
+      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
+    const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
+      limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
+    if (!internals.LimitPatches.Build(
+          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points))
+    {
+      vtkErrorMacro(<< internals.LimitPatches.Error());
+      return false;
+    }
+    internals.LimitPatchesSignature = signature;
+  }
+  std::unique_ptr<vtkFFDLimitBinding> binding(new vtkFFDLimitBinding);
+  if (!binding->Prepare(internals.LimitPatches, limit.ControlPoints->GetPointer(0),
+        SegmentsPerSide(surface, internals.LimitPatches)))
+  {
+    vtkErrorMacro(<< binding->Error());
+    return false;
+  }
+  internals.LimitBinding = std::move(binding);
+  internals.LimitSurface = surface;
+  internals.LimitSurfaceTime = surface->GetMTime();
+  ++this->NumberOfLocatorBuilds;
+  return true;
+}
+
+bool vtkFFDBind::BindLimit(vtkPointSet* object, vtkPolyData* surface)
+{
+  namespace names = vtkFFDBindingArrays;
+  vtkInternals& internals = *this->Internals;
+  const vtkIdType n = object->GetNumberOfPoints();
+  vtkFFDBindingArrays::LimitArrays arrays;
+  arrays.Patch = MakeArray<vtkIntArray>(names::LimitPatchName, 1, n).Get();
+  arrays.Parameter = MakeArray<vtkDoubleArray>(names::LimitParameterName, 2, n).Get();
+  arrays.Local = MakeArray<vtkDoubleArray>(names::LimitLocalName, 3, n).Get();
+  if (!this->PrepareLimit(surface))
+  {
+    return false;
+  }
+  if (n > 0)
+  {
+    const std::vector<vtkIdType> order = SpatialOrder(object->GetPoints()->GetData());
+    BindLimitPoints bind{ order.data(), object->GetPoints()->GetData(),
+      internals.LimitBinding.get(), arrays.Patch->GetPointer(0), arrays.Parameter->GetPointer(0),
+      arrays.Local->GetPointer(0) };
+    vtkFFDThreading::ForInBlocks(this, n, bind);
+    if (bind.Failures > 0)
+    {
+      vtkErrorMacro(<< bind.Failures << " object points could not be bound to the limit surface "
+                    << "(the first is point " << bind.FirstFailure
+                    << "): no nearest point was found, or the limit tangents are parallel there");
+      return false;
+    }
+  }
+  internals.Limit = arrays;
+  return true;
+}
+
+bool vtkFFDBind::AddLimitInfluence(vtkPointSet* output)
+{
+  const vtkInternals& internals = *this->Internals;
+  const vtkFFDLimitPatches& patches = internals.LimitPatches;
+  const vtkIdType k = this->InfluenceControlPoint;
+  if (k >= patches.GetNumberOfControlPoints())
+  {
+    vtkErrorMacro("InfluenceControlPoint is " << k << " but the control mesh has "
+                                              << patches.GetNumberOfControlPoints() << " points");
+    return false;
+  }
+  // The weight of control point k at a limit point is the limit surface of the control
+  // "points" (1, 0, 0) at k and 0 elsewhere, read in x.
+  std::vector<double> unit(3 * patches.GetNumberOfControlPoints(), 0.0), patchPoints;
+  unit[3 * k] = 1.0;
+  patches.EvaluatePatchPoints(unit.data(), patchPoints);
+  const vtkIdType n = output->GetNumberOfPoints();
+  auto influence = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::InfluenceName, 1, n);
+  const int* patch = internals.Limit.Patch->GetPointer(0);
+  const double* parameter = internals.Limit.Parameter->GetPointer(0);
+  vtkFFDThreading::For(0, n,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        vtkFFDLimitPatches::Sample sample;
+        patches.Evaluate(
+          patchPoints.data(), patch[i], parameter[2 * i], parameter[2 * i + 1], sample, false);
+        influence->SetValue(i, sample.P[0]);
+      }
+    });
+  output->GetPointData()->AddArray(influence);
+  return true;
+}
+
 bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
 {
   vtkInternals& internals = *this->Internals;
   internals.Triangle = nullptr;
   internals.Blended = vtkFFDBindingArrays::BlendedArrays();
+  internals.Limit = vtkFFDBindingArrays::LimitArrays();
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   if (numberOfPoints > 0 && !this->CheckObjectPoints(object))
   {
     return false;
+  }
+  if (this->BindingMode == NEAREST && vtkFFDBindingArrays::HasLimitSurface(surface))
+  {
+    if (!this->BindLimit(object, surface))
+    {
+      return false;
+    }
+    internals.Remember(object, surface, this);
+    ++this->NumberOfBindings;
+    return true;
   }
   if (this->BindingMode == BLENDED)
   {
@@ -446,6 +630,14 @@ int vtkFFDBind::RequestData(
     output->GetPointData()->AddArray(internals.Blended.Weight);
     vtkFFDBindingArrays::SetBlendWidth(output, this->BlendWidth);
   }
+  else if (internals.Limit.Patch)
+  {
+    output->GetPointData()->AddArray(internals.Limit.Patch);
+    output->GetPointData()->AddArray(internals.Limit.Parameter);
+    output->GetPointData()->AddArray(internals.Limit.Local);
+    vtkFFDBindingArrays::SetFieldString(output, vtkFFDBindingArrays::LimitSignatureName,
+      internals.LimitPatches.GetDescription());
+  }
   else
   {
     output->GetPointData()->AddArray(internals.Triangle);
@@ -453,7 +645,10 @@ int vtkFFDBind::RequestData(
     output->GetPointData()->AddArray(internals.Local);
   }
   vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
-  if (this->InfluenceControlPoint >= 0 && !this->AddInfluence(surface, output))
+  const bool influence = this->InfluenceControlPoint >= 0 &&
+    (internals.Limit.Patch ? this->AddLimitInfluence(output)
+                           : this->AddInfluence(surface, output));
+  if (this->InfluenceControlPoint >= 0 && !influence)
   {
     output->Initialize();
     return 0;

@@ -49,6 +49,18 @@
  * with triangle -1 and weight 0; it needs the patch arrays vtkFFDControlSurface writes
  * (`FFDPatch`, `FFDPatchDomain`, `FFDPatchOffsets`, `FFDPatchCorners`).
  *
+ * Limit binding (issue 20): when the surface comes from vtkFFDControlSurface with Limit on (Loop
+ * or Catmull-Clark), the nearest rule binds each point to its nearest point on the exact limit
+ * surface instead of the facets: a limit patch, its ptex parameters (s, t) and the point's
+ * coordinates in the orthonormal frame of the limit tangent and normal there (point arrays
+ * `FFDLimitPatch` (int), `FFDLimitParameter` (2), `FFDLimitLocal` (3), 44 bytes a point, and the
+ * patches' description `FFDLimitSignature` in field data). The frame turns smoothly with the
+ * point, so the deformed object has no kinks at the level's facet edges. The nearest point is
+ * found on a tessellation of the limit surface and finished by Newton steps on the limit patches
+ * (vtkFFDLimitBinding); the patches are OpenSubdiv's (adaptive refinement, Gregory end caps at
+ * extraordinary vertices). Limit off, Doo-Sabin, Butterfly and blended mode keep the facet
+ * binding.
+ *
  * Errors, each with an empty output: a surface without triangles, `Normals` or `FFDSignature`,
  * or with non-finite points or normals or point ids out of range; object points with NaN or
  * infinite coordinates (the first is named); points Embree cannot place; a point whose frame
@@ -176,6 +188,9 @@ private:
   bool PrepareBlended(vtkPolyData* surface);
   bool BindBlended(vtkPointSet* object, vtkPolyData* surface);
   bool AddInfluence(vtkPolyData* surface, vtkPointSet* output);
+  bool PrepareLimit(vtkPolyData* surface);
+  bool BindLimit(vtkPointSet* object, vtkPolyData* surface);
+  bool AddLimitInfluence(vtkPointSet* output);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

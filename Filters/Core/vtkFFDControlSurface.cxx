@@ -129,6 +129,28 @@ struct PatchArrays
   }
 };
 
+/// The checked control polygons for limit bindings (vtkFFDLimitPatches); the control points
+/// come with each execution.
+vtkFFDBindingArrays::LimitSurface MakeLimitSurface(
+  const vtkFFDControlMeshTopology& topology, bool loop)
+{
+  vtkFFDBindingArrays::LimitSurface limit;
+  limit.Loop = loop;
+  limit.FaceOffsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  limit.FacePoints = vtkSmartPointer<vtkIdTypeArray>::New();
+  limit.FaceOffsets->SetName(vtkFFDBindingArrays::LimitFaceOffsetsName);
+  limit.FacePoints->SetName(vtkFFDBindingArrays::LimitFacePointsName);
+  for (vtkIdType offset : topology.GetFaceOffsets())
+  {
+    limit.FaceOffsets->InsertNextValue(offset);
+  }
+  for (vtkIdType point : topology.GetFacePoints())
+  {
+    limit.FacePoints->InsertNextValue(point);
+  }
+  return limit;
+}
+
 double AvailableMemoryBytes()
 {
   vtksys::SystemInformation system;
@@ -145,6 +167,7 @@ struct vtkFFDControlSurface::vtkInternals
   vtkSmartPointer<vtkCellArray> Polygons;
   vtkFFDBindingArrays::Stencils StencilArrays;
   std::unique_ptr<PatchArrays> Patches;
+  vtkFFDBindingArrays::LimitSurface Limit; // with Limit on: the checked control polygons
   std::string Signature; // what the cache was built for (the output's FFDSignature); empty: none
   vtkFFDRecycledArray SurfacePoints;
   vtkFFDRecycledArray SurfaceNormals;
@@ -275,6 +298,8 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
     MakeStencilArrays(internals.Stencils.GetPositions(), internals.Topology.GetNumberOfPoints());
   internals.Patches.reset(new PatchArrays);
   internals.Patches->Fill(internals.Stencils.GetPatches());
+  internals.Limit = this->Limit ? MakeLimitSurface(internals.Topology, this->Scheme == LOOP)
+                                : vtkFFDBindingArrays::LimitSurface();
   internals.Signature = signature.str();
   ++this->NumberOfTopologyBuilds;
   return true;
@@ -339,6 +364,16 @@ bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   if (this->OutputTriangles)
   {
     internals.Patches->AddTo(output);
+  }
+  if (internals.Limit.FaceOffsets)
+  {
+    vtkFFDBindingArrays::LimitSurface limit = internals.Limit;
+    limit.ControlPoints = vtkSmartPointer<vtkDoubleArray>::New();
+    limit.ControlPoints->SetName(vtkFFDBindingArrays::LimitControlPointsName);
+    limit.ControlPoints->SetNumberOfComponents(3);
+    limit.ControlPoints->SetNumberOfTuples(numberOfControlPoints);
+    std::copy(controlPoints.begin(), controlPoints.end(), limit.ControlPoints->GetPointer(0));
+    vtkFFDBindingArrays::SetLimitSurface(output, limit);
   }
   internals.SurfacePoints.Seal();
   internals.SurfaceNormals.Seal();

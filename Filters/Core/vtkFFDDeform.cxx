@@ -3,6 +3,8 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedDeformation.h"
+#include "vtkFFDLimitFrame.h"
+#include "vtkFFDLimitPatches.h"
 #include "vtkFFDLocalFrame.h"
 #include "vtkFFDLocalPlacement.h"
 #include "vtkFFDRecycledArray.h"
@@ -12,6 +14,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -29,6 +32,7 @@ vtkStandardNewMacro(vtkFFDDeform);
 vtkFFDDeform::vtkFFDDeform()
   : MovedPoints(new vtkFFDRecycledArray)
   , LocalPlacement(new vtkFFDLocalPlacement)
+  , LimitPatches(new vtkFFDLimitPatches)
 {
 }
 
@@ -148,6 +152,69 @@ struct MovePoints
   }
 };
 
+/// Moves a range of limit-bound points: the limit frame at (patch, s, t) of the moved patch
+/// points, p' = q' + a E1' + b E2' + c N'.
+struct MoveLimitPoints
+{
+  const vtkFFDLimitPatches& Patches;
+  const double* PatchPoints;
+  const int* Patch;
+  const double* Parameter;
+  const double* Local;
+  double* Moved;
+  std::atomic<vtkIdType> BadPatches{ 0 };
+  std::atomic<vtkIdType> BadParameters{ 0 }; // not finite, or the frame degenerates there
+  std::atomic<vtkIdType> NonFinite{ 0 };
+
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    const int patches = this->Patches.GetNumberOfPatches();
+    vtkIdType badPatches = 0, badParameters = 0, nonFinite = 0;
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const int patch = this->Patch[i];
+      const double s = this->Parameter[2 * i], t = this->Parameter[2 * i + 1];
+      if (patch < 0 || patch >= patches)
+      {
+        ++badPatches;
+        continue;
+      }
+      // Parameters outside [-1, 2] are not a patch's: refused, as NaN is.
+      if (!(std::abs(s - 0.5) <= 1.5) || !(std::abs(t - 0.5) <= 1.5))
+      {
+        ++badParameters;
+        continue;
+      }
+      vtkFFDLimitPatches::Sample sample;
+      this->Patches.Evaluate(this->PatchPoints, patch, s, t, sample, false);
+      vtkFFDLimitFrame frame;
+      if (!frame.Set(sample))
+      {
+        ++badParameters;
+        continue;
+      }
+      double* p = this->Moved + 3 * i;
+      frame.ToWorld(this->Local + 3 * i, p);
+      if (!std::isfinite(p[0] + p[1] + p[2]))
+      {
+        ++nonFinite;
+      }
+    }
+    if (badPatches)
+    {
+      this->BadPatches += badPatches;
+    }
+    if (badParameters)
+    {
+      this->BadParameters += badParameters;
+    }
+    if (nonFinite)
+    {
+      this->NonFinite += nonFinite;
+    }
+  }
+};
+
 /// What a local update compares and indexes: the surface's vertices and triangles,
 vtkFFDLocalPlacement::Surface MakeLocalSurface(const MovedSurface& moved, vtkPolyData* surface)
 {
@@ -215,6 +282,12 @@ int vtkFFDDeform::RequestData(
   {
     output->ShallowCopy(object);
     return 1;
+  }
+  if (vtkFFDBindingArrays::HasLimitArrays(object))
+  {
+    // Nothing for a local update to build on afterwards.
+    this->LocalPlacement->End(false);
+    return this->DeformOnLimit(object, surface, output) ? 1 : 0;
   }
   vtkFFDBindingArrays::Arrays binding;
   vtkFFDBindingArrays::BlendedArrays blended;
@@ -308,6 +381,89 @@ int vtkFFDDeform::RequestData(
   // A blended update leaves nothing for a local one to build on.
   this->LocalPlacement->End(!isBlended);
   return 1;
+}
+
+bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output)
+{
+  namespace names = vtkFFDBindingArrays;
+  names::LimitArrays binding;
+  names::LimitSurface limit;
+  std::string problem = names::GetLimitArrays(object, binding);
+  if (problem.empty())
+  {
+    problem = names::GetLimitSurface(surface, limit);
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  const std::string signature = names::GetSignature(surface);
+  if (signature != this->LimitPatchesSignature)
+  {
+    this->LimitPatchesSignature.clear();
+    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
+      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
+    const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
+      limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
+    if (!this->LimitPatches->Build(
+          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points))
+    {
+      vtkErrorMacro(<< this->LimitPatches->Error());
+      return false;
+    }
+    this->LimitPatchesSignature = signature;
+  }
+  const std::string bound = names::GetSignature(object);
+  const std::string boundPatches = names::GetFieldString(object, names::LimitSignatureName);
+  const std::string movedPatches = this->LimitPatches->GetDescription();
+  if (bound != signature || boundPatches != movedPatches)
+  {
+    vtkErrorMacro("the limit surface on port 1 does not match the limit binding: the object was "
+                  "bound to '"
+      << (bound.empty() ? "(no FFDSignature)" : bound) << "' with '"
+      << (boundPatches.empty() ? std::string("(no ") + names::LimitSignatureName + ")"
+                               : boundPatches)
+      << "' but the surface is '" << signature << "' with '" << movedPatches
+      << "'; the moved control mesh needs the same connectivity, scheme and level");
+    return false;
+  }
+
+  std::vector<double> patchPoints;
+  this->LimitPatches->EvaluatePatchPoints(limit.ControlPoints->GetPointer(0), patchPoints);
+  const vtkIdType numberOfPoints = object->GetNumberOfPoints();
+  vtkDoubleArray* movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
+  MoveLimitPoints move{ *this->LimitPatches, patchPoints.data(), binding.Patch->GetPointer(0),
+    binding.Parameter->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
+  vtkFFDThreading::For(0, numberOfPoints, move);
+  this->NumberOfPlacedPoints = numberOfPoints;
+  this->UpdateProgress(1.0);
+  if (move.BadPatches > 0)
+  {
+    vtkErrorMacro(<< move.BadPatches << " points of '" << names::LimitPatchName
+                  << "' name a patch outside the limit surface's "
+                  << this->LimitPatches->GetNumberOfPatches() << " patches");
+    return false;
+  }
+  if (move.BadParameters > 0)
+  {
+    vtkErrorMacro(<< move.BadParameters << " points of '" << names::LimitParameterName
+                  << "' hold parameters (s, t) that are not finite, outside their patch, or "
+                     "where the limit tangents are parallel");
+    return false;
+  }
+  if (move.NonFinite > 0)
+  {
+    vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
+                  << names::LimitLocalName << "' values are not finite or too large");
+    return false;
+  }
+  output->ShallowCopy(object);
+  vtkNew<vtkPoints> points;
+  points->SetData(movedPoints);
+  output->SetPoints(points);
+  this->MovedPoints->Seal();
+  return true;
 }
 
 void vtkFFDDeform::PrintSelf(ostream& os, vtkIndent indent)

@@ -29,6 +29,14 @@
  * points the last update placed. The first local update of a binding indexes the points by
  * triangle (one pass over them; a few bytes a point).
  *
+ * A limit binding (`FFDLimitPatch`, `FFDLimitParameter`, `FFDLimitLocal`, made by vtkFFDBind on
+ * a Loop or Catmull-Clark surface with Limit on) is moved on the exact limit surface of the moved
+ * control mesh: once per update the patch points of the moved control points, then per point
+ * the limit patch's basis at its (s, t), the limit frame there and p' = q' + a E1' + b E2' + c N'.
+ * Port 1 must then be a limit surface (its field arrays `FFDLimitControlPoints`,
+ * `FFDLimitFaceOffsets`, `FFDLimitFacePoints`) whose patches match the binding's
+ * `FFDLimitSignature`. Limit bindings are always placed whole (no local update).
+ *
  * Errors, each with an empty output and a message that names the problem: a missing binding
  * array, one with the wrong number of components or of tuples (both counts are given), a
  * triangle id outside the surface, a surface whose `FFDSignature` differs from the one the
@@ -57,9 +65,13 @@
 #include "vtkFFDSurfaceInputAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
+class vtkFFDLimitPatches;
 class vtkFFDLocalPlacement;
 class vtkFFDRecycledArray;
+class vtkPointSet;
+class vtkPolyData;
 
 class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDDeform : public vtkFFDSurfaceInputAlgorithm
 {
@@ -88,8 +100,14 @@ private:
   vtkFFDDeform(const vtkFFDDeform&) = delete;
   void operator=(const vtkFFDDeform&) = delete;
 
+  /** Moves a limit-bound object on the limit surface of `surface` into `output`. */
+  bool DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output);
+
   std::unique_ptr<vtkFFDRecycledArray> MovedPoints;
   std::unique_ptr<vtkFFDLocalPlacement> LocalPlacement;
+  // The limit patches of the last limit surface, by its FFDSignature.
+  std::unique_ptr<vtkFFDLimitPatches> LimitPatches;
+  std::string LimitPatchesSignature;
 };
 
 #endif

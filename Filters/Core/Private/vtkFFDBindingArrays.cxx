@@ -7,6 +7,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -39,21 +40,38 @@ const char* const vtkFFDBindingArrays::BlendBarycentricName = "FFDBlendBarycentr
 const char* const vtkFFDBindingArrays::BlendLocalName = "FFDBlendLocal";
 const char* const vtkFFDBindingArrays::BlendWeightName = "FFDBlendWeight";
 const char* const vtkFFDBindingArrays::BlendWidthName = "FFDBlendWidth";
+const char* const vtkFFDBindingArrays::LimitPatchName = "FFDLimitPatch";
+const char* const vtkFFDBindingArrays::LimitParameterName = "FFDLimitParameter";
+const char* const vtkFFDBindingArrays::LimitLocalName = "FFDLimitLocal";
+const char* const vtkFFDBindingArrays::LimitSignatureName = "FFDLimitSignature";
+const char* const vtkFFDBindingArrays::LimitControlPointsName = "FFDLimitControlPoints";
+const char* const vtkFFDBindingArrays::LimitFaceOffsetsName = "FFDLimitFaceOffsets";
+const char* const vtkFFDBindingArrays::LimitFacePointsName = "FFDLimitFacePoints";
+
+std::string vtkFFDBindingArrays::GetFieldString(vtkDataObject* data, const char* name)
+{
+  vtkFieldData* field = data ? data->GetFieldData() : nullptr;
+  auto* value = field ? vtkStringArray::SafeDownCast(field->GetAbstractArray(name)) : nullptr;
+  return value && value->GetNumberOfValues() > 0 ? value->GetValue(0) : "";
+}
+
+void vtkFFDBindingArrays::SetFieldString(
+  vtkDataObject* data, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  data->GetFieldData()->AddArray(array);
+}
 
 std::string vtkFFDBindingArrays::GetSignature(vtkDataObject* data)
 {
-  vtkFieldData* field = data ? data->GetFieldData() : nullptr;
-  auto* signature =
-    field ? vtkStringArray::SafeDownCast(field->GetAbstractArray(SignatureName)) : nullptr;
-  return signature && signature->GetNumberOfValues() > 0 ? signature->GetValue(0) : "";
+  return GetFieldString(data, SignatureName);
 }
 
 void vtkFFDBindingArrays::SetSignature(vtkDataObject* data, const std::string& signature)
 {
-  vtkNew<vtkStringArray> array;
-  array->SetName(SignatureName);
-  array->InsertNextValue(signature);
-  data->GetFieldData()->AddArray(array);
+  SetFieldString(data, SignatureName, signature);
 }
 
 vtkIdType vtkFFDBindingArrays::FirstNonFinite(vtkDataArray* array)
@@ -438,4 +456,103 @@ double vtkFFDBindingArrays::GetBlendWidth(vtkPointSet* object, double fallback)
     ? array->GetComponent(0, 0)
     : fallback;
   return std::isfinite(width) && width >= 0.0 ? width : fallback;
+}
+
+void vtkFFDBindingArrays::SetLimitSurface(vtkDataObject* surface, const LimitSurface& limit)
+{
+  vtkFieldData* field = surface->GetFieldData();
+  field->AddArray(limit.ControlPoints);
+  field->AddArray(limit.FaceOffsets);
+  field->AddArray(limit.FacePoints);
+}
+
+bool vtkFFDBindingArrays::HasLimitSurface(vtkPolyData* surface)
+{
+  return surface && surface->GetFieldData()->GetAbstractArray(LimitControlPointsName);
+}
+
+std::string vtkFFDBindingArrays::GetLimitSurface(vtkPolyData* surface, LimitSurface& limit)
+{
+  vtkFieldData* field = surface->GetFieldData();
+  limit.Loop = GetSignature(surface).rfind("Loop ", 0) == 0;
+  limit.ControlPoints =
+    vtkDoubleArray::SafeDownCast(field->GetAbstractArray(LimitControlPointsName));
+  limit.FaceOffsets = vtkIdTypeArray::SafeDownCast(field->GetAbstractArray(LimitFaceOffsetsName));
+  limit.FacePoints = vtkIdTypeArray::SafeDownCast(field->GetAbstractArray(LimitFacePointsName));
+  std::ostringstream why;
+  if (!limit.ControlPoints || !limit.FaceOffsets || !limit.FacePoints ||
+    limit.ControlPoints->GetNumberOfComponents() != 3)
+  {
+    why << "the control surface on port 1 is not a limit surface: it needs the field arrays '"
+        << LimitControlPointsName << "' (3 components), '" << LimitFaceOffsetsName << "' and '"
+        << LimitFacePointsName
+        << "' that vtkFFDControlSurface makes with Limit on for Loop and CatmullClark";
+    return why.str();
+  }
+  const vtkIdType faces = limit.FaceOffsets->GetNumberOfValues() - 1;
+  const vtkIdType corners = limit.FacePoints->GetNumberOfValues();
+  if (faces < 1 || limit.FaceOffsets->GetValue(0) != 0 ||
+    limit.FaceOffsets->GetValue(faces) != corners)
+  {
+    why << "the limit face offsets of the control surface (" << faces + 1
+        << " values) do not run from 0 to the " << corners << " face points";
+    return why.str();
+  }
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    if (limit.FaceOffsets->GetValue(f + 1) - limit.FaceOffsets->GetValue(f) < 3)
+    {
+      why << "limit face " << f << " of the control surface has fewer than 3 points";
+      return why.str();
+    }
+  }
+  const vtkIdType points = limit.ControlPoints->GetNumberOfTuples();
+  for (vtkIdType k = 0; k < corners; ++k)
+  {
+    const vtkIdType id = limit.FacePoints->GetValue(k);
+    if (id < 0 || id >= points)
+    {
+      why << "limit face point " << k << " of the control surface is " << id << ", but '"
+          << LimitControlPointsName << "' has " << points << " points";
+      return why.str();
+    }
+  }
+  const vtkIdType bad = FirstNonFinite(limit.ControlPoints);
+  if (bad >= 0)
+  {
+    why << "limit control point " << bad << " of the control surface is NaN or infinite";
+    return why.str();
+  }
+  return "";
+}
+
+bool vtkFFDBindingArrays::HasLimitArrays(vtkPointSet* object)
+{
+  return object->GetPointData()->GetAbstractArray(LimitPatchName) != nullptr;
+}
+
+std::string vtkFFDBindingArrays::GetLimitArrays(vtkPointSet* object, LimitArrays& arrays)
+{
+  vtkDataArray *patch, *parameter, *local;
+  std::string why = CheckArray(object, LimitPatchName, 1, patch);
+  if (why.empty())
+  {
+    why = CheckArray(object, LimitParameterName, 2, parameter);
+  }
+  if (why.empty())
+  {
+    why = CheckArray(object, LimitLocalName, 3, local);
+  }
+  if (!why.empty())
+  {
+    return why;
+  }
+  if (patch->GetDataType() == VTK_FLOAT || patch->GetDataType() == VTK_DOUBLE)
+  {
+    return std::string("point array '") + LimitPatchName + "' must hold integers";
+  }
+  arrays.Patch = AsType<vtkIntArray>(patch);
+  arrays.Parameter = AsType<vtkDoubleArray>(parameter);
+  arrays.Local = AsType<vtkDoubleArray>(local);
+  return "";
 }

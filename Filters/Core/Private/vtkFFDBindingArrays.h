@@ -22,6 +22,7 @@ class vtkDataArray;
 class vtkDataObject;
 class vtkDoubleArray;
 class vtkIdTypeArray;
+class vtkIntArray;
 class vtkPointSet;
 class vtkPolyData;
 
@@ -51,6 +52,17 @@ extern const char* const BlendWeightName;
 // (vtkFFDAdaptiveRefine) are bound with the same rule.
 extern const char* const BlendWidthName;
 
+// A limit binding (vtkFFDLimitBinding): per point its limit patch, ptex (s, t) and coordinates
+// in the limit frame; in field data the description of the patches it was bound to.
+extern const char* const LimitPatchName;
+extern const char* const LimitParameterName;
+extern const char* const LimitLocalName;
+extern const char* const LimitSignatureName;
+// Field data of a limit surface (Loop or Catmull-Clark with Limit): the control points and the
+// checked control polygons, from which vtkFFDLimitPatches is built.
+extern const char* const LimitControlPointsName;
+extern const char* const LimitFaceOffsetsName;
+extern const char* const LimitFacePointsName;
 /** The signature string stored in `data`'s field data, or "" when there is none. */
 std::string GetSignature(vtkDataObject* data);
 void SetSignature(vtkDataObject* data, const std::string& signature);
@@ -135,6 +147,41 @@ bool HasBlendedArrays(vtkPointSet* object);
  */
 std::string GetBlendedArrays(vtkPointSet* object, BlendedArrays& arrays);
 
+/** What a limit surface carries for limit bindings. */
+struct LimitSurface
+{
+  bool Loop = false; // else Catmull-Clark
+  vtkSmartPointer<vtkDoubleArray> ControlPoints;
+  vtkSmartPointer<vtkIdTypeArray> FaceOffsets;
+  vtkSmartPointer<vtkIdTypeArray> FacePoints;
+};
+/** Store `limit` in `surface`'s field data (the arrays are shared). */
+void SetLimitSurface(vtkDataObject* surface, const LimitSurface& limit);
+/** Whether `surface` carries a limit surface's arrays. */
+bool HasLimitSurface(vtkPolyData* surface);
+/**
+ * Read and check the limit arrays of `surface`: 3-component finite control points, offsets
+ * from 0 increasing to the point count, point ids in range. On failure returns the message.
+ */
+std::string GetLimitSurface(vtkPolyData* surface, LimitSurface& limit);
+/** The arrays of a limit binding, as the types the deformation reads. */
+struct LimitArrays
+{
+  vtkSmartPointer<vtkIntArray> Patch;
+  vtkSmartPointer<vtkDoubleArray> Parameter;
+  vtkSmartPointer<vtkDoubleArray> Local;
+};
+/** Whether `object` carries a limit binding (an `FFDLimitPatch` point array). */
+bool HasLimitArrays(vtkPointSet* object);
+/**
+ * Find and check the limit binding arrays of `object`: 1 integer component of `FFDLimitPatch`,
+ * 2 of `FFDLimitParameter`, 3 of `FFDLimitLocal`, one tuple per point. On failure returns the
+ * message.
+ */
+std::string GetLimitArrays(vtkPointSet* object, LimitArrays& arrays);
+/** The string field `name` of `data`, or "". */
+std::string GetFieldString(vtkDataObject* data, const char* name);
+void SetFieldString(vtkDataObject* data, const char* name, const std::string& value);
 /** Store the BlendWidth of a blended binding in `object`'s field data. */
 void SetBlendWidth(vtkPointSet* object, double width);
 

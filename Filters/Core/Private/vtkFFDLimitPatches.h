@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkFFDLimitPatches
+ * @brief   The exact limit surface of a Loop or Catmull-Clark control mesh as patches (private).
+ *
+ * A limit binding (issue 20) anchors each object point at a point of the limit surface itself,
+ * named by a patch and its ptex parameters (s, t), not at a facet of a refined level. This class
+ * holds what that needs, built once per control connectivity from OpenSubdiv: the topology
+ * refined adaptively around extraordinary vertices (Far::TopologyRefiner::RefineAdaptive), the
+ * patch table in double precision (regular B-spline or box-spline patches, Gregory end caps at
+ * the isolation level), the patch map from (ptex face, s, t) to a patch, and one stencil table
+ * that gives every patch point (control points, refined points, local points) as weights of the
+ * control points, so an update is one pass over the control points (EvaluatePatchPoints) and
+ * then a patch basis evaluation a point (Evaluate), which also gives the limit tangents and
+ * second derivatives that the binding's Newton steps use.
+ *
+ * Patches are numbered 0 .. GetNumberOfPatches() - 1 over all of OpenSubdiv's patch arrays;
+ * GetPatchOf() finds the patch of a ptex point and GetPtexFace() its ptex face. Loop's ptex faces
+ * are triangles (s, t >= 0, s + t <= 1), Catmull-Clark's are quads ([0, 1]^2; an n-gon owns n).
+ * GetDescription() names the patch layout (faces, patches, isolation) for the binding signature.
+ */
+
+#ifndef vtkFFDLimitPatches_h
+#define vtkFFDLimitPatches_h
+
+#include "vtkType.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkFFDLimitPatches
+{
+public:
+  vtkFFDLimitPatches();
+  ~vtkFFDLimitPatches();
+  vtkFFDLimitPatches(const vtkFFDLimitPatches&) = delete;
+  vtkFFDLimitPatches& operator=(const vtkFFDLimitPatches&) = delete;
+
+  /**
+   * Build the patches of the control polygons (`offsets` into `points`, original control point
+   * ids below `numberOfControlPoints`), Loop (other polygons split into fans from their first
+   * vertex, as vtkFFDSubdivisionStencils does) or Catmull-Clark. False and Error()
+   * when OpenSubdiv refuses the topology.
+   */
+  bool Build(bool loop, vtkIdType numberOfControlPoints, const std::vector<vtkIdType>& offsets,
+    const std::vector<vtkIdType>& points);
+  const std::string& Error() const { return this->ErrorMessage; }
+
+  bool IsTriangular() const { return this->Loop; }
+  int GetNumberOfPtexFaces() const;
+  int GetNumberOfPatches() const { return static_cast<int>(this->PatchFaces.size()); }
+  int GetPtexFace(int patch) const { return this->PatchFaces[patch]; }
+  vtkIdType GetNumberOfControlPoints() const { return this->NumberOfControlPoints; }
+  std::string GetDescription() const;
+
+  /** The patch holding ptex point (face, s, t), or -1. */
+  int GetPatchOf(int face, double s, double t) const;
+  /** Moves (s, t) into the ptex face's domain. Returns whether it had to. */
+  bool Clamp(double& s, double& t) const;
+
+  /** All patch points (3 doubles each) from the control points (3 doubles each, original ids). */
+  void EvaluatePatchPoints(const double* controlPoints, std::vector<double>& patchPoints) const;
+
+  /** Position and derivatives at ptex (s, t) of `patch`, from EvaluatePatchPoints()'s output. */
+  struct Sample
+  {
+    double P[3] = { 0.0, 0.0, 0.0 };
+    double Ds[3] = { 0.0, 0.0, 0.0 };
+    double Dt[3] = { 0.0, 0.0, 0.0 };
+    double Dss[3] = { 0.0, 0.0, 0.0 };
+    double Dst[3] = { 0.0, 0.0, 0.0 };
+    double Dtt[3] = { 0.0, 0.0, 0.0 };
+  };
+  /** P, Ds, Dt always; the second derivatives when `second`. */
+  void Evaluate(const double* patchPoints, int patch, double s, double t, Sample& sample,
+    bool second) const;
+
+private:
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+  bool Loop = false;
+  vtkIdType NumberOfControlPoints = 0;
+  int IsolationLevel = 0;
+  std::vector<int> PatchFaces; // ptex face of each patch
+  // Rows of the patch points over the original control points.
+  std::vector<vtkIdType> RowOffsets;
+  std::vector<vtkIdType> RowIndices;
+  std::vector<double> RowWeights;
+  std::string ErrorMessage;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkFFDLimitPatches.h
