@@ -15,6 +15,7 @@ set(cxx_tests
   TestFFDFreeFormDeformation
   TestFFDIdentity
   TestFFDLimit
+  TestFFDLimitBinding
   TestFFDLocality
   TestFFDLocalUpdates
   TestFFDMoveControlPoints
