@@ -14,7 +14,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
-#include "vtkIntArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
@@ -144,7 +143,7 @@ struct BindLimitPoints
   const vtkIdType* Order;
   vtkDataArray* Coordinates;
   const vtkFFDLimitBinding* Binding;
-  int* Patch;
+  vtkIdType* Patch;
   double* Parameter;
   double* Local;
   std::atomic<vtkIdType> FirstFailure{ VTK_ID_MAX };
@@ -478,7 +477,7 @@ bool vtkFFDBind::BindLimit(vtkPointSet* object, vtkPolyData* surface)
   vtkInternals& internals = *this->Internals;
   const vtkIdType n = object->GetNumberOfPoints();
   vtkFFDBindingArrays::LimitArrays arrays;
-  arrays.Patch = MakeArray<vtkIntArray>(names::LimitPatchName, 1, n).Get();
+  arrays.Patch = MakeArray<vtkIdTypeArray>(names::LimitPatchName, 1, n).Get();
   arrays.Parameter = MakeArray<vtkDoubleArray>(names::LimitParameterName, 2, n).Get();
   arrays.Local = MakeArray<vtkDoubleArray>(names::LimitLocalName, 3, n).Get();
   if (!this->PrepareLimit(surface))
@@ -522,7 +521,7 @@ bool vtkFFDBind::AddLimitInfluence(vtkPointSet* output)
   patches.EvaluatePatchPoints(unit.data(), patchPoints);
   const vtkIdType n = output->GetNumberOfPoints();
   auto influence = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::InfluenceName, 1, n);
-  const int* patch = internals.Limit.Patch->GetPointer(0);
+  const vtkIdType* patch = internals.Limit.Patch->GetPointer(0);
   const double* parameter = internals.Limit.Parameter->GetPointer(0);
   vtkFFDThreading::For(0, n,
     [&](vtkIdType first, vtkIdType last)
@@ -530,8 +529,7 @@ bool vtkFFDBind::AddLimitInfluence(vtkPointSet* output)
       for (vtkIdType i = first; i < last; ++i)
       {
         vtkFFDLimitPatches::Sample sample;
-        patches.Evaluate(
-          patchPoints.data(), patch[i], parameter[2 * i], parameter[2 * i + 1], sample, false);
+        patches.Evaluate(patchPoints.data(), static_cast<int>(patch[i]), parameter[2 * i], parameter[2 * i + 1], sample, false);
         influence->SetValue(i, sample.P[0]);
       }
     });

@@ -14,7 +14,6 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
-#include "vtkIntArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -158,7 +157,7 @@ struct MoveLimitPoints
 {
   const vtkFFDLimitPatches& Patches;
   const double* PatchPoints;
-  const int* Patch;
+  const vtkIdType* Patch;
   const double* Parameter;
   const double* Local;
   double* Moved;
@@ -172,7 +171,7 @@ struct MoveLimitPoints
     vtkIdType badPatches = 0, badParameters = 0, nonFinite = 0;
     for (vtkIdType i = first; i < last; ++i)
     {
-      const int patch = this->Patch[i];
+      const vtkIdType patch = this->Patch[i];
       const double s = this->Parameter[2 * i], t = this->Parameter[2 * i + 1];
       if (patch < 0 || patch >= patches)
       {
@@ -186,7 +185,7 @@ struct MoveLimitPoints
         continue;
       }
       vtkFFDLimitPatches::Sample sample;
-      this->Patches.Evaluate(this->PatchPoints, patch, s, t, sample, false);
+      this->Patches.Evaluate(this->PatchPoints, static_cast<int>(patch), s, t, sample, false);
       vtkFFDLimitFrame frame;
       if (!frame.Set(sample))
       {
@@ -285,9 +284,12 @@ int vtkFFDDeform::RequestData(
   }
   if (vtkFFDBindingArrays::HasLimitArrays(object))
   {
-    // Nothing for a local update to build on afterwards.
-    this->LocalPlacement->End(false);
-    return this->DeformOnLimit(object, surface, output) ? 1 : 0;
+    const bool moved = this->DeformOnLimit(object, surface, output);
+    if (!moved)
+    {
+      this->LocalPlacement->End(false);
+    }
+    return moved ? 1 : 0;
   }
   vtkFFDBindingArrays::Arrays binding;
   vtkFFDBindingArrays::BlendedArrays blended;
@@ -413,6 +415,11 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
       return false;
     }
     this->LimitPatchesSignature = signature;
+    std::vector<vtkIdType> vertices;
+    this->LimitPatches->GetPatchVertices(this->LimitPatchOffsets, vertices);
+    this->LimitPatchVertices = vtkSmartPointer<vtkIdTypeArray>::New();
+    this->LimitPatchVertices->SetNumberOfValues(static_cast<vtkIdType>(vertices.size()));
+    std::copy(vertices.begin(), vertices.end(), this->LimitPatchVertices->GetPointer(0));
   }
   const std::string bound = names::GetSignature(object);
   const std::string boundPatches = names::GetFieldString(object, names::LimitSignatureName);
@@ -432,11 +439,39 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
   std::vector<double> patchPoints;
   this->LimitPatches->EvaluatePatchPoints(limit.ControlPoints->GetPointer(0), patchPoints);
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
-  vtkDoubleArray* movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
+  // Local update: only the points whose patch reads a changed patch point are placed again.
+  vtkFFDLocalPlacement::Surface patches;
+  patches.Points = patchPoints.data();
+  patches.Normals = patchPoints.data();
+  patches.NumberOfVertices = this->LimitPatches->GetNumberOfPatchPoints();
+  patches.AnchorVertices = this->LimitPatchVertices->GetPointer(0);
+  patches.AnchorVertexOffsets = this->LimitPatchOffsets.data();
+  patches.NumberOfAnchors = this->LimitPatches->GetNumberOfPatches();
+  patches.Connectivity = this->LimitPatchVertices;
+  vtkFFDLocalPlacement::Binding local;
+  local.Anchors = binding.Patch->GetPointer(0);
+  local.NumberOfPoints = numberOfPoints;
+  for (const char* name : { names::LimitPatchName, names::LimitParameterName, names::LimitLocalName })
+  {
+    local.Arrays.push_back(object->GetPointData()->GetArray(name));
+  }
+  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches, local, *this->MovedPoints);
+  const bool placeChanged = movedPoints != nullptr;
+  if (!placeChanged)
+  {
+    movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
+  }
   MoveLimitPoints move{ *this->LimitPatches, patchPoints.data(), binding.Patch->GetPointer(0),
     binding.Parameter->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
-  vtkFFDThreading::For(0, numberOfPoints, move);
-  this->NumberOfPlacedPoints = numberOfPoints;
+  if (placeChanged)
+  {
+    this->NumberOfPlacedPoints = this->LocalPlacement->PlaceChanged(move);
+  }
+  else
+  {
+    vtkFFDThreading::For(0, numberOfPoints, move);
+    this->NumberOfPlacedPoints = numberOfPoints;
+  }
   this->UpdateProgress(1.0);
   if (move.BadPatches > 0)
   {
@@ -463,6 +498,7 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
   points->SetData(movedPoints);
   output->SetPoints(points);
   this->MovedPoints->Seal();
+  this->LocalPlacement->End(true);
   return true;
 }
 

@@ -63,11 +63,14 @@
 
 #include "SubdivisionFFDFiltersModule.h" // for export macro
 #include "vtkFFDSurfaceInputAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkFFDLimitPatches;
+class vtkIdTypeArray;
 class vtkFFDLocalPlacement;
 class vtkFFDRecycledArray;
 class vtkPointSet;
@@ -108,6 +111,9 @@ private:
   // The limit patches of the last limit surface, by its FFDSignature.
   std::unique_ptr<vtkFFDLimitPatches> LimitPatches;
   std::string LimitPatchesSignature;
+  // Their patch points a patch, for local updates (the array stands for the connectivity).
+  std::vector<vtkIdType> LimitPatchOffsets;
+  vtkSmartPointer<vtkIdTypeArray> LimitPatchVertices;
 };
 
 #endif

@@ -7,7 +7,7 @@
 //   segment, grows at most 1.2 times with 4 times finer sampling, and the largest turn between
 //   neighbouring samples is within 3 times the median turn (the facet binding, Limit off, is
 //   printed beside it).
-// - The binding is the limit one (arrays FFDLimitPatch, FFDLimitParameter, FFDLimitLocal; 44
+// - The binding is the limit one (arrays FFDLimitPatch, FFDLimitParameter, FFDLimitLocal; 48
 //   bytes a point) and points on the limit surface stay on the moved limit surface: the rest
 //   surface's vertices (exact limit points) move to the moved surface's vertices.
 // - Identity (1e-9 of the diagonal) and rigid motion (1e-7) on control meshes with
@@ -211,7 +211,7 @@ bool TestLimitPointsStay()
       vtkDataArray* array = arrays->GetArray(name);
       bytes += array ? array->GetNumberOfComponents() * array->GetDataTypeSize() : 0;
     }
-    ok &= ffdtest::Check(bytes == 44 && !arrays->GetArray("FFDTriangle"),
+    ok &= ffdtest::Check(bytes == 48 && !arrays->GetArray("FFDTriangle"),
       setting.Name() + ": a limit binding of " + std::to_string(bytes) + " bytes a point");
     const double error = ffdtest::MaxDistance(deform->GetOutput(), movedSurface->GetOutput()) /
       ffdtest::Diagonal(object);

@@ -7,7 +7,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
-#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -551,7 +550,7 @@ std::string vtkFFDBindingArrays::GetLimitArrays(vtkPointSet* object, LimitArrays
   {
     return std::string("point array '") + LimitPatchName + "' must hold integers";
   }
-  arrays.Patch = AsType<vtkIntArray>(patch);
+  arrays.Patch = AsType<vtkIdTypeArray>(patch);
   arrays.Parameter = AsType<vtkDoubleArray>(parameter);
   arrays.Local = AsType<vtkDoubleArray>(local);
   return "";

@@ -22,7 +22,6 @@ class vtkDataArray;
 class vtkDataObject;
 class vtkDoubleArray;
 class vtkIdTypeArray;
-class vtkIntArray;
 class vtkPointSet;
 class vtkPolyData;
 
@@ -167,7 +166,7 @@ std::string GetLimitSurface(vtkPolyData* surface, LimitSurface& limit);
 /** The arrays of a limit binding, as the types the deformation reads. */
 struct LimitArrays
 {
-  vtkSmartPointer<vtkIntArray> Patch;
+  vtkSmartPointer<vtkIdTypeArray> Patch;
   vtkSmartPointer<vtkDoubleArray> Parameter;
   vtkSmartPointer<vtkDoubleArray> Local;
 };

@@ -147,6 +147,19 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
   return true;
 }
 
+void vtkFFDLimitPatches::GetPatchVertices(
+  std::vector<vtkIdType>& offsets, std::vector<vtkIdType>& vertices) const
+{
+  offsets.assign(1, 0);
+  vertices.clear();
+  for (const Far::PatchTable::PatchHandle& handle : this->Internals->Handles)
+  {
+    const Far::ConstIndexArray cvs = this->Internals->Patches->GetPatchVertices(handle);
+    vertices.insert(vertices.end(), cvs.begin(), cvs.end());
+    offsets.push_back(static_cast<vtkIdType>(vertices.size()));
+  }
+}
+
 int vtkFFDLimitPatches::GetNumberOfPtexFaces() const
 {
   return this->Internals->Patches ? this->Internals->Patches->GetNumPtexFaces() : 0;

@@ -59,6 +59,16 @@ public:
   /** Moves (s, t) into the ptex face's domain. Returns whether it had to. */
   bool Clamp(double& s, double& t) const;
 
+  vtkIdType GetNumberOfPatchPoints() const
+  {
+    return static_cast<vtkIdType>(this->RowOffsets.size()) - 1;
+  }
+  /**
+   * The patch points each patch reads (indices into EvaluatePatchPoints()'s output): patch p's
+   * are vertices[offsets[p] .. offsets[p + 1]). What a local update compares.
+   */
+  void GetPatchVertices(std::vector<vtkIdType>& offsets, std::vector<vtkIdType>& vertices) const;
+
   /** All patch points (3 doubles each) from the control points (3 doubles each, original ids). */
   void EvaluatePatchPoints(const double* controlPoints, std::vector<double>& patchPoints) const;
 
