@@ -5,6 +5,8 @@
 // (reparse deferral, backported) this VTK 9.2 cannot read back any appended file of more than a
 // few points, ours or not. The deformed points must be bitwise equal, the binding
 // arrays and the signature must come back unchanged, and the other arrays and cells pass through.
+// Both kinds of nearest binding: on the facets (Loop) and on the exact limit surface
+// (Catmull-Clark with Limit, with its FFDLimitSignature).
 
 #include "FFDTestUtilities.h"
 
@@ -30,6 +32,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -46,10 +49,9 @@ bool SameBytes(vtkDataArray* a, vtkDataArray* b)
       a->GetNumberOfValues() * a->GetDataTypeSize()) == 0;
 }
 
-std::string Signature(vtkDataObject* data)
+std::string Signature(vtkDataObject* data, const char* name = "FFDSignature")
 {
-  auto* array =
-    vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("FFDSignature"));
+  auto* array = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
   return array && array->GetNumberOfValues() ? array->GetValue(0) : "";
 }
 
@@ -94,7 +96,11 @@ bool RoundTrip(vtkPointSet* bound, vtkPolyData* moved, const std::filesystem::pa
   ok &= Check(read->GetNumberOfPoints() == bound->GetNumberOfPoints() &&
       read->GetNumberOfCells() == bound->GetNumberOfCells(),
     what + ": read back with as many points and cells");
-  for (const char* name : { "FFDTriangle", "FFDBarycentric", "FFDLocal", "Label" })
+  const bool limit = bound->GetPointData()->HasArray("FFDLimitPatch");
+  const std::vector<const char*> names = limit
+    ? std::vector<const char*>{ "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal", "Label" }
+    : std::vector<const char*>{ "FFDTriangle", "FFDBarycentric", "FFDLocal", "Label" };
+  for (const char* name : names)
   {
     ok &=
       Check(SameBytes(read->GetPointData()->GetArray(name), bound->GetPointData()->GetArray(name)),
@@ -102,6 +108,10 @@ bool RoundTrip(vtkPointSet* bound, vtkPolyData* moved, const std::filesystem::pa
   }
   ok &= Check(Signature(read) == Signature(bound) && !Signature(read).empty(),
     what + ": the signature read back");
+  ok &= Check(!limit ||
+      (Signature(read, "FFDLimitSignature") == Signature(bound, "FFDLimitSignature") &&
+        !Signature(read, "FFDLimitSignature").empty()),
+    what + ": the limit signature read back");
 
   std::string errors;
   auto inMemory = Deformed(bound, moved, errors);
@@ -134,11 +144,18 @@ int TestFFDSaveLoad(int, char*[])
   auto moved = ffdtest::MakeBox(2);
   moved->GetPoints()->SetPoint(0, -1.4, -1.3, -1.2);
   moved->GetPoints()->SetPoint(5, 0.2, -1.5, -0.9);
-  vtkNew<vtkFFDControlSurface> surface, movedSurface;
+  vtkNew<vtkFFDControlSurface> surface, movedSurface, limitSurface, movedLimitSurface;
   surface->SetInputData(control);
   movedSurface->SetInputData(moved);
   surface->Update();
   movedSurface->Update();
+  for (vtkFFDControlSurface* limit : { limitSurface.Get(), movedLimitSurface.Get() })
+  {
+    limit->SetInputData(limit == limitSurface ? control : moved);
+    limit->SetSchemeToCatmullClark();
+    limit->LimitOn();
+    limit->Update();
+  }
 
   // The objects: a point cloud with vertex cells and a tetrahedral grid, each with an extra
   // point array.
@@ -165,29 +182,32 @@ int TestFFDSaveLoad(int, char*[])
   std::filesystem::create_directories(folder);
   bool ok = Check(grid->GetNumberOfCells() > 100, "the tetrahedral grid has cells");
   const char* modes[] = { "binary", "ascii" };
-  for (int mode = 0; mode < 2; ++mode)
+  for (int mode = 0; mode < 4; ++mode)
   {
+    const bool onLimit = mode >= 2;
+    vtkFFDControlSurface* rest = onLimit ? limitSurface.Get() : surface.Get();
+    vtkPolyData* movedOutput = (onLimit ? movedLimitSurface : movedSurface)->GetOutput();
     for (int kind = 0; kind < 2; ++kind)
     {
       vtkNew<vtkFFDBind> bind;
       bind->SetInputData(kind == 0 ? static_cast<vtkPointSet*>(cloud) : grid.Get());
-      bind->SetSurfaceConnection(surface->GetOutputPort());
+      bind->SetSurfaceConnection(rest->GetOutputPort());
       bind->Update();
       vtkSmartPointer<vtkPointSet> bound;
       bound.TakeReference(vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0)->NewInstance()));
       bound->DeepCopy(bind->GetOutputDataObject(0));
-      const std::string what = std::string(kind == 0 ? ".vtp" : ".vtu") + " " + modes[mode];
+      const std::string name = std::string(modes[mode % 2]) + (onLimit ? "-limit" : "");
+      const std::string what = std::string(kind == 0 ? ".vtp" : ".vtu") + " " + name;
       if (kind == 0)
       {
         ok &=
-          RoundTrip<vtkXMLPolyDataWriter, vtkXMLPolyDataReader>(bound, movedSurface->GetOutput(),
-            folder / ("bound-" + std::string(modes[mode]) + ".vtp"), mode, what);
+          RoundTrip<vtkXMLPolyDataWriter, vtkXMLPolyDataReader>(bound, movedOutput,
+            folder / ("bound-" + name + ".vtp"), mode % 2, what);
       }
       else
       {
         ok &= RoundTrip<vtkXMLUnstructuredGridWriter, vtkXMLUnstructuredGridReader>(bound,
-          movedSurface->GetOutput(), folder / ("bound-" + std::string(modes[mode]) + ".vtu"), mode,
-          what);
+          movedOutput, folder / ("bound-" + name + ".vtu"), mode % 2, what);
       }
     }
   }
