@@ -5,6 +5,7 @@ set(cxx_tests
   TestFFDAdaptiveRefine
   TestFFDBadInput
   TestFFDBadInputFreeFormDeformation
+  TestFFDBadInputLimit
   TestFFDBadInputPipeline
   TestFFDBadInputRefine
   TestFFDBindProgress

@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Bad input for limit bindings (SPEC section 3): a limit-bound object whose arrays are malformed
+// (a missing array, wrong components, a patch id out of range, NaN or far-off parameters, a
+// floating-point patch array), a limit binding deformed with a surface of other patches (another
+// level, an edited FFDLimitSignature) or with a surface that is not a limit surface, and a
+// limit surface whose control arrays are damaged: each is refused with an error that names the
+// problem, and the output is empty. A good run comes first each time, so the error is not
+// the leftover of a first execution.
+
+#include "FFDTestUtilities.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFFDBind.h"
+#include "vtkFFDControlSurface.h"
+#include "vtkFFDDeform.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+using ffdtest::Check;
+using ffdtest::MessageObserver;
+using Words = std::vector<std::string>;
+
+bool IsEmpty(vtkDataObject* data)
+{
+  auto* set = vtkDataSet::SafeDownCast(data);
+  return set && set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0;
+}
+
+/// Update `deform` and check it fails, naming every one of `words`, with an empty output.
+bool ExpectError(vtkFFDDeform* deform, MessageObserver* observer, const Words& words,
+  const std::string& what)
+{
+  observer->Clear();
+  const int status = deform->GetExecutive()->Update();
+  bool ok = Check(status == 0, what + ": Update returns failure");
+  for (const std::string& word : words)
+  {
+    ok &= Check(observer->ErrorSays(word), what + ": the error says '" + word + "'");
+  }
+  ok &= Check(IsEmpty(deform->GetOutputDataObject(0)), what + ": the output is empty");
+  if (!ok)
+  {
+    std::cout << "  the errors were: " << observer->Errors << std::endl;
+  }
+  return ok;
+}
+
+vtkSmartPointer<vtkPolyData> LimitSurface(vtkPolyData* control, int level, bool limit = true)
+{
+  auto surface = ffdtest::MakeSurface(
+    control, ffdtest::Setting{ vtkFFDControlSurface::CATMULL_CLARK, limit }, level);
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(surface->GetOutput());
+  return copy;
+}
+
+struct Scene
+{
+  vtkSmartPointer<vtkPolyData> Surface;
+  vtkSmartPointer<vtkPointSet> Bound;
+};
+
+Scene MakeScene()
+{
+  Scene scene;
+  scene.Surface = LimitSurface(ffdtest::MakeBox(2), 2);
+  vtkNew<vtkFFDBind> bind;
+  bind->SetInputData(ffdtest::MakePointShells({ 0.5, 1.5 }, 50, 1.0));
+  bind->SetSurfaceData(scene.Surface);
+  bind->Update();
+  scene.Bound = vtkSmartPointer<vtkPolyData>::New();
+  scene.Bound->DeepCopy(bind->GetOutput());
+  return scene;
+}
+
+template <typename Data>
+vtkSmartPointer<Data> Edited(Data* data, const std::function<void(Data*)>& change)
+{
+  auto copy = vtkSmartPointer<Data>::New();
+  copy->DeepCopy(data);
+  change(copy);
+  return copy;
+}
+
+/// Deform the good scene, then `bound` with `surface`: the second run must fail with `words`.
+bool Rejected(const Scene& scene, vtkPointSet* bound, vtkPolyData* surface, const Words& words,
+  const std::string& what)
+{
+  vtkNew<MessageObserver> observer;
+  vtkNew<vtkFFDDeform> deform;
+  observer->Watch(deform);
+  deform->SetInputData(scene.Bound);
+  deform->SetSurfaceData(scene.Surface);
+  observer->Clear();
+  bool ok = Check(deform->GetExecutive()->Update() == 1 && observer->Errors.empty() &&
+      !IsEmpty(deform->GetOutput()),
+    what + " (good run first): the deformation succeeds");
+  deform->SetInputData(bound);
+  deform->SetSurfaceData(surface);
+  return ExpectError(deform, observer, words, what) && ok;
+}
+
+vtkSmartPointer<vtkPointSet> WithPointArray(vtkPointSet* bound, vtkDataArray* array)
+{
+  return Edited<vtkPointSet>(bound, [array](vtkPointSet* copy) { copy->GetPointData()->AddArray(array); });
+}
+
+bool TestBindingArrays(const Scene& scene)
+{
+  const vtkIdType n = scene.Bound->GetNumberOfPoints();
+  bool ok = Check(scene.Bound->GetPointData()->HasArray("FFDLimitPatch") == 1,
+    "the object is bound to the limit surface");
+  auto missing = Edited<vtkPointSet>(scene.Bound,
+    [](vtkPointSet* copy) { copy->GetPointData()->RemoveArray("FFDLimitParameter"); });
+  ok &= Rejected(scene, missing, scene.Surface, { "no point array 'FFDLimitParameter'" },
+    "object without FFDLimitParameter");
+
+  vtkNew<vtkDoubleArray> flat;
+  flat->SetName("FFDLimitLocal");
+  flat->SetNumberOfComponents(2);
+  flat->SetNumberOfTuples(n);
+  flat->Fill(0.0);
+  ok &= Rejected(scene, WithPointArray(scene.Bound, flat), scene.Surface,
+    { "'FFDLimitLocal' has 2 components, expected 3" }, "FFDLimitLocal with 2 components");
+
+  vtkNew<vtkIdTypeArray> patches;
+  patches->DeepCopy(scene.Bound->GetPointData()->GetArray("FFDLimitPatch"));
+  patches->SetValue(3, 1 << 30);
+  patches->SetValue(9, -2);
+  ok &= Rejected(scene, WithPointArray(scene.Bound, patches), scene.Surface,
+    { "2 points of 'FFDLimitPatch'", "patches" }, "FFDLimitPatch with 2 ids out of range");
+
+  vtkNew<vtkFloatArray> floating;
+  floating->DeepCopy(scene.Bound->GetPointData()->GetArray("FFDLimitPatch"));
+  floating->SetName("FFDLimitPatch");
+  ok &= Rejected(scene, WithPointArray(scene.Bound, floating), scene.Surface,
+    { "'FFDLimitPatch' must hold integers" }, "FFDLimitPatch of floats");
+
+  for (double bad : { std::numeric_limits<double>::quiet_NaN(), 1e300 })
+  {
+    vtkNew<vtkDoubleArray> parameters;
+    parameters->DeepCopy(scene.Bound->GetPointData()->GetArray("FFDLimitParameter"));
+    parameters->SetComponent(5, 1, bad);
+    ok &= Rejected(scene, WithPointArray(scene.Bound, parameters), scene.Surface,
+      { "1 points of 'FFDLimitParameter'", "not finite" },
+      "FFDLimitParameter with t = " + std::to_string(bad));
+  }
+  return ok;
+}
+
+bool TestSignatures(const Scene& scene)
+{
+  auto box = ffdtest::MakeBox(2);
+  bool ok = Rejected(scene, scene.Bound, LimitSurface(box, 3), { "does not match", "level 2", "level 3" },
+    "a limit surface of level 3 for a binding of level 2");
+  auto edited = Edited<vtkPointSet>(scene.Bound,
+    [](vtkPointSet* copy)
+    {
+      vtkNew<vtkStringArray> signature;
+      signature->SetName("FFDLimitSignature");
+      signature->InsertNextValue("CatmullClark limit patches: 1 ptex faces");
+      copy->GetFieldData()->AddArray(signature);
+    });
+  ok &= Rejected(scene, edited, scene.Surface, { "does not match", "1 ptex faces" },
+    "an edited FFDLimitSignature");
+  ok &= Rejected(scene, scene.Bound, LimitSurface(box, 2, false),
+    { "not a limit surface", "FFDLimitControlPoints" }, "a surface with Limit off");
+  return ok;
+}
+
+bool TestLimitSurfaceArrays(const Scene& scene)
+{
+  auto outside = Edited<vtkPolyData>(scene.Surface,
+    [](vtkPolyData* copy)
+    {
+      auto* points = vtkIdTypeArray::SafeDownCast(
+        copy->GetFieldData()->GetAbstractArray("FFDLimitFacePoints"));
+      points->SetValue(4, 1000);
+    });
+  bool ok = Rejected(scene, scene.Bound, outside, { "limit face point 4", "1000" },
+    "a limit surface naming control point 1000");
+  auto nan = Edited<vtkPolyData>(scene.Surface,
+    [](vtkPolyData* copy)
+    {
+      auto* points = vtkDoubleArray::SafeDownCast(
+        copy->GetFieldData()->GetAbstractArray("FFDLimitControlPoints"));
+      points->SetComponent(7, 0, std::numeric_limits<double>::quiet_NaN());
+    });
+  ok &= Rejected(scene, scene.Bound, nan, { "limit control point 7", "NaN" },
+    "a limit surface with a NaN control point");
+  return ok;
+}
+}
+
+int TestFFDBadInputLimit(int, char*[])
+{
+  const Scene scene = MakeScene();
+  bool ok = TestBindingArrays(scene);
+  ok &= TestSignatures(scene);
+  ok &= TestLimitSurfaceArrays(scene);
+  std::cout << (ok ? "TestFFDBadInputLimit passed" : "TestFFDBadInputLimit FAILED") << std::endl;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
