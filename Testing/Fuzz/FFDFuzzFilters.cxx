@@ -455,12 +455,42 @@ void CheckSurface(vtkPolyData* surface, bool triangles)
   }
 }
 
+/// A limit binding: a patch id, finite parameters in their face's domain and local coordinates.
+void CheckLimitBound(vtkPointSet* bound, vtkIdType n)
+{
+  vtkDataArray* patch = bound->GetPointData()->GetArray("FFDLimitPatch");
+  vtkDataArray* parameter = bound->GetPointData()->GetArray("FFDLimitParameter");
+  vtkDataArray* local = bound->GetPointData()->GetArray("FFDLimitLocal");
+  if (!patch || !parameter || !local || patch->GetNumberOfTuples() != n ||
+    parameter->GetNumberOfTuples() != n || local->GetNumberOfTuples() != n)
+  {
+    Broken("the limit-bound object lacks binding arrays covering its points");
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double s = parameter->GetComponent(i, 0), t = parameter->GetComponent(i, 1);
+    if (patch->GetComponent(i, 0) < 0 || !(s >= 0.0 && s <= 1.0 && t >= 0.0 && t <= 1.0))
+    {
+      Broken("a limit-bound point has a negative patch or parameters outside [0, 1]");
+    }
+  }
+  if (!AllFinite(local))
+  {
+    Broken("the limit binding holds non-finite numbers");
+  }
+}
+
 void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
 {
   const vtkIdType n = object->GetNumberOfPoints();
   if (bound->GetNumberOfPoints() != n)
   {
     Broken("the bound object has another number of points");
+  }
+  if (bound->GetPointData()->GetArray("FFDLimitPatch"))
+  {
+    CheckLimitBound(bound, n);
+    return;
   }
   // A nearest binding, or a blended one (K anchors, unused slots -1 after the used ones).
   const bool blended = bound->GetPointData()->GetArray("FFDBlendTriangle") != nullptr;
@@ -502,8 +532,10 @@ void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
 void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
 {
   vtkPointData* pd = bound->GetPointData();
+  const bool limit = pd->GetArray("FFDLimitPatch") != nullptr;
   const char* names[] = { "FFDTriangle", "FFDBarycentric", "FFDLocal" };
-  const char* name = names[in.Int(0, 2)];
+  const char* limitNames[] = { "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal" };
+  const char* name = (limit ? limitNames : names)[in.Int(0, 2)];
   vtkDataArray* array = pd->GetArray(name);
   switch (in.Int(0, 9))
   {
@@ -569,7 +601,9 @@ void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
       surface->GetPointData()->RemoveArray("Normals");
       break;
     default:
-      surface->GetFieldData()->RemoveArray(in.Chance(2) ? "FFDSignature" : "FFDStencilOffsets");
+      surface->GetFieldData()->RemoveArray(in.Chance(2)
+          ? "FFDSignature"
+          : (in.Chance(2) ? "FFDStencilOffsets" : "FFDLimitFacePoints"));
       break;
   }
 }
