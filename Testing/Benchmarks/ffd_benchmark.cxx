@@ -3,7 +3,7 @@
 // SPEC section 4), measured in one run on the same object and the same control mesh.
 //
 // Usage:
-//   ffd_benchmark [--quick] [--case a|b|c|bunny|refine|tears|drag|all[,...]] [--threads 1,2]
+//   ffd_benchmark [--quick] [--case a|b|c|bunny|refine|tears|drag|limit|all[,...]] [--threads 1,2]
 //                 [--updates N]
 //                 [--dps-cap SECONDS] [--dps-mem GB] [--data DIR] [--help]
 //
@@ -26,6 +26,9 @@
 //                       edit (FFDTestTears.h) at L0, L1, L2 for nearest and blended binding, and
 //                       blended over BlendWidth 1, 2, 3 and MaximumAnchors 8, 16, 24: anchors,
 //                       bytes per point, bind and deform time
+//                limit  issue 20: case b's object, Loop and Catmull-Clark level 3, the facet
+//                       binding (Limit off) beside the limit binding (Limit on: nearest point on
+//                       the exact limit surface), same run; b runs these rows too
 //                b, c and bunny also run blended binding (Loop; rows b:blend, c:blend,
 //                       bunny:blend, with Catmull-Clark too for the bunny)
 //                bunny  the 35,947-vertex Stanford bunny (DIR/stanford-bunny.obj) in a 98-vertex
@@ -737,7 +740,8 @@ double BindingBytes(vtkPointSet* bound)
 {
   double bytes = 0.0;
   for (const char* name : { "FFDTriangle", "FFDBarycentric", "FFDLocal", "FFDBlendTriangle",
-         "FFDBlendBarycentric", "FFDBlendLocal", "FFDBlendWeight" })
+         "FFDBlendBarycentric", "FFDBlendLocal", "FFDBlendWeight", "FFDLimitPatch",
+         "FFDLimitParameter", "FFDLimitLocal" })
   {
     vtkDataArray* array = bound->GetPointData()->GetArray(name);
     if (array)
@@ -1404,16 +1408,49 @@ struct Benchmark
     this->Run(configs, object, control, ScaleMover(control, 0.02));
   }
 
+  /// Case b's object and box.
+  struct CaseBScene
+  {
+    vtkSmartPointer<vtkPolyData> Control;
+    vtkSmartPointer<vtkPolyData> Sphere;
+    vtkSmartPointer<vtkPolyData> Object;
+  };
+  CaseBScene MakeCaseB(vtkIdType extra, double half, vtkMinimalStandardRandomSequence* random)
+  {
+    CaseBScene scene;
+    scene.Control = MakeCubeBox(4, half); // 98 points
+    scene.Sphere = MakeSphereWithPoints(this->Opts.Quick ? 10000 : 1000000);
+    scene.Object = CaseBObject(scene.Sphere, extra, half, random);
+    return scene;
+  }
+
+  /// Issue 20: the limit binding beside the facet binding, case b's object.
+  void CaseLimit()
+  {
+    vtkNew<vtkMinimalStandardRandomSequence> random;
+    random->SetSeed(8);
+    const CaseBScene scene = this->MakeCaseB(this->Opts.Quick ? 200 : 10000, 1.3, random);
+    std::cout << "\n(limit) case b's " << scene.Object->GetNumberOfPoints()
+              << " points: facet binding (Limit off) and limit binding (Limit on)" << std::endl;
+    PrintHeader();
+    this->Run({ { "b:facet", vtkFFDControlSurface::LOOP, 3, false, false },
+                { "b:limit", vtkFFDControlSurface::LOOP, 3, true, false },
+                { "b:facet", vtkFFDControlSurface::CATMULL_CLARK, 3, false, false },
+                { "b:limit", vtkFFDControlSurface::CATMULL_CLARK, 3, true, false } },
+      scene.Object, scene.Control, ScaleMover(scene.Control, 0.02));
+  }
+
   void CaseB()
   {
     const bool quick = this->Opts.Quick;
     const vtkIdType extra = quick ? 200 : 10000;
     const double half = 1.3;
-    auto control = MakeCubeBox(4, half); // 98 points
     vtkNew<vtkMinimalStandardRandomSequence> random;
     random->SetSeed(8);
-    auto sphere = MakeSphereWithPoints(quick ? 10000 : 1000000);
-    auto object = CaseBObject(sphere, extra, half, random);
+    const CaseBScene scene = this->MakeCaseB(extra, half, random);
+    const auto& control = scene.Control;
+    const auto& sphere = scene.Sphere;
+    const auto& object = scene.Object;
     std::cout << "\n(b) " << object->GetNumberOfPoints() << " points (a sphere of "
               << sphere->GetNumberOfPoints() << ", " << extra << " at 10x the object size, "
               << extra << " on the medial axis: centre and diagonals) in a box of "
@@ -1421,6 +1458,8 @@ struct Benchmark
     PrintHeader();
     this->Run({ { "b", vtkFFDControlSurface::LOOP, 3, false, true },
                 { "b", vtkFFDControlSurface::CATMULL_CLARK, 3, false, true },
+                { "b:limit", vtkFFDControlSurface::LOOP, 3, true, false },
+                { "b:limit", vtkFFDControlSurface::CATMULL_CLARK, 3, true, false },
                 { "b:blend", vtkFFDControlSurface::LOOP, 3, false, true, true } },
       object, control, ScaleMover(control, 0.02));
 
@@ -2006,6 +2045,10 @@ int main(int argc, char* argv[])
     else if (c == "b")
     {
       benchmark.CaseB();
+    }
+    else if (c == "limit")
+    {
+      benchmark.CaseLimit();
     }
     else if (c == "c")
     {

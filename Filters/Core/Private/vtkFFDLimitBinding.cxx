@@ -134,28 +134,27 @@ vtkFFDLimitBinding::Foot vtkFFDLimitBinding::Project(
 {
   const vtkFFDLimitPatches& patches = *this->Patches;
   const double* patchPoints = this->PatchPoints.data();
-  vtkFFDLimitPatches::Sample sample;
-  auto distance2At = [&](double ss, double tt)
+  // Each trial point is evaluated once, with the derivatives its Newton step needs.
+  auto evaluate = [&](double ss, double tt, vtkFFDLimitPatches::Sample& at)
   {
-    vtkFFDLimitPatches::Sample at;
-    patches.Evaluate(patchPoints, patches.GetPatchOf(face, ss, tt), ss, tt, at, false);
+    patches.Evaluate(patchPoints, patches.GetPatchOf(face, ss, tt), ss, tt, at, true);
     return Distance2(at.P, p);
   };
-  double current = distance2At(s, t);
+  vtkFFDLimitPatches::Sample here, trial;
+  double current = evaluate(s, t, here);
   for (int step = 0; step < NewtonSteps; ++step)
   {
-    patches.Evaluate(patchPoints, patches.GetPatchOf(face, s, t), s, t, sample, true);
-    const double r[3] = { sample.P[0] - p[0], sample.P[1] - p[1], sample.P[2] - p[2] };
-    const double gs = Dot(sample.Ds, r), gt = Dot(sample.Dt, r);
+    const double r[3] = { here.P[0] - p[0], here.P[1] - p[1], here.P[2] - p[2] };
+    const double gs = Dot(here.Ds, r), gt = Dot(here.Dt, r);
     // Hessian of half the squared distance; Gauss-Newton's part alone where it is not positive.
-    double a = Dot(sample.Ds, sample.Ds) + Dot(r, sample.Dss);
-    double b = Dot(sample.Ds, sample.Dt) + Dot(r, sample.Dst);
-    double c = Dot(sample.Dt, sample.Dt) + Dot(r, sample.Dtt);
+    double a = Dot(here.Ds, here.Ds) + Dot(r, here.Dss);
+    double b = Dot(here.Ds, here.Dt) + Dot(r, here.Dst);
+    double c = Dot(here.Dt, here.Dt) + Dot(r, here.Dtt);
     if (!(a > 0.0) || !(a * c - b * b > 1e-12 * a * c))
     {
-      a = Dot(sample.Ds, sample.Ds);
-      b = Dot(sample.Ds, sample.Dt);
-      c = Dot(sample.Dt, sample.Dt);
+      a = Dot(here.Ds, here.Ds);
+      b = Dot(here.Ds, here.Dt);
+      c = Dot(here.Dt, here.Dt);
     }
     const double det = a * c - b * b;
     if (!(det > 0.0))
@@ -163,29 +162,27 @@ vtkFFDLimitBinding::Foot vtkFFDLimitBinding::Project(
       break;
     }
     const double ds = -(c * gs - b * gt) / det, dt = -(a * gt - b * gs) / det;
-    bool better = false;
+    double moved = 0.0;
     double lambda = 1.0;
-    double nextS = s, nextT = t;
-    for (int h = 0; h < Halvings && !better; ++h, lambda *= 0.5)
+    for (int h = 0; h < Halvings && moved == 0.0; ++h, lambda *= 0.5)
     {
-      nextS = s + lambda * ds;
-      nextT = t + lambda * dt;
+      double nextS = s + lambda * ds, nextT = t + lambda * dt;
       patches.Clamp(nextS, nextT);
-      const double next = distance2At(nextS, nextT);
+      if (nextS == s && nextT == t)
+      {
+        break;
+      }
+      const double next = evaluate(nextS, nextT, trial);
       if (next <= current)
       {
-        better = true;
+        moved = std::abs(nextS - s) + std::abs(nextT - t);
+        s = nextS;
+        t = nextT;
         current = next;
+        here = trial;
       }
     }
-    const double moved = std::abs(nextS - s) + std::abs(nextT - t);
-    if (!better || moved == 0.0)
-    {
-      break;
-    }
-    s = nextS;
-    t = nextT;
-    if (moved < 1e-15)
+    if (moved < 1e-13)
     {
       break;
     }

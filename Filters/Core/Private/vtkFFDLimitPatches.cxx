@@ -131,6 +131,9 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
 
   internals.Handles.clear();
   this->PatchFaces.clear();
+  this->BSpline.clear();
+  this->PatchCorner.clear();
+  this->PatchSize.clear();
   for (int a = 0; a < internals.Patches->GetNumPatchArrays(); ++a)
   {
     const int perPatch = internals.Patches->GetPatchArrayDescriptor(a).GetNumControlVertices();
@@ -141,7 +144,16 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
       handle.patchIndex = static_cast<int>(internals.Handles.size());
       handle.vertIndex = p * perPatch; // within the array
       internals.Handles.push_back(handle);
-      this->PatchFaces.push_back(internals.Patches->GetPatchParam(a, p).GetFaceId());
+      const Far::PatchParam param = internals.Patches->GetPatchParam(a, p);
+      this->PatchFaces.push_back(param.GetFaceId());
+      const bool bspline =
+        internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::REGULAR &&
+        !loop && param.GetBoundary() == 0;
+      this->BSpline.push_back(bspline ? 1 : 0);
+      const double fraction = param.GetParamFraction();
+      this->PatchCorner.push_back(param.GetU() * fraction);
+      this->PatchCorner.push_back(param.GetV() * fraction);
+      this->PatchSize.push_back(fraction);
     }
   }
   return true;
@@ -216,9 +228,77 @@ void vtkFFDLimitPatches::EvaluatePatchPoints(
   }
 }
 
+namespace
+{
+/// The uniform cubic B-spline's four weights at u and their first and second derivatives.
+void CubicBSpline(double u, double w[4], double d[4], double dd[4])
+{
+  const double v = 1.0 - u, u2 = u * u, u3 = u2 * u;
+  w[0] = v * v * v / 6.0;
+  w[1] = (3.0 * u3 - 6.0 * u2 + 4.0) / 6.0;
+  w[2] = (-3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0) / 6.0;
+  w[3] = u3 / 6.0;
+  d[0] = -0.5 * v * v;
+  d[1] = 1.5 * u2 - 2.0 * u;
+  d[2] = -1.5 * u2 + u + 0.5;
+  d[3] = 0.5 * u2;
+  dd[0] = v;
+  dd[1] = 3.0 * u - 2.0;
+  dd[2] = 1.0 - 3.0 * u;
+  dd[3] = u;
+}
+}
+
+void vtkFFDLimitPatches::EvaluateBSpline(const double* patchPoints, int patch, double s, double t,
+  Sample& sample, bool second) const
+{
+  const double size = this->PatchSize[patch];
+  const double u = (s - this->PatchCorner[2 * patch]) / size;
+  const double v = (t - this->PatchCorner[2 * patch + 1]) / size;
+  double wu[4], du[4], ddu[4], wv[4], dv[4], ddv[4];
+  CubicBSpline(u, wu, du, ddu);
+  CubicBSpline(v, wv, dv, ddv);
+  const Far::ConstIndexArray cvs =
+    this->Internals->Patches->GetPatchVertices(this->Internals->Handles[patch]);
+  // Rows along t, points along s within a row; derivatives in ptex units.
+  const double scale = 1.0 / size, scale2 = scale * scale;
+  sample = Sample();
+  for (int row = 0; row < 4; ++row)
+  {
+    double p[3] = { 0.0, 0.0, 0.0 }, ps[3] = { 0.0, 0.0, 0.0 }, pss[3] = { 0.0, 0.0, 0.0 };
+    for (int col = 0; col < 4; ++col)
+    {
+      const double* c = patchPoints + 3 * cvs[4 * row + col];
+      for (int i = 0; i < 3; ++i)
+      {
+        p[i] += wu[col] * c[i];
+        ps[i] += du[col] * c[i];
+        pss[i] += ddu[col] * c[i];
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      sample.P[i] += wv[row] * p[i];
+      sample.Ds[i] += scale * wv[row] * ps[i];
+      sample.Dt[i] += scale * dv[row] * p[i];
+      if (second)
+      {
+        sample.Dss[i] += scale2 * wv[row] * pss[i];
+        sample.Dst[i] += scale2 * dv[row] * ps[i];
+        sample.Dtt[i] += scale2 * ddv[row] * p[i];
+      }
+    }
+  }
+}
+
 void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s, double t,
   Sample& sample, bool second) const
 {
+  if (this->BSpline[patch])
+  {
+    this->EvaluateBSpline(patchPoints, patch, s, t, sample, second);
+    return;
+  }
   const vtkInternals& internals = *this->Internals;
   const Far::PatchTable::PatchHandle& handle = internals.Handles[patch];
   double w[MaximumPatchPoints], ws[MaximumPatchPoints], wt[MaximumPatchPoints];

@@ -17,6 +17,10 @@
  * Patches are numbered 0 .. GetNumberOfPatches() - 1 over all of OpenSubdiv's patch arrays;
  * GetPatchOf() finds the patch of a ptex point and GetPtexFace() its ptex face. Loop's ptex faces
  * are triangles (s, t >= 0, s + t <= 1), Catmull-Clark's are quads ([0, 1]^2; an n-gon owns n).
+ * Interior regular Catmull-Clark patches (no boundary) are evaluated here as the bicubic uniform
+ * B-spline they are, with the weights in OpenSubdiv's order (16 points, s fastest), which
+ * avoids the general basis evaluation's dispatch for the common case; the others go through
+ * Far::PatchTable::EvaluateBasis.
  * GetDescription() names the patch layout (faces, patches, isolation) for the binding signature.
  */
 
@@ -87,12 +91,21 @@ public:
     bool second) const;
 
 private:
+  /** Evaluate() of an interior regular Catmull-Clark patch: the bicubic B-spline directly. */
+  void EvaluateBSpline(const double* patchPoints, int patch, double s, double t, Sample& sample,
+    bool second) const;
+
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
   bool Loop = false;
   vtkIdType NumberOfControlPoints = 0;
   int IsolationLevel = 0;
   std::vector<int> PatchFaces; // ptex face of each patch
+  // Interior regular bicubic patches (most of a Catmull-Clark surface), evaluated directly: the
+  // patch's corner and size in its ptex face.
+  std::vector<unsigned char> BSpline;
+  std::vector<double> PatchCorner; // (s0, t0) a patch
+  std::vector<double> PatchSize;
   // Rows of the patch points over the original control points.
   std::vector<vtkIdType> RowOffsets;
   std::vector<vtkIdType> RowIndices;
