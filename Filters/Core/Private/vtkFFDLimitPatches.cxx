@@ -134,6 +134,8 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
   this->BSpline.clear();
   this->PatchCorner.clear();
   this->PatchSize.clear();
+  this->FirstPatchVertex.clear();
+  this->BSplineVertices.clear();
   for (int a = 0; a < internals.Patches->GetNumPatchArrays(); ++a)
   {
     const int perPatch = internals.Patches->GetPatchArrayDescriptor(a).GetNumControlVertices();
@@ -150,6 +152,12 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
         internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::REGULAR &&
         !loop && param.GetBoundary() == 0;
       this->BSpline.push_back(bspline ? 1 : 0);
+      this->FirstPatchVertex.push_back(static_cast<int>(this->BSplineVertices.size()));
+      if (bspline)
+      {
+        const Far::ConstIndexArray cvs = internals.Patches->GetPatchVertices(a, p);
+        this->BSplineVertices.insert(this->BSplineVertices.end(), cvs.begin(), cvs.end());
+      }
       const double fraction = param.GetParamFraction();
       this->PatchCorner.push_back(param.GetU() * fraction);
       this->PatchCorner.push_back(param.GetV() * fraction);
@@ -249,8 +257,9 @@ void CubicBSpline(double u, double w[4], double d[4], double dd[4])
 }
 }
 
-void vtkFFDLimitPatches::EvaluateBSpline(const double* patchPoints, int patch, double s, double t,
-  Sample& sample, bool second) const
+template <bool Second>
+void vtkFFDLimitPatches::EvaluateBSpline(
+  const double* patchPoints, int patch, double s, double t, Sample& sample) const
 {
   const double size = this->PatchSize[patch];
   const double u = (s - this->PatchCorner[2 * patch]) / size;
@@ -258,11 +267,11 @@ void vtkFFDLimitPatches::EvaluateBSpline(const double* patchPoints, int patch, d
   double wu[4], du[4], ddu[4], wv[4], dv[4], ddv[4];
   CubicBSpline(u, wu, du, ddu);
   CubicBSpline(v, wv, dv, ddv);
-  const Far::ConstIndexArray cvs =
-    this->Internals->Patches->GetPatchVertices(this->Internals->Handles[patch]);
+  const int* cvs = this->BSplineVertices.data() + this->FirstPatchVertex[patch];
   // Rows along t, points along s within a row; derivatives in ptex units.
   const double scale = 1.0 / size, scale2 = scale * scale;
-  sample = Sample();
+  double P[3] = { 0.0, 0.0, 0.0 }, Ds[3] = { 0.0, 0.0, 0.0 }, Dt[3] = { 0.0, 0.0, 0.0 };
+  double Dss[3] = { 0.0, 0.0, 0.0 }, Dst[3] = { 0.0, 0.0, 0.0 }, Dtt[3] = { 0.0, 0.0, 0.0 };
   for (int row = 0; row < 4; ++row)
   {
     double p[3] = { 0.0, 0.0, 0.0 }, ps[3] = { 0.0, 0.0, 0.0 }, pss[3] = { 0.0, 0.0, 0.0 };
@@ -273,20 +282,35 @@ void vtkFFDLimitPatches::EvaluateBSpline(const double* patchPoints, int patch, d
       {
         p[i] += wu[col] * c[i];
         ps[i] += du[col] * c[i];
-        pss[i] += ddu[col] * c[i];
+        if (Second)
+        {
+          pss[i] += ddu[col] * c[i];
+        }
       }
     }
     for (int i = 0; i < 3; ++i)
     {
-      sample.P[i] += wv[row] * p[i];
-      sample.Ds[i] += scale * wv[row] * ps[i];
-      sample.Dt[i] += scale * dv[row] * p[i];
-      if (second)
+      P[i] += wv[row] * p[i];
+      Ds[i] += wv[row] * ps[i];
+      Dt[i] += dv[row] * p[i];
+      if (Second)
       {
-        sample.Dss[i] += scale2 * wv[row] * pss[i];
-        sample.Dst[i] += scale2 * dv[row] * ps[i];
-        sample.Dtt[i] += scale2 * ddv[row] * p[i];
+        Dss[i] += wv[row] * pss[i];
+        Dst[i] += dv[row] * ps[i];
+        Dtt[i] += ddv[row] * p[i];
       }
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    sample.P[i] = P[i];
+    sample.Ds[i] = scale * Ds[i];
+    sample.Dt[i] = scale * Dt[i];
+    if (Second)
+    {
+      sample.Dss[i] = scale2 * Dss[i];
+      sample.Dst[i] = scale2 * Dst[i];
+      sample.Dtt[i] = scale2 * Dtt[i];
     }
   }
 }
@@ -296,7 +320,14 @@ void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s
 {
   if (this->BSpline[patch])
   {
-    this->EvaluateBSpline(patchPoints, patch, s, t, sample, second);
+    if (second)
+    {
+      this->EvaluateBSpline<true>(patchPoints, patch, s, t, sample);
+    }
+    else
+    {
+      this->EvaluateBSpline<false>(patchPoints, patch, s, t, sample);
+    }
     return;
   }
   const vtkInternals& internals = *this->Internals;

@@ -79,21 +79,22 @@ public:
   /** Position and derivatives at ptex (s, t) of `patch`, from EvaluatePatchPoints()'s output. */
   struct Sample
   {
-    double P[3] = { 0.0, 0.0, 0.0 };
-    double Ds[3] = { 0.0, 0.0, 0.0 };
-    double Dt[3] = { 0.0, 0.0, 0.0 };
-    double Dss[3] = { 0.0, 0.0, 0.0 };
-    double Dst[3] = { 0.0, 0.0, 0.0 };
-    double Dtt[3] = { 0.0, 0.0, 0.0 };
+    double P[3];
+    double Ds[3];
+    double Dt[3];
+    double Dss[3];
+    double Dst[3];
+    double Dtt[3];
   };
-  /** P, Ds, Dt always; the second derivatives when `second`. */
+  /** P, Ds, Dt always; the second derivatives when `second` (else they are left as they were). */
   void Evaluate(const double* patchPoints, int patch, double s, double t, Sample& sample,
     bool second) const;
 
 private:
   /** Evaluate() of an interior regular Catmull-Clark patch: the bicubic B-spline directly. */
-  void EvaluateBSpline(const double* patchPoints, int patch, double s, double t, Sample& sample,
-    bool second) const;
+  template <bool Second>
+  void EvaluateBSpline(const double* patchPoints, int patch, double s, double t,
+    Sample& sample) const;
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
@@ -106,6 +107,8 @@ private:
   std::vector<unsigned char> BSpline;
   std::vector<double> PatchCorner; // (s0, t0) a patch
   std::vector<double> PatchSize;
+  std::vector<int> FirstPatchVertex; // 16 patch point ids a B-spline patch, from here
+  std::vector<int> BSplineVertices;
   // Rows of the patch points over the original control points.
   std::vector<vtkIdType> RowOffsets;
   std::vector<vtkIdType> RowIndices;

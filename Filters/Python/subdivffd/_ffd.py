@@ -31,10 +31,12 @@ _SCHEME_ALIASES = {
 #: Point arrays written by vtkFFDBind; the field-data array is the surface signature.
 BINDING_POINT_ARRAYS = ("FFDTriangle", "FFDBarycentric", "FFDLocal",
                         "FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal",
-                        "FFDBlendWeight")
+                        "FFDBlendWeight", "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal")
 #: The binding modes of :func:`bind`.
 BINDINGS = ("nearest", "blended")
 SIGNATURE_ARRAY = "FFDSignature"
+#: Field-data array of a limit binding (Limit on, Loop and Catmull-Clark): its patches.
+LIMIT_SIGNATURE_ARRAY = "FFDLimitSignature"
 #: Point array of the influence of one control point, written when ``influence=`` is given.
 INFLUENCE_ARRAY = "FFDInfluence"
 #: Field-data arrays of vtkFFDControlSurface's output: the stencil table of the surface.
@@ -235,7 +237,10 @@ class Binding:
     level : int, default: 3
         Subdivision level.
     limit : bool, default: False
-        Use the exact limit surface.
+        Use the exact limit surface (Loop and Catmull-Clark): with the nearest binding each
+        point is bound to its nearest point on the limit surface itself (point arrays
+        ``FFDLimitPatch``, ``FFDLimitParameter``, ``FFDLimitLocal``), so the deformation has
+        no kinks at the facets; see Documentation/binding-modes.md.
     influence : int, optional
         A control point id: :attr:`bound` then also holds ``FFDInfluence``, see :func:`bind`.
     binding : str, default: "nearest"
@@ -414,6 +419,7 @@ class Binding:
         for name in BINDING_POINT_ARRAYS:
             deformed.point_data.pop(name, None)
         deformed.field_data.pop(SIGNATURE_ARRAY, None)
+        deformed.field_data.pop(LIMIT_SIGNATURE_ARRAY, None)
         return deformed.copy(deep=True)
 
     def refine(self, moved_control=None, *, progress_bar=False):
@@ -492,6 +498,7 @@ class Binding:
             for name in BINDING_POINT_ARRAYS:
                 deformed.point_data.pop(name, None)
             deformed.field_data.pop(SIGNATURE_ARRAY, None)
+            deformed.field_data.pop(LIMIT_SIGNATURE_ARRAY, None)
         # The influence of a coarse control point means nothing for the refined binding.
         deformed.point_data.pop(INFLUENCE_ARRAY, None)
         refined = refine_control(self.moved_control, self._scheme, progress_bar=progress_bar)
@@ -551,6 +558,7 @@ class Binding:
         for name in BINDING_POINT_ARRAYS:
             result.point_data.pop(name, None)
         result.field_data.pop(SIGNATURE_ARRAY, None)
+        result.field_data.pop(LIMIT_SIGNATURE_ARRAY, None)
         return result
 
     def _moved_control_input(self, moved_control):
