@@ -89,8 +89,11 @@
         <BooleanDomain name="bool" />
         <Documentation>
           When on, output the exact limit-surface positions and normals instead of the level's
-          vertices and averaged normals. Loop and Catmull-Clark only: with Doo-Sabin or
-          Modified Butterfly it reports an error. Default off.
+          vertices and averaged normals, and let FFD Bind (nearest mode) bind every point to its
+          nearest point on the exact limit surface (a limit patch and its parameters) rather
+          than to a facet: the deformation then has no kinks along the facets. Loop and
+          Catmull-Clark only: with Doo-Sabin or Modified Butterfly it reports an error. Default
+          off.
         </Documentation>
       </IntVectorProperty>
 
@@ -125,7 +128,9 @@
         point on the surface and stores, as point arrays, the surface triangle
         ("FFDTriangle"), the barycentric weights of the nearest point in it ("FFDBarycentric")
         and the point's coordinates in the local frame of the surface there ("FFDLocal"); the
-        surface signature is copied to the field data. The object itself passes through
+        surface signature is copied to the field data. On a surface made with Limit (Loop,
+        Catmull-Clark) the nearest point is on the exact limit surface instead: the arrays are
+        then "FFDLimitPatch", "FFDLimitParameter" and "FFDLimitLocal". The object itself passes through
         unchanged. Give the result to FFD Deform, or save it: the binding is plain arrays.
       </Documentation>
 

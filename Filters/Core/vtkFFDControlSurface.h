@@ -57,6 +57,11 @@
  * fault is an error that names the offending face, edge or point and leaves the output empty.
  * A level whose output would not fit in memory is refused before anything is allocated.
  *
+ * With `Limit` the output's field data also carries `FFDLimitControlPoints` (the control
+ * points), `FFDLimitFaceOffsets` and `FFDLimitFacePoints` (the checked control polygons):
+ * vtkFFDBind and vtkFFDDeform build the exact limit patches from them and bind points to the
+ * limit surface itself (see vtkFFDBind).
+ *
  * The output's field data carries `FFDSignature`, a string naming the scheme, level, limit
  * setting, control point count and a hash of the control connectivity. vtkFFDBind copies it to
  * the bound object and vtkFFDDeform refuses a surface whose signature differs. It also carries

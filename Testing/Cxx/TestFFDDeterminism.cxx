@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Determinism across threads: the surface, the binding (FFDTriangle, FFDBarycentric, FFDLocal)
+// Determinism across threads: the surface, the binding (FFDTriangle, FFDBarycentric, FFDLocal;
+// with Limit FFDLimitPatch, FFDLimitParameter, FFDLimitLocal)
 // and the deformed points are bitwise identical on the filters' own TBB threads (1 and 2, the
 // default while VTK's backend is Sequential) and through an application's vtkSMPTools choice
 // (STDThread on 1 and 2 threads, TBB on 2 when this VTK has it), ten runs in a row each, for a
@@ -85,10 +86,14 @@ Result Run(const ffdtest::Setting& setting, vtkPolyData* object, int level)
     return result;
   }
   vtkPointData* pd = vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0))->GetPointData();
+  // A limit binding (Limit on) in place of the facet binding's three arrays.
+  const bool limit = pd->HasArray("FFDLimitPatch") == 1;
   result.Arrays = { Bytes(surface->GetOutput()->GetPoints()->GetData()),
     Bytes(surface->GetOutput()->GetPointData()->GetArray("Normals")),
-    Bytes(movedSurface->GetOutput()->GetPoints()->GetData()), Bytes(pd->GetArray("FFDTriangle")),
-    Bytes(pd->GetArray("FFDBarycentric")), Bytes(pd->GetArray("FFDLocal")),
+    Bytes(movedSurface->GetOutput()->GetPoints()->GetData()),
+    Bytes(pd->GetArray(limit ? "FFDLimitPatch" : "FFDTriangle")),
+    Bytes(pd->GetArray(limit ? "FFDLimitParameter" : "FFDBarycentric")),
+    Bytes(pd->GetArray(limit ? "FFDLimitLocal" : "FFDLocal")),
     Bytes(vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0))->GetPoints()->GetData()) };
   return result;
 }
@@ -100,7 +105,8 @@ int TestFFDDeterminism(int, char*[])
   // the nearest triangle is a tie and the rule that breaks it matters.
   auto object = ffdtest::MakePointShells({ 0.2, 0.6, 1.0, 1.4, 2.5 }, 12000, 1.0, 11);
   const char* names[] = { "surface points", "surface normals", "moved surface points",
-    "FFDTriangle", "FFDBarycentric", "FFDLocal", "deformed points" };
+    "FFDTriangle (FFDLimitPatch)", "FFDBarycentric (FFDLimitParameter)",
+    "FFDLocal (FFDLimitLocal)", "deformed points" };
   // Backend "" is the default: VTK's Sequential backend untouched, the filters on TBB.
   struct Backend
   {

@@ -13,6 +13,10 @@
 // triangles). Every scheme (Loop, Catmull-Clark, Doo-Sabin, Modified Butterfly, and Loop and
 // Catmull-Clark with Limit), on a 4x4-per-side box: Butterfly's support is the widest (paper fig.
 // 12), 2838 of 12288 triangles at the time of writing, still under a quarter at this size.
+// With Limit the binding is on the exact limit patches (no triangles): there the points that
+// move must be a real part of the object (some, under a quarter) and all near the edited
+// vertex (their rest position within 2 of it, where the box is 3.46 across its diagonal: a
+// limit patch reads the control points of its face's 2-ring).
 
 #include "FFDTestUtilities.h"
 
@@ -24,6 +28,9 @@
 #include "vtkIdTypeArray.h"
 #include "vtkPointData.h"
 
+#include "vtkMath.h"
+
+#include <cmath>
 #include <cstdlib>
 
 namespace
@@ -97,6 +104,29 @@ Dependence Depends(vtkPolyData* rest, vtkPolyData* moved, vtkIdType t, const dou
   return result;
 }
 
+/// The limit binding's locality: which points moved, and where they were.
+bool CheckLimitLocality(const std::string& name, vtkPointSet* object, vtkDataArray* before,
+  vtkDataArray* after, const double edited[3])
+{
+  vtkIdType movedPoints = 0, farMoved = 0;
+  for (vtkIdType i = 0; i < object->GetNumberOfPoints(); ++i)
+  {
+    if (!SameTuple(before, after, i))
+    {
+      ++movedPoints;
+      double p[3];
+      object->GetPoint(i, p);
+      farMoved += std::sqrt(vtkMath::Distance2BetweenPoints(p, edited)) > 2.0 ? 1 : 0;
+    }
+  }
+  bool ok = ffdtest::Check(movedPoints > 0 && 4 * movedPoints < object->GetNumberOfPoints(),
+    name + ": " + std::to_string(movedPoints) + " of " +
+      std::to_string(object->GetNumberOfPoints()) + " points moved (some, under a quarter)");
+  ok &= ffdtest::Check(farMoved == 0,
+    name + ": " + std::to_string(farMoved) + " points farther than 2 from the edit moved (must be 0)");
+  return ok;
+}
+
 bool CheckScheme(const ffdtest::Setting& setting, int boxSize)
 {
   auto control = ffdtest::MakeBox(boxSize);
@@ -127,6 +157,13 @@ bool CheckScheme(const ffdtest::Setting& setting, int boxSize)
   rest->Update();
   moved->Update();
 
+  const std::string name =
+    setting.Name() + " on a " + std::to_string(boxSize) + "x" + std::to_string(boxSize) + " box";
+  if (setting.Limit)
+  {
+    return CheckLimitLocality(name, object, identity->GetOutput()->GetPoints()->GetData(),
+      deform->GetOutput()->GetPoints()->GetData(), p);
+  }
   const auto untouched = UntouchedTriangles(rest->GetOutput(), moved->GetOutput());
   const auto* triangle =
     vtkIdTypeArray::SafeDownCast(bind->GetOutput()->GetPointData()->GetArray("FFDTriangle"));
@@ -163,8 +200,6 @@ bool CheckScheme(const ffdtest::Setting& setting, int boxSize)
   {
     supportTriangles += u ? 0 : 1;
   }
-  const std::string name =
-    setting.Name() + " on a " + std::to_string(boxSize) + "x" + std::to_string(boxSize) + " box";
   bool ok = ffdtest::Check(outsideMoved == 0 && outside > 0,
     name + ": " + std::to_string(outside) + " points independent of the edit (" +
       std::to_string(rim) + " of them bound in the support through unchanged data), " +

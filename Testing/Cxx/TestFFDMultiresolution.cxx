@@ -16,7 +16,8 @@
 //    Catmull-Clark) both are the exact limit surface of the same control, so C1 at level L-1
 //    with Limit must equal C0 at level L with Limit, to 1e-12 as well.
 // 2. FFDInfluence is a derivative. For object points on the surface itself (the vertices and the
-//    triangle centroids of the level-3 surface) the local coordinates (u, v, w) are zero, so a
+//    triangle centroids of the level-3 surface; with Limit, whose binding is on the exact limit
+//    surface, only the vertices, which are limit points) the local coordinates are zero, so a
 //    move s of control vertex k moves the point by exactly influence x s (subdivision is linear).
 //    Each of x, y, z is stepped by h = 1e-6 in turn and all three components of the motion
 //    (against the deformation with the unmoved control mesh, so the binding's own rounding
@@ -320,14 +321,15 @@ bool CheckFiniteDifference(const ffdtest::Setting& setting)
   bool ok = true;
   auto control = ffdtest::MakeBox(2);
   auto surface = Surface(control, setting, 3);
-  // The object: the surface's vertices and triangle centroids.
+  // The object: the surface's vertices and (but with Limit: off the limit surface) triangle
+  // centroids.
   std::vector<double> xyz;
   for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
   {
     const double* p = surface->GetPoint(i);
     xyz.insert(xyz.end(), p, p + 3);
   }
-  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  for (vtkIdType c = 0; c < (setting.Limit ? 0 : surface->GetNumberOfCells()); ++c)
   {
     vtkIdType npts;
     const vtkIdType* ids;
