@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDLimitPatches.h"
 
+#include "vtkFFDThreading.h"
+
 #include <opensubdiv/far/patchMap.h>
 #include <opensubdiv/far/patchTable.h>
 #include <opensubdiv/far/patchTableFactory.h>
@@ -239,7 +241,8 @@ void vtkFFDLimitPatches::EvaluatePatchPoints(
 namespace
 {
 /// The uniform cubic B-spline's four weights at u and their first and second derivatives.
-void CubicBSpline(double u, double w[4], double d[4], double dd[4])
+__attribute__((always_inline)) inline void CubicBSpline(
+  double u, double w[4], double d[4], double dd[4])
 {
   const double v = 1.0 - u, u2 = u * u, u3 = u2 * u;
   w[0] = v * v * v / 6.0;
@@ -258,7 +261,7 @@ void CubicBSpline(double u, double w[4], double d[4], double dd[4])
 }
 
 template <bool Second>
-void vtkFFDLimitPatches::EvaluateBSpline(
+__attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateBSpline(
   const double* patchPoints, int patch, double s, double t, Sample& sample) const
 {
   const double size = this->PatchSize[patch];
@@ -315,8 +318,8 @@ void vtkFFDLimitPatches::EvaluateBSpline(
   }
 }
 
-void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s, double t,
-  Sample& sample, bool second) const
+FFD_HEAVY_LOOP void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s,
+  double t, Sample& sample, bool second) const
 {
   if (this->BSpline[patch])
   {
