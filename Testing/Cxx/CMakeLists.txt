@@ -17,6 +17,7 @@ set(cxx_tests
   TestFFDIdentity
   TestFFDLimit
   TestFFDLimitBinding
+  TestFFDLimitRender
   TestFFDLocality
   TestFFDLocalUpdates
   TestFFDMoveControlPoints
@@ -79,7 +80,7 @@ set(temporary_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${temporary_dir}")
 foreach (source IN LISTS cxx_test_sources)
   get_filename_component(test "${source}" NAME_WE)
-  if (test STREQUAL "TestFFDRender")
+  if (test MATCHES "Render$")
     add_test(NAME Cxx.${test}
       COMMAND ${_ffd_xvfb_run} -s "-screen 0 1024x768x24" $<TARGET_FILE:SubdivisionFFDCxxTests>
         ${test} -V "${baseline_dir}/${test}.png" -T "${temporary_dir}")
