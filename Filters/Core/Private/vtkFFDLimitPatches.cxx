@@ -12,6 +12,7 @@
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace
@@ -133,7 +134,10 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
 
   internals.Handles.clear();
   this->PatchFaces.clear();
-  this->BSpline.clear();
+  this->Kinds.clear();
+  this->QuarticMaps.clear();
+  this->QuarticIndex.clear();
+  this->QuarticCenters.clear();
   this->PatchCorner.clear();
   this->PatchSize.clear();
   this->FirstPatchVertex.clear();
@@ -153,17 +157,29 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
       const bool bspline =
         internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::REGULAR &&
         !loop && param.GetBoundary() == 0;
-      this->BSpline.push_back(bspline ? 1 : 0);
-      this->FirstPatchVertex.push_back(static_cast<int>(this->BSplineVertices.size()));
-      if (bspline)
-      {
-        const Far::ConstIndexArray cvs = internals.Patches->GetPatchVertices(a, p);
-        this->BSplineVertices.insert(this->BSplineVertices.end(), cvs.begin(), cvs.end());
-      }
       const double fraction = param.GetParamFraction();
       this->PatchCorner.push_back(param.GetU() * fraction);
       this->PatchCorner.push_back(param.GetV() * fraction);
       this->PatchSize.push_back(fraction);
+      std::vector<double> map;
+      double center[2];
+      const bool quartic =
+        internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::LOOP &&
+        this->FitQuartic(a, p, map, center);
+      if (quartic)
+      {
+        this->QuarticCenters.insert(this->QuarticCenters.end(), center, center + 2);
+      }
+      this->Kinds.push_back(bspline ? BSPLINE : (quartic ? QUARTIC : GENERAL));
+      this->QuarticIndex.push_back(
+        quartic ? static_cast<int>(this->QuarticMaps.size() / (15 * 12)) : -1);
+      this->QuarticMaps.insert(this->QuarticMaps.end(), map.begin(), map.end());
+      this->FirstPatchVertex.push_back(static_cast<int>(this->BSplineVertices.size()));
+      if (bspline || quartic)
+      {
+        const Far::ConstIndexArray cvs = internals.Patches->GetPatchVertices(a, p);
+        this->BSplineVertices.insert(this->BSplineVertices.end(), cvs.begin(), cvs.end());
+      }
     }
   }
   return true;
@@ -236,6 +252,206 @@ void vtkFFDLimitPatches::EvaluatePatchPoints(
     }
     std::copy(sum, sum + 3, &patchPoints[3 * r]);
   }
+  // The quartic patches' coefficients, after the points.
+  const std::size_t quartics = this->QuarticMaps.size() / (15 * 12);
+  patchPoints.resize(3 * rows + 45 * quartics);
+  double* coefficients = patchPoints.data() + 3 * rows;
+  for (int patch = 0; patch < this->GetNumberOfPatches(); ++patch)
+  {
+    const int q = this->QuarticIndex[patch];
+    if (q < 0)
+    {
+      continue;
+    }
+    const int* cvs = this->BSplineVertices.data() + this->FirstPatchVertex[patch];
+    const double* map = this->QuarticMaps.data() + 15 * 12 * q;
+    double* out = coefficients + 45 * q;
+    // From the points relative to the first (the weights of every monomial but the constant sum
+    // to 0), so far-off coordinates lose no digits to cancellation.
+    const double* first = patchPoints.data() + 3 * cvs[0];
+    for (int m = 0; m < 15; ++m)
+    {
+      double sum[3] = { 0.0, 0.0, 0.0 };
+      for (int c = 1; c < 12; ++c)
+      {
+        const double* point = patchPoints.data() + 3 * cvs[c];
+        for (int i = 0; i < 3; ++i)
+        {
+          sum[i] += map[12 * m + c] * (point[i] - first[i]);
+        }
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        out[3 * m + i] = m == 0 ? first[i] + sum[i] : sum[i];
+      }
+    }
+  }
+}
+
+namespace
+{
+/// The exponents (i, j) of the quartic's 15 monomials x^i y^j, i + j <= 4.
+constexpr int QuarticX[15] = { 0, 1, 2, 3, 4, 0, 1, 2, 3, 0, 1, 2, 0, 1, 0 };
+constexpr int QuarticY[15] = { 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 3, 3, 4 };
+
+/// Solves a x = b in place for n unknowns and `columns` right-hand sides (row-major, b is
+/// n x columns), with partial pivoting. False when a is singular.
+bool Solve(std::vector<double>& a, std::vector<double>& b, int n, int columns)
+{
+  for (int k = 0; k < n; ++k)
+  {
+    int pivot = k;
+    for (int r = k + 1; r < n; ++r)
+    {
+      pivot = std::abs(a[r * n + k]) > std::abs(a[pivot * n + k]) ? r : pivot;
+    }
+    if (!(std::abs(a[pivot * n + k]) > 1e-14))
+    {
+      return false;
+    }
+    for (int c = 0; c < n; ++c)
+    {
+      std::swap(a[k * n + c], a[pivot * n + c]);
+    }
+    for (int c = 0; c < columns; ++c)
+    {
+      std::swap(b[k * columns + c], b[pivot * columns + c]);
+    }
+    for (int r = 0; r < n; ++r)
+    {
+      if (r == k)
+      {
+        continue;
+      }
+      const double factor = a[r * n + k] / a[k * n + k];
+      for (int c = k; c < n; ++c)
+      {
+        a[r * n + c] -= factor * a[k * n + c];
+      }
+      for (int c = 0; c < columns; ++c)
+      {
+        b[r * columns + c] -= factor * b[k * columns + c];
+      }
+    }
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    for (int c = 0; c < columns; ++c)
+    {
+      b[k * columns + c] /= a[k * n + k];
+    }
+  }
+  return true;
+}
+}
+
+bool vtkFFDLimitPatches::FitQuartic(
+  int array, int patch, std::vector<double>& map, double center[2]) const
+{
+  const vtkInternals& internals = *this->Internals;
+  const Far::PatchParam param = internals.Patches->GetPatchParam(array, patch);
+  const int flat = static_cast<int>(this->PatchFaces.size()) - 1; // this patch, just added
+  const Far::PatchTable::PatchHandle& handle = internals.Handles[flat];
+  if (internals.Patches->GetPatchVertices(handle).size() != 12)
+  {
+    return false;
+  }
+  const double s0 = this->PatchCorner[2 * flat], t0 = this->PatchCorner[2 * flat + 1];
+  const double size = this->PatchSize[flat];
+  // OpenSubdiv's 12 weights at a point of the patch (normalized triangle coordinates), and the
+  // point in the patch's square.
+  auto weightsAt = [&](double u, double v, double weights[12], double& x, double& y)
+  {
+    param.UnnormalizeTriangle(u, v);
+    double ws[12], wt[12];
+    internals.Patches->EvaluateBasis(handle, u, v, weights, ws, wt);
+    x = (u - s0) / size;
+    y = (v - t0) / size;
+  };
+  std::vector<double> vandermonde(15 * 15), weights(15 * 12), xs(15), ys(15);
+  center[0] = center[1] = 0.0;
+  for (int k = 0; k < 15; ++k)
+  {
+    weightsAt(QuarticX[k] / 4.0, QuarticY[k] / 4.0, &weights[12 * k], xs[k], ys[k]);
+    center[0] += xs[k] / 15.0;
+    center[1] += ys[k] / 15.0;
+  }
+  for (int k = 0; k < 15; ++k)
+  {
+    for (int m = 0; m < 15; ++m)
+    {
+      vandermonde[15 * k + m] =
+        std::pow(xs[k] - center[0], QuarticX[m]) * std::pow(ys[k] - center[1], QuarticY[m]);
+    }
+  }
+  // Solved, then refined twice on the residual (the lattice's Vandermonde matrix loses a few
+  // digits), then made affine: the constant's weights sum to 1, the others' to 0, so a rigid
+  // motion of the patch points moves the quartic rigidly to rounding.
+  std::vector<double> fit = weights;
+  for (int round = 0; round < 3; ++round)
+  {
+    std::vector<double> residual = weights;
+    if (round > 0)
+    {
+      for (int k = 0; k < 15; ++k)
+      {
+        for (int c = 0; c < 12; ++c)
+        {
+          double sum = 0.0;
+          for (int m = 0; m < 15; ++m)
+          {
+            sum += vandermonde[15 * k + m] * fit[12 * m + c];
+          }
+          residual[12 * k + c] -= sum;
+        }
+      }
+    }
+    std::vector<double> matrix = vandermonde;
+    if (!Solve(matrix, residual, 15, 12))
+    {
+      return false;
+    }
+    for (std::size_t e = 0; e < fit.size(); ++e)
+    {
+      fit[e] = round == 0 ? residual[e] : fit[e] + residual[e];
+    }
+  }
+  for (int m = 0; m < 15; ++m)
+  {
+    double sum = 0.0;
+    for (int c = 0; c < 12; ++c)
+    {
+      sum += fit[12 * m + c];
+    }
+    const double excess = (sum - (m == 0 ? 1.0 : 0.0)) / 12.0;
+    for (int c = 0; c < 12; ++c)
+    {
+      fit[12 * m + c] -= excess;
+    }
+  }
+  weights = fit;
+  // The fit must reproduce the basis elsewhere, or the patch is not this quartic.
+  const double checks[3][2] = { { 0.2, 0.3 }, { 0.6, 0.1 }, { 0.1, 0.7 } };
+  for (const auto& check : checks)
+  {
+    double expected[12], x, y;
+    weightsAt(check[0], check[1], expected, x, y);
+    for (int c = 0; c < 12; ++c)
+    {
+      double fitted = 0.0;
+      for (int m = 0; m < 15; ++m)
+      {
+        fitted += weights[12 * m + c] * std::pow(x - center[0], QuarticX[m]) *
+          std::pow(y - center[1], QuarticY[m]);
+      }
+      if (!(std::abs(fitted - expected[c]) < 1e-12))
+      {
+        return false;
+      }
+    }
+  }
+  map = weights;
+  return true;
 }
 
 namespace
@@ -318,10 +534,76 @@ __attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateBSpline(
   }
 }
 
+template <bool Second>
+__attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateQuartic(
+  const double* patchPoints, int patch, double s, double t, Sample& sample) const
+{
+  const double size = this->PatchSize[patch];
+  const int q = this->QuarticIndex[patch];
+  const double x = (s - this->PatchCorner[2 * patch]) / size - this->QuarticCenters[2 * q];
+  const double y = (t - this->PatchCorner[2 * patch + 1]) / size - this->QuarticCenters[2 * q + 1];
+  const double* c = patchPoints + 3 * this->GetNumberOfPatchPoints() +
+    45 * static_cast<std::size_t>(this->QuarticIndex[patch]);
+  double xp[5] = { 1.0, x, x * x, x * x * x, x * x * x * x };
+  double yp[5] = { 1.0, y, y * y, y * y * y, y * y * y * y };
+  double P[3] = { 0.0, 0.0, 0.0 }, Dx[3] = { 0.0, 0.0, 0.0 }, Dy[3] = { 0.0, 0.0, 0.0 };
+  double Dxx[3] = { 0.0, 0.0, 0.0 }, Dxy[3] = { 0.0, 0.0, 0.0 }, Dyy[3] = { 0.0, 0.0, 0.0 };
+  for (int m = 0; m < 15; ++m)
+  {
+    const int i = QuarticX[m], j = QuarticY[m];
+    const double value = xp[i] * yp[j];
+    const double dx = i > 0 ? i * xp[i - 1] * yp[j] : 0.0;
+    const double dy = j > 0 ? j * xp[i] * yp[j - 1] : 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      P[k] += value * c[3 * m + k];
+      Dx[k] += dx * c[3 * m + k];
+      Dy[k] += dy * c[3 * m + k];
+    }
+    if (Second)
+    {
+      const double dxx = i > 1 ? i * (i - 1) * xp[i - 2] * yp[j] : 0.0;
+      const double dxy = i > 0 && j > 0 ? i * j * xp[i - 1] * yp[j - 1] : 0.0;
+      const double dyy = j > 1 ? j * (j - 1) * xp[i] * yp[j - 2] : 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        Dxx[k] += dxx * c[3 * m + k];
+        Dxy[k] += dxy * c[3 * m + k];
+        Dyy[k] += dyy * c[3 * m + k];
+      }
+    }
+  }
+  const double scale = 1.0 / size, scale2 = scale * scale;
+  for (int k = 0; k < 3; ++k)
+  {
+    sample.P[k] = P[k];
+    sample.Ds[k] = scale * Dx[k];
+    sample.Dt[k] = scale * Dy[k];
+    if (Second)
+    {
+      sample.Dss[k] = scale2 * Dxx[k];
+      sample.Dst[k] = scale2 * Dxy[k];
+      sample.Dtt[k] = scale2 * Dyy[k];
+    }
+  }
+}
+
 FFD_HEAVY_LOOP void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s,
   double t, Sample& sample, bool second) const
 {
-  if (this->BSpline[patch])
+  if (this->Kinds[patch] == QUARTIC)
+  {
+    if (second)
+    {
+      this->EvaluateQuartic<true>(patchPoints, patch, s, t, sample);
+    }
+    else
+    {
+      this->EvaluateQuartic<false>(patchPoints, patch, s, t, sample);
+    }
+    return;
+  }
+  if (this->Kinds[patch] == BSPLINE)
   {
     if (second)
     {

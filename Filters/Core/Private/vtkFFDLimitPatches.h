@@ -19,8 +19,14 @@
  * are triangles (s, t >= 0, s + t <= 1), Catmull-Clark's are quads ([0, 1]^2; an n-gon owns n).
  * Interior regular Catmull-Clark patches (no boundary) are evaluated here as the bicubic uniform
  * B-spline they are, with the weights in OpenSubdiv's order (16 points, s fastest), which
- * avoids the general basis evaluation's dispatch for the common case; the others go through
- * Far::PatchTable::EvaluateBasis.
+ * avoids the general basis evaluation's dispatch for the common case. Regular Loop patches are
+ * quartic polynomials: Build() fits, per patch, the map from its 12 points to the 15 coefficients
+ * of the quartic in the patch's square (s - s0, t - t0) / size, about the patch's centroid, from
+ * points relative to the first (OpenSubdiv's basis at 15 lattice
+ * points, refined on the residual and made affine, checked at 3 others to 1e-12; a patch that
+ * fails keeps the general path), and
+ * EvaluatePatchPoints() appends every such patch's coefficients to the patch points, so a point
+ * costs one quartic and its derivatives. The others go through Far::PatchTable::EvaluateBasis.
  * GetDescription() names the patch layout (faces, patches, isolation) for the binding signature.
  */
 
@@ -95,6 +101,12 @@ private:
   template <bool Second>
   void EvaluateBSpline(const double* patchPoints, int patch, double s, double t,
     Sample& sample) const;
+  /** Evaluate() of a regular Loop patch from its quartic's coefficients. */
+  template <bool Second>
+  void EvaluateQuartic(const double* patchPoints, int patch, double s, double t,
+    Sample& sample) const;
+  /** The map from a regular Loop patch's 12 points to its quartic's 15 coefficients, or false. */
+  bool FitQuartic(int array, int patch, std::vector<double>& map, double center[2]) const;
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
@@ -104,7 +116,16 @@ private:
   std::vector<int> PatchFaces; // ptex face of each patch
   // Interior regular bicubic patches (most of a Catmull-Clark surface), evaluated directly: the
   // patch's corner and size in its ptex face.
-  std::vector<unsigned char> BSpline;
+  enum Kind : unsigned char
+  {
+    GENERAL,
+    BSPLINE,
+    QUARTIC
+  };
+  std::vector<unsigned char> Kinds;
+  std::vector<double> QuarticMaps; // 15 x 12 a quartic patch
+  std::vector<int> QuarticIndex;   // a patch's row among the quartic patches (or -1)
+  std::vector<double> QuarticCenters; // the monomials' origin in the patch's square, 2 a patch
   std::vector<double> PatchCorner; // (s0, t0) a patch
   std::vector<double> PatchSize;
   std::vector<int> FirstPatchVertex; // 16 patch point ids a B-spline patch, from here
