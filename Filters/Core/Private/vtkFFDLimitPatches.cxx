@@ -219,9 +219,8 @@ int vtkFFDLimitPatches::GetPatchOf(int face, double s, double t) const
   return handle ? handle->patchIndex : -1;
 }
 
-bool vtkFFDLimitPatches::Clamp(double& s, double& t) const
+void vtkFFDLimitPatches::Clamp(double& s, double& t) const
 {
-  const double s0 = s, t0 = t;
   s = std::min(1.0, std::max(0.0, s));
   t = std::min(1.0, std::max(0.0, t));
   if (this->Loop && s + t > 1.0)
@@ -231,7 +230,6 @@ bool vtkFFDLimitPatches::Clamp(double& s, double& t) const
     s = std::min(1.0, std::max(0.0, s - excess));
     t = 1.0 - s;
   }
-  return s != s0 || t != t0;
 }
 
 void vtkFFDLimitPatches::EvaluatePatchPoints(

@@ -15,7 +15,7 @@
  * second derivatives that the binding's Newton steps use.
  *
  * Patches are numbered 0 .. GetNumberOfPatches() - 1 over all of OpenSubdiv's patch arrays;
- * GetPatchOf() finds the patch of a ptex point and GetPtexFace() its ptex face. Loop's ptex faces
+ * GetPatchOf() finds the patch of a ptex point. Loop's ptex faces
  * are triangles (s, t >= 0, s + t <= 1), Catmull-Clark's are quads ([0, 1]^2; an n-gon owns n).
  * Interior regular Catmull-Clark patches (no boundary) are evaluated here as the bicubic uniform
  * B-spline they are, with the weights in OpenSubdiv's order (16 points, s fastest), which
@@ -60,14 +60,13 @@ public:
   bool IsTriangular() const { return this->Loop; }
   int GetNumberOfPtexFaces() const;
   int GetNumberOfPatches() const { return static_cast<int>(this->PatchFaces.size()); }
-  int GetPtexFace(int patch) const { return this->PatchFaces[patch]; }
   vtkIdType GetNumberOfControlPoints() const { return this->NumberOfControlPoints; }
   std::string GetDescription() const;
 
   /** The patch holding ptex point (face, s, t), or -1. */
   int GetPatchOf(int face, double s, double t) const;
-  /** Moves (s, t) into the ptex face's domain. Returns whether it had to. */
-  bool Clamp(double& s, double& t) const;
+  /** Moves (s, t) into the ptex face's domain. */
+  void Clamp(double& s, double& t) const;
 
   vtkIdType GetNumberOfPatchPoints() const
   {
