@@ -163,7 +163,7 @@ struct MoveLimitPoints
   const double* Local;
   double* Moved;
   std::atomic<vtkIdType> BadPatches{ 0 };
-  std::atomic<vtkIdType> BadParameters{ 0 }; // not finite, or the frame degenerates there
+  std::atomic<vtkIdType> BadParameters{ 0 }; // not finite, or far outside the patch
   std::atomic<vtkIdType> NonFinite{ 0 };
 
   void operator()(vtkIdType first, vtkIdType last)
@@ -190,8 +190,7 @@ struct MoveLimitPoints
       vtkFFDLimitFrame frame;
       if (!frame.Set(sample))
       {
-        ++badParameters;
-        continue;
+        frame.SetDegenerate(sample);
       }
       double* p = this->Moved + 3 * i;
       frame.ToWorld(this->Local + 3 * i, p);
@@ -553,8 +552,7 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
   if (move.BadParameters > 0)
   {
     vtkErrorMacro(<< move.BadParameters << " points of '" << names::LimitParameterName
-                  << "' hold parameters (s, t) that are not finite, outside their patch, or "
-                     "where the limit tangents are parallel");
+                  << "' hold parameters (s, t) that are not finite or outside their patch");
     return false;
   }
   if (move.NonFinite > 0)

@@ -7,13 +7,17 @@
  * limit tangent (d/ds), N the unit limit normal (Ds x Dt), E2 = N x E1. The frame is
  * orthonormal, so it moves rigidly with a rigid motion of the control mesh and gives every point
  * back to rounding when nothing moves; both binding and deformation build it here, by the same
- * arithmetic. Set() refuses a frame whose tangents are (nearly) parallel or vanish.
+ * arithmetic. Set() refuses a frame whose tangents are (nearly) parallel or vanish; a moved
+ * control mesh can make them so (control points collapsed onto one another), and there
+ * SetDegenerate() gives the deformation a finite frame all the same: E1 along the tangent that
+ * does not vanish (else x), N perpendicular to it.
  */
 #ifndef vtkFFDLimitFrame_h
 #define vtkFFDLimitFrame_h
 
 #include "vtkFFDLimitPatches.h"
 
+#include <algorithm>
 #include <cmath>
 
 struct vtkFFDLimitFrame
@@ -49,6 +53,43 @@ struct vtkFFDLimitFrame
     this->E2[1] = this->N[2] * this->E1[0] - this->N[0] * this->E1[2];
     this->E2[2] = this->N[0] * this->E1[1] - this->N[1] * this->E1[0];
     return true;
+  }
+
+  /** The frame where Set() refuses: some orthonormal frame at q, the same for the same sample. */
+  void SetDegenerate(const vtkFFDLimitPatches::Sample& sample)
+  {
+    const double* ds = sample.Ds;
+    const double* dt = sample.Dt;
+    const double ds2 = ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2];
+    const double dt2 = dt[0] * dt[0] + dt[1] * dt[1] + dt[2] * dt[2];
+    const double* along = ds2 >= dt2 ? ds : dt;
+    const double along2 = std::max(ds2, dt2);
+    const bool finite = along2 > 0.0 && std::isfinite(along2);
+    const double scale = finite ? 1.0 / std::sqrt(along2) : 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      this->Q[i] = sample.P[i];
+      this->E1[i] = finite ? along[i] * scale : (i == 0 ? 1.0 : 0.0);
+    }
+    // N: E1 crossed with the axis it is least along, made unit.
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+    {
+      axis = std::abs(this->E1[i]) < std::abs(this->E1[axis]) ? i : axis;
+    }
+    double other[3] = { 0.0, 0.0, 0.0 };
+    other[axis] = 1.0;
+    double n[3] = { this->E1[1] * other[2] - this->E1[2] * other[1],
+      this->E1[2] * other[0] - this->E1[0] * other[2],
+      this->E1[0] * other[1] - this->E1[1] * other[0] };
+    const double nScale = 1.0 / std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int i = 0; i < 3; ++i)
+    {
+      this->N[i] = n[i] * nScale;
+    }
+    this->E2[0] = this->N[1] * this->E1[2] - this->N[2] * this->E1[1];
+    this->E2[1] = this->N[2] * this->E1[0] - this->N[0] * this->E1[2];
+    this->E2[2] = this->N[0] * this->E1[1] - this->N[1] * this->E1[0];
   }
 
   /** (p - q) in the frame. */
