@@ -3,8 +3,9 @@
 // (a missing array, wrong components, a patch id out of range, NaN or far-off parameters, a
 // floating-point patch array), a limit binding deformed with a surface of other patches (another
 // level, an edited FFDLimitSignature) or with a surface that is not a limit surface, and a
-// limit surface whose control arrays are damaged: each is refused with an error that names the
-// problem, and the output is empty. A good run comes first each time, so the error is not
+// limit surface whose control arrays are damaged, and adaptive refinement of a limit binding
+// (not supported yet): each is refused with an error that names the problem, and the output
+// is empty. A good run comes first each time, so the error is not
 // the leftover of a first execution.
 
 #include "FFDTestUtilities.h"
@@ -12,7 +13,9 @@
 #include "vtkDoubleArray.h"
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
+#include "vtkFFDAdaptiveRefine.h"
 #include "vtkFFDDeform.h"
+#include "vtkTrivialProducer.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
@@ -202,6 +205,30 @@ bool TestLimitSurfaceArrays(const Scene& scene)
     "a limit surface with a NaN control point");
   return ok;
 }
+
+/// vtkFFDAdaptiveRefine does not refine limit bindings yet: it must say so by name.
+bool TestAdaptiveRefine(const Scene& scene)
+{
+  vtkNew<MessageObserver> observer;
+  vtkNew<vtkTrivialProducer> surface;
+  surface->SetOutput(scene.Surface);
+  vtkNew<vtkFFDAdaptiveRefine> refine;
+  observer->Watch(refine);
+  refine->SetInputData(scene.Bound);
+  refine->SetSurfaceConnection(surface->GetOutputPort());
+  refine->SetRestSurfaceConnection(surface->GetOutputPort());
+  observer->Clear();
+  bool ok = Check(refine->GetExecutive()->Update() == 0, "refine a limit binding: Update fails");
+  ok &= Check(observer->ErrorSays("limit binding ('FFDLimitPatch')") &&
+      observer->ErrorSays("Limit off"),
+    "refine a limit binding: the error names the limit binding and the way out");
+  ok &= Check(IsEmpty(refine->GetOutputDataObject(0)), "refine a limit binding: the output is empty");
+  if (!ok)
+  {
+    std::cout << "  the errors were: " << observer->Errors << std::endl;
+  }
+  return ok;
+}
 }
 
 int TestFFDBadInputLimit(int, char*[])
@@ -210,6 +237,7 @@ int TestFFDBadInputLimit(int, char*[])
   bool ok = TestBindingArrays(scene);
   ok &= TestSignatures(scene);
   ok &= TestLimitSurfaceArrays(scene);
+  ok &= TestAdaptiveRefine(scene);
   std::cout << (ok ? "TestFFDBadInputLimit passed" : "TestFFDBadInputLimit FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
