@@ -260,7 +260,8 @@ struct vtkFFDBind::vtkInternals
     const bool sameSettings = this->Mode == bind->BindingMode &&
       (this->Mode == NEAREST ||
         (this->Width == bind->BlendWidth && this->Anchors == bind->MaximumAnchors));
-    return (this->Triangle || this->Blended.Triangle || this->Limit.Patch) && sameSettings && this->Object == object &&
+    const bool bound = this->Triangle || this->Blended.Triangle || this->Limit.Patch;
+    return bound && sameSettings && this->Object == object &&
       this->Surface == surface && this->ObjectTime == object->GetMTime() &&
       this->SurfaceTime == surface->GetMTime();
   }
@@ -529,7 +530,8 @@ bool vtkFFDBind::AddLimitInfluence(vtkPointSet* output)
       for (vtkIdType i = first; i < last; ++i)
       {
         vtkFFDLimitPatches::Sample sample;
-        patches.Evaluate(patchPoints.data(), static_cast<int>(patch[i]), parameter[2 * i], parameter[2 * i + 1], sample, false);
+        patches.Evaluate(patchPoints.data(), static_cast<int>(patch[i]), parameter[2 * i],
+          parameter[2 * i + 1], sample, false);
         influence->SetValue(i, sample.P[0]);
       }
     });

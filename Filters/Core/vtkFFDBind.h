@@ -53,11 +53,11 @@
  * or Catmull-Clark), the nearest rule binds each point to its nearest point on the exact limit
  * surface instead of the facets: a limit patch, its ptex parameters (s, t) and the point's
  * coordinates in the orthonormal frame of the limit tangent and normal there (point arrays
- * `FFDLimitPatch` (vtkIdType), `FFDLimitParameter` (2), `FFDLimitLocal` (3), 48 bytes a point, and the
- * patches' description `FFDLimitSignature` in field data). The frame turns smoothly with the
- * point, so the deformed object has no kinks at the level's facet edges. The nearest point is
- * found on a tessellation of the limit surface and finished by Newton steps on the limit patches
- * (vtkFFDLimitBinding); the patches are OpenSubdiv's (adaptive refinement, Gregory end caps at
+ * `FFDLimitPatch` (vtkIdType), `FFDLimitParameter` (2), `FFDLimitLocal` (3), 48 bytes a point,
+ * and the patches' description `FFDLimitSignature` in field data). The frame turns smoothly
+ * with the point, so the deformed object has no kinks at the level's facet edges. The nearest
+ * point is found on a tessellation of the limit surface and finished by Newton steps on the
+ * limit patches (vtkFFDLimitBinding); the patches are OpenSubdiv's (adaptive refinement, Gregory end caps at
  * extraordinary vertices). Limit off, Doo-Sabin, Butterfly and blended mode keep the facet
  * binding.
  *

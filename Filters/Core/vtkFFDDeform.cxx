@@ -520,7 +520,8 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
   vtkFFDLocalPlacement::Binding local;
   local.Anchors = binding.Patch->GetPointer(0);
   local.NumberOfPoints = numberOfPoints;
-  for (const char* name : { names::LimitPatchName, names::LimitParameterName, names::LimitLocalName })
+  for (const char* name :
+    { names::LimitPatchName, names::LimitParameterName, names::LimitLocalName })
   {
     local.Arrays.push_back(object->GetPointData()->GetArray(name));
   }

@@ -117,7 +117,8 @@ bool Rejected(const Scene& scene, vtkPointSet* bound, vtkPolyData* surface, cons
 
 vtkSmartPointer<vtkPointSet> WithPointArray(vtkPointSet* bound, vtkDataArray* array)
 {
-  return Edited<vtkPointSet>(bound, [array](vtkPointSet* copy) { copy->GetPointData()->AddArray(array); });
+  return Edited<vtkPointSet>(
+    bound, [array](vtkPointSet* copy) { copy->GetPointData()->AddArray(array); });
 }
 
 bool TestBindingArrays(const Scene& scene)
@@ -166,7 +167,8 @@ bool TestBindingArrays(const Scene& scene)
 bool TestSignatures(const Scene& scene)
 {
   auto box = ffdtest::MakeBox(2);
-  bool ok = Rejected(scene, scene.Bound, LimitSurface(box, 3), { "does not match", "level 2", "level 3" },
+  bool ok = Rejected(scene, scene.Bound, LimitSurface(box, 3),
+    { "does not match", "level 2", "level 3" },
     "a limit surface of level 3 for a binding of level 2");
   auto edited = Edited<vtkPointSet>(scene.Bound,
     [](vtkPointSet* copy)
@@ -222,7 +224,8 @@ bool TestAdaptiveRefine(const Scene& scene)
   ok &= Check(observer->ErrorSays("limit binding ('FFDLimitPatch')") &&
       observer->ErrorSays("Limit off"),
     "refine a limit binding: the error names the limit binding and the way out");
-  ok &= Check(IsEmpty(refine->GetOutputDataObject(0)), "refine a limit binding: the output is empty");
+  ok &= Check(
+    IsEmpty(refine->GetOutputDataObject(0)), "refine a limit binding: the output is empty");
   if (!ok)
   {
     std::cout << "  the errors were: " << observer->Errors << std::endl;

@@ -118,7 +118,8 @@ vtkSmartPointer<vtkPointSet> DeformFFD(vtkPolyData* control, vtkPolyData* moved,
   return deform->GetOutput();
 }
 
-vtkSmartPointer<vtkPointSet> DeformCage(vtkPolyData* control, vtkPolyData* moved, vtkPointSet* object)
+vtkSmartPointer<vtkPointSet> DeformCage(
+  vtkPolyData* control, vtkPolyData* moved, vtkPointSet* object)
 {
   // vtkDeformPointSet wants a closed triangle cage: the control mesh split by connectivity.
   auto cage = ffdtest::FanTriangulated(control);
@@ -163,7 +164,8 @@ bool TestSegment()
   std::cout << "  vtkDeformPointSet: largest |p''| " << cage.SecondDifference << ", largest turn "
             << cage.LargestTurn << " deg, median turn " << cage.MedianTurn << " deg\n";
   ok &= ffdtest::Check(limit[0].SecondDifference <= 3.0 * cage.SecondDifference,
-    "limit |p''| " + ffdtest::Format(limit[0].SecondDifference) + " within 3x vtkDeformPointSet's " +
+    "limit |p''| " + ffdtest::Format(limit[0].SecondDifference) +
+      " within 3x vtkDeformPointSet's " +
       ffdtest::Format(cage.SecondDifference));
   ok &= ffdtest::Check(limit[1].SecondDifference <= 1.2 * limit[0].SecondDifference,
     "limit |p''| grows " + ffdtest::Format(limit[1].SecondDifference / limit[0].SecondDifference) +
@@ -275,7 +277,8 @@ bool TestIdentityAndRigid()
       auto control = ForScheme(mesh.Control, scheme);
       const double diagonal = ffdtest::Diagonal(object);
       const double identity =
-        ffdtest::MaxDistance(object, DeformFFD(control, control, object, true, 2, scheme)) / diagonal;
+        ffdtest::MaxDistance(object, DeformFFD(control, control, object, true, 2, scheme)) /
+        diagonal;
       const vtkSmartPointer<vtkPointSet> moved = Transformed(control, motion);
       const double rigid = ffdtest::MaxDistance(Transformed(object, motion),
                              DeformFFD(control, vtkPolyData::SafeDownCast(moved), object, true,

@@ -123,7 +123,8 @@ bool CheckLimitLocality(const std::string& name, vtkPointSet* object, vtkDataArr
     name + ": " + std::to_string(movedPoints) + " of " +
       std::to_string(object->GetNumberOfPoints()) + " points moved (some, under a quarter)");
   ok &= ffdtest::Check(farMoved == 0,
-    name + ": " + std::to_string(farMoved) + " points farther than 2 from the edit moved (must be 0)");
+    name + ": " + std::to_string(farMoved) +
+      " points farther than 2 from the edit moved (must be 0)");
   return ok;
 }
 
