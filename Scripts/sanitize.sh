@@ -8,7 +8,7 @@
 #    when it works on this machine (it does not under ptrace); the script checks first.
 # 2. Valgrind memcheck over the non-rendering C++ tests of the normal build/, which also sees
 #    reads inside libraries built without ASan (OpenSubdiv, Embree, VTK). Left out: the
-#    rendering test, the 5M-point scale test and the determinism test (60 runs of the same
+#    rendering tests, the 5M-point scale test and the determinism test (60 runs of the same
 #    code paths, 40 times slower under valgrind), and the two CGAL tools' tests: CGAL's
 #    interval arithmetic switches the FPU's rounding mode, which valgrind does not emulate, so
 #    its filtered predicates give wrong answers there (the alpha wrap then divides by zero in
@@ -89,7 +89,7 @@ fi
 # surface and placement code the other tests run; ASan + UBSan above run both in full.
 tests=$(sed -n '/^set(cxx_tests/,/)/p' "$root/Testing/Cxx/CMakeLists.txt" \
   | grep -o 'TestFFD[A-Za-z0-9]*' \
-  | grep -vE '^TestFFD(Render|Determinism|Scale|AutoControlMesh|BooleanUnion|AdaptiveRefine|BlendedBinding)$')
+  | grep -vE '^TestFFD([A-Za-z]*Render|Determinism|Scale|AutoControlMesh|BooleanUnion|AdaptiveRefine|BlendedBinding)$')
 # The slowest first, so that the two workers finish together.
 slow="TestFFDMultiresolution TestFFDLimit TestFFDIdentity"
 tests="$(for t in $slow; do grep -qx "$t" <<< "$tests" && echo "$t"; done) $(grep -vxF -f <(tr ' ' '\n' <<< "$slow") <<< "$tests")"

@@ -6,7 +6,7 @@
 function (ffd_lock_x_display_tests)
   get_property(_ffd_tests DIRECTORY PROPERTY TESTS)
   foreach (_ffd_test IN LISTS _ffd_tests)
-    if (_ffd_test MATCHES "^(Cxx\\.TestFFDRender|Python\\.pytest|ParaView\\.|Example\\.)")
+    if (_ffd_test MATCHES "^(Cxx\\.TestFFD[A-Za-z]*Render|Python\\.pytest|ParaView\\.|Example\\.)")
       set_property(TEST "${_ffd_test}" APPEND PROPERTY RESOURCE_LOCK ffd_x_display)
     endif ()
   endforeach ()

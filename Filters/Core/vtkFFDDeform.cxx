@@ -4,6 +4,8 @@
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedDeformation.h"
 #include "vtkFFDCheckedTriangles.h"
+#include "vtkFFDLimitFrame.h"
+#include "vtkFFDLimitPatches.h"
 #include "vtkFFDLocalFrame.h"
 #include "vtkFFDLocalPlacement.h"
 #include "vtkFFDRecycledArray.h"
@@ -32,6 +34,7 @@ vtkFFDDeform::vtkFFDDeform()
   : MovedPoints(new vtkFFDRecycledArray)
   , LocalPlacement(new vtkFFDLocalPlacement)
   , CheckedTriangles(new vtkFFDCheckedTriangles)
+  , LimitPatches(new vtkFFDLimitPatches)
 {
 }
 
@@ -143,6 +146,68 @@ struct MovePoints
     if (badTriangles)
     {
       this->BadTriangles += badTriangles;
+    }
+    if (nonFinite)
+    {
+      this->NonFinite += nonFinite;
+    }
+  }
+};
+
+/// Moves a range of limit-bound points: the limit frame at (patch, s, t) of the moved patch
+/// points, p' = q' + a E1' + b E2' + c N'.
+struct MoveLimitPoints
+{
+  const vtkFFDLimitPatches& Patches;
+  const double* PatchPoints;
+  const vtkIdType* Patch;
+  const double* Parameter;
+  const double* Local;
+  double* Moved;
+  std::atomic<vtkIdType> BadPatches{ 0 };
+  std::atomic<vtkIdType> BadParameters{ 0 }; // not finite, or far outside the patch
+  std::atomic<vtkIdType> NonFinite{ 0 };
+
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    const int patches = this->Patches.GetNumberOfPatches();
+    vtkIdType badPatches = 0, badParameters = 0, nonFinite = 0;
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const vtkIdType patch = this->Patch[i];
+      const double s = this->Parameter[2 * i], t = this->Parameter[2 * i + 1];
+      if (patch < 0 || patch >= patches)
+      {
+        ++badPatches;
+        continue;
+      }
+      // Parameters outside [-1, 2] are not a patch's: refused, as NaN is.
+      if (!(std::abs(s - 0.5) <= 1.5) || !(std::abs(t - 0.5) <= 1.5))
+      {
+        ++badParameters;
+        continue;
+      }
+      vtkFFDLimitPatches::Sample sample;
+      this->Patches.Evaluate(this->PatchPoints, static_cast<int>(patch), s, t, sample, false);
+      vtkFFDLimitFrame frame;
+      if (!frame.Set(sample))
+      {
+        frame.SetDegenerate(sample);
+      }
+      double* p = this->Moved + 3 * i;
+      frame.ToWorld(this->Local + 3 * i, p);
+      if (!std::isfinite(p[0] + p[1] + p[2]))
+      {
+        ++nonFinite;
+      }
+    }
+    if (badPatches)
+    {
+      this->BadPatches += badPatches;
+    }
+    if (badParameters)
+    {
+      this->BadParameters += badParameters;
     }
     if (nonFinite)
     {
@@ -277,6 +342,15 @@ int vtkFFDDeform::RequestData(
     output->ShallowCopy(object);
     return 1;
   }
+  if (vtkFFDBindingArrays::HasLimitArrays(object))
+  {
+    const bool moved = this->DeformOnLimit(object, surface, output);
+    if (!moved)
+    {
+      this->LocalPlacement->End(false);
+    }
+    return moved ? 1 : 0;
+  }
   vtkFFDBindingArrays::Arrays binding;
   vtkFFDBindingArrays::BlendedArrays blended;
   const bool isBlended = vtkFFDBindingArrays::HasBlendedArrays(object);
@@ -383,6 +457,123 @@ int vtkFFDDeform::RequestData(
   this->MovedPoints->Seal();
   this->LocalPlacement->End(true);
   return 1;
+}
+
+bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output)
+{
+  namespace names = vtkFFDBindingArrays;
+  names::LimitArrays binding;
+  names::LimitSurface limit;
+  std::string problem = names::GetLimitArrays(object, binding);
+  if (problem.empty())
+  {
+    problem = names::GetLimitSurface(surface, limit);
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  const std::string signature = names::GetSignature(surface);
+  if (signature != this->LimitPatchesSignature)
+  {
+    this->LimitPatchesSignature.clear();
+    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
+      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
+    const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
+      limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
+    if (!this->LimitPatches->Build(
+          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points))
+    {
+      vtkErrorMacro(<< this->LimitPatches->Error());
+      return false;
+    }
+    this->LimitPatchesSignature = signature;
+    std::vector<vtkIdType> vertices;
+    this->LimitPatches->GetPatchVertices(this->LimitPatchOffsets, vertices);
+    this->LimitPatchVertices = vtkSmartPointer<vtkIdTypeArray>::New();
+    this->LimitPatchVertices->SetNumberOfValues(static_cast<vtkIdType>(vertices.size()));
+    std::copy(vertices.begin(), vertices.end(), this->LimitPatchVertices->GetPointer(0));
+  }
+  const std::string bound = names::GetSignature(object);
+  const std::string boundPatches = names::GetFieldString(object, names::LimitSignatureName);
+  const std::string movedPatches = this->LimitPatches->GetDescription();
+  if (bound != signature || boundPatches != movedPatches)
+  {
+    vtkErrorMacro("the limit surface on port 1 does not match the limit binding: the object was "
+                  "bound to '"
+      << (bound.empty() ? "(no FFDSignature)" : bound) << "' with '"
+      << (boundPatches.empty() ? std::string("(no ") + names::LimitSignatureName + ")"
+                               : boundPatches)
+      << "' but the surface is '" << signature << "' with '" << movedPatches
+      << "'; the moved control mesh needs the same connectivity, scheme and level");
+    return false;
+  }
+
+  std::vector<double> patchPoints;
+  this->LimitPatches->EvaluatePatchPoints(limit.ControlPoints->GetPointer(0), patchPoints);
+  const vtkIdType numberOfPoints = object->GetNumberOfPoints();
+  // Local update: only the points whose patch reads a changed patch point are placed again.
+  vtkFFDLocalPlacement::Surface patches;
+  patches.Points = patchPoints.data();
+  patches.Normals = patchPoints.data();
+  patches.NumberOfVertices = this->LimitPatches->GetNumberOfPatchPoints();
+  patches.AnchorVertices = this->LimitPatchVertices->GetPointer(0);
+  patches.AnchorVertexOffsets = this->LimitPatchOffsets.data();
+  patches.NumberOfAnchors = this->LimitPatches->GetNumberOfPatches();
+  patches.Connectivity = this->LimitPatchVertices;
+  vtkFFDLocalPlacement::Binding local;
+  local.Anchors = binding.Patch->GetPointer(0);
+  local.NumberOfPoints = numberOfPoints;
+  for (const char* name :
+    { names::LimitPatchName, names::LimitParameterName, names::LimitLocalName })
+  {
+    local.Arrays.push_back(object->GetPointData()->GetArray(name));
+  }
+  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches, local, *this->MovedPoints);
+  const bool placeChanged = movedPoints != nullptr;
+  if (!placeChanged)
+  {
+    movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
+  }
+  MoveLimitPoints move{ *this->LimitPatches, patchPoints.data(), binding.Patch->GetPointer(0),
+    binding.Parameter->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
+  if (placeChanged)
+  {
+    this->NumberOfPlacedPoints = this->LocalPlacement->PlaceChanged(move);
+  }
+  else
+  {
+    vtkFFDThreading::For(0, numberOfPoints, move);
+    this->NumberOfPlacedPoints = numberOfPoints;
+  }
+  this->UpdateProgress(1.0);
+  if (move.BadPatches > 0)
+  {
+    vtkErrorMacro(<< move.BadPatches << " points of '" << names::LimitPatchName
+                  << "' name a patch outside the limit surface's "
+                  << this->LimitPatches->GetNumberOfPatches() << " patches");
+    return false;
+  }
+  if (move.BadParameters > 0)
+  {
+    vtkErrorMacro(<< move.BadParameters << " points of '" << names::LimitParameterName
+                  << "' hold parameters (s, t) that are not finite or outside their patch");
+    return false;
+  }
+  if (move.NonFinite > 0)
+  {
+    vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
+                  << names::LimitLocalName << "' values are not finite or too large");
+    return false;
+  }
+  output->ShallowCopy(object);
+  vtkNew<vtkPoints> points;
+  points->SetData(movedPoints);
+  output->SetPoints(points);
+  this->MovedPoints->Seal();
+  this->LocalPlacement->End(true);
+  return true;
 }
 
 void vtkFFDDeform::PrintSelf(ostream& os, vtkIndent indent)

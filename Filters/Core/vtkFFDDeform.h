@@ -30,6 +30,14 @@
  * points the last update placed. The first local update of a binding indexes the points by
  * triangle (one pass over them; a few bytes a point).
  *
+ * A limit binding (`FFDLimitPatch`, `FFDLimitParameter`, `FFDLimitLocal`, made by vtkFFDBind on
+ * a Loop or Catmull-Clark surface with Limit on) is moved on the exact limit surface of the moved
+ * control mesh: once per update the patch points of the moved control points, then per point
+ * the limit patch's basis at its (s, t), the limit frame there and p' = q' + a E1' + b E2' + c N'.
+ * Port 1 must then be a limit surface (its field arrays `FFDLimitControlPoints`,
+ * `FFDLimitFaceOffsets`, `FFDLimitFacePoints`) whose patches match the binding's
+ * `FFDLimitSignature`. Limit bindings are always placed whole (no local update).
+ *
  * Errors, each with an empty output and a message that names the problem: a missing binding
  * array, one with the wrong number of components or of tuples (both counts are given), a
  * triangle id outside the surface, a surface whose `FFDSignature` differs from the one the
@@ -56,12 +64,19 @@
 
 #include "SubdivisionFFDFiltersModule.h" // for export macro
 #include "vtkFFDSurfaceInputAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkFFDCheckedTriangles;
+class vtkFFDLimitPatches;
+class vtkIdTypeArray;
 class vtkFFDLocalPlacement;
 class vtkFFDRecycledArray;
+class vtkPointSet;
+class vtkPolyData;
 
 class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDDeform : public vtkFFDSurfaceInputAlgorithm
 {
@@ -90,9 +105,18 @@ private:
   vtkFFDDeform(const vtkFFDDeform&) = delete;
   void operator=(const vtkFFDDeform&) = delete;
 
+  /** Moves a limit-bound object on the limit surface of `surface` into `output`. */
+  bool DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output);
+
   std::unique_ptr<vtkFFDRecycledArray> MovedPoints;
   std::unique_ptr<vtkFFDLocalPlacement> LocalPlacement;
   std::unique_ptr<vtkFFDCheckedTriangles> CheckedTriangles;
+  // The limit patches of the last limit surface, by its FFDSignature.
+  std::unique_ptr<vtkFFDLimitPatches> LimitPatches;
+  std::string LimitPatchesSignature;
+  // Their patch points a patch, for local updates (the array stands for the connectivity).
+  std::vector<vtkIdType> LimitPatchOffsets;
+  vtkSmartPointer<vtkIdTypeArray> LimitPatchVertices;
 };
 
 #endif

@@ -1,0 +1,640 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFFDLimitPatches.h"
+
+#include "vtkFFDThreading.h"
+
+#include <opensubdiv/far/patchMap.h>
+#include <opensubdiv/far/patchTable.h>
+#include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/stencilTable.h>
+#include <opensubdiv/far/stencilTableFactory.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/far/topologyRefinerFactory.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+namespace Far = OpenSubdiv::Far;
+namespace Sdc = OpenSubdiv::Sdc;
+
+/// Refinement around extraordinary vertices: the Gregory end caps that approximate the limit
+/// surface there shrink by half with each level.
+constexpr int Isolation = 6;
+/// The most control vertices a patch has (a Gregory basis patch: 20).
+constexpr int MaximumPatchPoints = 20;
+}
+
+struct vtkFFDLimitPatches::vtkInternals
+{
+  std::unique_ptr<Far::TopologyRefiner> Refiner;
+  std::unique_ptr<Far::PatchTable> Patches;
+  std::unique_ptr<Far::PatchMap> Map;
+  std::vector<Far::PatchTable::PatchHandle> Handles; // by flat patch index
+};
+
+vtkFFDLimitPatches::vtkFFDLimitPatches()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkFFDLimitPatches::~vtkFFDLimitPatches() = default;
+
+bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
+  const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& points)
+{
+  this->Loop = loop;
+  this->NumberOfControlPoints = numberOfControlPoints;
+  this->IsolationLevel = Isolation;
+  // OpenSubdiv wants the used points only, numbered compactly.
+  std::vector<int> compact(numberOfControlPoints, -1), sizes, corners;
+  std::vector<vtkIdType> original;
+  auto addCorner = [&](vtkIdType point)
+  {
+    int& id = compact[point];
+    if (id < 0)
+    {
+      id = static_cast<int>(original.size());
+      original.push_back(point);
+    }
+    corners.push_back(id);
+  };
+  for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
+  {
+    const vtkIdType* face = points.data() + offsets[f];
+    const int size = static_cast<int>(offsets[f + 1] - offsets[f]);
+    if (!loop)
+    {
+      std::for_each(face, face + size, addCorner);
+      sizes.push_back(size);
+      continue;
+    }
+    for (int k = 1; k + 1 < size; ++k)
+    {
+      for (vtkIdType corner : { face[0], face[k], face[k + 1] })
+      {
+        addCorner(corner);
+      }
+      sizes.push_back(3);
+    }
+  }
+  Far::TopologyDescriptor descriptor;
+  descriptor.numVertices = static_cast<int>(original.size());
+  descriptor.numFaces = static_cast<int>(sizes.size());
+  descriptor.numVertsPerFace = sizes.data();
+  descriptor.vertIndicesPerFace = corners.data();
+  Sdc::Options rules;
+  rules.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+  using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+  vtkInternals& internals = *this->Internals;
+  internals.Refiner.reset(Factory::Create(
+    descriptor, Factory::Options(loop ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK, rules)));
+  if (!internals.Refiner)
+  {
+    this->ErrorMessage = "OpenSubdiv refused the control mesh topology for the limit patches";
+    return false;
+  }
+  Far::PatchTableFactory::Options patchOptions(Isolation);
+  patchOptions.SetPatchPrecision<double>();
+  patchOptions.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
+  patchOptions.generateVaryingTables = false;
+  internals.Refiner->RefineAdaptive(patchOptions.GetRefineAdaptiveOptions());
+  internals.Patches.reset(Far::PatchTableFactory::Create(*internals.Refiner, patchOptions));
+  internals.Map.reset(new Far::PatchMap(*internals.Patches));
+
+  // One table of every patch point over the control points, in OpenSubdiv's point order.
+  Far::StencilTableFactoryReal<double>::Options stencilOptions;
+  stencilOptions.generateOffsets = true;
+  stencilOptions.generateIntermediateLevels = true;
+  stencilOptions.generateControlVerts = true;
+  std::unique_ptr<const Far::StencilTableReal<double>> refined(
+    Far::StencilTableFactoryReal<double>::Create(*internals.Refiner, stencilOptions));
+  std::unique_ptr<const Far::StencilTableReal<double>> all;
+  if (const auto* local = internals.Patches->GetLocalPointStencilTable<double>())
+  {
+    all.reset(Far::StencilTableFactoryReal<double>::AppendLocalPointStencilTable(
+      *internals.Refiner, refined.get(), local));
+  }
+  const Far::StencilTableReal<double>& table = all ? *all : *refined;
+  this->RowOffsets.assign(1, 0);
+  this->RowIndices.clear();
+  this->RowWeights.clear();
+  for (int r = 0; r < table.GetNumStencils(); ++r)
+  {
+    const auto stencil = table.GetStencil(r);
+    for (int e = 0; e < stencil.GetSize(); ++e)
+    {
+      this->RowIndices.push_back(original[stencil.GetVertexIndices()[e]]);
+      this->RowWeights.push_back(stencil.GetWeights()[e]);
+    }
+    this->RowOffsets.push_back(static_cast<vtkIdType>(this->RowIndices.size()));
+  }
+
+  internals.Handles.clear();
+  this->PatchFaces.clear();
+  this->Kinds.clear();
+  this->QuarticMaps.clear();
+  this->QuarticIndex.clear();
+  this->QuarticCenters.clear();
+  this->PatchCorner.clear();
+  this->PatchSize.clear();
+  this->FirstPatchVertex.clear();
+  this->BSplineVertices.clear();
+  for (int a = 0; a < internals.Patches->GetNumPatchArrays(); ++a)
+  {
+    const int perPatch = internals.Patches->GetPatchArrayDescriptor(a).GetNumControlVertices();
+    for (int p = 0; p < internals.Patches->GetNumPatches(a); ++p)
+    {
+      Far::PatchTable::PatchHandle handle;
+      handle.arrayIndex = a;
+      handle.patchIndex = static_cast<int>(internals.Handles.size());
+      handle.vertIndex = p * perPatch; // within the array
+      internals.Handles.push_back(handle);
+      const Far::PatchParam param = internals.Patches->GetPatchParam(a, p);
+      this->PatchFaces.push_back(param.GetFaceId());
+      const bool bspline =
+        internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::REGULAR &&
+        !loop && param.GetBoundary() == 0;
+      const double fraction = param.GetParamFraction();
+      this->PatchCorner.push_back(param.GetU() * fraction);
+      this->PatchCorner.push_back(param.GetV() * fraction);
+      this->PatchSize.push_back(fraction);
+      std::vector<double> map;
+      double center[2];
+      const bool quartic =
+        internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::LOOP &&
+        this->FitQuartic(a, p, map, center);
+      if (quartic)
+      {
+        this->QuarticCenters.insert(this->QuarticCenters.end(), center, center + 2);
+      }
+      this->Kinds.push_back(bspline ? BSPLINE : (quartic ? QUARTIC : GENERAL));
+      this->QuarticIndex.push_back(
+        quartic ? static_cast<int>(this->QuarticMaps.size() / (15 * 12)) : -1);
+      this->QuarticMaps.insert(this->QuarticMaps.end(), map.begin(), map.end());
+      this->FirstPatchVertex.push_back(static_cast<int>(this->BSplineVertices.size()));
+      if (bspline || quartic)
+      {
+        const Far::ConstIndexArray cvs = internals.Patches->GetPatchVertices(a, p);
+        this->BSplineVertices.insert(this->BSplineVertices.end(), cvs.begin(), cvs.end());
+      }
+    }
+  }
+  return true;
+}
+
+void vtkFFDLimitPatches::GetPatchVertices(
+  std::vector<vtkIdType>& offsets, std::vector<vtkIdType>& vertices) const
+{
+  offsets.assign(1, 0);
+  vertices.clear();
+  for (const Far::PatchTable::PatchHandle& handle : this->Internals->Handles)
+  {
+    const Far::ConstIndexArray cvs = this->Internals->Patches->GetPatchVertices(handle);
+    vertices.insert(vertices.end(), cvs.begin(), cvs.end());
+    offsets.push_back(static_cast<vtkIdType>(vertices.size()));
+  }
+}
+
+int vtkFFDLimitPatches::GetNumberOfPtexFaces() const
+{
+  return this->Internals->Patches ? this->Internals->Patches->GetNumPtexFaces() : 0;
+}
+
+std::string vtkFFDLimitPatches::GetDescription() const
+{
+  std::ostringstream description;
+  description << (this->Loop ? "Loop" : "CatmullClark") << " limit patches: "
+              << this->GetNumberOfPtexFaces() << " ptex faces, " << this->GetNumberOfPatches()
+              << " patches, " << this->RowOffsets.size() - 1 << " patch points, isolation "
+              << this->IsolationLevel;
+  return description.str();
+}
+
+int vtkFFDLimitPatches::GetPatchOf(int face, double s, double t) const
+{
+  const Far::PatchTable::PatchHandle* handle = this->Internals->Map->FindPatch(face, s, t);
+  return handle ? handle->patchIndex : -1;
+}
+
+void vtkFFDLimitPatches::Clamp(double& s, double& t) const
+{
+  s = std::min(1.0, std::max(0.0, s));
+  t = std::min(1.0, std::max(0.0, t));
+  if (this->Loop && s + t > 1.0)
+  {
+    // The nearest point of the hypotenuse, inside its ends.
+    const double excess = 0.5 * (s + t - 1.0);
+    s = std::min(1.0, std::max(0.0, s - excess));
+    t = 1.0 - s;
+  }
+}
+
+void vtkFFDLimitPatches::EvaluatePatchPoints(
+  const double* controlPoints, std::vector<double>& patchPoints) const
+{
+  const vtkIdType rows = static_cast<vtkIdType>(this->RowOffsets.size()) - 1;
+  patchPoints.resize(3 * rows);
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType e = this->RowOffsets[r]; e < this->RowOffsets[r + 1]; ++e)
+    {
+      const double* c = controlPoints + 3 * this->RowIndices[e];
+      const double w = this->RowWeights[e];
+      sum[0] += w * c[0];
+      sum[1] += w * c[1];
+      sum[2] += w * c[2];
+    }
+    std::copy(sum, sum + 3, &patchPoints[3 * r]);
+  }
+  // The quartic patches' coefficients, after the points.
+  const std::size_t quartics = this->QuarticMaps.size() / (15 * 12);
+  patchPoints.resize(3 * rows + 45 * quartics);
+  double* coefficients = patchPoints.data() + 3 * rows;
+  for (int patch = 0; patch < this->GetNumberOfPatches(); ++patch)
+  {
+    const int q = this->QuarticIndex[patch];
+    if (q < 0)
+    {
+      continue;
+    }
+    const int* cvs = this->BSplineVertices.data() + this->FirstPatchVertex[patch];
+    const double* map = this->QuarticMaps.data() + 15 * 12 * q;
+    double* out = coefficients + 45 * q;
+    // From the points relative to the first (the weights of every monomial but the constant sum
+    // to 0), so far-off coordinates lose no digits to cancellation.
+    const double* first = patchPoints.data() + 3 * cvs[0];
+    for (int m = 0; m < 15; ++m)
+    {
+      double sum[3] = { 0.0, 0.0, 0.0 };
+      for (int c = 1; c < 12; ++c)
+      {
+        const double* point = patchPoints.data() + 3 * cvs[c];
+        for (int i = 0; i < 3; ++i)
+        {
+          sum[i] += map[12 * m + c] * (point[i] - first[i]);
+        }
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        out[3 * m + i] = m == 0 ? first[i] + sum[i] : sum[i];
+      }
+    }
+  }
+}
+
+namespace
+{
+/// The exponents (i, j) of the quartic's 15 monomials x^i y^j, i + j <= 4.
+constexpr int QuarticX[15] = { 0, 1, 2, 3, 4, 0, 1, 2, 3, 0, 1, 2, 0, 1, 0 };
+constexpr int QuarticY[15] = { 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 3, 3, 4 };
+
+/// Solves a x = b in place for n unknowns and `columns` right-hand sides (row-major, b is
+/// n x columns), with partial pivoting. False when a is singular.
+bool Solve(std::vector<double>& a, std::vector<double>& b, int n, int columns)
+{
+  for (int k = 0; k < n; ++k)
+  {
+    int pivot = k;
+    for (int r = k + 1; r < n; ++r)
+    {
+      pivot = std::abs(a[r * n + k]) > std::abs(a[pivot * n + k]) ? r : pivot;
+    }
+    if (!(std::abs(a[pivot * n + k]) > 1e-14))
+    {
+      return false;
+    }
+    for (int c = 0; c < n; ++c)
+    {
+      std::swap(a[k * n + c], a[pivot * n + c]);
+    }
+    for (int c = 0; c < columns; ++c)
+    {
+      std::swap(b[k * columns + c], b[pivot * columns + c]);
+    }
+    for (int r = 0; r < n; ++r)
+    {
+      if (r == k)
+      {
+        continue;
+      }
+      const double factor = a[r * n + k] / a[k * n + k];
+      for (int c = k; c < n; ++c)
+      {
+        a[r * n + c] -= factor * a[k * n + c];
+      }
+      for (int c = 0; c < columns; ++c)
+      {
+        b[r * columns + c] -= factor * b[k * columns + c];
+      }
+    }
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    for (int c = 0; c < columns; ++c)
+    {
+      b[k * columns + c] /= a[k * n + k];
+    }
+  }
+  return true;
+}
+}
+
+bool vtkFFDLimitPatches::FitQuartic(
+  int array, int patch, std::vector<double>& map, double center[2]) const
+{
+  const vtkInternals& internals = *this->Internals;
+  const Far::PatchParam param = internals.Patches->GetPatchParam(array, patch);
+  const int flat = static_cast<int>(this->PatchFaces.size()) - 1; // this patch, just added
+  const Far::PatchTable::PatchHandle& handle = internals.Handles[flat];
+  if (internals.Patches->GetPatchVertices(handle).size() != 12)
+  {
+    return false;
+  }
+  const double s0 = this->PatchCorner[2 * flat], t0 = this->PatchCorner[2 * flat + 1];
+  const double size = this->PatchSize[flat];
+  // OpenSubdiv's 12 weights at a point of the patch (normalized triangle coordinates), and the
+  // point in the patch's square.
+  auto weightsAt = [&](double u, double v, double weights[12], double& x, double& y)
+  {
+    param.UnnormalizeTriangle(u, v);
+    double ws[12], wt[12];
+    internals.Patches->EvaluateBasis(handle, u, v, weights, ws, wt);
+    x = (u - s0) / size;
+    y = (v - t0) / size;
+  };
+  std::vector<double> vandermonde(15 * 15), weights(15 * 12), xs(15), ys(15);
+  center[0] = center[1] = 0.0;
+  for (int k = 0; k < 15; ++k)
+  {
+    weightsAt(QuarticX[k] / 4.0, QuarticY[k] / 4.0, &weights[12 * k], xs[k], ys[k]);
+    center[0] += xs[k] / 15.0;
+    center[1] += ys[k] / 15.0;
+  }
+  for (int k = 0; k < 15; ++k)
+  {
+    for (int m = 0; m < 15; ++m)
+    {
+      vandermonde[15 * k + m] =
+        std::pow(xs[k] - center[0], QuarticX[m]) * std::pow(ys[k] - center[1], QuarticY[m]);
+    }
+  }
+  // Solved, then refined twice on the residual (the lattice's Vandermonde matrix loses a few
+  // digits), then made affine: the constant's weights sum to 1, the others' to 0, so a rigid
+  // motion of the patch points moves the quartic rigidly to rounding.
+  std::vector<double> fit = weights;
+  for (int round = 0; round < 3; ++round)
+  {
+    std::vector<double> residual = weights;
+    if (round > 0)
+    {
+      for (int k = 0; k < 15; ++k)
+      {
+        for (int c = 0; c < 12; ++c)
+        {
+          double sum = 0.0;
+          for (int m = 0; m < 15; ++m)
+          {
+            sum += vandermonde[15 * k + m] * fit[12 * m + c];
+          }
+          residual[12 * k + c] -= sum;
+        }
+      }
+    }
+    std::vector<double> matrix = vandermonde;
+    if (!Solve(matrix, residual, 15, 12))
+    {
+      return false;
+    }
+    for (std::size_t e = 0; e < fit.size(); ++e)
+    {
+      fit[e] = round == 0 ? residual[e] : fit[e] + residual[e];
+    }
+  }
+  for (int m = 0; m < 15; ++m)
+  {
+    double sum = 0.0;
+    for (int c = 0; c < 12; ++c)
+    {
+      sum += fit[12 * m + c];
+    }
+    const double excess = (sum - (m == 0 ? 1.0 : 0.0)) / 12.0;
+    for (int c = 0; c < 12; ++c)
+    {
+      fit[12 * m + c] -= excess;
+    }
+  }
+  weights = fit;
+  // The fit must reproduce the basis elsewhere, or the patch is not this quartic.
+  const double checks[3][2] = { { 0.2, 0.3 }, { 0.6, 0.1 }, { 0.1, 0.7 } };
+  for (const auto& check : checks)
+  {
+    double expected[12], x, y;
+    weightsAt(check[0], check[1], expected, x, y);
+    for (int c = 0; c < 12; ++c)
+    {
+      double fitted = 0.0;
+      for (int m = 0; m < 15; ++m)
+      {
+        fitted += weights[12 * m + c] * std::pow(x - center[0], QuarticX[m]) *
+          std::pow(y - center[1], QuarticY[m]);
+      }
+      if (!(std::abs(fitted - expected[c]) < 1e-12))
+      {
+        return false;
+      }
+    }
+  }
+  map = weights;
+  return true;
+}
+
+namespace
+{
+/// The uniform cubic B-spline's four weights at u and their first and second derivatives.
+__attribute__((always_inline)) inline void CubicBSpline(
+  double u, double w[4], double d[4], double dd[4])
+{
+  const double v = 1.0 - u, u2 = u * u, u3 = u2 * u;
+  w[0] = v * v * v / 6.0;
+  w[1] = (3.0 * u3 - 6.0 * u2 + 4.0) / 6.0;
+  w[2] = (-3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0) / 6.0;
+  w[3] = u3 / 6.0;
+  d[0] = -0.5 * v * v;
+  d[1] = 1.5 * u2 - 2.0 * u;
+  d[2] = -1.5 * u2 + u + 0.5;
+  d[3] = 0.5 * u2;
+  dd[0] = v;
+  dd[1] = 3.0 * u - 2.0;
+  dd[2] = 1.0 - 3.0 * u;
+  dd[3] = u;
+}
+}
+
+template <bool Second>
+__attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateBSpline(
+  const double* patchPoints, int patch, double s, double t, Sample& sample) const
+{
+  const double size = this->PatchSize[patch];
+  const double u = (s - this->PatchCorner[2 * patch]) / size;
+  const double v = (t - this->PatchCorner[2 * patch + 1]) / size;
+  double wu[4], du[4], ddu[4], wv[4], dv[4], ddv[4];
+  CubicBSpline(u, wu, du, ddu);
+  CubicBSpline(v, wv, dv, ddv);
+  const int* cvs = this->BSplineVertices.data() + this->FirstPatchVertex[patch];
+  // Rows along t, points along s within a row; derivatives in ptex units.
+  const double scale = 1.0 / size, scale2 = scale * scale;
+  double P[3] = { 0.0, 0.0, 0.0 }, Ds[3] = { 0.0, 0.0, 0.0 }, Dt[3] = { 0.0, 0.0, 0.0 };
+  double Dss[3] = { 0.0, 0.0, 0.0 }, Dst[3] = { 0.0, 0.0, 0.0 }, Dtt[3] = { 0.0, 0.0, 0.0 };
+  for (int row = 0; row < 4; ++row)
+  {
+    double p[3] = { 0.0, 0.0, 0.0 }, ps[3] = { 0.0, 0.0, 0.0 }, pss[3] = { 0.0, 0.0, 0.0 };
+    for (int col = 0; col < 4; ++col)
+    {
+      const double* c = patchPoints + 3 * cvs[4 * row + col];
+      for (int i = 0; i < 3; ++i)
+      {
+        p[i] += wu[col] * c[i];
+        ps[i] += du[col] * c[i];
+        if (Second)
+        {
+          pss[i] += ddu[col] * c[i];
+        }
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      P[i] += wv[row] * p[i];
+      Ds[i] += wv[row] * ps[i];
+      Dt[i] += dv[row] * p[i];
+      if (Second)
+      {
+        Dss[i] += wv[row] * pss[i];
+        Dst[i] += dv[row] * ps[i];
+        Dtt[i] += ddv[row] * p[i];
+      }
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    sample.P[i] = P[i];
+    sample.Ds[i] = scale * Ds[i];
+    sample.Dt[i] = scale * Dt[i];
+    if (Second)
+    {
+      sample.Dss[i] = scale2 * Dss[i];
+      sample.Dst[i] = scale2 * Dst[i];
+      sample.Dtt[i] = scale2 * Dtt[i];
+    }
+  }
+}
+
+template <bool Second>
+__attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateQuartic(
+  const double* patchPoints, int patch, double s, double t, Sample& sample) const
+{
+  const double size = this->PatchSize[patch];
+  const int q = this->QuarticIndex[patch];
+  const double x = (s - this->PatchCorner[2 * patch]) / size - this->QuarticCenters[2 * q];
+  const double y = (t - this->PatchCorner[2 * patch + 1]) / size - this->QuarticCenters[2 * q + 1];
+  const double* c = patchPoints + 3 * this->GetNumberOfPatchPoints() +
+    45 * static_cast<std::size_t>(this->QuarticIndex[patch]);
+  double xp[5] = { 1.0, x, x * x, x * x * x, x * x * x * x };
+  double yp[5] = { 1.0, y, y * y, y * y * y, y * y * y * y };
+  double P[3] = { 0.0, 0.0, 0.0 }, Dx[3] = { 0.0, 0.0, 0.0 }, Dy[3] = { 0.0, 0.0, 0.0 };
+  double Dxx[3] = { 0.0, 0.0, 0.0 }, Dxy[3] = { 0.0, 0.0, 0.0 }, Dyy[3] = { 0.0, 0.0, 0.0 };
+  for (int m = 0; m < 15; ++m)
+  {
+    const int i = QuarticX[m], j = QuarticY[m];
+    const double value = xp[i] * yp[j];
+    const double dx = i > 0 ? i * xp[i - 1] * yp[j] : 0.0;
+    const double dy = j > 0 ? j * xp[i] * yp[j - 1] : 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      P[k] += value * c[3 * m + k];
+      Dx[k] += dx * c[3 * m + k];
+      Dy[k] += dy * c[3 * m + k];
+    }
+    if (Second)
+    {
+      const double dxx = i > 1 ? i * (i - 1) * xp[i - 2] * yp[j] : 0.0;
+      const double dxy = i > 0 && j > 0 ? i * j * xp[i - 1] * yp[j - 1] : 0.0;
+      const double dyy = j > 1 ? j * (j - 1) * xp[i] * yp[j - 2] : 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        Dxx[k] += dxx * c[3 * m + k];
+        Dxy[k] += dxy * c[3 * m + k];
+        Dyy[k] += dyy * c[3 * m + k];
+      }
+    }
+  }
+  const double scale = 1.0 / size, scale2 = scale * scale;
+  for (int k = 0; k < 3; ++k)
+  {
+    sample.P[k] = P[k];
+    sample.Ds[k] = scale * Dx[k];
+    sample.Dt[k] = scale * Dy[k];
+    if (Second)
+    {
+      sample.Dss[k] = scale2 * Dxx[k];
+      sample.Dst[k] = scale2 * Dxy[k];
+      sample.Dtt[k] = scale2 * Dyy[k];
+    }
+  }
+}
+
+FFD_HEAVY_LOOP void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s,
+  double t, Sample& sample, bool second) const
+{
+  if (this->Kinds[patch] == QUARTIC)
+  {
+    if (second)
+    {
+      this->EvaluateQuartic<true>(patchPoints, patch, s, t, sample);
+    }
+    else
+    {
+      this->EvaluateQuartic<false>(patchPoints, patch, s, t, sample);
+    }
+    return;
+  }
+  if (this->Kinds[patch] == BSPLINE)
+  {
+    if (second)
+    {
+      this->EvaluateBSpline<true>(patchPoints, patch, s, t, sample);
+    }
+    else
+    {
+      this->EvaluateBSpline<false>(patchPoints, patch, s, t, sample);
+    }
+    return;
+  }
+  const vtkInternals& internals = *this->Internals;
+  const Far::PatchTable::PatchHandle& handle = internals.Handles[patch];
+  double w[MaximumPatchPoints], ws[MaximumPatchPoints], wt[MaximumPatchPoints];
+  double wss[MaximumPatchPoints], wst[MaximumPatchPoints], wtt[MaximumPatchPoints];
+  internals.Patches->EvaluateBasis(handle, s, t, w, ws, wt, second ? wss : nullptr,
+    second ? wst : nullptr, second ? wtt : nullptr);
+  const Far::ConstIndexArray cvs = internals.Patches->GetPatchVertices(handle);
+  sample = Sample();
+  for (int k = 0; k < cvs.size(); ++k)
+  {
+    const double* c = patchPoints + 3 * cvs[k];
+    for (int i = 0; i < 3; ++i)
+    {
+      sample.P[i] += w[k] * c[i];
+      sample.Ds[i] += ws[k] * c[i];
+      sample.Dt[i] += wt[k] * c[i];
+      if (second)
+      {
+        sample.Dss[i] += wss[k] * c[i];
+        sample.Dst[i] += wst[k] * c[i];
+        sample.Dtt[i] += wtt[k] * c[i];
+      }
+    }
+  }
+}
