@@ -307,13 +307,10 @@ double vtkFFDSurfaceLocator::Distance2ToTriangle(
 bool vtkFFDSurfaceLocator::FindNearest(const double p[3], vtkIdType hint, Nearest& nearest) const
 {
   // A point Embree cannot place in single precision (or NaN) is refused, never guessed at.
-  for (int i = 0; i < 3; ++i)
+  if (!this->InReach(p))
   {
-    if (!(std::abs(p[i] - this->Center[i]) < MaximumExtent))
-    {
-      nearest = Nearest();
-      return false;
-    }
+    nearest = Nearest();
+    return false;
   }
   // Any surface point bounds the distance to the surface: the hint triangle (the answer for a
   // nearby point) usually bounds it tightly. The answer does not depend on the bound: every
@@ -330,15 +327,7 @@ bool vtkFFDSurfaceLocator::FindNearest(const double p[3], vtkIdType hint, Neares
 bool vtkFFDSurfaceLocator::Search(const double p[3], float radius, Nearest& nearest) const
 {
   Query query{ this, { p[0], p[1], p[2] }, Nearest() };
-  RTCPointQuery embreeQuery;
-  embreeQuery.x = static_cast<float>(p[0] - this->Center[0]);
-  embreeQuery.y = static_cast<float>(p[1] - this->Center[1]);
-  embreeQuery.z = static_cast<float>(p[2] - this->Center[2]);
-  embreeQuery.time = 0.0f;
-  embreeQuery.radius = radius;
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(this->Scene, &embreeQuery, &context, &vtkFFDSurfaceLocator::VisitTriangle, &query);
+  this->PointQuery(p, radius, &vtkFFDSurfaceLocator::VisitTriangle, &query);
   nearest = query.Best;
   return nearest.Triangle >= 0 && vtkMath::IsFinite(nearest.Distance2) &&
     vtkMath::IsFinite(nearest.Weights[0]) && vtkMath::IsFinite(nearest.Weights[1]);
@@ -379,24 +368,13 @@ bool vtkFFDSurfaceLocator::GatherTriangle(RTCPointQueryFunctionArguments* args)
 void vtkFFDSurfaceLocator::FindWithin(
   const double p[3], double radius, std::vector<Nearest>& found) const
 {
-  for (int i = 0; i < 3; ++i)
+  if (!this->InReach(p))
   {
-    if (!(std::abs(p[i] - this->Center[i]) < MaximumExtent))
-    {
-      return;
-    }
+    return;
   }
   Gather gather{ this, { p[0], p[1], p[2] }, radius * radius, &found };
-  RTCPointQuery embreeQuery;
-  embreeQuery.x = static_cast<float>(p[0] - this->Center[0]);
-  embreeQuery.y = static_cast<float>(p[1] - this->Center[1]);
-  embreeQuery.z = static_cast<float>(p[2] - this->Center[2]);
-  embreeQuery.time = 0.0f;
-  embreeQuery.radius = this->PaddedRadius(radius * radius);
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(
-    this->Scene, &embreeQuery, &context, &vtkFFDSurfaceLocator::GatherTriangle, &gather);
+  this->PointQuery(
+    p, this->PaddedRadius(radius * radius), &vtkFFDSurfaceLocator::GatherTriangle, &gather);
 }
 
 /// The state of one VisitWithin() query, passed to Embree's callback.
@@ -427,22 +405,37 @@ bool vtkFFDSurfaceLocator::NarrowTriangle(RTCPointQueryFunctionArguments* args)
 
 void vtkFFDSurfaceLocator::VisitWithin(const double p[3], double radius, Visitor& visitor) const
 {
+  if (!this->InReach(p))
+  {
+    return;
+  }
+  Narrowing narrowing{ this, &visitor, radius };
+  this->PointQuery(
+    p, this->PaddedRadius(radius * radius), &vtkFFDSurfaceLocator::NarrowTriangle, &narrowing);
+}
+
+bool vtkFFDSurfaceLocator::InReach(const double p[3]) const
+{
   for (int i = 0; i < 3; ++i)
   {
     if (!(std::abs(p[i] - this->Center[i]) < MaximumExtent))
     {
-      return;
+      return false;
     }
   }
-  Narrowing narrowing{ this, &visitor, radius };
+  return true;
+}
+
+void vtkFFDSurfaceLocator::PointQuery(
+  const double p[3], float radius, TriangleCallback callback, void* state) const
+{
   RTCPointQuery embreeQuery;
   embreeQuery.x = static_cast<float>(p[0] - this->Center[0]);
   embreeQuery.y = static_cast<float>(p[1] - this->Center[1]);
   embreeQuery.z = static_cast<float>(p[2] - this->Center[2]);
   embreeQuery.time = 0.0f;
-  embreeQuery.radius = this->PaddedRadius(radius * radius);
+  embreeQuery.radius = radius;
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  rtcPointQuery(
-    this->Scene, &embreeQuery, &context, &vtkFFDSurfaceLocator::NarrowTriangle, &narrowing);
+  rtcPointQuery(this->Scene, &embreeQuery, &context, callback, state);
 }

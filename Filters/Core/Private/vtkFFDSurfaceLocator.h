@@ -88,6 +88,11 @@ private:
   static bool NarrowTriangle(struct RTCPointQueryFunctionArguments* args);
   bool Search(const double p[3], float radius, Nearest& nearest) const;
   float PaddedRadius(double distance2) const;
+  /** Whether Embree can place `p` in single precision (not NaN, not too far). */
+  bool InReach(const double p[3]) const;
+  /** Embree's point query around `p` within `radius`, calling `callback` with `state`. */
+  using TriangleCallback = bool (*)(struct RTCPointQueryFunctionArguments*);
+  void PointQuery(const double p[3], float radius, TriangleCallback callback, void* state) const;
 
   std::vector<double> Points;
   std::vector<vtkIdType> Triangles;
