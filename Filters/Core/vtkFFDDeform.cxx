@@ -24,6 +24,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -230,16 +231,16 @@ vtkFFDLocalPlacement::Surface MakeLocalSurface(const MovedSurface& moved, vtkPol
   return local;
 }
 
-/// and the binding: one anchor triangle a point, read from these arrays.
-vtkFFDLocalPlacement::Binding MakeLocalBinding(
-  vtkPointSet* object, const vtkFFDBindingArrays::Arrays& binding, vtkIdType numberOfPoints)
+/// and the binding: `anchorsPerPoint` anchors a point, placed from the object's arrays `names`
+/// (another of them, or one modified, is another binding).
+vtkFFDLocalPlacement::Binding MakeLocalBinding(vtkPointSet* object, const vtkIdType* anchors,
+  int anchorsPerPoint, std::initializer_list<const char*> names)
 {
   vtkFFDLocalPlacement::Binding local;
-  local.Anchors = binding.Triangle->GetPointer(0);
-  local.AnchorsPerPoint = 1;
-  local.NumberOfPoints = numberOfPoints;
-  for (const char* name : { vtkFFDBindingArrays::TriangleName, vtkFFDBindingArrays::BarycentricName,
-         vtkFFDBindingArrays::LocalName })
+  local.Anchors = anchors;
+  local.AnchorsPerPoint = anchorsPerPoint;
+  local.NumberOfPoints = object->GetNumberOfPoints();
+  for (const char* name : names)
   {
     local.Arrays.push_back(object->GetPointData()->GetArray(name));
   }
@@ -309,22 +310,6 @@ struct BlendedMove
   }
 };
 
-/// The binding of a local update of a blended binding: K anchor triangles a point (-1: none).
-vtkFFDLocalPlacement::Binding MakeLocalBlendedBinding(
-  vtkPointSet* object, const vtkFFDBindingArrays::BlendedArrays& binding, vtkIdType numberOfPoints)
-{
-  vtkFFDLocalPlacement::Binding local;
-  local.Anchors = binding.Triangle->GetPointer(0);
-  local.AnchorsPerPoint = binding.Anchors;
-  local.NumberOfPoints = numberOfPoints;
-  for (const char* name :
-    { vtkFFDBindingArrays::BlendTriangleName, vtkFFDBindingArrays::BlendBarycentricName,
-      vtkFFDBindingArrays::BlendLocalName, vtkFFDBindingArrays::BlendWeightName })
-  {
-    local.Arrays.push_back(object->GetPointData()->GetArray(name));
-  }
-  return local;
-}
 }
 
 int vtkFFDDeform::RequestData(
@@ -388,17 +373,25 @@ int vtkFFDDeform::RequestData(
   // with only their points placed again.
   std::unique_ptr<BlendedMove> blendedMove =
     isBlended ? std::make_unique<BlendedMove>(surface, movedSurface, blended) : nullptr;
+  namespace names = vtkFFDBindingArrays;
   vtkDoubleArray* movedPoints = isBlended
     ? this->LocalPlacement->Begin(blendedMove->LocalSurface(movedSurface, surface),
-        MakeLocalBlendedBinding(object, blended, numberOfPoints), *this->MovedPoints)
+        MakeLocalBinding(object, blended.Triangle->GetPointer(0), blended.Anchors,
+          { names::BlendTriangleName, names::BlendBarycentricName, names::BlendLocalName,
+            names::BlendWeightName }),
+        *this->MovedPoints)
     : this->LocalPlacement->Begin(MakeLocalSurface(movedSurface, surface),
-        MakeLocalBinding(object, binding, numberOfPoints), *this->MovedPoints);
+        MakeLocalBinding(object, binding.Triangle->GetPointer(0), 1,
+          { names::TriangleName, names::BarycentricName, names::LocalName }),
+        *this->MovedPoints);
   const bool local = movedPoints != nullptr;
   if (!local)
   {
     movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   }
-  MovePoints move{ movedSurface, nullptr, nullptr, nullptr, movedPoints->GetPointer(0) };
+  MovePoints move{ movedSurface, isBlended ? nullptr : binding.Triangle->GetPointer(0),
+    isBlended ? nullptr : binding.Barycentric->GetPointer(0),
+    isBlended ? nullptr : binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
   if (isBlended)
   {
     blendedMove->Moved = movedPoints->GetPointer(0);
@@ -416,16 +409,10 @@ int vtkFFDDeform::RequestData(
   }
   else if (local)
   {
-    move.Triangle = binding.Triangle->GetPointer(0);
-    move.Barycentric = binding.Barycentric->GetPointer(0);
-    move.Local = binding.Local->GetPointer(0);
     this->NumberOfPlacedPoints = this->LocalPlacement->PlaceChanged(move);
   }
   else
   {
-    move.Triangle = binding.Triangle->GetPointer(0);
-    move.Barycentric = binding.Barycentric->GetPointer(0);
-    move.Local = binding.Local->GetPointer(0);
     // One loop, no progress blocks: a million points move in a few milliseconds. A point takes
     // about 10 ns, so threads pay off from some 65,000 points: the bunny's 35,000 move faster
     // in the calling thread.
@@ -450,12 +437,7 @@ int vtkFFDDeform::RequestData(
     return 0;
   }
 
-  output->ShallowCopy(object);
-  vtkNew<vtkPoints> points;
-  points->SetData(movedPoints);
-  output->SetPoints(points);
-  this->MovedPoints->Seal();
-  this->LocalPlacement->End(true);
+  this->HandOut(object, movedPoints, output);
   return 1;
 }
 
@@ -522,15 +504,10 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
   patches.AnchorVertexOffsets = this->LimitPatchOffsets.data();
   patches.NumberOfAnchors = this->LimitPatches->GetNumberOfPatches();
   patches.Connectivity = this->LimitPatchVertices;
-  vtkFFDLocalPlacement::Binding local;
-  local.Anchors = binding.Patch->GetPointer(0);
-  local.NumberOfPoints = numberOfPoints;
-  for (const char* name :
-    { names::LimitPatchName, names::LimitParameterName, names::LimitLocalName })
-  {
-    local.Arrays.push_back(object->GetPointData()->GetArray(name));
-  }
-  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches, local, *this->MovedPoints);
+  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches,
+    MakeLocalBinding(object, binding.Patch->GetPointer(0), 1,
+      { names::LimitPatchName, names::LimitParameterName, names::LimitLocalName }),
+    *this->MovedPoints);
   const bool placeChanged = movedPoints != nullptr;
   if (!placeChanged)
   {
@@ -567,13 +544,18 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
                   << names::LimitLocalName << "' values are not finite or too large");
     return false;
   }
+  this->HandOut(object, movedPoints, output);
+  return true;
+}
+
+void vtkFFDDeform::HandOut(vtkPointSet* object, vtkDoubleArray* movedPoints, vtkPointSet* output)
+{
   output->ShallowCopy(object);
   vtkNew<vtkPoints> points;
   points->SetData(movedPoints);
   output->SetPoints(points);
   this->MovedPoints->Seal();
   this->LocalPlacement->End(true);
-  return true;
 }
 
 void vtkFFDDeform::PrintSelf(ostream& os, vtkIndent indent)

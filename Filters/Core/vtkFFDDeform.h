@@ -70,6 +70,7 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+class vtkDoubleArray;
 class vtkFFDCheckedTriangles;
 class vtkFFDLimitPatches;
 class vtkIdTypeArray;
@@ -107,6 +108,8 @@ private:
 
   /** Moves a limit-bound object on the limit surface of `surface` into `output`. */
   bool DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output);
+  /** The object with `movedPoints` as `output`, which now holds them: the next update's last. */
+  void HandOut(vtkPointSet* object, vtkDoubleArray* movedPoints, vtkPointSet* output);
 
   std::unique_ptr<vtkFFDRecycledArray> MovedPoints;
   std::unique_ptr<vtkFFDLocalPlacement> LocalPlacement;
