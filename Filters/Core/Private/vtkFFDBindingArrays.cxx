@@ -450,11 +450,7 @@ void vtkFFDBindingArrays::SetBlendWidth(vtkPointSet* object, double width)
 double vtkFFDBindingArrays::GetBlendWidth(vtkPointSet* object, double fallback)
 {
   vtkDataArray* array = object->GetFieldData()->GetArray(BlendWidthName);
-  const double width = array && array->GetNumberOfTuples() == 1 &&
-      array->GetNumberOfComponents() == 1
-    ? array->GetComponent(0, 0)
-    : fallback;
-  return std::isfinite(width) && width >= 0.0 ? width : fallback;
+  return array ? array->GetComponent(0, 0) : fallback;
 }
 
 std::string vtkFFDBindingArrays::CheckBlendWidth(vtkPointSet* object)

@@ -185,15 +185,15 @@ void SetFieldString(vtkDataObject* data, const char* name, const std::string& va
 /** Store the BlendWidth of a blended binding in `object`'s field data. */
 void SetBlendWidth(vtkPointSet* object, double width);
 
-/** The BlendWidth stored in `object`'s field data, or `fallback` when there is none (or it is
- * not one finite, non-negative number). */
-double GetBlendWidth(vtkPointSet* object, double fallback);
-
 /**
  * Check the stored BlendWidth: none (a binding from before it was stored) or one finite,
  * non-negative number. On failure returns the message.
  */
 std::string CheckBlendWidth(vtkPointSet* object);
+
+/** The BlendWidth stored in `object`'s field data (passed CheckBlendWidth), or `fallback` when
+ * there is none. */
+double GetBlendWidth(vtkPointSet* object, double fallback);
 }
 
 #endif
