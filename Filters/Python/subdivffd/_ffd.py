@@ -219,6 +219,14 @@ def _check_control_point_id(point_id, count):
     return index
 
 
+def _strip_binding(dataset):
+    """Remove the binding's point and field arrays from ``dataset``, in place."""
+    for name in BINDING_POINT_ARRAYS:
+        dataset.point_data.pop(name, None)
+    dataset.field_data.pop(SIGNATURE_ARRAY, None)
+    dataset.field_data.pop(LIMIT_SIGNATURE_ARRAY, None)
+
+
 class Binding:
     """An object bound to the subdivision surface of a control mesh, ready to be deformed.
 
@@ -416,10 +424,7 @@ class Binding:
              progress_bar=progress_bar)
         self._last_moved_points = np.array(pv.wrap(moved_input).points, dtype=float)
         deformed = pv.wrap(self.deform_filter.GetOutputDataObject(0)).copy(deep=False)
-        for name in BINDING_POINT_ARRAYS:
-            deformed.point_data.pop(name, None)
-        deformed.field_data.pop(SIGNATURE_ARRAY, None)
-        deformed.field_data.pop(LIMIT_SIGNATURE_ARRAY, None)
+        _strip_binding(deformed)
         return deformed.copy(deep=True)
 
     def refine(self, moved_control=None, *, progress_bar=False):
@@ -495,10 +500,7 @@ class Binding:
             deformed = self.deform(self._last_moved_points, progress_bar=progress_bar)
         else:
             deformed = self._bound.copy(deep=True)
-            for name in BINDING_POINT_ARRAYS:
-                deformed.point_data.pop(name, None)
-            deformed.field_data.pop(SIGNATURE_ARRAY, None)
-            deformed.field_data.pop(LIMIT_SIGNATURE_ARRAY, None)
+            _strip_binding(deformed)
         # The influence of a coarse control point means nothing for the refined binding.
         deformed.point_data.pop(INFLUENCE_ARRAY, None)
         refined = refine_control(self.moved_control, self._scheme, progress_bar=progress_bar)
@@ -555,10 +557,7 @@ class Binding:
             result = _output_copy(self.bind_filter)
         finally:
             self.bind_filter.SetInfluenceControlPoint(previous)
-        for name in BINDING_POINT_ARRAYS:
-            result.point_data.pop(name, None)
-        result.field_data.pop(SIGNATURE_ARRAY, None)
-        result.field_data.pop(LIMIT_SIGNATURE_ARRAY, None)
+        _strip_binding(result)
         return result
 
     def _moved_control_input(self, moved_control):
