@@ -169,7 +169,7 @@ struct MoveLimitPoints
   std::atomic<vtkIdType> BadParameters{ 0 }; // not finite, or far outside the patch
   std::atomic<vtkIdType> NonFinite{ 0 };
 
-  void operator()(vtkIdType first, vtkIdType last)
+  FFD_HEAVY_LOOP void operator()(vtkIdType first, vtkIdType last)
   {
     const int patches = this->Patches.GetNumberOfPatches();
     vtkIdType badPatches = 0, badParameters = 0, nonFinite = 0;

@@ -138,8 +138,11 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
   this->QuarticMaps.clear();
   this->QuarticIndex.clear();
   this->QuarticCenters.clear();
+  this->CoefficientStart.clear();
+  // The polynomial patches' coefficients follow the patch points (EvaluatePatchPoints).
+  this->PatchValues = 3 * this->GetNumberOfPatchPoints();
   this->PatchCorner.clear();
-  this->PatchSize.clear();
+  this->PatchScale.clear();
   this->FirstPatchVertex.clear();
   this->BSplineVertices.clear();
   for (int a = 0; a < internals.Patches->GetNumPatchArrays(); ++a)
@@ -160,7 +163,7 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
       const double fraction = param.GetParamFraction();
       this->PatchCorner.push_back(param.GetU() * fraction);
       this->PatchCorner.push_back(param.GetV() * fraction);
-      this->PatchSize.push_back(fraction);
+      this->PatchScale.push_back(1.0 / fraction); // a power of 2: exact
       std::vector<double> map;
       double center[2];
       const bool quartic =
@@ -170,7 +173,9 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
       {
         this->QuarticCenters.insert(this->QuarticCenters.end(), center, center + 2);
       }
-      this->Kinds.push_back(bspline ? BSPLINE : (quartic ? QUARTIC : GENERAL));
+      this->Kinds.push_back(bspline ? BICUBIC : (quartic ? QUARTIC : GENERAL));
+      this->CoefficientStart.push_back(bspline || quartic ? this->PatchValues : -1);
+      this->PatchValues += bspline ? 48 : (quartic ? 45 : 0);
       this->QuarticIndex.push_back(
         quartic ? static_cast<int>(this->QuarticMaps.size() / (15 * 12)) : -1);
       this->QuarticMaps.insert(this->QuarticMaps.end(), map.begin(), map.end());
@@ -250,37 +255,93 @@ void vtkFFDLimitPatches::EvaluatePatchPoints(
     }
     std::copy(sum, sum + 3, &patchPoints[3 * r]);
   }
-  // The quartic patches' coefficients, after the points.
-  const std::size_t quartics = this->QuarticMaps.size() / (15 * 12);
-  patchPoints.resize(3 * rows + 45 * quartics);
-  double* coefficients = patchPoints.data() + 3 * rows;
+  // The polynomial patches' coefficients after the points, and one value more: the evaluation
+  // reads a point or a coefficient as four lanes (vtkFFDHorner).
+  patchPoints.resize(this->PatchValues + 1);
   for (int patch = 0; patch < this->GetNumberOfPatches(); ++patch)
   {
-    const int q = this->QuarticIndex[patch];
-    if (q < 0)
+    if (this->Kinds[patch] == QUARTIC)
     {
-      continue;
+      this->FillQuartic(patch, patchPoints);
     }
-    const int* cvs = this->BSplineVertices.data() + this->FirstPatchVertex[patch];
-    const double* map = this->QuarticMaps.data() + 15 * 12 * q;
-    double* out = coefficients + 45 * q;
-    // From the points relative to the first (the weights of every monomial but the constant sum
-    // to 0), so far-off coordinates lose no digits to cancellation.
-    const double* first = patchPoints.data() + 3 * cvs[0];
-    for (int m = 0; m < 15; ++m)
+    else if (this->Kinds[patch] == BICUBIC)
     {
-      double sum[3] = { 0.0, 0.0, 0.0 };
-      for (int c = 1; c < 12; ++c)
-      {
-        const double* point = patchPoints.data() + 3 * cvs[c];
-        for (int i = 0; i < 3; ++i)
-        {
-          sum[i] += map[12 * m + c] * (point[i] - first[i]);
-        }
-      }
+      this->FillBicubic(patch, patchPoints);
+    }
+  }
+}
+
+void vtkFFDLimitPatches::FillQuartic(int patch, std::vector<double>& patchPoints) const
+{
+  const int q = this->QuarticIndex[patch];
+  const int* cvs = this->BSplineVertices.data() + this->FirstPatchVertex[patch];
+  const double* map = this->QuarticMaps.data() + 15 * 12 * q;
+  double* out = patchPoints.data() + this->CoefficientStart[patch];
+  // From the points relative to the first (the weights of every monomial but the constant sum
+  // to 0), so far-off coordinates lose no digits to cancellation.
+  const double* first = patchPoints.data() + 3 * cvs[0];
+  for (int m = 0; m < 15; ++m)
+  {
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    for (int c = 1; c < 12; ++c)
+    {
+      const double* point = patchPoints.data() + 3 * cvs[c];
       for (int i = 0; i < 3; ++i)
       {
-        out[3 * m + i] = m == 0 ? first[i] + sum[i] : sum[i];
+        sum[i] += map[12 * m + c] * (point[i] - first[i]);
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      out[3 * m + i] = m == 0 ? first[i] + sum[i] : sum[i];
+    }
+  }
+}
+
+namespace
+{
+/// The uniform cubic B-spline in the power basis, times 6: weight of point a in the coefficient
+/// of u^k is BSplinePowers[k][a] / 6. The weights of u^0 sum to 6, the others' to 0.
+constexpr double BSplinePowers[4][4] = { { 1.0, 4.0, 1.0, 0.0 }, { -3.0, 0.0, 3.0, 0.0 },
+  { 3.0, -6.0, 3.0, 0.0 }, { -1.0, 3.0, -3.0, 1.0 } };
+}
+
+void vtkFFDLimitPatches::FillBicubic(int patch, std::vector<double>& patchPoints) const
+{
+  const int* cvs = this->BSplineVertices.data() + this->FirstPatchVertex[patch];
+  double* out = patchPoints.data() + this->CoefficientStart[patch];
+  // Relative to the first point, as the quartics are; along s (u) within each row of four
+  // points, then along t (v) over the rows.
+  const double* first = patchPoints.data() + 3 * cvs[0];
+  double alongU[4][4][3]; // [row][power of u][xyz]
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        double sum = 0.0;
+        for (int col = 0; col < 4; ++col)
+        {
+          sum += BSplinePowers[k][col] * (patchPoints[3 * cvs[4 * row + col] + i] - first[i]);
+        }
+        alongU[row][k][i] = sum;
+      }
+    }
+  }
+  constexpr double sixth2 = 1.0 / 36.0;
+  for (int j = 0; j < 4; ++j)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        double sum = 0.0;
+        for (int row = 0; row < 4; ++row)
+        {
+          sum += BSplinePowers[j][row] * alongU[row][k][i];
+        }
+        out[3 * (4 * j + k) + i] = sixth2 * sum + (j == 0 && k == 0 ? first[i] : 0.0);
       }
     }
   }
@@ -355,7 +416,7 @@ bool vtkFFDLimitPatches::FitQuartic(
     return false;
   }
   const double s0 = this->PatchCorner[2 * flat], t0 = this->PatchCorner[2 * flat + 1];
-  const double size = this->PatchSize[flat];
+  const double scale = this->PatchScale[flat];
   // OpenSubdiv's 12 weights at a point of the patch (normalized triangle coordinates), and the
   // point in the patch's square.
   auto weightsAt = [&](double u, double v, double weights[12], double& x, double& y)
@@ -363,8 +424,8 @@ bool vtkFFDLimitPatches::FitQuartic(
     param.UnnormalizeTriangle(u, v);
     double ws[12], wt[12];
     internals.Patches->EvaluateBasis(handle, u, v, weights, ws, wt);
-    x = (u - s0) / size;
-    y = (v - t0) / size;
+    x = (u - s0) * scale;
+    y = (v - t0) * scale;
   };
   std::vector<double> vandermonde(15 * 15), weights(15 * 12), xs(15), ys(15);
   center[0] = center[1] = 0.0;
@@ -452,167 +513,9 @@ bool vtkFFDLimitPatches::FitQuartic(
   return true;
 }
 
-namespace
-{
-/// The uniform cubic B-spline's four weights at u and their first and second derivatives.
-__attribute__((always_inline)) inline void CubicBSpline(
-  double u, double w[4], double d[4], double dd[4])
-{
-  const double v = 1.0 - u, u2 = u * u, u3 = u2 * u;
-  w[0] = v * v * v / 6.0;
-  w[1] = (3.0 * u3 - 6.0 * u2 + 4.0) / 6.0;
-  w[2] = (-3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0) / 6.0;
-  w[3] = u3 / 6.0;
-  d[0] = -0.5 * v * v;
-  d[1] = 1.5 * u2 - 2.0 * u;
-  d[2] = -1.5 * u2 + u + 0.5;
-  d[3] = 0.5 * u2;
-  dd[0] = v;
-  dd[1] = 3.0 * u - 2.0;
-  dd[2] = 1.0 - 3.0 * u;
-  dd[3] = u;
-}
-}
-
-template <bool Second>
-__attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateBSpline(
-  const double* patchPoints, int patch, double s, double t, Sample& sample) const
-{
-  const double size = this->PatchSize[patch];
-  const double u = (s - this->PatchCorner[2 * patch]) / size;
-  const double v = (t - this->PatchCorner[2 * patch + 1]) / size;
-  double wu[4], du[4], ddu[4], wv[4], dv[4], ddv[4];
-  CubicBSpline(u, wu, du, ddu);
-  CubicBSpline(v, wv, dv, ddv);
-  const int* cvs = this->BSplineVertices.data() + this->FirstPatchVertex[patch];
-  // Rows along t, points along s within a row; derivatives in ptex units.
-  const double scale = 1.0 / size, scale2 = scale * scale;
-  double P[3] = { 0.0, 0.0, 0.0 }, Ds[3] = { 0.0, 0.0, 0.0 }, Dt[3] = { 0.0, 0.0, 0.0 };
-  double Dss[3] = { 0.0, 0.0, 0.0 }, Dst[3] = { 0.0, 0.0, 0.0 }, Dtt[3] = { 0.0, 0.0, 0.0 };
-  for (int row = 0; row < 4; ++row)
-  {
-    double p[3] = { 0.0, 0.0, 0.0 }, ps[3] = { 0.0, 0.0, 0.0 }, pss[3] = { 0.0, 0.0, 0.0 };
-    for (int col = 0; col < 4; ++col)
-    {
-      const double* c = patchPoints + 3 * cvs[4 * row + col];
-      for (int i = 0; i < 3; ++i)
-      {
-        p[i] += wu[col] * c[i];
-        ps[i] += du[col] * c[i];
-        if (Second)
-        {
-          pss[i] += ddu[col] * c[i];
-        }
-      }
-    }
-    for (int i = 0; i < 3; ++i)
-    {
-      P[i] += wv[row] * p[i];
-      Ds[i] += wv[row] * ps[i];
-      Dt[i] += dv[row] * p[i];
-      if (Second)
-      {
-        Dss[i] += wv[row] * pss[i];
-        Dst[i] += dv[row] * ps[i];
-        Dtt[i] += ddv[row] * p[i];
-      }
-    }
-  }
-  for (int i = 0; i < 3; ++i)
-  {
-    sample.P[i] = P[i];
-    sample.Ds[i] = scale * Ds[i];
-    sample.Dt[i] = scale * Dt[i];
-    if (Second)
-    {
-      sample.Dss[i] = scale2 * Dss[i];
-      sample.Dst[i] = scale2 * Dst[i];
-      sample.Dtt[i] = scale2 * Dtt[i];
-    }
-  }
-}
-
-template <bool Second>
-__attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateQuartic(
-  const double* patchPoints, int patch, double s, double t, Sample& sample) const
-{
-  const double size = this->PatchSize[patch];
-  const int q = this->QuarticIndex[patch];
-  const double x = (s - this->PatchCorner[2 * patch]) / size - this->QuarticCenters[2 * q];
-  const double y = (t - this->PatchCorner[2 * patch + 1]) / size - this->QuarticCenters[2 * q + 1];
-  const double* c = patchPoints + 3 * this->GetNumberOfPatchPoints() +
-    45 * static_cast<std::size_t>(this->QuarticIndex[patch]);
-  double xp[5] = { 1.0, x, x * x, x * x * x, x * x * x * x };
-  double yp[5] = { 1.0, y, y * y, y * y * y, y * y * y * y };
-  double P[3] = { 0.0, 0.0, 0.0 }, Dx[3] = { 0.0, 0.0, 0.0 }, Dy[3] = { 0.0, 0.0, 0.0 };
-  double Dxx[3] = { 0.0, 0.0, 0.0 }, Dxy[3] = { 0.0, 0.0, 0.0 }, Dyy[3] = { 0.0, 0.0, 0.0 };
-  for (int m = 0; m < 15; ++m)
-  {
-    const int i = QuarticX[m], j = QuarticY[m];
-    const double value = xp[i] * yp[j];
-    const double dx = i > 0 ? i * xp[i - 1] * yp[j] : 0.0;
-    const double dy = j > 0 ? j * xp[i] * yp[j - 1] : 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      P[k] += value * c[3 * m + k];
-      Dx[k] += dx * c[3 * m + k];
-      Dy[k] += dy * c[3 * m + k];
-    }
-    if (Second)
-    {
-      const double dxx = i > 1 ? i * (i - 1) * xp[i - 2] * yp[j] : 0.0;
-      const double dxy = i > 0 && j > 0 ? i * j * xp[i - 1] * yp[j - 1] : 0.0;
-      const double dyy = j > 1 ? j * (j - 1) * xp[i] * yp[j - 2] : 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        Dxx[k] += dxx * c[3 * m + k];
-        Dxy[k] += dxy * c[3 * m + k];
-        Dyy[k] += dyy * c[3 * m + k];
-      }
-    }
-  }
-  const double scale = 1.0 / size, scale2 = scale * scale;
-  for (int k = 0; k < 3; ++k)
-  {
-    sample.P[k] = P[k];
-    sample.Ds[k] = scale * Dx[k];
-    sample.Dt[k] = scale * Dy[k];
-    if (Second)
-    {
-      sample.Dss[k] = scale2 * Dxx[k];
-      sample.Dst[k] = scale2 * Dxy[k];
-      sample.Dtt[k] = scale2 * Dyy[k];
-    }
-  }
-}
-
-FFD_HEAVY_LOOP void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s,
+void vtkFFDLimitPatches::EvaluateGeneral(const double* patchPoints, int patch, double s,
   double t, Sample& sample, bool second) const
 {
-  if (this->Kinds[patch] == QUARTIC)
-  {
-    if (second)
-    {
-      this->EvaluateQuartic<true>(patchPoints, patch, s, t, sample);
-    }
-    else
-    {
-      this->EvaluateQuartic<false>(patchPoints, patch, s, t, sample);
-    }
-    return;
-  }
-  if (this->Kinds[patch] == BSPLINE)
-  {
-    if (second)
-    {
-      this->EvaluateBSpline<true>(patchPoints, patch, s, t, sample);
-    }
-    else
-    {
-      this->EvaluateBSpline<false>(patchPoints, patch, s, t, sample);
-    }
-    return;
-  }
   const vtkInternals& internals = *this->Internals;
   const Far::PatchTable::PatchHandle& handle = internals.Handles[patch];
   double w[MaximumPatchPoints], ws[MaximumPatchPoints], wt[MaximumPatchPoints];

@@ -17,22 +17,25 @@
  * Patches are numbered 0 .. GetNumberOfPatches() - 1 over all of OpenSubdiv's patch arrays;
  * GetPatchOf() finds the patch of a ptex point. Loop's ptex faces
  * are triangles (s, t >= 0, s + t <= 1), Catmull-Clark's are quads ([0, 1]^2; an n-gon owns n).
- * Interior regular Catmull-Clark patches (no boundary) are evaluated here as the bicubic uniform
- * B-spline they are, with the weights in OpenSubdiv's order (16 points, s fastest), which
- * avoids the general basis evaluation's dispatch for the common case. Regular Loop patches are
- * quartic polynomials: Build() fits, per patch, the map from its 12 points to the 15 coefficients
- * of the quartic in the patch's square (s - s0, t - t0) / size, about the patch's centroid, from
- * points relative to the first (OpenSubdiv's basis at 15 lattice
- * points, refined on the residual and made affine, checked at 3 others to 1e-12; a patch that
- * fails keeps the general path), and
- * EvaluatePatchPoints() appends every such patch's coefficients to the patch points, so a point
- * costs one quartic and its derivatives. The others go through Far::PatchTable::EvaluateBasis.
+ * Most of a surface is regular patches, and those are polynomials: an interior regular
+ * Catmull-Clark patch is the bicubic uniform B-spline of its 16 points (s fastest), a regular
+ * Loop patch a quartic (Build() fits, per patch, the map from its 12 points to the 15
+ * coefficients of the quartic in the patch's square (s - s0, t - t0) / size about the patch's
+ * centroid: OpenSubdiv's basis at 15 lattice points, refined on the residual and made affine,
+ * checked at 3 others to 1e-12; a patch that fails keeps the general path). Each update,
+ * EvaluatePatchPoints() appends every such patch's coefficients in the power basis (from its
+ * points relative to the first, so far-off coordinates lose no digits), and Evaluate(), inline
+ * in the caller's loop, costs a point a few dozen vector multiply-adds by Horner's rule
+ * (vtkFFDHorner): no basis functions, no gather of patch points, no call. Measured on case b's
+ * million points (`ffd_benchmark --case limit`), that halves a limit update against evaluating
+ * the B-spline basis at each point. The other patches go through Far::PatchTable::EvaluateBasis.
  * GetDescription() names the patch layout (faces, patches, isolation) for the binding signature.
  */
 
 #ifndef vtkFFDLimitPatches_h
 #define vtkFFDLimitPatches_h
 
+#include "vtkFFDHorner.h"
 #include "vtkType.h"
 
 #include <memory>
@@ -78,10 +81,17 @@ public:
    */
   void GetPatchVertices(std::vector<vtkIdType>& offsets, std::vector<vtkIdType>& vertices) const;
 
-  /** All patch points (3 doubles each) from the control points (3 doubles each, original ids). */
+  /**
+   * All patch points (3 doubles each) from the control points (3 doubles each, original ids),
+   * then the quartic patches' coefficients and one value of padding: Evaluate() reads a point
+   * as four values.
+   */
   void EvaluatePatchPoints(const double* controlPoints, std::vector<double>& patchPoints) const;
 
-  /** Position and derivatives at ptex (s, t) of `patch`, from EvaluatePatchPoints()'s output. */
+  /**
+   * Position and derivatives at ptex (s, t) of `patch`, from EvaluatePatchPoints()'s output
+   * (and only from it: it is padded for this).
+   */
   struct Sample
   {
     double P[3];
@@ -96,14 +106,29 @@ public:
     bool second) const;
 
 private:
-  /** Evaluate() of an interior regular Catmull-Clark patch: the bicubic B-spline directly. */
+  /** Evaluate() of the other patches, through OpenSubdiv's patch basis. */
+  void EvaluateGeneral(const double* patchPoints, int patch, double s, double t, Sample& sample,
+    bool second) const;
+  /**
+   * Evaluate() of an interior regular Catmull-Clark patch (a bicubic B-spline) and of a regular
+   * Loop patch (a quartic), from their coefficients in the power basis (Horner's rule), inline
+   * in the caller's loop.
+   */
   template <bool Second>
-  void EvaluateBSpline(const double* patchPoints, int patch, double s, double t,
+  void EvaluateBicubic(const double* patchPoints, int patch, double s, double t,
     Sample& sample) const;
-  /** Evaluate() of a regular Loop patch from its quartic's coefficients. */
   template <bool Second>
   void EvaluateQuartic(const double* patchPoints, int patch, double s, double t,
     Sample& sample) const;
+  /** The sample from a polynomial's value and derivatives in the patch's square. */
+  template <bool Second>
+  static void StoreSample(const vtkFFDHorner::Lanes& p, const vtkFFDHorner::Lanes& dx,
+    const vtkFFDHorner::Lanes& dy, const vtkFFDHorner::Lanes& halfDxx,
+    const vtkFFDHorner::Lanes& dxy, const vtkFFDHorner::Lanes& halfDyy, double scale,
+    Sample& sample);
+  /** EvaluatePatchPoints() of the coefficients of a quartic and of a bicubic patch. */
+  void FillQuartic(int patch, std::vector<double>& patchPoints) const;
+  void FillBicubic(int patch, std::vector<double>& patchPoints) const;
   /** The map from a regular Loop patch's 12 points to its quartic's 15 coefficients, or false. */
   bool FitQuartic(int array, int patch, std::vector<double>& map, double center[2]) const;
 
@@ -113,20 +138,25 @@ private:
   vtkIdType NumberOfControlPoints = 0;
   int IsolationLevel = 0;
   std::vector<int> PatchFaces; // ptex face of each patch
-  // Interior regular bicubic patches (most of a Catmull-Clark surface), evaluated directly: the
-  // patch's corner and size in its ptex face.
+  // How a patch is evaluated: by OpenSubdiv's basis, or as a polynomial of its own (interior
+  // regular Catmull-Clark patches, most of such a surface, are bicubic; regular Loop patches
+  // quartic), in the patch's square: its corner and size in its ptex face.
   enum Kind : unsigned char
   {
     GENERAL,
-    BSPLINE,
+    BICUBIC,
     QUARTIC
   };
   std::vector<unsigned char> Kinds;
   std::vector<double> QuarticMaps; // 15 x 12 a quartic patch
   std::vector<int> QuarticIndex;   // a patch's row among the quartic patches (or -1)
   std::vector<double> QuarticCenters; // the monomials' origin in the patch's square, 2 a patch
+  // Where a quartic's or bicubic's coefficients start in EvaluatePatchPoints()'s output (or -1),
+  // and that output's size without its padding.
+  std::vector<vtkIdType> CoefficientStart;
+  vtkIdType PatchValues = 0;
   std::vector<double> PatchCorner; // (s0, t0) a patch
-  std::vector<double> PatchSize;
+  std::vector<double> PatchScale; // 1 / the patch's size in its ptex face
   std::vector<int> FirstPatchVertex; // 16 patch point ids a B-spline patch, from here
   std::vector<int> BSplineVertices;
   // Rows of the patch points over the original control points.
@@ -136,5 +166,98 @@ private:
   std::string ErrorMessage;
 };
 
+inline void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s, double t,
+  Sample& sample, bool second) const
+{
+  switch (this->Kinds[patch])
+  {
+    case QUARTIC:
+      second ? this->EvaluateQuartic<true>(patchPoints, patch, s, t, sample)
+             : this->EvaluateQuartic<false>(patchPoints, patch, s, t, sample);
+      return;
+    case BICUBIC:
+      second ? this->EvaluateBicubic<true>(patchPoints, patch, s, t, sample)
+             : this->EvaluateBicubic<false>(patchPoints, patch, s, t, sample);
+      return;
+    default:
+      this->EvaluateGeneral(patchPoints, patch, s, t, sample, second);
+  }
+}
+
+template <bool Second>
+__attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateBicubic(
+  const double* patchPoints, int patch, double s, double t, Sample& sample) const
+{
+  using namespace vtkFFDHorner;
+  constexpr int Order = Second ? 2 : 1;
+  const double scale = this->PatchScale[patch];
+  const double u = (s - this->PatchCorner[2 * patch]) * scale;
+  const double v = (t - this->PatchCorner[2 * patch + 1]) * scale;
+  const double* c = patchPoints + this->CoefficientStart[patch];
+  // Per power of v, the cubic in u; then those four in v.
+  Lanes row[4], rowU[4], rowUU[4];
+#pragma GCC unroll 4
+  for (int j = 0; j < 4; ++j)
+  {
+    Horner<4, Order>(Stored{ c + 12 * j }, u, row[j], rowU[j], rowUU[j]);
+  }
+  Lanes p, pv, halfPvv, pu, puv, halfPuu, unused;
+  Horner<4, Order>(Held{ row }, v, p, pv, halfPvv);
+  Horner<4, Second ? 1 : 0>(Held{ rowU }, v, pu, puv, unused);
+  if (Second)
+  {
+    Horner<4, 0>(Held{ rowUU }, v, halfPuu, unused, unused);
+  }
+  StoreSample<Second>(p, pu, pv, halfPuu, puv, halfPvv, scale, sample);
+}
+
+template <bool Second>
+__attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateQuartic(
+  const double* patchPoints, int patch, double s, double t, Sample& sample) const
+{
+  using namespace vtkFFDHorner;
+  constexpr int Order = Second ? 2 : 1;
+  const double scale = this->PatchScale[patch];
+  const int q = this->QuarticIndex[patch];
+  const double x = (s - this->PatchCorner[2 * patch]) * scale - this->QuarticCenters[2 * q];
+  const double y = (t - this->PatchCorner[2 * patch + 1]) * scale - this->QuarticCenters[2 * q + 1];
+  const double* c = patchPoints + this->CoefficientStart[patch];
+  // Per power j of y the polynomial in x of degree 4 - j (the monomials x^i y^j in order of j,
+  // then i), then those five in y.
+  Lanes row[5], rowX[5], rowXX[5];
+  Horner<5, Order>(Stored{ c }, x, row[0], rowX[0], rowXX[0]);
+  Horner<4, Order>(Stored{ c + 3 * 5 }, x, row[1], rowX[1], rowXX[1]);
+  Horner<3, Order>(Stored{ c + 3 * 9 }, x, row[2], rowX[2], rowXX[2]);
+  Horner<2, Order>(Stored{ c + 3 * 12 }, x, row[3], rowX[3], rowXX[3]);
+  Horner<1, Order>(Stored{ c + 3 * 14 }, x, row[4], rowX[4], rowXX[4]);
+  Lanes p, py, halfPyy, px, pxy, halfPxx, unused;
+  Horner<5, Order>(Held{ row }, y, p, py, halfPyy);
+  Horner<4, Second ? 1 : 0>(Held{ rowX }, y, px, pxy, unused);
+  if (Second)
+  {
+    Horner<3, 0>(Held{ rowXX }, y, halfPxx, unused, unused);
+  }
+  StoreSample<Second>(p, px, py, halfPxx, pxy, halfPyy, scale, sample);
+}
+
+template <bool Second>
+__attribute__((always_inline)) inline void vtkFFDLimitPatches::StoreSample(
+  const vtkFFDHorner::Lanes& p, const vtkFFDHorner::Lanes& dx, const vtkFFDHorner::Lanes& dy,
+  const vtkFFDHorner::Lanes& halfDxx, const vtkFFDHorner::Lanes& dxy,
+  const vtkFFDHorner::Lanes& halfDyy, double scale, Sample& sample)
+{
+  vtkFFDHorner::Store(p, 1.0, sample.P);
+  vtkFFDHorner::Store(dx, scale, sample.Ds);
+  vtkFFDHorner::Store(dy, scale, sample.Dt);
+  if (Second)
+  {
+    const double scale2 = scale * scale;
+    vtkFFDHorner::Store(halfDxx, 2.0 * scale2, sample.Dss);
+    vtkFFDHorner::Store(dxy, scale2, sample.Dst);
+    vtkFFDHorner::Store(halfDyy, 2.0 * scale2, sample.Dtt);
+  }
+}
+
 #endif
+
 // VTK-HeaderTest-Exclude: vtkFFDLimitPatches.h
