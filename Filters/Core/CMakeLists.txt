@@ -38,7 +38,7 @@ set(private_classes
 set(private_sources ${private_classes})
 list(TRANSFORM private_sources PREPEND "Private/")
 list(TRANSFORM private_sources APPEND ".cxx")
-set(private_headers ${private_classes} vtkFFDCheckedTriangles vtkFFDHorner vtkFFDLimitFrame vtkFFDRecycledArray)
+set(private_headers ${private_classes} vtkFFDAvailableMemory vtkFFDCheckedTriangles vtkFFDHorner vtkFFDLimitFrame vtkFFDRecycledArray)
 list(TRANSFORM private_headers PREPEND "Private/")
 list(TRANSFORM private_headers APPEND ".h")
 

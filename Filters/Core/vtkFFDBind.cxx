@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDBind.h"
 
+#include "vtkFFDAvailableMemory.h"
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedBinding.h"
 #include "vtkFFDLimitBinding.h"
@@ -451,7 +452,8 @@ bool vtkFFDBind::PrepareLimit(vtkPolyData* surface)
     const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
       limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
     if (!internals.LimitPatches.Build(
-          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points))
+          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points,
+          vtkFFDAvailableMemory::Bytes()))
     {
       vtkErrorMacro(<< internals.LimitPatches.Error());
       return false;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDControlSurface.h"
 
+#include "vtkFFDAvailableMemory.h"
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDControlMeshTopology.h"
 #include "vtkFFDEmptyOnFailurePipeline.h"
@@ -22,8 +23,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkWeakPointer.h"
-
-#include <vtksys/SystemInformation.hxx>
 
 #include <algorithm>
 #include <cmath>
@@ -151,11 +150,6 @@ vtkFFDBindingArrays::LimitSurface MakeLimitSurface(
   return limit;
 }
 
-double AvailableMemoryBytes()
-{
-  vtksys::SystemInformation system;
-  return static_cast<double>(system.GetHostMemoryAvailable()) * 1024.0 * 0.8;
-}
 }
 
 /// What is built once per control connectivity, scheme and level.
@@ -286,7 +280,7 @@ bool vtkFFDControlSurface::UpdateTopology(vtkPolyData* control)
     vtkFFDSubdivisionStencils::Scheme::CatmullClark, vtkFFDSubdivisionStencils::Scheme::DooSabin,
     vtkFFDSubdivisionStencils::Scheme::ModifiedButterfly };
   if (!internals.Stencils.Build(internals.Topology, schemes[this->Scheme], this->Level, this->Limit,
-        AvailableMemoryBytes()))
+        vtkFFDAvailableMemory::Bytes()))
   {
     vtkErrorMacro(<< internals.Stencils.Error());
     return false;

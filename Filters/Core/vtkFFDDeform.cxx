@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDDeform.h"
 
+#include "vtkFFDAvailableMemory.h"
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedDeformation.h"
 #include "vtkFFDCheckedTriangles.h"
@@ -465,7 +466,8 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
     const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
       limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
     if (!this->LimitPatches->Build(
-          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points))
+          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points,
+          vtkFFDAvailableMemory::Bytes()))
     {
       vtkErrorMacro(<< this->LimitPatches->Error());
       return false;

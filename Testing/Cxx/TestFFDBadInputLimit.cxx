@@ -22,6 +22,7 @@
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -232,6 +233,38 @@ bool TestAdaptiveRefine(const Scene& scene)
   }
   return ok;
 }
+
+/// A control mesh whose exact limit surface would not fit in memory is refused by name, quickly,
+/// before anything is refined: Catmull-Clark on 360,000 triangles makes a ptex face and two
+/// irregular corners for each of their corners, about 3.6e7 patches, over 100 GB.
+bool TestLimitTooLarge()
+{
+  auto surface = ffdtest::MakeSurface(ffdtest::MakeRegularTorus(600, 300),
+    ffdtest::Setting{ vtkFFDControlSurface::CATMULL_CLARK, true }, 0);
+  vtkNew<MessageObserver> observer;
+  vtkNew<vtkFFDBind> bind;
+  observer->Watch(bind);
+  bind->SetInputData(ffdtest::MakePointShells({ 0.5 }, 20, 1.0));
+  bind->SetSurfaceConnection(surface->GetOutputPort());
+  observer->Clear();
+  const auto start = std::chrono::steady_clock::now();
+  bool ok = Check(bind->GetExecutive()->Update() == 0, "a limit surface too large: Update fails");
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const char* word : { "exact limit surface", "patches", "MiB available", "Limit off" })
+  {
+    ok &= Check(observer->ErrorSays(word),
+      std::string("a limit surface too large: the error says '") + word + "'");
+  }
+  ok &= Check(IsEmpty(bind->GetOutputDataObject(0)), "a limit surface too large: empty output");
+  ok &= Check(seconds < 5.0,
+    "a limit surface too large: refused in " + ffdtest::Format(seconds) + " s (< 5: not refined)");
+  if (!ok)
+  {
+    std::cout << "  the errors were: " << observer->Errors << std::endl;
+  }
+  return ok;
+}
 }
 
 int TestFFDBadInputLimit(int, char*[])
@@ -241,6 +274,7 @@ int TestFFDBadInputLimit(int, char*[])
   ok &= TestSignatures(scene);
   ok &= TestLimitSurfaceArrays(scene);
   ok &= TestAdaptiveRefine(scene);
+  ok &= TestLimitTooLarge();
   std::cout << (ok ? "TestFFDBadInputLimit passed" : "TestFFDBadInputLimit FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -25,6 +25,13 @@ namespace Sdc = OpenSubdiv::Sdc;
 constexpr int Isolation = 6;
 /// The most control vertices a patch has (a Gregory basis patch: 20).
 constexpr int MaximumPatchPoints = 20;
+/// Memory a patch takes with its share of the refinement, the patch table, the stencils of its
+/// points and the binding's tessellation, per patch of EstimatePatches(): the most measured
+/// (peak resident size of a binding, meshes of 70,000 to 1.3 million estimated patches:
+/// Documentation/binding-modes.md) with a margin. Loop's patches take more than
+/// Catmull-Clark's.
+constexpr double LoopBytesPerPatch = 6500.0;
+constexpr double CatmullClarkBytesPerPatch = 3500.0;
 }
 
 struct vtkFFDLimitPatches::vtkInternals
@@ -43,7 +50,7 @@ vtkFFDLimitPatches::vtkFFDLimitPatches()
 vtkFFDLimitPatches::~vtkFFDLimitPatches() = default;
 
 bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
-  const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& points)
+  const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& points, double memoryBudget)
 {
   this->Loop = loop;
   this->NumberOfControlPoints = numberOfControlPoints;
@@ -94,6 +101,11 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
   if (!internals.Refiner)
   {
     this->ErrorMessage = "OpenSubdiv refused the control mesh topology for the limit patches";
+    return false;
+  }
+  if (!this->CheckSize(memoryBudget))
+  {
+    internals.Refiner.reset();
     return false;
   }
   Far::PatchTableFactory::Options patchOptions(Isolation);
@@ -188,6 +200,48 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
     }
   }
   return true;
+}
+
+double vtkFFDLimitPatches::EstimatePatches() const
+{
+  // Adaptive refinement isolates every irregular corner of a ptex face: each level leaves three
+  // regular patches beside the corner's quarter, the last level an end cap, so a corner costs
+  // about 3 x Isolation - 2 patches and a regular face one. The corners are the control faces'
+  // corners at irregular vertices, and for Catmull-Clark the centre of every non-quad (an
+  // n-gon's n ptex faces meet there at valence n).
+  const Far::TopologyLevel& base = this->Internals->Refiner->GetLevel(0);
+  double ptexFaces = 0.0, irregularCorners = 0.0;
+  for (int f = 0; f < base.GetNumFaces(); ++f)
+  {
+    const Far::ConstIndexArray corners = base.GetFaceVertices(f);
+    const bool split = !this->Loop && corners.size() != 4;
+    ptexFaces += split ? corners.size() : 1;
+    irregularCorners += split ? corners.size() : 0;
+    for (const int corner : corners)
+    {
+      irregularCorners += base.IsVertexValenceRegular(corner) ? 0.0 : 1.0;
+    }
+  }
+  return ptexFaces + irregularCorners * (3.0 * Isolation - 2.0);
+}
+
+bool vtkFFDLimitPatches::CheckSize(double memoryBudget)
+{
+  const double patches = this->EstimatePatches();
+  const double bytes = patches * (this->Loop ? LoopBytesPerPatch : CatmullClarkBytesPerPatch);
+  if (bytes <= memoryBudget)
+  {
+    return true;
+  }
+  std::ostringstream why;
+  why << "the exact limit surface of this control mesh would take about "
+      << static_cast<long long>(patches) << " patches (refined to isolation " << Isolation
+      << " around its irregular vertices) and about " << static_cast<long long>(bytes / (1 << 20))
+      << " MiB, more than the " << static_cast<long long>(memoryBudget / (1 << 20))
+      << " MiB available; bind with Limit off (the facet binding) or use a control mesh with "
+         "fewer irregular vertices";
+  this->ErrorMessage = why.str();
+  return false;
 }
 
 void vtkFFDLimitPatches::GetPatchVertices(

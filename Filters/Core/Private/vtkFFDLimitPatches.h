@@ -53,11 +53,12 @@ public:
   /**
    * Build the patches of the control polygons (`offsets` into `points`, original control point
    * ids below `numberOfControlPoints`), Loop (other polygons split into fans from their first
-   * vertex, as vtkFFDSubdivisionStencils does) or Catmull-Clark. False and Error()
-   * when OpenSubdiv refuses the topology.
+   * vertex, as vtkFFDSubdivisionStencils does) or Catmull-Clark. False and Error() when
+   * OpenSubdiv refuses the topology, or when the patches would take more than `memoryBudget`
+   * bytes (estimated from the base topology, before anything is refined).
    */
   bool Build(bool loop, vtkIdType numberOfControlPoints, const std::vector<vtkIdType>& offsets,
-    const std::vector<vtkIdType>& points);
+    const std::vector<vtkIdType>& points, double memoryBudget);
   const std::string& Error() const { return this->ErrorMessage; }
 
   bool IsTriangular() const { return this->Loop; }
@@ -126,6 +127,10 @@ private:
     const vtkFFDHorner::Lanes& dy, const vtkFFDHorner::Lanes& halfDxx,
     const vtkFFDHorner::Lanes& dxy, const vtkFFDHorner::Lanes& halfDyy, double scale,
     Sample& sample);
+  /** About how many patches the refined topology will make, from its base level. */
+  double EstimatePatches() const;
+  /** False and Error() when the patches would not fit in `memoryBudget` bytes. */
+  bool CheckSize(double memoryBudget);
   /** EvaluatePatchPoints() of the coefficients of a quartic and of a bicubic patch. */
   void FillQuartic(int patch, std::vector<double>& patchPoints) const;
   void FillBicubic(int patch, std::vector<double>& patchPoints) const;
