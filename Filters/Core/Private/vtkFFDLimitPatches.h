@@ -121,12 +121,15 @@ private:
   template <bool Second>
   void EvaluateQuartic(const double* patchPoints, int patch, double s, double t,
     Sample& sample) const;
-  /** The sample from a polynomial's value and derivatives in the patch's square. */
-  template <bool Second>
-  static void StoreSample(const vtkFFDHorner::Lanes& p, const vtkFFDHorner::Lanes& dx,
-    const vtkFFDHorner::Lanes& dy, const vtkFFDHorner::Lanes& halfDxx,
-    const vtkFFDHorner::Lanes& dxy, const vtkFFDHorner::Lanes& halfDyy, double scale,
-    Sample& sample);
+  /** The patch's square (x, y) at ptex (s, t); returns its scale, 1 / the patch's size. */
+  double ToSquare(int patch, double s, double t, double& x, double& y) const;
+  /**
+   * The sample from the rows of a polynomial in (x, y), by power of y: each row's value, its
+   * x derivative and half its second (zero past a row's degree), scaled to ptex units.
+   */
+  template <int Rows, bool Second>
+  static void CombineRows(const vtkFFDHorner::Lanes* row, const vtkFFDHorner::Lanes* rowX,
+    const vtkFFDHorner::Lanes* rowXX, double y, double scale, Sample& sample);
   /** About how many patches the refined topology will make, from its base level. */
   double EstimatePatches() const;
   /** False and Error() when the patches would not fit in `memoryBudget` bytes. */
@@ -189,77 +192,76 @@ inline void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, d
   }
 }
 
+inline double vtkFFDLimitPatches::ToSquare(int patch, double s, double t, double& x, double& y) const
+{
+  const double scale = this->PatchScale[patch];
+  x = (s - this->PatchCorner[2 * patch]) * scale;
+  y = (t - this->PatchCorner[2 * patch + 1]) * scale;
+  return scale;
+}
+
 template <bool Second>
 __attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateBicubic(
   const double* patchPoints, int patch, double s, double t, Sample& sample) const
 {
-  using namespace vtkFFDHorner;
-  constexpr int Order = Second ? 2 : 1;
-  const double scale = this->PatchScale[patch];
-  const double u = (s - this->PatchCorner[2 * patch]) * scale;
-  const double v = (t - this->PatchCorner[2 * patch + 1]) * scale;
+  double u, v;
+  const double scale = this->ToSquare(patch, s, t, u, v);
   const double* c = patchPoints + this->CoefficientStart[patch];
   // Per power of v, the cubic in u; then those four in v.
-  Lanes row[4], rowU[4], rowUU[4];
+  vtkFFDHorner::Lanes row[4], rowU[4], rowUU[4];
 #pragma GCC unroll 4
   for (int j = 0; j < 4; ++j)
   {
-    Horner<4, Order>(Stored{ c + 12 * j }, u, row[j], rowU[j], rowUU[j]);
+    vtkFFDHorner::Horner<4, Second ? 2 : 1>(
+      vtkFFDHorner::Stored{ c + 12 * j }, u, row[j], rowU[j], rowUU[j]);
   }
-  Lanes p, pv, halfPvv, pu, puv, halfPuu, unused;
-  Horner<4, Order>(Held{ row }, v, p, pv, halfPvv);
-  Horner<4, Second ? 1 : 0>(Held{ rowU }, v, pu, puv, unused);
-  if (Second)
-  {
-    Horner<4, 0>(Held{ rowUU }, v, halfPuu, unused, unused);
-  }
-  StoreSample<Second>(p, pu, pv, halfPuu, puv, halfPvv, scale, sample);
+  CombineRows<4, Second>(row, rowU, rowUU, v, scale, sample);
 }
 
 template <bool Second>
 __attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateQuartic(
   const double* patchPoints, int patch, double s, double t, Sample& sample) const
 {
-  using namespace vtkFFDHorner;
+  using vtkFFDHorner::Horner;
+  using vtkFFDHorner::Stored;
   constexpr int Order = Second ? 2 : 1;
-  const double scale = this->PatchScale[patch];
+  double x, y;
+  const double scale = this->ToSquare(patch, s, t, x, y);
   const int q = this->QuarticIndex[patch];
-  const double x = (s - this->PatchCorner[2 * patch]) * scale - this->QuarticCenters[2 * q];
-  const double y = (t - this->PatchCorner[2 * patch + 1]) * scale - this->QuarticCenters[2 * q + 1];
+  x -= this->QuarticCenters[2 * q];
+  y -= this->QuarticCenters[2 * q + 1];
   const double* c = patchPoints + this->CoefficientStart[patch];
   // Per power j of y the polynomial in x of degree 4 - j (the monomials x^i y^j in order of j,
   // then i), then those five in y.
-  Lanes row[5], rowX[5], rowXX[5];
+  vtkFFDHorner::Lanes row[5], rowX[5], rowXX[5];
   Horner<5, Order>(Stored{ c }, x, row[0], rowX[0], rowXX[0]);
   Horner<4, Order>(Stored{ c + 3 * 5 }, x, row[1], rowX[1], rowXX[1]);
   Horner<3, Order>(Stored{ c + 3 * 9 }, x, row[2], rowX[2], rowXX[2]);
   Horner<2, Order>(Stored{ c + 3 * 12 }, x, row[3], rowX[3], rowXX[3]);
   Horner<1, Order>(Stored{ c + 3 * 14 }, x, row[4], rowX[4], rowXX[4]);
-  Lanes p, py, halfPyy, px, pxy, halfPxx, unused;
-  Horner<5, Order>(Held{ row }, y, p, py, halfPyy);
-  Horner<4, Second ? 1 : 0>(Held{ rowX }, y, px, pxy, unused);
-  if (Second)
-  {
-    Horner<3, 0>(Held{ rowXX }, y, halfPxx, unused, unused);
-  }
-  StoreSample<Second>(p, px, py, halfPxx, pxy, halfPyy, scale, sample);
+  CombineRows<5, Second>(row, rowX, rowXX, y, scale, sample);
 }
 
-template <bool Second>
-__attribute__((always_inline)) inline void vtkFFDLimitPatches::StoreSample(
-  const vtkFFDHorner::Lanes& p, const vtkFFDHorner::Lanes& dx, const vtkFFDHorner::Lanes& dy,
-  const vtkFFDHorner::Lanes& halfDxx, const vtkFFDHorner::Lanes& dxy,
-  const vtkFFDHorner::Lanes& halfDyy, double scale, Sample& sample)
+template <int Rows, bool Second>
+__attribute__((always_inline)) inline void vtkFFDLimitPatches::CombineRows(
+  const vtkFFDHorner::Lanes* row, const vtkFFDHorner::Lanes* rowX,
+  const vtkFFDHorner::Lanes* rowXX, double y, double scale, Sample& sample)
 {
+  using vtkFFDHorner::Held;
+  using vtkFFDHorner::Horner;
+  vtkFFDHorner::Lanes p, py, halfPyy, px, pxy, halfPxx, unused;
+  Horner<Rows, Second ? 2 : 1>(Held{ row }, y, p, py, halfPyy);
+  Horner<Rows, Second ? 1 : 0>(Held{ rowX }, y, px, pxy, unused);
   vtkFFDHorner::Store(p, 1.0, sample.P);
-  vtkFFDHorner::Store(dx, scale, sample.Ds);
-  vtkFFDHorner::Store(dy, scale, sample.Dt);
+  vtkFFDHorner::Store(px, scale, sample.Ds);
+  vtkFFDHorner::Store(py, scale, sample.Dt);
   if (Second)
   {
+    Horner<Rows, 0>(Held{ rowXX }, y, halfPxx, unused, unused);
     const double scale2 = scale * scale;
-    vtkFFDHorner::Store(halfDxx, 2.0 * scale2, sample.Dss);
-    vtkFFDHorner::Store(dxy, scale2, sample.Dst);
-    vtkFFDHorner::Store(halfDyy, 2.0 * scale2, sample.Dtt);
+    vtkFFDHorner::Store(halfPxx, 2.0 * scale2, sample.Dss);
+    vtkFFDHorner::Store(pxy, scale2, sample.Dst);
+    vtkFFDHorner::Store(halfPyy, 2.0 * scale2, sample.Dtt);
   }
 }
 
