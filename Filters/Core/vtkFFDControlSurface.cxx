@@ -2,6 +2,7 @@
 #include "vtkFFDControlSurface.h"
 
 #include "vtkFFDBindingArrays.h"
+#include "vtkFFDChangedIds.h"
 #include "vtkFFDControlMeshTopology.h"
 #include "vtkFFDEmptyOnFailurePipeline.h"
 #include "vtkFFDLocalSurfaceUpdate.h"
@@ -319,8 +320,9 @@ bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   const vtkIdType numberOfVertices = internals.Stencils.GetNumberOfVertices();
   vtkDoubleArray* surfacePoints = nullptr;
   vtkDoubleArray* normals = nullptr;
-  if (internals.LocalUpdate.Update(internals.Stencils, controlPoints, internals.SurfacePoints,
-        internals.SurfaceNormals, vtkFFDBindingArrays::NormalsName))
+  const bool local = internals.LocalUpdate.Update(internals.Stencils, controlPoints, internals.SurfacePoints,
+        internals.SurfaceNormals, vtkFFDBindingArrays::NormalsName);
+  if (local)
   {
     surfacePoints = internals.LocalUpdate.GetPoints();
     normals = internals.LocalUpdate.GetNormals();
@@ -336,9 +338,13 @@ bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
     this->NumberOfUpdatedVertices = numberOfVertices;
   }
   // Finite control points can still overflow: coordinates near 1e154 square to infinity in the
-  // normals. Such a surface is refused, never passed on.
-  const vtkIdType badPoint = vtkFFDBindingArrays::FirstNonFinite(surfacePoints);
-  const vtkIdType badNormal = vtkFFDBindingArrays::FirstNonFinite(normals);
+  // normals. Such a surface is refused, never passed on. A local update checks the vertices it
+  // computed: the others hold the last evaluation's values, which passed.
+  const vtkFFDChangedIds& updated = internals.LocalUpdate.GetUpdatedVertices();
+  const vtkIdType badPoint = local ? vtkFFDBindingArrays::FirstNonFinite(surfacePoints, updated)
+                                   : vtkFFDBindingArrays::FirstNonFinite(surfacePoints);
+  const vtkIdType badNormal = local ? vtkFFDBindingArrays::FirstNonFinite(normals, updated)
+                                    : vtkFFDBindingArrays::FirstNonFinite(normals);
   if (badPoint >= 0 || badNormal >= 0)
   {
     double largest = 0.0;

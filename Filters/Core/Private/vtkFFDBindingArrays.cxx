@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDBindingArrays.h"
 
+#include "vtkFFDChangedIds.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -73,21 +75,32 @@ void vtkFFDBindingArrays::SetSignature(vtkDataObject* data, const std::string& s
   SetFieldString(data, SignatureName, signature);
 }
 
+namespace
+{
+/// Whether a value of `data` is NaN or infinite: its exponent bits all set. Written so that the
+/// compiler vectorizes it even for the baseline processor (no 64-bit compare): for such a value
+/// ~bits & exponent is 0, and 0 - 1 sets the top bit, which no other value's difference does.
+bool AnyNonFinite(const double* data, vtkIdType count)
+{
+  const std::uint64_t exponent = 0x7ff0000000000000ull;
+  std::uint64_t bad = 0;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    std::uint64_t bits;
+    std::memcpy(&bits, data + i, sizeof(bits));
+    bad |= (~bits & exponent) - 1;
+  }
+  return (bad >> 63) != 0;
+}
+}
+
 vtkIdType vtkFFDBindingArrays::FirstNonFinite(vtkDataArray* array)
 {
   const vtkIdType values = array->GetNumberOfValues();
   const int components = std::max(1, array->GetNumberOfComponents());
   if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
   {
-    const double* data = doubles->GetPointer(0);
-    std::uint64_t bad = 0;
-    for (vtkIdType i = 0; i < values; ++i)
-    {
-      std::uint64_t bits;
-      std::memcpy(&bits, data + i, sizeof(bits));
-      bad |= static_cast<std::uint64_t>((bits & 0x7ff0000000000000ull) == 0x7ff0000000000000ull);
-    }
-    if (!bad)
+    if (!AnyNonFinite(doubles->GetPointer(0), values))
     {
       return -1;
     }
@@ -100,6 +113,31 @@ vtkIdType vtkFFDBindingArrays::FirstNonFinite(vtkDataArray* array)
     }
   }
   return -1;
+}
+
+vtkIdType vtkFFDBindingArrays::FirstNonFinite(
+  vtkDoubleArray* array, const vtkFFDChangedIds& tuples)
+{
+  const int components = std::max(1, array->GetNumberOfComponents());
+  const double* data = array->GetPointer(0);
+  vtkIdType bad = -1;
+  tuples.ForEachRun(
+    [&](vtkIdType first, vtkIdType last)
+    {
+      const double* values = data + components * first;
+      const vtkIdType count = components * (last - first);
+      if (bad >= 0 || !AnyNonFinite(values, count))
+      {
+        return;
+      }
+      vtkIdType i = 0;
+      while (std::isfinite(values[i]))
+      {
+        ++i;
+      }
+      bad = first + i / components;
+    });
+  return bad;
 }
 
 namespace

@@ -21,6 +21,7 @@
 class vtkDataArray;
 class vtkDataObject;
 class vtkDoubleArray;
+class vtkFFDChangedIds;
 class vtkIdTypeArray;
 class vtkPointSet;
 class vtkPolyData;
@@ -71,6 +72,11 @@ void SetSignature(vtkDataObject* data, const std::string& signature);
  * vectorized test of the exponent bits): it runs on every update.
  */
 vtkIdType FirstNonFinite(vtkDataArray* array);
+/**
+ * The same over the tuples of `tuples` only (a set over `array`'s tuples): for a local update,
+ * whose other tuples hold values already checked.
+ */
+vtkIdType FirstNonFinite(vtkDoubleArray* array, const vtkFFDChangedIds& tuples);
 
 /**
  * Check that `surface` can anchor a binding: triangles only, at least one, point ids in range,

@@ -115,6 +115,7 @@ bool vtkFFDLocalSurfaceUpdate::Update(const vtkFFDSubdivisionStencils& stencils,
 {
   this->Points = nullptr;
   this->Normals = nullptr;
+  this->Updated.Clear();
   if (!this->Valid || controlPoints.size() != this->LastControlPoints.size())
   {
     return false;
@@ -204,7 +205,6 @@ void vtkFFDLocalSurfaceUpdate::UpdateAverageNormals(const vtkFFDSubdivisionStenc
     [&](vtkIdType first, vtkIdType last) { stencils.SumCrosses(normals, first, last); });
   this->NumberOfUpdatedVertices = this->Updated.Count();
   this->Triangles.Clear();
-  this->Updated.Clear();
 }
 
 void vtkFFDLocalSurfaceUpdate::UpdateLimit(const vtkFFDSubdivisionStencils& stencils)
@@ -248,5 +248,4 @@ void vtkFFDLocalSurfaceUpdate::UpdateLimit(const vtkFFDSubdivisionStencils& sten
     });
   this->NumberOfUpdatedVertices = this->Updated.Count();
   this->Ring.Clear();
-  this->Updated.Clear();
 }

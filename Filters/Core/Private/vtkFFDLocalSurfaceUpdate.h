@@ -56,6 +56,11 @@ public:
   vtkDoubleArray* GetNormals() const { return this->Normals; }
   /** Surface vertices whose point or normal the last Update() computed. */
   vtkIdType GetNumberOfUpdatedVertices() const { return this->NumberOfUpdatedVertices; }
+  /**
+   * Those vertices (after a successful Update()): the only ones whose values can differ from the
+   * last evaluation's, so the only ones a check of the values needs to read.
+   */
+  const vtkFFDChangedIds& GetUpdatedVertices() const { return this->Updated; }
 
 private:
   /** For each source point of some rows, the rows that read it (compressed rows). */
@@ -82,7 +87,7 @@ private:
   // Changed[0]: the control points; Changed[k + 1]: the points step k wrote.
   std::vector<vtkFFDChangedIds> Changed;
   vtkFFDChangedIds Triangles;
-  vtkFFDChangedIds Updated; // surface vertices computed anew
+  vtkFFDChangedIds Updated; // surface vertices computed anew, until the next Update()
   vtkFFDChangedIds Ring;    // with Limit: they and their neighbours
   vtkDoubleArray* Points = nullptr;
   vtkDoubleArray* Normals = nullptr;
