@@ -74,10 +74,27 @@ void vtkFFDLocalPlacement::CompareVertices(const Surface& surface, bool mark)
     return;
   }
   // Bit for bit: a vertex whose point and normal hold the same doubles places its points the
-  // same way.
+  // same way. An edit moves few vertices, so blocks of them are compared first (one memcmp of a
+  // block costs far less than one per vertex), and only a block that differs vertex by vertex.
+  constexpr vtkIdType block = 64;
+  for (vtkIdType first = 0; first < surface.NumberOfVertices; first += block)
+  {
+    const vtkIdType last = std::min(surface.NumberOfVertices, first + block);
+    const std::size_t at = 3 * static_cast<std::size_t>(first);
+    const std::size_t bytes = 3 * sizeof(double) * static_cast<std::size_t>(last - first);
+    if (std::memcmp(surface.Points + at, this->LastPoints.data() + at, bytes) != 0 ||
+      std::memcmp(surface.Normals + at, this->LastNormals.data() + at, bytes) != 0)
+    {
+      this->CompareRange(surface, first, last);
+    }
+  }
+}
+
+void vtkFFDLocalPlacement::CompareRange(const Surface& surface, vtkIdType first, vtkIdType last)
+{
   double* lastPoints = this->LastPoints.data();
   double* lastNormals = this->LastNormals.data();
-  for (vtkIdType v = 0; v < surface.NumberOfVertices; ++v)
+  for (vtkIdType v = first; v < last; ++v)
   {
     const std::size_t at = 3 * static_cast<std::size_t>(v);
     const std::size_t bytes = 3 * sizeof(double);

@@ -96,6 +96,8 @@ private:
   void RememberConnectivity(const Surface& surface);
   /** Copies the surface's points and normals, marking the vertices that differ. */
   void CompareVertices(const Surface& surface, bool mark);
+  /** The same, vertex by vertex, for the vertices first .. last - 1. */
+  void CompareRange(const Surface& surface, vtkIdType first, vtkIdType last);
   void BuildVertexAnchors(const Surface& surface);
   /** The anchors with a changed vertex; false when more than half of them. */
   bool FindChangedAnchors(const Surface& surface);
