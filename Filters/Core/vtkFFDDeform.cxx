@@ -102,7 +102,12 @@ private:
 /// Moves a range of points: p' = q' + uU' + vV' + wW' (the paper's eqs. 5-8).
 struct MovePoints
 {
-  const MovedSurface& Surface;
+  // The surface's arrays as plain pointers, taken once: a local update calls operator() for
+  // every run of points, thousands of times an update.
+  const double* Points;
+  const double* Normals;
+  const vtkIdType* Corners;
+  vtkIdType NumberOfTriangles;
   const vtkIdType* Triangle;
   const double* Barycentric;
   const double* Local;
@@ -110,14 +115,27 @@ struct MovePoints
   std::atomic<vtkIdType> BadTriangles{ 0 };
   std::atomic<vtkIdType> NonFinite{ 0 }; // points moved to NaN or infinity (bad binding values)
 
+  MovePoints(const MovedSurface& surface, const vtkIdType* triangle, const double* barycentric,
+    const double* local, double* moved)
+    : Points(surface.Points->GetPointer(0))
+    , Normals(surface.Normals->GetPointer(0))
+    , Corners(surface.Corners)
+    , NumberOfTriangles(surface.GetNumberOfTriangles())
+    , Triangle(triangle)
+    , Barycentric(barycentric)
+    , Local(local)
+    , Moved(moved)
+  {
+  }
+
   FFD_HEAVY_LOOP void operator()(vtkIdType first, vtkIdType last)
   {
     // Everything in locals: the compiler cannot know that writing `moved` leaves this functor's
     // members alone, and would reload them for every point.
-    const double* points = this->Surface.Points->GetPointer(0);
-    const double* normals = this->Surface.Normals->GetPointer(0);
-    const vtkIdType* corners = this->Surface.Corners;
-    const vtkIdType triangles = this->Surface.GetNumberOfTriangles();
+    const double* points = this->Points;
+    const double* normals = this->Normals;
+    const vtkIdType* corners = this->Corners;
+    const vtkIdType triangles = this->NumberOfTriangles;
     const vtkIdType* triangle = this->Triangle;
     const double* barycentric = this->Barycentric;
     const double* local = this->Local;
@@ -389,9 +407,9 @@ int vtkFFDDeform::RequestData(
   {
     movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   }
-  MovePoints move{ movedSurface, isBlended ? nullptr : binding.Triangle->GetPointer(0),
+  MovePoints move(movedSurface, isBlended ? nullptr : binding.Triangle->GetPointer(0),
     isBlended ? nullptr : binding.Barycentric->GetPointer(0),
-    isBlended ? nullptr : binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
+    isBlended ? nullptr : binding.Local->GetPointer(0), movedPoints->GetPointer(0));
   if (isBlended)
   {
     blendedMove->Moved = movedPoints->GetPointer(0);
