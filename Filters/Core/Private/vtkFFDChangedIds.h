@@ -64,8 +64,10 @@ public:
   /** Empty the set. */
   void Clear();
 
-private:
+  /** The index of the lowest set bit of `bits` (not 0). */
   static int LowestBit(std::uint64_t bits);
+
+private:
 
   /** Hands the set bits of words given in ascending order to f as runs of consecutive ids. */
   template <typename Functor>
