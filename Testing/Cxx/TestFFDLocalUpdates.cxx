@@ -435,7 +435,8 @@ bool TestNewBinding(Pipeline& live)
   return ok;
 }
 
-/// A failed update (a NaN control point), then edits again.
+/// A failed update (a NaN control point; finite ones so large that the surface overflows, which
+/// the surface's check of the vertices a local update recomputed must see), then edits again.
 bool TestAfterFailure(Pipeline& live)
 {
   double p[3];
@@ -449,6 +450,26 @@ bool TestAfterFailure(Pipeline& live)
   live.Moved->GetPoints()->SetPoint(2, p);
   live.Moved->Modified();
   ok &= live.Update("NaN removed") && live.MatchesFresh("NaN removed");
+  // Two neighbouring control points pulled 1e200 away along different axes: the surface's
+  // cross products there overflow, and the normals of a local update become NaN.
+  vtkIdType neighbour = -1;
+  for (vtkIdType id : Neighbourhood(live.Moved, 2))
+  {
+    neighbour = id != 2 ? id : neighbour;
+  }
+  double q[3];
+  live.Moved->GetPoints()->GetPoint(neighbour, q);
+  live.Moved->GetPoints()->SetPoint(2, 1e200, p[1], p[2]);
+  live.Moved->GetPoints()->SetPoint(neighbour, q[0], 1e200, q[2]);
+  live.Moved->Modified();
+  live.Observer->Clear();
+  const int overflow = live.Deform->GetExecutive()->Update();
+  ok &= Check(overflow == 0 && live.Observer->ErrorSays("overflows"),
+    live.Name + ", two control points at 1e200: the update fails with an error");
+  live.Moved->GetPoints()->SetPoint(2, p);
+  live.Moved->GetPoints()->SetPoint(neighbour, q);
+  live.Moved->Modified();
+  ok &= live.Update("1e200 removed") && live.MatchesFresh("1e200 removed");
   const double offset[3] = { 0.05, 0.05, -0.1 };
   MovePoint(live.Moved, 4, offset);
   live.Moved->Modified();
