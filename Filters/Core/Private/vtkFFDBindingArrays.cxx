@@ -2,6 +2,7 @@
 #include "vtkFFDBindingArrays.h"
 
 #include "vtkFFDChangedIds.h"
+#include "vtkFFDThreading.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -80,7 +81,8 @@ namespace
 /// Whether a value of `data` is NaN or infinite: its exponent bits all set. Written so that the
 /// compiler vectorizes it even for the baseline processor (no 64-bit compare): for such a value
 /// ~bits & exponent is 0, and 0 - 1 sets the top bit, which no other value's difference does.
-bool AnyNonFinite(const double* data, vtkIdType count)
+/// A heavy loop: it reads every surface value of every update.
+FFD_HEAVY_LOOP bool AnyNonFinite(const double* data, vtkIdType count)
 {
   const std::uint64_t exponent = 0x7ff0000000000000ull;
   std::uint64_t bad = 0;
