@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDDeform.h"
 
-#include "vtkFFDAnchorIndex.h"
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedDeformation.h"
-#include "vtkFFDChangedIds.h"
 #include "vtkFFDCheckedTriangles.h"
 #include "vtkFFDLimitFrame.h"
 #include "vtkFFDLimitPatches.h"
@@ -26,7 +24,6 @@
 
 #include <atomic>
 #include <cmath>
-#include <cstdint>
 #include <initializer_list>
 #include <memory>
 #include <sstream>
@@ -168,45 +165,6 @@ struct MovePoints
     if (badTriangles)
     {
       this->BadTriangles += badTriangles;
-    }
-    if (nonFinite)
-    {
-      this->NonFinite += nonFinite;
-    }
-  }
-
-  /**
-   * A local update's points of triangle `t` (vtkFFDLocalPlacement::PlaceChangedByAnchor): its
-   * corners are looked up once for all of them, and `t` is in range (the anchor index holds
-   * none other). The same placement as operator(), so the same bits.
-   */
-  FFD_HEAVY_LOOP void operator()(vtkIdType t, const vtkFFDAnchorIndex::Words& words)
-  {
-    const vtkIdType* corner = this->Corners + 3 * t;
-    const double* v1 = this->Points + 3 * corner[0];
-    const double* v2 = this->Points + 3 * corner[1];
-    const double* v3 = this->Points + 3 * corner[2];
-    const double* n1 = this->Normals + 3 * corner[0];
-    const double* n2 = this->Normals + 3 * corner[1];
-    const double* n3 = this->Normals + 3 * corner[2];
-    const double* barycentric = this->Barycentric;
-    const double* local = this->Local;
-    double* moved = this->Moved;
-    vtkIdType nonFinite = 0;
-    for (vtkIdType k = 0; k < words.Count; ++k)
-    {
-      const vtkIdType first = 64 * static_cast<vtkIdType>(words.Ids[k]);
-      for (std::uint64_t bits = words.Bits[k]; bits; bits &= bits - 1)
-      {
-        const vtkIdType i = first + vtkFFDChangedIds::LowestBit(bits);
-        double* p = moved + 3 * i;
-        vtkFFDLocalFrame::Place(v1, v2, v3, n1, n2, n3, barycentric[2 * i],
-          barycentric[2 * i + 1], local + 3 * i, p);
-        if (!std::isfinite(p[0] + p[1] + p[2]))
-        {
-          ++nonFinite;
-        }
-      }
     }
     if (nonFinite)
     {
@@ -469,7 +427,7 @@ int vtkFFDDeform::RequestData(
   }
   else if (local)
   {
-    this->NumberOfPlacedPoints = this->LocalPlacement->PlaceChangedByAnchor(move);
+    this->NumberOfPlacedPoints = this->LocalPlacement->PlaceChanged(move);
   }
   else
   {

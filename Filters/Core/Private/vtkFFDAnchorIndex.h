@@ -41,20 +41,6 @@ public:
   /** Insert the points anchored to `anchor` into `points` (of the object's point count). */
   void InsertPoints(vtkIdType anchor, vtkFFDChangedIds& points) const;
 
-  /** An anchor's points: 64 Ids[k] + b for every set bit b of Bits[k], k < Count. */
-  struct Words
-  {
-    const std::uint32_t* Ids;
-    const std::uint64_t* Bits;
-    vtkIdType Count;
-  };
-  Words GetWords(vtkIdType anchor) const
-  {
-    const vtkIdType begin = this->Offsets[anchor];
-    return { this->WordIds.data() + begin, this->WordBits.data() + begin,
-      this->Offsets[anchor + 1] - begin };
-  }
-
 private:
   std::vector<vtkIdType> Offsets;      // anchor a's pairs: Offsets[a] .. Offsets[a + 1] - 1
   std::vector<std::uint32_t> WordIds;  // w: the points 64 w .. 64 w + 63

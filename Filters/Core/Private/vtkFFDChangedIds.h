@@ -64,10 +64,8 @@ public:
   /** Empty the set. */
   void Clear();
 
-  /** The index of the lowest set bit of `bits` (not 0). */
-  static int LowestBit(std::uint64_t bits);
-
 private:
+  static int LowestBit(std::uint64_t bits);
 
   /** Hands the set bits of words given in ascending order to f as runs of consecutive ids. */
   template <typename Functor>

@@ -193,8 +193,6 @@ vtkDoubleArray* vtkFFDLocalPlacement::Begin(
 {
   const bool valid = this->Valid;
   this->Valid = false; // until End(true)
-  this->ChangedAnchors.Clear();
-  this->ChangedPoints.Clear();
   bool local = valid;
   if (!this->SameBinding(binding))
   {
@@ -213,11 +211,11 @@ vtkDoubleArray* vtkFFDLocalPlacement::Begin(
     return nullptr;
   }
   const bool few = this->FindChangedAnchors(surface) && this->FindChangedPoints(binding);
+  this->ChangedAnchors.Clear();
   vtkDoubleArray* last =
     few ? output.GetWithLastValues(binding.NumberOfPoints, 3, &this->ChangedPoints) : nullptr;
   if (!last)
   {
-    this->ChangedAnchors.Clear();
     this->ChangedPoints.Clear();
   }
   return last;

@@ -86,16 +86,6 @@ public:
   template <typename Place>
   vtkIdType PlaceChanged(Place& place);
 
-  /**
-   * For a binding of one anchor a point (the nearest binding), instead of PlaceChanged(): calls
-   * place(anchor, words) for each changed anchor with its points (vtkFFDAnchorIndex::Words),
-   * threaded the same way, and returns how many points there were. Each point has that one
-   * anchor, so it is placed once, and the placement reads what belongs to the anchor (a
-   * triangle's corners) once for all its points rather than once a point.
-   */
-  template <typename Place>
-  vtkIdType PlaceChangedByAnchor(Place& place);
-
   /** The end of an update: a failed one leaves nothing for the next one to build on. */
   void End(bool succeeded) { this->Valid = succeeded; }
 
@@ -113,12 +103,6 @@ private:
   bool FindChangedAnchors(const Surface& surface);
   /** The points with a changed anchor; false when more than half of them. */
   bool FindChangedPoints(const Binding& binding);
-  /**
-   * Runs f(first, last) over the runs of `ids` in threads, in chunks of about a grain of the
-   * `points` placed (as a full update threads that many points), then empties the sets.
-   */
-  template <typename Runs>
-  void ForEachRunThreaded(vtkFFDChangedIds& ids, vtkIdType points, Runs&& f);
 
   bool Valid = false;
   // The binding and surface connectivity of the last update.
@@ -141,42 +125,22 @@ private:
   vtkFFDChangedIds ChangedPoints;
 };
 
-template <typename Runs>
-void vtkFFDLocalPlacement::ForEachRunThreaded(vtkFFDChangedIds& ids, vtkIdType points, Runs&& f)
+template <typename Place>
+vtkIdType vtkFFDLocalPlacement::PlaceChanged(Place& place)
 {
-  const vtkIdType words = ids.ListWords();
+  const vtkIdType words = this->ChangedPoints.ListWords();
+  const vtkIdType count = this->ChangedPoints.Count();
   // Threads when a full update would use them for as many points (vtkFFDDeform), in chunks of
   // about a grain of points.
   const vtkIdType threadFrom = 4 * vtkFFDThreading::Grain;
   const vtkIdType grain =
-    points <= threadFrom ? words : std::max<vtkIdType>(1, words * vtkFFDThreading::Grain / points);
+    count <= threadFrom ? words : std::max<vtkIdType>(1, words * vtkFFDThreading::Grain / count);
   vtkFFDThreading::For(
-    0, words, [&](vtkIdType first, vtkIdType last) { ids.ForEachRunOfWords(first, last, f); },
-    grain);
-  this->ChangedAnchors.Clear();
-  this->ChangedPoints.Clear();
-}
-
-template <typename Place>
-vtkIdType vtkFFDLocalPlacement::PlaceChanged(Place& place)
-{
-  const vtkIdType count = this->ChangedPoints.Count();
-  this->ForEachRunThreaded(this->ChangedPoints, count, place);
-  return count;
-}
-
-template <typename Place>
-vtkIdType vtkFFDLocalPlacement::PlaceChangedByAnchor(Place& place)
-{
-  const vtkIdType count = this->ChangedPoints.Count();
-  this->ForEachRunThreaded(this->ChangedAnchors, count,
+    0, words,
     [&](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType a = first; a < last; ++a)
-      {
-        place(a, this->Index.GetWords(a));
-      }
-    });
+    { this->ChangedPoints.ForEachRunOfWords(first, last, place); },
+    grain);
+  this->ChangedPoints.Clear();
   return count;
 }
 
