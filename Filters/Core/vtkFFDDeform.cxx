@@ -142,19 +142,32 @@ struct MovePoints
     double* moved = this->Moved;
     vtkIdType badTriangles = 0;
     vtkIdType nonFinite = 0;
+    // Neighbouring points mostly share their triangle: its corners are looked up when it changes.
+    vtkIdType current = -1;
+    const double *v1 = nullptr, *v2 = nullptr, *v3 = nullptr;
+    const double *n1 = nullptr, *n2 = nullptr, *n3 = nullptr;
     for (vtkIdType i = first; i < last; ++i)
     {
       const vtkIdType t = triangle[i];
-      if (t < 0 || t >= triangles)
+      if (t != current)
       {
-        ++badTriangles;
-        continue;
+        if (t < 0 || t >= triangles)
+        {
+          ++badTriangles;
+          continue;
+        }
+        const vtkIdType* corner = corners + 3 * t;
+        v1 = points + 3 * corner[0];
+        v2 = points + 3 * corner[1];
+        v3 = points + 3 * corner[2];
+        n1 = normals + 3 * corner[0];
+        n2 = normals + 3 * corner[1];
+        n3 = normals + 3 * corner[2];
+        current = t;
       }
-      const vtkIdType* corner = corners + 3 * t;
       double* p = moved + 3 * i;
-      vtkFFDLocalFrame::Place(points + 3 * corner[0], points + 3 * corner[1],
-        points + 3 * corner[2], normals + 3 * corner[0], normals + 3 * corner[1],
-        normals + 3 * corner[2], barycentric[2 * i], barycentric[2 * i + 1], local + 3 * i, p);
+      vtkFFDLocalFrame::Place(
+        v1, v2, v3, n1, n2, n3, barycentric[2 * i], barycentric[2 * i + 1], local + 3 * i, p);
       if (!std::isfinite(p[0] + p[1] + p[2]))
       {
         ++nonFinite;
