@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDChangedIds.h"
 
-#include <bitset>
-
 void vtkFFDChangedIds::Reset(vtkIdType size)
 {
   this->Size = size;
@@ -37,6 +35,19 @@ vtkIdType vtkFFDChangedIds::ListWords()
   return static_cast<vtkIdType>(this->Listed.size());
 }
 
+namespace
+{
+/// The set bits of `bits`, inline: the baseline processor has no popcount instruction, and
+/// std::bitset then calls a library function for every word.
+int CountBits(std::uint64_t bits)
+{
+  bits -= (bits >> 1) & 0x5555555555555555ull;
+  bits = (bits & 0x3333333333333333ull) + ((bits >> 2) & 0x3333333333333333ull);
+  bits = (bits + (bits >> 4)) & 0x0f0f0f0f0f0f0f0full;
+  return static_cast<int>((bits * 0x0101010101010101ull) >> 56);
+}
+}
+
 vtkIdType vtkFFDChangedIds::Count() const
 {
   vtkIdType count = 0;
@@ -44,7 +55,7 @@ vtkIdType vtkFFDChangedIds::Count() const
   {
     for (std::uint64_t in = this->Summary[s]; in; in &= in - 1)
     {
-      count += static_cast<vtkIdType>(std::bitset<64>(this->Words[64 * s + LowestBit(in)]).count());
+      count += CountBits(this->Words[64 * s + LowestBit(in)]);
     }
   }
   return count;
