@@ -103,7 +103,12 @@ private:
 /// Moves a range of points: p' = q' + uU' + vV' + wW' (the paper's eqs. 5-8).
 struct MovePoints
 {
-  const MovedSurface& Surface;
+  // The surface's arrays as plain pointers, taken once: a local update calls operator() for
+  // every run of points, thousands of times an update.
+  const double* Points;
+  const double* Normals;
+  const vtkIdType* Corners;
+  vtkIdType NumberOfTriangles;
   const vtkIdType* Triangle;
   const double* Barycentric;
   const double* Local;
@@ -111,33 +116,59 @@ struct MovePoints
   std::atomic<vtkIdType> BadTriangles{ 0 };
   std::atomic<vtkIdType> NonFinite{ 0 }; // points moved to NaN or infinity (bad binding values)
 
+  MovePoints(const MovedSurface& surface, const vtkIdType* triangle, const double* barycentric,
+    const double* local, double* moved)
+    : Points(surface.Points->GetPointer(0))
+    , Normals(surface.Normals->GetPointer(0))
+    , Corners(surface.Corners)
+    , NumberOfTriangles(surface.GetNumberOfTriangles())
+    , Triangle(triangle)
+    , Barycentric(barycentric)
+    , Local(local)
+    , Moved(moved)
+  {
+  }
+
   FFD_HEAVY_LOOP void operator()(vtkIdType first, vtkIdType last)
   {
     // Everything in locals: the compiler cannot know that writing `moved` leaves this functor's
     // members alone, and would reload them for every point.
-    const double* points = this->Surface.Points->GetPointer(0);
-    const double* normals = this->Surface.Normals->GetPointer(0);
-    const vtkIdType* corners = this->Surface.Corners;
-    const vtkIdType triangles = this->Surface.GetNumberOfTriangles();
+    const double* points = this->Points;
+    const double* normals = this->Normals;
+    const vtkIdType* corners = this->Corners;
+    const vtkIdType triangles = this->NumberOfTriangles;
     const vtkIdType* triangle = this->Triangle;
     const double* barycentric = this->Barycentric;
     const double* local = this->Local;
     double* moved = this->Moved;
     vtkIdType badTriangles = 0;
     vtkIdType nonFinite = 0;
+    // Neighbouring points mostly share their triangle: its corners are looked up when it changes.
+    vtkIdType current = -1;
+    const double *v1 = nullptr, *v2 = nullptr, *v3 = nullptr;
+    const double *n1 = nullptr, *n2 = nullptr, *n3 = nullptr;
     for (vtkIdType i = first; i < last; ++i)
     {
       const vtkIdType t = triangle[i];
-      if (t < 0 || t >= triangles)
+      if (t != current)
       {
-        ++badTriangles;
-        continue;
+        if (t < 0 || t >= triangles)
+        {
+          ++badTriangles;
+          continue;
+        }
+        const vtkIdType* corner = corners + 3 * t;
+        v1 = points + 3 * corner[0];
+        v2 = points + 3 * corner[1];
+        v3 = points + 3 * corner[2];
+        n1 = normals + 3 * corner[0];
+        n2 = normals + 3 * corner[1];
+        n3 = normals + 3 * corner[2];
+        current = t;
       }
-      const vtkIdType* corner = corners + 3 * t;
       double* p = moved + 3 * i;
-      vtkFFDLocalFrame::Place(points + 3 * corner[0], points + 3 * corner[1],
-        points + 3 * corner[2], normals + 3 * corner[0], normals + 3 * corner[1],
-        normals + 3 * corner[2], barycentric[2 * i], barycentric[2 * i + 1], local + 3 * i, p);
+      vtkFFDLocalFrame::Place(
+        v1, v2, v3, n1, n2, n3, barycentric[2 * i], barycentric[2 * i + 1], local + 3 * i, p);
       if (!std::isfinite(p[0] + p[1] + p[2]))
       {
         ++nonFinite;
@@ -390,9 +421,9 @@ int vtkFFDDeform::RequestData(
   {
     movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   }
-  MovePoints move{ movedSurface, isBlended ? nullptr : binding.Triangle->GetPointer(0),
+  MovePoints move(movedSurface, isBlended ? nullptr : binding.Triangle->GetPointer(0),
     isBlended ? nullptr : binding.Barycentric->GetPointer(0),
-    isBlended ? nullptr : binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
+    isBlended ? nullptr : binding.Local->GetPointer(0), movedPoints->GetPointer(0));
   if (isBlended)
   {
     blendedMove->Moved = movedPoints->GetPointer(0);
