@@ -17,6 +17,7 @@ set(private_classes
   vtkFFDBindingArrays
   vtkFFDBlendedBinding
   vtkFFDBlendedDeformation
+  vtkFFDBlendedLimit
   vtkFFDButterflyRefinement
   vtkFFDChangedIds
   vtkFFDDooSabinRefinement

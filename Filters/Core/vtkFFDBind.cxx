@@ -3,6 +3,7 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedBinding.h"
+#include "vtkFFDBlendedLimit.h"
 #include "vtkFFDLimitBinding.h"
 #include "vtkFFDLimitPatches.h"
 #include "vtkFFDLocalFrame.h"
@@ -225,6 +226,7 @@ struct vtkFFDBind::vtkInternals
   vtkSmartPointer<vtkDoubleArray> Local;
   vtkFFDBindingArrays::BlendedArrays Blended; // instead, in blended mode
   vtkFFDBindingArrays::LimitArrays Limit;     // instead, on a limit surface
+  vtkFFDBindingArrays::BlendedLimitArrays BlendedLimit; // instead, blended on a limit surface
   // What the arrays were made from: the same objects, unmodified since, and settings.
   vtkWeakPointer<vtkPointSet> Object;
   vtkWeakPointer<vtkPolyData> Surface;
@@ -244,6 +246,9 @@ struct vtkFFDBind::vtkInternals
   vtkFFDLimitPatches LimitPatches;
   std::string LimitPatchesSignature;
   std::unique_ptr<vtkFFDLimitBinding> LimitBinding;
+  // For blended limit anchors: the faces of those patches and the rest surface's patch points.
+  std::unique_ptr<vtkFFDBlendedLimit> BlendedLimitFaces;
+  std::vector<double> BlendedLimitPoints;
   vtkWeakPointer<vtkPolyData> LimitSurface;
   vtkMTimeType LimitSurfaceTime = 0;
 
@@ -260,7 +265,8 @@ struct vtkFFDBind::vtkInternals
     const bool sameSettings = this->Mode == bind->BindingMode &&
       (this->Mode == NEAREST ||
         (this->Width == bind->BlendWidth && this->Anchors == bind->MaximumAnchors));
-    const bool bound = this->Triangle || this->Blended.Triangle || this->Limit.Patch;
+    const bool bound =
+      this->Triangle || this->Blended.Triangle || this->Limit.Patch || this->BlendedLimit.Patch;
     return bound && sameSettings && this->Object == object &&
       this->Surface == surface && this->ObjectTime == object->GetMTime() &&
       this->SurfaceTime == surface->GetMTime();
@@ -394,16 +400,37 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
   vtkInternals& internals = *this->Internals;
   const vtkIdType n = object->GetNumberOfPoints();
   const int k = this->MaximumAnchors;
+  // On a limit surface the same slots hold limit anchors: patch, (s, t), local, weight.
+  const bool limit = names::HasLimitSurface(surface);
   vtkFFDBindingArrays::BlendedArrays arrays;
   arrays.Anchors = k;
-  arrays.Triangle = MakeArray<vtkIdTypeArray>(names::BlendTriangleName, k, n).Get();
-  arrays.Barycentric = MakeArray<vtkDoubleArray>(names::BlendBarycentricName, 2 * k, n).Get();
-  arrays.Local = MakeArray<vtkDoubleArray>(names::BlendLocalName, 3 * k, n).Get();
-  arrays.Weight = MakeArray<vtkDoubleArray>(names::BlendWeightName, k, n).Get();
+  arrays.Triangle =
+    MakeArray<vtkIdTypeArray>(limit ? names::BlendLimitPatchName : names::BlendTriangleName, k, n)
+      .Get();
+  arrays.Barycentric = MakeArray<vtkDoubleArray>(
+    limit ? names::BlendLimitParameterName : names::BlendBarycentricName, 2 * k, n)
+                         .Get();
+  arrays.Local = MakeArray<vtkDoubleArray>(
+    limit ? names::BlendLimitLocalName : names::BlendLocalName, 3 * k, n)
+                   .Get();
+  arrays.Weight = MakeArray<vtkDoubleArray>(
+    limit ? names::BlendLimitWeightName : names::BlendWeightName, k, n)
+                    .Get();
+  if (limit && !this->PrepareBlendedLimit(surface))
+  {
+    return false;
+  }
   if (n > 0)
   {
     if (!this->PrepareBlended(surface))
     {
+      return false;
+    }
+    if (limit &&
+      !internals.BlendedLocator->UseLimit(
+        *internals.BlendedLimitFaces, internals.BlendedLimitPoints.data()))
+    {
+      vtkErrorMacro(<< internals.BlendedLocator->Error());
       return false;
     }
     const vtkFFDBlendedBinding::Anchors all{ arrays.Triangle->GetPointer(0),
@@ -421,7 +448,71 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
       return false;
     }
   }
-  internals.Blended = arrays;
+  if (limit)
+  {
+    internals.BlendedLimit = { k, arrays.Triangle, arrays.Barycentric, arrays.Local,
+      arrays.Weight };
+  }
+  else
+  {
+    internals.Blended = arrays;
+  }
+  return true;
+}
+
+bool vtkFFDBind::PrepareLimitPatches(vtkPolyData* surface)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkFFDBindingArrays::LimitSurface limit;
+  const std::string problem = vtkFFDBindingArrays::GetLimitSurface(surface, limit);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  const std::string signature = vtkFFDBindingArrays::GetSignature(surface);
+  if (signature != internals.LimitPatchesSignature)
+  {
+    internals.LimitPatchesSignature.clear();
+    internals.BlendedLimitFaces.reset();
+    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
+      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
+    const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
+      limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
+    if (!internals.LimitPatches.Build(
+          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points))
+    {
+      vtkErrorMacro(<< internals.LimitPatches.Error());
+      return false;
+    }
+    internals.LimitPatchesSignature = signature;
+  }
+  return true;
+}
+
+bool vtkFFDBind::PrepareBlendedLimit(vtkPolyData* surface)
+{
+  vtkInternals& internals = *this->Internals;
+  if (!this->PrepareLimitPatches(surface))
+  {
+    return false;
+  }
+  vtkFFDBindingArrays::LimitSurface limit;
+  vtkFFDBindingArrays::GetLimitSurface(surface, limit); // checked above
+  if (!internals.BlendedLimitFaces)
+  {
+    std::unique_ptr<vtkFFDBlendedLimit> faces(new vtkFFDBlendedLimit);
+    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
+      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
+    if (!faces->Build(internals.LimitPatches, offsets))
+    {
+      vtkErrorMacro(<< faces->Error());
+      return false;
+    }
+    internals.BlendedLimitFaces = std::move(faces);
+  }
+  internals.LimitPatches.EvaluatePatchPoints(
+    limit.ControlPoints->GetPointer(0), internals.BlendedLimitPoints);
   return true;
 }
 
@@ -435,29 +526,12 @@ bool vtkFFDBind::PrepareLimit(vtkPolyData* surface)
   }
   internals.LimitSurface = nullptr;
   internals.LimitBinding.reset();
-  vtkFFDBindingArrays::LimitSurface limit;
-  const std::string problem = vtkFFDBindingArrays::GetLimitSurface(surface, limit);
-  if (!problem.empty())
+  if (!this->PrepareLimitPatches(surface))
   {
-    vtkErrorMacro(<< problem);
     return false;
   }
-  const std::string signature = vtkFFDBindingArrays::GetSignature(surface);
-  if (signature != internals.LimitPatchesSignature)
-  {
-    internals.LimitPatchesSignature.clear();
-    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
-      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
-    const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
-      limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
-    if (!internals.LimitPatches.Build(
-          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points))
-    {
-      vtkErrorMacro(<< internals.LimitPatches.Error());
-      return false;
-    }
-    internals.LimitPatchesSignature = signature;
-  }
+  vtkFFDBindingArrays::LimitSurface limit;
+  vtkFFDBindingArrays::GetLimitSurface(surface, limit); // checked above
   std::unique_ptr<vtkFFDLimitBinding> binding(new vtkFFDLimitBinding);
   if (!binding->Prepare(internals.LimitPatches, limit.ControlPoints->GetPointer(0),
         SegmentsPerSide(surface, internals.LimitPatches)))
@@ -522,17 +596,28 @@ bool vtkFFDBind::AddLimitInfluence(vtkPointSet* output)
   patches.EvaluatePatchPoints(unit.data(), patchPoints);
   const vtkIdType n = output->GetNumberOfPoints();
   auto influence = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::InfluenceName, 1, n);
-  const vtkIdType* patch = internals.Limit.Patch->GetPointer(0);
-  const double* parameter = internals.Limit.Parameter->GetPointer(0);
+  // A limit binding is one anchor of weight 1; a blended one K, ended by patch -1.
+  const bool blended = internals.BlendedLimit.Patch != nullptr;
+  const int anchors = blended ? internals.BlendedLimit.Anchors : 1;
+  const vtkIdType* patch =
+    (blended ? internals.BlendedLimit.Patch : internals.Limit.Patch)->GetPointer(0);
+  const double* parameter =
+    (blended ? internals.BlendedLimit.Parameter : internals.Limit.Parameter)->GetPointer(0);
+  const double* weight = blended ? internals.BlendedLimit.Weight->GetPointer(0) : nullptr;
   vtkFFDThreading::For(0, n,
     [&](vtkIdType first, vtkIdType last)
     {
       for (vtkIdType i = first; i < last; ++i)
       {
-        vtkFFDLimitPatches::Sample sample;
-        patches.Evaluate(patchPoints.data(), static_cast<int>(patch[i]), parameter[2 * i],
-          parameter[2 * i + 1], sample, false);
-        influence->SetValue(i, sample.P[0]);
+        double sum = 0.0;
+        for (vtkIdType j = anchors * i; j < anchors * (i + 1) && patch[j] >= 0; ++j)
+        {
+          vtkFFDLimitPatches::Sample sample;
+          patches.Evaluate(patchPoints.data(), static_cast<int>(patch[j]), parameter[2 * j],
+            parameter[2 * j + 1], sample, false);
+          sum += (weight ? weight[j] : 1.0) * sample.P[0];
+        }
+        influence->SetValue(i, sum);
       }
     });
   output->GetPointData()->AddArray(influence);
@@ -545,6 +630,7 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
   internals.Triangle = nullptr;
   internals.Blended = vtkFFDBindingArrays::BlendedArrays();
   internals.Limit = vtkFFDBindingArrays::LimitArrays();
+  internals.BlendedLimit = vtkFFDBindingArrays::BlendedLimitArrays();
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   if (numberOfPoints > 0 && !this->CheckObjectPoints(object))
   {
@@ -630,6 +716,16 @@ int vtkFFDBind::RequestData(
     output->GetPointData()->AddArray(internals.Blended.Weight);
     vtkFFDBindingArrays::SetBlendWidth(output, this->BlendWidth);
   }
+  else if (internals.BlendedLimit.Patch)
+  {
+    output->GetPointData()->AddArray(internals.BlendedLimit.Patch);
+    output->GetPointData()->AddArray(internals.BlendedLimit.Parameter);
+    output->GetPointData()->AddArray(internals.BlendedLimit.Local);
+    output->GetPointData()->AddArray(internals.BlendedLimit.Weight);
+    vtkFFDBindingArrays::SetBlendWidth(output, this->BlendWidth);
+    vtkFFDBindingArrays::SetFieldString(output, vtkFFDBindingArrays::LimitSignatureName,
+      internals.LimitPatches.GetDescription());
+  }
   else if (internals.Limit.Patch)
   {
     output->GetPointData()->AddArray(internals.Limit.Patch);
@@ -646,7 +742,7 @@ int vtkFFDBind::RequestData(
   }
   vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
   const bool influence = this->InfluenceControlPoint >= 0 &&
-    (internals.Limit.Patch ? this->AddLimitInfluence(output)
+    ((internals.Limit.Patch || internals.BlendedLimit.Patch) ? this->AddLimitInfluence(output)
                            : this->AddInfluence(surface, output));
   if (this->InfluenceControlPoint >= 0 && !influence)
   {

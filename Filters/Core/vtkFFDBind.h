@@ -58,8 +58,13 @@
  * with the point, so the deformed object has no kinks at the level's facet edges. The nearest
  * point is found on a tessellation of the limit surface and finished by Newton steps on the
  * limit patches (vtkFFDLimitBinding); the patches are OpenSubdiv's (adaptive refinement, Gregory end caps at
- * extraordinary vertices). Limit off, Doo-Sabin, Butterfly and blended mode keep the facet
- * binding.
+ * extraordinary vertices). Blended mode on such a surface keeps its search but anchors on the
+ * limit surface too (vtkFFDBlendedLimit): each anchor's point of its control face is carried to
+ * its limit patch and ptex (s, t), the anchor is that exact limit point, and the point's offset
+ * from it is stored in the face's frame (point arrays `FFDBlendLimitPatch` (K, vtkIdType),
+ * `FFDBlendLimitParameter` (2 K), `FFDBlendLimitLocal` (3 K), `FFDBlendLimitWeight` (K), 56 bytes
+ * an anchor as a facet one, with `FFDLimitSignature` and `FFDBlendWidth` in field data). Limit
+ * off, Doo-Sabin and Butterfly keep the facet binding.
  *
  * Errors, each with an empty output: a surface without triangles, `Normals` or `FFDSignature`,
  * or with non-finite points or normals or point ids out of range; object points with NaN or
@@ -188,6 +193,8 @@ private:
   bool PrepareBlended(vtkPolyData* surface);
   bool BindBlended(vtkPointSet* object, vtkPolyData* surface);
   bool AddInfluence(vtkPolyData* surface, vtkPointSet* output);
+  bool PrepareLimitPatches(vtkPolyData* surface);
+  bool PrepareBlendedLimit(vtkPolyData* surface);
   bool PrepareLimit(vtkPolyData* surface);
   bool BindLimit(vtkPointSet* object, vtkPolyData* surface);
   bool AddLimitInfluence(vtkPointSet* output);

@@ -3,6 +3,7 @@
 
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBlendedDeformation.h"
+#include "vtkFFDBlendedLimit.h"
 #include "vtkFFDCheckedTriangles.h"
 #include "vtkFFDLimitFrame.h"
 #include "vtkFFDLimitPatches.h"
@@ -22,6 +23,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <initializer_list>
@@ -217,6 +219,38 @@ struct MoveLimitPoints
   }
 };
 
+/// Moves a range of points with blended limit anchors (vtkFFDBlendedLimit); counts problems.
+struct MoveBlendedLimitPoints
+{
+  const vtkFFDBlendedLimit& Limit;
+  const double* PatchPoints;
+  const double* Frames;
+  vtkFFDBlendedLimit::Binding Bound;
+  double* Moved;
+  std::atomic<vtkIdType> BadPatches{ 0 };
+  std::atomic<vtkIdType> BadParameters{ 0 };
+  std::atomic<vtkIdType> NonFinite{ 0 };
+
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    vtkFFDBlendedLimit::Problems problems;
+    this->Limit.MoveRange(
+      this->PatchPoints, this->Frames, this->Bound, first, last, this->Moved, problems);
+    if (problems.BadPatches)
+    {
+      this->BadPatches += problems.BadPatches;
+    }
+    if (problems.BadParameters)
+    {
+      this->BadParameters += problems.BadParameters;
+    }
+    if (problems.NonFinite)
+    {
+      this->NonFinite += problems.NonFinite;
+    }
+  }
+};
+
 /// What a local update compares and indexes: the surface's vertices and triangles,
 vtkFFDLocalPlacement::Surface MakeLocalSurface(const MovedSurface& moved, vtkPolyData* surface)
 {
@@ -327,9 +361,12 @@ int vtkFFDDeform::RequestData(
     output->ShallowCopy(object);
     return 1;
   }
-  if (vtkFFDBindingArrays::HasLimitArrays(object))
+  if (vtkFFDBindingArrays::HasBlendedLimitArrays(object) ||
+    vtkFFDBindingArrays::HasLimitArrays(object))
   {
-    const bool moved = this->DeformOnLimit(object, surface, output);
+    const bool moved = vtkFFDBindingArrays::HasBlendedLimitArrays(object)
+      ? this->DeformBlendedOnLimit(object, surface, output)
+      : this->DeformOnLimit(object, surface, output);
     if (!moved)
     {
       this->LocalPlacement->End(false);
@@ -441,25 +478,21 @@ int vtkFFDDeform::RequestData(
   return 1;
 }
 
-bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output)
+vtkDoubleArray* vtkFFDDeform::PrepareLimitPatches(vtkPointSet* object, vtkPolyData* surface)
 {
   namespace names = vtkFFDBindingArrays;
-  names::LimitArrays binding;
   names::LimitSurface limit;
-  std::string problem = names::GetLimitArrays(object, binding);
-  if (problem.empty())
-  {
-    problem = names::GetLimitSurface(surface, limit);
-  }
+  const std::string problem = names::GetLimitSurface(surface, limit);
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
-    return false;
+    return nullptr;
   }
   const std::string signature = names::GetSignature(surface);
   if (signature != this->LimitPatchesSignature)
   {
     this->LimitPatchesSignature.clear();
+    this->BlendedLimit.reset();
     const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
       limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
     const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
@@ -468,7 +501,7 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
           limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points))
     {
       vtkErrorMacro(<< this->LimitPatches->Error());
-      return false;
+      return nullptr;
     }
     this->LimitPatchesSignature = signature;
     std::vector<vtkIdType> vertices;
@@ -489,11 +522,28 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
                                : boundPatches)
       << "' but the surface is '" << signature << "' with '" << movedPatches
       << "'; the moved control mesh needs the same connectivity, scheme and level");
+    return nullptr;
+  }
+  return limit.ControlPoints;
+}
+
+bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output)
+{
+  namespace names = vtkFFDBindingArrays;
+  names::LimitArrays binding;
+  const std::string problem = names::GetLimitArrays(object, binding);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
     return false;
   }
-
+  vtkDoubleArray* controlPoints = this->PrepareLimitPatches(object, surface);
+  if (!controlPoints)
+  {
+    return false;
+  }
   std::vector<double> patchPoints;
-  this->LimitPatches->EvaluatePatchPoints(limit.ControlPoints->GetPointer(0), patchPoints);
+  this->LimitPatches->EvaluatePatchPoints(controlPoints->GetPointer(0), patchPoints);
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   // Local update: only the points whose patch reads a changed patch point are placed again.
   vtkFFDLocalPlacement::Surface patches;
@@ -542,6 +592,105 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
   {
     vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
                   << names::LimitLocalName << "' values are not finite or too large");
+    return false;
+  }
+  this->HandOut(object, movedPoints, output);
+  return true;
+}
+
+bool vtkFFDDeform::DeformBlendedOnLimit(
+  vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output)
+{
+  namespace names = vtkFFDBindingArrays;
+  names::BlendedLimitArrays binding;
+  const std::string problem = names::GetBlendedLimitArrays(object, binding);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  vtkDoubleArray* controlPoints = this->PrepareLimitPatches(object, surface);
+  if (!controlPoints)
+  {
+    return false;
+  }
+  if (!this->BlendedLimit)
+  {
+    names::LimitSurface limit;
+    names::GetLimitSurface(surface, limit); // checked by PrepareLimitPatches
+    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
+      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
+    std::unique_ptr<vtkFFDBlendedLimit> faces(new vtkFFDBlendedLimit);
+    if (!faces->Build(*this->LimitPatches, offsets))
+    {
+      vtkErrorMacro(<< faces->Error());
+      return false;
+    }
+    std::vector<vtkIdType> vertices;
+    faces->AnchorVertices(this->BlendedLimitOffsets, vertices);
+    this->BlendedLimitVertices = vtkSmartPointer<vtkIdTypeArray>::New();
+    this->BlendedLimitVertices->SetNumberOfValues(static_cast<vtkIdType>(vertices.size()));
+    std::copy(vertices.begin(), vertices.end(), this->BlendedLimitVertices->GetPointer(0));
+    this->BlendedLimit = std::move(faces);
+  }
+
+  std::vector<double> patchPoints, frames;
+  this->LimitPatches->EvaluatePatchPoints(controlPoints->GetPointer(0), patchPoints);
+  this->BlendedLimit->Frames(patchPoints.data(), frames);
+  const vtkIdType numberOfPoints = object->GetNumberOfPoints();
+  // Local update: only the points one of whose anchors reads a changed patch point.
+  vtkFFDLocalPlacement::Surface patches;
+  patches.Points = patchPoints.data();
+  patches.Normals = patchPoints.data();
+  patches.NumberOfVertices = this->LimitPatches->GetNumberOfPatchPoints();
+  patches.AnchorVertices = this->BlendedLimitVertices->GetPointer(0);
+  patches.AnchorVertexOffsets = this->BlendedLimitOffsets.data();
+  patches.NumberOfAnchors = this->LimitPatches->GetNumberOfPatches();
+  patches.Connectivity = this->BlendedLimitVertices;
+  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches,
+    MakeLocalBinding(object, binding.Patch->GetPointer(0), binding.Anchors,
+      { names::BlendLimitPatchName, names::BlendLimitParameterName, names::BlendLimitLocalName,
+        names::BlendLimitWeightName }),
+    *this->MovedPoints);
+  const bool placeChanged = movedPoints != nullptr;
+  if (!placeChanged)
+  {
+    movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
+  }
+  MoveBlendedLimitPoints move{ *this->BlendedLimit, patchPoints.data(), frames.data(),
+    { binding.Anchors, binding.Patch->GetPointer(0), binding.Parameter->GetPointer(0),
+      binding.Local->GetPointer(0), binding.Weight->GetPointer(0) },
+    movedPoints->GetPointer(0) };
+  if (placeChanged)
+  {
+    this->NumberOfPlacedPoints = this->LocalPlacement->PlaceChanged(move);
+  }
+  else
+  {
+    // A point costs about K limit evaluations: small chunks balance the threads.
+    vtkFFDThreading::For(0, numberOfPoints, move,
+      std::max<vtkIdType>(64, vtkFFDThreading::Grain / (4 * std::max(1, binding.Anchors))));
+    this->NumberOfPlacedPoints = numberOfPoints;
+  }
+  this->UpdateProgress(1.0);
+  if (move.BadPatches > 0)
+  {
+    vtkErrorMacro(<< move.BadPatches << " points of '" << names::BlendLimitPatchName
+                  << "' name a patch outside the limit surface's "
+                  << this->LimitPatches->GetNumberOfPatches() << " patches");
+    return false;
+  }
+  if (move.BadParameters > 0)
+  {
+    vtkErrorMacro(<< move.BadParameters << " points of '" << names::BlendLimitParameterName
+                  << "' hold parameters (s, t) that are not finite or outside their patch");
+    return false;
+  }
+  if (move.NonFinite > 0)
+  {
+    vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
+                  << names::BlendLimitLocalName << "' or '" << names::BlendLimitWeightName
+                  << "' values are not finite or too large");
     return false;
   }
   this->HandOut(object, movedPoints, output);

@@ -36,7 +36,12 @@
  * the limit patch's basis at its (s, t), the limit frame there and p' = q' + a E1' + b E2' + c N'.
  * Port 1 must then be a limit surface (its field arrays `FFDLimitControlPoints`,
  * `FFDLimitFaceOffsets`, `FFDLimitFacePoints`) whose patches match the binding's
- * `FFDLimitSignature`. Limit bindings are always placed whole (no local update).
+ * `FFDLimitSignature`. A blended binding with limit anchors (`FFDBlendLimitPatch`,
+ * `FFDBlendLimitParameter`, `FFDBlendLimitLocal`, `FFDBlendLimitWeight`, vtkFFDBind in blended
+ * mode on such a surface) moves each anchor on the moved limit surface the same way, its offset
+ * in the frame of its control face's limit corners, and the point to the weighted mean
+ * (vtkFFDBlendedLimit). Local updates re-place the points one of whose anchors' patches, or
+ * the patches of its face's frame corners, reads a moved patch point.
  *
  * Errors, each with an empty output and a message that names the problem: a missing binding
  * array, one with the wrong number of components or of tuples (both counts are given), a
@@ -71,6 +76,7 @@
 #include <vector> // for std::vector
 
 class vtkDoubleArray;
+class vtkFFDBlendedLimit;
 class vtkFFDCheckedTriangles;
 class vtkFFDLimitPatches;
 class vtkIdTypeArray;
@@ -108,6 +114,13 @@ private:
 
   /** Moves a limit-bound object on the limit surface of `surface` into `output`. */
   bool DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output);
+  /** Moves a blended binding with limit anchors on the limit surface of `surface`. */
+  bool DeformBlendedOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output);
+  /**
+   * The limit patches of `surface`, built when its signature changed, and the check that
+   * `object` was bound to them. Returns the surface's control points, or null after an error.
+   */
+  vtkDoubleArray* PrepareLimitPatches(vtkPointSet* object, vtkPolyData* surface);
   /** The object with `movedPoints` as `output`, which now holds them: the next update's last. */
   void HandOut(vtkPointSet* object, vtkDoubleArray* movedPoints, vtkPointSet* output);
 
@@ -120,6 +133,11 @@ private:
   // Their patch points a patch, for local updates (the array stands for the connectivity).
   std::vector<vtkIdType> LimitPatchOffsets;
   vtkSmartPointer<vtkIdTypeArray> LimitPatchVertices;
+  // The faces of those patches for blended limit anchors, and the patch points each anchor
+  // reads, for local updates; built with the first blended limit binding on them.
+  std::unique_ptr<vtkFFDBlendedLimit> BlendedLimit;
+  std::vector<vtkIdType> BlendedLimitOffsets;
+  vtkSmartPointer<vtkIdTypeArray> BlendedLimitVertices;
 };
 
 #endif

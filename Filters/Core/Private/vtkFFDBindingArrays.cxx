@@ -39,6 +39,10 @@ const char* const vtkFFDBindingArrays::BlendBarycentricName = "FFDBlendBarycentr
 const char* const vtkFFDBindingArrays::BlendLocalName = "FFDBlendLocal";
 const char* const vtkFFDBindingArrays::BlendWeightName = "FFDBlendWeight";
 const char* const vtkFFDBindingArrays::BlendWidthName = "FFDBlendWidth";
+const char* const vtkFFDBindingArrays::BlendLimitPatchName = "FFDBlendLimitPatch";
+const char* const vtkFFDBindingArrays::BlendLimitParameterName = "FFDBlendLimitParameter";
+const char* const vtkFFDBindingArrays::BlendLimitLocalName = "FFDBlendLimitLocal";
+const char* const vtkFFDBindingArrays::BlendLimitWeightName = "FFDBlendLimitWeight";
 const char* const vtkFFDBindingArrays::LimitPatchName = "FFDLimitPatch";
 const char* const vtkFFDBindingArrays::LimitParameterName = "FFDLimitParameter";
 const char* const vtkFFDBindingArrays::LimitLocalName = "FFDLimitLocal";
@@ -576,5 +580,45 @@ std::string vtkFFDBindingArrays::GetLimitArrays(vtkPointSet* object, LimitArrays
   arrays.Patch = AsType<vtkIdTypeArray>(patch);
   arrays.Parameter = AsType<vtkDoubleArray>(parameter);
   arrays.Local = AsType<vtkDoubleArray>(local);
+  return "";
+}
+
+bool vtkFFDBindingArrays::HasBlendedLimitArrays(vtkPointSet* object)
+{
+  return object->GetPointData()->GetAbstractArray(BlendLimitPatchName) != nullptr;
+}
+
+std::string vtkFFDBindingArrays::GetBlendedLimitArrays(
+  vtkPointSet* object, BlendedLimitArrays& arrays)
+{
+  vtkDataArray* patch = object->GetPointData()->GetArray(BlendLimitPatchName);
+  const int anchors = patch ? patch->GetNumberOfComponents() : 0;
+  vtkDataArray *checked, *parameter, *local, *weight;
+  std::string why = CheckArray(object, BlendLimitPatchName, anchors, checked);
+  if (why.empty())
+  {
+    why = CheckArray(object, BlendLimitParameterName, 2 * anchors, parameter);
+  }
+  if (why.empty())
+  {
+    why = CheckArray(object, BlendLimitLocalName, 3 * anchors, local);
+  }
+  if (why.empty())
+  {
+    why = CheckArray(object, BlendLimitWeightName, anchors, weight);
+  }
+  if (!why.empty())
+  {
+    return why;
+  }
+  if (patch->GetDataType() == VTK_FLOAT || patch->GetDataType() == VTK_DOUBLE)
+  {
+    return std::string("point array '") + BlendLimitPatchName + "' must hold integers";
+  }
+  arrays.Anchors = anchors;
+  arrays.Patch = AsType<vtkIdTypeArray>(patch);
+  arrays.Parameter = AsType<vtkDoubleArray>(parameter);
+  arrays.Local = AsType<vtkDoubleArray>(local);
+  arrays.Weight = AsType<vtkDoubleArray>(weight);
   return "";
 }

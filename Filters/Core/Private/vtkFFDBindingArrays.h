@@ -50,6 +50,13 @@ extern const char* const BlendWeightName;
 // Field data of a blended binding: the BlendWidth it was made with, so that points added later
 // (vtkFFDAdaptiveRefine) are bound with the same rule.
 extern const char* const BlendWidthName;
+// A blended binding with limit anchors (Limit on, vtkFFDBlendedLimit): K anchors a point, each
+// a limit patch, its ptex (s, t), the local coordinates in its face's frame and a weight; in
+// field data the FFDLimitSignature and FFDBlendWidth as above.
+extern const char* const BlendLimitPatchName;
+extern const char* const BlendLimitParameterName;
+extern const char* const BlendLimitLocalName;
+extern const char* const BlendLimitWeightName;
 
 // A limit binding (vtkFFDLimitBinding): per point its limit patch, ptex (s, t) and coordinates
 // in the limit frame; in field data the description of the patches it was bound to.
@@ -179,6 +186,23 @@ bool HasLimitArrays(vtkPointSet* object);
  * message.
  */
 std::string GetLimitArrays(vtkPointSet* object, LimitArrays& arrays);
+/** The arrays of a blended binding with limit anchors: K = Anchors slots a point. */
+struct BlendedLimitArrays
+{
+  int Anchors = 0;
+  vtkSmartPointer<vtkIdTypeArray> Patch;
+  vtkSmartPointer<vtkDoubleArray> Parameter;
+  vtkSmartPointer<vtkDoubleArray> Local;
+  vtkSmartPointer<vtkDoubleArray> Weight;
+};
+/** Whether `object` carries a blended limit binding (an `FFDBlendLimitPatch` point array). */
+bool HasBlendedLimitArrays(vtkPointSet* object);
+/**
+ * Find and check the blended limit binding arrays of `object`: K integer components of
+ * `FFDBlendLimitPatch`, K of `FFDBlendLimitWeight`, 2 K of `FFDBlendLimitParameter`, 3 K of
+ * `FFDBlendLimitLocal`, one tuple per point. On failure returns the message.
+ */
+std::string GetBlendedLimitArrays(vtkPointSet* object, BlendedLimitArrays& arrays);
 /** The string field `name` of `data`, or "". */
 std::string GetFieldString(vtkDataObject* data, const char* name);
 void SetFieldString(vtkDataObject* data, const char* name, const std::string& value);

@@ -2,6 +2,7 @@
 #include "vtkFFDBlendedBinding.h"
 
 #include "vtkFFDBindingArrays.h"
+#include "vtkFFDBlendedLimit.h"
 #include "vtkFFDSurfacePatches.h"
 #include "vtkFFDThreading.h"
 
@@ -68,6 +69,8 @@ void CellRange(double lo, double hi, int size, int& first, int& last)
 
 bool vtkFFDBlendedBinding::Prepare(vtkPolyData* surface)
 {
+  this->Limit = nullptr;
+  this->LimitPatchPoints = nullptr;
   this->ErrorMessage = vtkFFDBindingArrays::CheckPatches(surface);
   if (!this->ErrorMessage.empty())
   {
@@ -101,6 +104,24 @@ bool vtkFFDBlendedBinding::Prepare(vtkPolyData* surface)
   {
     this->CoordinateScale = std::max(this->CoordinateScale, std::abs(b));
   }
+  return true;
+}
+
+bool vtkFFDBlendedBinding::UseLimit(const vtkFFDBlendedLimit& limit, const double* patchPoints)
+{
+  if (limit.GetNumberOfFaces() != this->NumberOfPatches)
+  {
+    std::ostringstream why;
+    why << "the limit surface has " << limit.GetNumberOfFaces() << " faces but the surface's '"
+        << vtkFFDBindingArrays::PatchOffsetsName << "' describes " << this->NumberOfPatches
+        << " patches";
+    this->ErrorMessage = why.str();
+    return false;
+  }
+  this->Limit = &limit;
+  this->LimitPatchPoints = patchPoints;
+  limit.Frames(patchPoints, this->PatchFrames);
+  this->BuildPatchInverses();
   return true;
 }
 
@@ -488,22 +509,42 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
     const double domain[2] = { b[0] * d[0] + b[1] * d[2] + b[2] * d[4],
       b[0] * d[1] + b[1] * d[3] + b[2] * d[5] };
     double onSurface[3];
-    vtkIdType& last = scratch.LastTriangle[chord.Triangle];
-    const vtkIdType triangle =
-      this->LocateFrom(last, this->ChordPatch[chord.Triangle], domain, onSurface);
-    if (triangle < 0)
-    {
-      continue;
-    }
-    last = triangle;
-    const vtkIdType* corner = &this->Triangles[3 * triangle];
+    vtkIdType triangle;
     double offset[3];
-    for (int i = 0; i < 3; ++i)
+    if (this->Limit)
     {
-      offset[i] = p[i] -
-        (onSurface[0] * this->Chords.GetPoint(corner[0])[i] +
-          onSurface[1] * this->Chords.GetPoint(corner[1])[i] +
-          onSurface[2] * this->Chords.GetPoint(corner[2])[i]);
+      // Limit anchors: the domain point's limit patch, (s, t) and limit point.
+      triangle = this->Limit->ToLimit(this->ChordPatch[chord.Triangle], domain, onSurface[0],
+        onSurface[1]);
+      if (triangle < 0)
+      {
+        continue;
+      }
+      double q[3];
+      this->Limit->Point(
+        this->LimitPatchPoints, static_cast<int>(triangle), onSurface[0], onSurface[1], q);
+      for (int i = 0; i < 3; ++i)
+      {
+        offset[i] = p[i] - q[i];
+      }
+    }
+    else
+    {
+      vtkIdType& last = scratch.LastTriangle[chord.Triangle];
+      triangle = this->LocateFrom(last, this->ChordPatch[chord.Triangle], domain, onSurface);
+      if (triangle < 0)
+      {
+        continue;
+      }
+      last = triangle;
+      const vtkIdType* corner = &this->Triangles[3 * triangle];
+      for (int i = 0; i < 3; ++i)
+      {
+        offset[i] = p[i] -
+          (onSurface[0] * this->Chords.GetPoint(corner[0])[i] +
+            onSurface[1] * this->Chords.GetPoint(corner[1])[i] +
+            onSurface[2] * this->Chords.GetPoint(corner[2])[i]);
+      }
     }
     if (!this->ToPatchFrame(this->ChordPatch[chord.Triangle], offset, anchors.Local + 3 * used))
     {

@@ -30,6 +30,12 @@
  *   Frame), not of q's surface triangle, so an anchor's placement does not jump where q
  *   crosses from one surface triangle to the next.
  * The weights are normalised; unused slots hold triangle -1 and weight 0, after the used ones.
+ *
+ * Limit anchors (issue 20): after UseLimit(), the same search carries each anchor's domain point
+ * to the exact limit surface instead of a surface triangle (vtkFFDBlendedLimit): an anchor's
+ * slots then hold its limit patch (for the triangle), its ptex (s, t) (for the barycentric
+ * weights), the offset p - S(patch, s, t) in the frame of its face built from the face's limit
+ * corners, and the same weight.
  * The search measures only the chords that can be among the K + 1 best ranked (a rank is at
  * least the distance): the same anchors as ranking every chord within (1 + w) r0, bit for bit,
  * at a cost that grows little with the control mesh's resolution.
@@ -50,6 +56,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkFFDBlendedLimit;
 class vtkDataArray;
 class vtkPolyData;
 
@@ -87,6 +94,13 @@ public:
    */
   bool Prepare(vtkPolyData* surface);
   const std::string& Error() const { return this->ErrorMessage; }
+
+  /**
+   * Anchor on the limit surface of `limit` (kept by reference) at `patchPoints` (kept too, the
+   * rest control points' patch points) from now on, with its faces' frames. False and Error()
+   * when its faces are not the surface's patches.
+   */
+  bool UseLimit(const vtkFFDBlendedLimit& limit, const double* patchPoints);
 
   /**
    * Bind `p` to at most `maximumAnchors` anchors over a band of relative width `width`.
@@ -145,6 +159,8 @@ private:
   std::vector<vtkIdType> CellOffsets;
   std::vector<vtkIdType> CellTriangles;
   double CoordinateScale = 0.0; // the largest absolute coordinate of the surface
+  const vtkFFDBlendedLimit* Limit = nullptr; // limit anchors (UseLimit), else facet ones
+  const double* LimitPatchPoints = nullptr;
   std::string ErrorMessage;
 };
 

@@ -60,6 +60,8 @@ public:
   bool IsTriangular() const { return this->Loop; }
   int GetNumberOfPtexFaces() const;
   int GetNumberOfPatches() const { return static_cast<int>(this->PatchFaces.size()); }
+  /** The ptex face `patch` lies in. */
+  int GetPtexFaceOfPatch(int patch) const { return this->PatchFaces[patch]; }
   vtkIdType GetNumberOfControlPoints() const { return this->NumberOfControlPoints; }
   std::string GetDescription() const;
 
