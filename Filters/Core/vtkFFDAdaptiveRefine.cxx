@@ -308,6 +308,13 @@ bool vtkFFDAdaptiveRefine::CheckSettings()
 bool vtkFFDAdaptiveRefine::CheckInputs(vtkPointSet* object, vtkPolyData* restSurface)
 {
   std::string unbound;
+  if (vtkFFDBindingArrays::HasBlendedLimitArrays(object))
+  {
+    vtkErrorMacro("the object carries a blended binding with limit anchors ('"
+      << vtkFFDBindingArrays::BlendLimitPatchName
+      << "'), which adaptive refinement does not refine yet; bind it with Limit off");
+    return false;
+  }
   if (vtkFFDBindingArrays::HasLimitArrays(object))
   {
     vtkErrorMacro("the object carries a limit binding ('"

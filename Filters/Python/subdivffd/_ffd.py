@@ -31,7 +31,9 @@ _SCHEME_ALIASES = {
 #: Point arrays written by vtkFFDBind; the field-data array is the surface signature.
 BINDING_POINT_ARRAYS = ("FFDTriangle", "FFDBarycentric", "FFDLocal",
                         "FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal",
-                        "FFDBlendWeight", "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal")
+                        "FFDBlendWeight", "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal",
+                        "FFDBlendLimitPatch", "FFDBlendLimitParameter", "FFDBlendLimitLocal",
+                        "FFDBlendLimitWeight")
 #: The binding modes of :func:`bind`.
 BINDINGS = ("nearest", "blended")
 SIGNATURE_ARRAY = "FFDSignature"
