@@ -10,6 +10,7 @@ set(cxx_tests
   TestFFDBadInputRefine
   TestFFDBindProgress
   TestFFDBlendedBinding
+  TestFFDBlendedLimit
   TestFFDCheckControlMesh
   TestFFDControlMeshToolsBadInput
   TestFFDDeterminism

@@ -5,7 +5,8 @@
 // level, an edited FFDLimitSignature) or with a surface that is not a limit surface, and a
 // limit surface whose control arrays are damaged, and adaptive refinement of a limit binding
 // (not supported yet): each is refused with an error that names the problem, and the output
-// is empty. A good run comes first each time, so the error is not
+// is empty. The same for a blended binding with limit anchors (FFDBlendLimitPatch, ...: bad
+// patch ids, NaN or far-off parameters, wrong components, signature mismatches). A good run comes first each time, so the error is not
 // the leftover of a first execution.
 
 #include "FFDTestUtilities.h"
@@ -75,11 +76,16 @@ struct Scene
   vtkSmartPointer<vtkPointSet> Bound;
 };
 
-Scene MakeScene()
+Scene MakeScene(bool blended = false)
 {
   Scene scene;
   scene.Surface = LimitSurface(ffdtest::MakeBox(2), 2);
   vtkNew<vtkFFDBind> bind;
+  if (blended)
+  {
+    bind->SetBindingModeToBlended();
+    bind->SetMaximumAnchors(4);
+  }
   bind->SetInputData(ffdtest::MakePointShells({ 0.5, 1.5 }, 50, 1.0));
   bind->SetSurfaceData(scene.Surface);
   bind->Update();
@@ -164,6 +170,60 @@ bool TestBindingArrays(const Scene& scene)
   return ok;
 }
 
+/// A blended binding with limit anchors (K = 4): the same damage, named by its arrays.
+bool TestBlendedBindingArrays(const Scene& scene)
+{
+  const vtkIdType n = scene.Bound->GetNumberOfPoints();
+  bool ok = Check(scene.Bound->GetPointData()->HasArray("FFDBlendLimitPatch") == 1 &&
+      scene.Bound->GetPointData()->HasArray("FFDBlendTriangle") == 0,
+    "the object is bound blended with limit anchors");
+  auto missing = Edited<vtkPointSet>(scene.Bound,
+    [](vtkPointSet* copy) { copy->GetPointData()->RemoveArray("FFDBlendLimitParameter"); });
+  ok &= Rejected(scene, missing, scene.Surface, { "no point array 'FFDBlendLimitParameter'" },
+    "object without FFDBlendLimitParameter");
+
+  vtkNew<vtkDoubleArray> flat;
+  flat->SetName("FFDBlendLimitLocal");
+  flat->SetNumberOfComponents(2);
+  flat->SetNumberOfTuples(n);
+  flat->Fill(0.0);
+  ok &= Rejected(scene, WithPointArray(scene.Bound, flat), scene.Surface,
+    { "'FFDBlendLimitLocal' has 2 components, expected 12" },
+    "FFDBlendLimitLocal with 2 components");
+
+  vtkNew<vtkIdTypeArray> patches;
+  patches->DeepCopy(scene.Bound->GetPointData()->GetArray("FFDBlendLimitPatch"));
+  patches->SetComponent(3, 0, 1 << 30);
+  patches->SetComponent(9, 0, -2);
+  ok &= Rejected(scene, WithPointArray(scene.Bound, patches), scene.Surface,
+    { "2 points of 'FFDBlendLimitPatch'", "patches" },
+    "FFDBlendLimitPatch with 2 ids out of range");
+
+  vtkNew<vtkFloatArray> floating;
+  floating->DeepCopy(scene.Bound->GetPointData()->GetArray("FFDBlendLimitPatch"));
+  floating->SetName("FFDBlendLimitPatch");
+  ok &= Rejected(scene, WithPointArray(scene.Bound, floating), scene.Surface,
+    { "'FFDBlendLimitPatch' must hold integers" }, "FFDBlendLimitPatch of floats");
+
+  for (double bad : { std::numeric_limits<double>::quiet_NaN(), 1e300, -3.0 })
+  {
+    vtkNew<vtkDoubleArray> parameters;
+    parameters->DeepCopy(scene.Bound->GetPointData()->GetArray("FFDBlendLimitParameter"));
+    parameters->SetComponent(5, 1, bad);
+    ok &= Rejected(scene, WithPointArray(scene.Bound, parameters), scene.Surface,
+      { "1 points of 'FFDBlendLimitParameter'", "not finite or outside" },
+      "FFDBlendLimitParameter with t = " + ffdtest::Format(bad));
+  }
+
+  vtkNew<vtkDoubleArray> local;
+  local->DeepCopy(scene.Bound->GetPointData()->GetArray("FFDBlendLimitLocal"));
+  local->SetComponent(7, 2, std::numeric_limits<double>::infinity());
+  ok &= Rejected(scene, WithPointArray(scene.Bound, local), scene.Surface,
+    { "1 points would move to NaN or infinite", "FFDBlendLimitLocal" },
+    "FFDBlendLimitLocal with an infinite value");
+  return ok;
+}
+
 bool TestSignatures(const Scene& scene)
 {
   auto box = ffdtest::MakeBox(2);
@@ -209,7 +269,8 @@ bool TestLimitSurfaceArrays(const Scene& scene)
 }
 
 /// vtkFFDAdaptiveRefine does not refine limit bindings yet: it must say so by name.
-bool TestAdaptiveRefine(const Scene& scene)
+bool TestAdaptiveRefine(
+  const Scene& scene, const std::string& named = "limit binding ('FFDLimitPatch')")
 {
   vtkNew<MessageObserver> observer;
   vtkNew<vtkTrivialProducer> surface;
@@ -221,9 +282,8 @@ bool TestAdaptiveRefine(const Scene& scene)
   refine->SetRestSurfaceConnection(surface->GetOutputPort());
   observer->Clear();
   bool ok = Check(refine->GetExecutive()->Update() == 0, "refine a limit binding: Update fails");
-  ok &= Check(observer->ErrorSays("limit binding ('FFDLimitPatch')") &&
-      observer->ErrorSays("Limit off"),
-    "refine a limit binding: the error names the limit binding and the way out");
+  ok &= Check(observer->ErrorSays(named) && observer->ErrorSays("Limit off"),
+    "refine a limit binding: the error names the " + named + " and the way out");
   ok &= Check(
     IsEmpty(refine->GetOutputDataObject(0)), "refine a limit binding: the output is empty");
   if (!ok)
@@ -241,6 +301,12 @@ int TestFFDBadInputLimit(int, char*[])
   ok &= TestSignatures(scene);
   ok &= TestLimitSurfaceArrays(scene);
   ok &= TestAdaptiveRefine(scene);
+  const Scene blended = MakeScene(true);
+  ok &= TestBlendedBindingArrays(blended);
+  ok &= TestSignatures(blended);
+  ok &= TestLimitSurfaceArrays(blended);
+  ok &= TestAdaptiveRefine(
+    blended, "blended binding with limit anchors ('FFDBlendLimitPatch')");
   std::cout << (ok ? "TestFFDBadInputLimit passed" : "TestFFDBadInputLimit FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -7,7 +7,9 @@
 // onto the origin (vanishing limit normals) and a return to rest. After each, surface B's points
 // and normals and the deformed points must hold the same bits as a fresh, full evaluation of the
 // same moved control mesh, for every scheme, Limit on and off, levels 0 and 2, a closed and an
-// open control mesh, nearest and blended bindings. The counters say what was computed: nothing for an unchanged mesh,
+// open control mesh, nearest and blended bindings (with Limit on, the blended binding's anchors
+// are limit points: a point is re-placed when a patch point its anchors' patches or their faces'
+// frame corners read moved). The counters say what was computed: nothing for an unchanged mesh,
 // everything for a whole-mesh edit, and for single-point edits less than everything.
 // Then the pipeline semantics: arrays a downstream holder keeps across a local edit keep their
 // bits, and a drag whose every output is held reuses the array handed out before; an output
@@ -496,6 +498,10 @@ int TestFFDLocalUpdates(int argc, char* argv[])
   Pipeline largeBlended(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0),
     ffdtest::AllSettings[1], 3, "100,000 points", true);
   ok &= TestRandomEdits(largeBlended, 8, seed++);
+  Pipeline largeBlendedLimit(ffdtest::MakeBox(4),
+    ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0), ffdtest::AllSettings[5], 3,
+    "100,000 points, limit anchors", true);
+  ok &= TestRandomEdits(largeBlendedLimit, 8, seed++);
   std::cout << (ok ? "TestFFDLocalUpdates passed" : "TestFFDLocalUpdates FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -6,7 +6,8 @@
 // few points, ours or not. The deformed points must be bitwise equal, the binding
 // arrays and the signature must come back unchanged, and the other arrays and cells pass through.
 // Both kinds of nearest binding: on the facets (Loop) and on the exact limit surface
-// (Catmull-Clark with Limit, with its FFDLimitSignature).
+// (Catmull-Clark with Limit, with its FFDLimitSignature), and the blended binding with limit
+// anchors on that surface (FFDBlendLimitPatch, ..., with FFDLimitSignature and FFDBlendWidth).
 
 #include "FFDTestUtilities.h"
 
@@ -96,10 +97,14 @@ bool RoundTrip(vtkPointSet* bound, vtkPolyData* moved, const std::filesystem::pa
   ok &= Check(read->GetNumberOfPoints() == bound->GetNumberOfPoints() &&
       read->GetNumberOfCells() == bound->GetNumberOfCells(),
     what + ": read back with as many points and cells");
-  const bool limit = bound->GetPointData()->HasArray("FFDLimitPatch");
-  const std::vector<const char*> names = limit
-    ? std::vector<const char*>{ "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal", "Label" }
-    : std::vector<const char*>{ "FFDTriangle", "FFDBarycentric", "FFDLocal", "Label" };
+  const bool blendedLimit = bound->GetPointData()->HasArray("FFDBlendLimitPatch");
+  const bool limit = blendedLimit || bound->GetPointData()->HasArray("FFDLimitPatch");
+  const std::vector<const char*> names = blendedLimit
+    ? std::vector<const char*>{ "FFDBlendLimitPatch", "FFDBlendLimitParameter",
+        "FFDBlendLimitLocal", "FFDBlendLimitWeight", "Label" }
+    : (limit ? std::vector<const char*>{ "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal",
+                 "Label" }
+             : std::vector<const char*>{ "FFDTriangle", "FFDBarycentric", "FFDLocal", "Label" });
   for (const char* name : names)
   {
     ok &=
@@ -182,9 +187,10 @@ int TestFFDSaveLoad(int, char*[])
   std::filesystem::create_directories(folder);
   bool ok = Check(grid->GetNumberOfCells() > 100, "the tetrahedral grid has cells");
   const char* modes[] = { "binary", "ascii" };
-  for (int mode = 0; mode < 4; ++mode)
+  for (int mode = 0; mode < 6; ++mode)
   {
     const bool onLimit = mode >= 2;
+    const bool blended = mode >= 4;
     vtkFFDControlSurface* rest = onLimit ? limitSurface.Get() : surface.Get();
     vtkPolyData* movedOutput = (onLimit ? movedLimitSurface : movedSurface)->GetOutput();
     for (int kind = 0; kind < 2; ++kind)
@@ -192,11 +198,17 @@ int TestFFDSaveLoad(int, char*[])
       vtkNew<vtkFFDBind> bind;
       bind->SetInputData(kind == 0 ? static_cast<vtkPointSet*>(cloud) : grid.Get());
       bind->SetSurfaceConnection(rest->GetOutputPort());
+      if (blended)
+      {
+        bind->SetBindingModeToBlended();
+        bind->SetMaximumAnchors(6);
+      }
       bind->Update();
       vtkSmartPointer<vtkPointSet> bound;
       bound.TakeReference(vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0)->NewInstance()));
       bound->DeepCopy(bind->GetOutputDataObject(0));
-      const std::string name = std::string(modes[mode % 2]) + (onLimit ? "-limit" : "");
+      const std::string name =
+        std::string(modes[mode % 2]) + (blended ? "-blended-limit" : (onLimit ? "-limit" : ""));
       const std::string what = std::string(kind == 0 ? ".vtp" : ".vtu") + " " + name;
       if (kind == 0)
       {

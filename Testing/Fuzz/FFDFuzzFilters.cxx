@@ -480,6 +480,53 @@ void CheckLimitBound(vtkPointSet* bound, vtkIdType n)
   }
 }
 
+/// A blended binding with limit anchors: K slots, the used ones first (patch >= 0, parameters in
+/// [0, 1]), then patch -1; weights summing to 1; finite numbers.
+void CheckBlendedLimitBound(vtkPointSet* bound, vtkIdType n)
+{
+  vtkPointData* pd = bound->GetPointData();
+  vtkDataArray* patch = pd->GetArray("FFDBlendLimitPatch");
+  vtkDataArray* parameter = pd->GetArray("FFDBlendLimitParameter");
+  vtkDataArray* local = pd->GetArray("FFDBlendLimitLocal");
+  vtkDataArray* weight = pd->GetArray("FFDBlendLimitWeight");
+  if (!patch || !parameter || !local || !weight || patch->GetNumberOfTuples() != n ||
+    parameter->GetNumberOfTuples() != n || local->GetNumberOfTuples() != n ||
+    weight->GetNumberOfTuples() != n || pd->GetArray("FFDBlendTriangle"))
+  {
+    Broken("the blended limit-bound object lacks binding arrays covering its points");
+  }
+  const int k = patch->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double sum = 0.0;
+    bool ended = false;
+    for (int j = 0; j < k; ++j)
+    {
+      const double id = patch->GetComponent(i, j);
+      if (id == -1 && j > 0)
+      {
+        ended = true;
+        continue;
+      }
+      const double s = parameter->GetComponent(i, 2 * j), t = parameter->GetComponent(i, 2 * j + 1);
+      if (ended || id < 0 || !(s >= 0.0 && s <= 1.0 && t >= 0.0 && t <= 1.0))
+      {
+        Broken("a blended limit anchor has a bad patch, a used slot after an unused one, or "
+               "parameters outside [0, 1]");
+      }
+      sum += weight->GetComponent(i, j);
+    }
+    if (!(std::abs(sum - 1.0) < 1e-9))
+    {
+      Broken("the weights of a blended limit-bound point do not sum to 1");
+    }
+  }
+  if (!AllFinite(local) || !AllFinite(weight))
+  {
+    Broken("the blended limit binding holds non-finite numbers");
+  }
+}
+
 void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
 {
   const vtkIdType n = object->GetNumberOfPoints();
@@ -490,6 +537,11 @@ void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
   if (bound->GetPointData()->GetArray("FFDLimitPatch"))
   {
     CheckLimitBound(bound, n);
+    return;
+  }
+  if (bound->GetPointData()->GetArray("FFDBlendLimitPatch"))
+  {
+    CheckBlendedLimitBound(bound, n);
     return;
   }
   // A nearest binding, or a blended one (K anchors, unused slots -1 after the used ones).
@@ -533,9 +585,13 @@ void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
 {
   vtkPointData* pd = bound->GetPointData();
   const bool limit = pd->GetArray("FFDLimitPatch") != nullptr;
+  const bool blendedLimit = pd->GetArray("FFDBlendLimitPatch") != nullptr;
   const char* names[] = { "FFDTriangle", "FFDBarycentric", "FFDLocal" };
   const char* limitNames[] = { "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal" };
-  const char* name = (limit ? limitNames : names)[in.Int(0, 2)];
+  const char* blendedLimitNames[] = { "FFDBlendLimitPatch", "FFDBlendLimitParameter",
+    "FFDBlendLimitLocal" };
+  const char* name =
+    (blendedLimit ? blendedLimitNames : (limit ? limitNames : names))[in.Int(0, 2)];
   vtkDataArray* array = pd->GetArray(name);
   switch (in.Int(0, 9))
   {
