@@ -8,6 +8,8 @@ import pyvista as pv
 import subdivffd
 
 BLENDED_ARRAYS = ("FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal", "FFDBlendWeight")
+BLENDED_LIMIT_ARRAYS = ("FFDBlendLimitPatch", "FFDBlendLimitParameter", "FFDBlendLimitLocal",
+                        "FFDBlendLimitWeight")
 
 
 def sheared(control, amount=0.4):
@@ -31,6 +33,25 @@ def test_blended_arrays_and_identity(box, sphere):
     assert np.abs(same.points - sphere.points).max() < 1e-9 * sphere.length
     for name in BLENDED_ARRAYS:
         assert name not in same.point_data
+
+
+def test_blended_limit_anchors(box, sphere):
+    """With limit=True the blended anchors are limit points: their own arrays, stripped on deform."""
+    binding = subdivffd.bind(sphere, box, scheme="catmull-clark", level=2, limit=True,
+                             binding="blended", max_anchors=6)
+    bound = binding.bound
+    for name, per_anchor in zip(BLENDED_LIMIT_ARRAYS, (1, 2, 3, 1)):
+        assert bound.point_data[name].shape == (sphere.n_points, 6 * per_anchor)
+    assert "FFDBlendTriangle" not in bound.point_data
+    np.testing.assert_allclose(bound.point_data["FFDBlendLimitWeight"].sum(axis=1), 1.0,
+                               atol=1e-12)
+    same = binding.deform(box)
+    assert np.abs(same.points - sphere.points).max() < 1e-9 * sphere.length
+    for name in BLENDED_LIMIT_ARRAYS:
+        assert name not in same.point_data
+    assert "FFDLimitSignature" not in same.field_data
+    moved = binding.deform(sheared(box))
+    assert np.abs(moved.points - sphere.points).max() > 1e-3 * sphere.length
 
 
 def test_blended_rigid_motion(box, sphere):
