@@ -233,7 +233,8 @@ bool TestTears()
                 << (k ? "limit anchors" : "facet anchors") << ": max stretch "
                 << figures[k][level].MaxStretch << ", 99.9th percentile "
                 << figures[k][level].P999Stretch << ", " << figures[k][level].BytesPerPoint
-                << " bytes per point" << std::endl;
+                << " bytes per point; bind " << figures[k][level].BindMs << " ms, update "
+                << figures[k][level].UpdateMs << " ms (informative, not checked)" << std::endl;
     }
   }
   bool ok = true;

@@ -18,7 +18,8 @@
  * the triangle of the nearest binding (one anchor a point, three vertices an anchor), several
  * triangles of a blended binding (several anchors a point, unused slots -1), a patch of an
  * exact-limit binding (the patch's control vertices; Surface::AnchorVertexOffsets for patches
- * of different sizes).
+ * of different sizes), several patches of a blended binding with limit anchors (each patch's
+ * points and those of its face's frame corners, vtkFFDBlendedLimit::AnchorVertices).
  *
  * It declines (Begin() returns null: place every point) on the first update, after a failed
  * one, when the binding arrays or the surface connectivity are others or were modified, when the

@@ -250,7 +250,9 @@ class Binding:
         Use the exact limit surface (Loop and Catmull-Clark): with the nearest binding each
         point is bound to its nearest point on the limit surface itself (point arrays
         ``FFDLimitPatch``, ``FFDLimitParameter``, ``FFDLimitLocal``), so the deformation has
-        no kinks at the facets; see Documentation/binding-modes.md.
+        no kinks at the facets; with the blended binding its anchors are limit points
+        (``FFDBlendLimitPatch``, ``FFDBlendLimitParameter``, ``FFDBlendLimitLocal``,
+        ``FFDBlendLimitWeight``); see Documentation/binding-modes.md.
     influence : int, optional
         A control point id: :attr:`bound` then also holds ``FFDInfluence``, see :func:`bind`.
     binding : str, default: "nearest"
