@@ -9,7 +9,8 @@
 //   n-gons of 5 ptex faces, Loop fans).
 // - Continuity: the tear measure of TestFFDBlendedBinding (FFDTestTears.h) with Limit on, Loop
 //   level 3: the largest stretch at L0, L1, L2 within 10 % of the facet anchors' (Limit off),
-//   and its growth from L0 to L2 within 5 % of theirs.
+//   and its growth from L0 to L2 within 5 % of theirs; near the pentagons of the prism, where
+//   the ptex maps of n-gons and fans meet, within 1.25x of facet anchors' at L1 and L3.
 // - The segment of issue 20 (TestFFDLimitBinding), blended: largest |p''|, turns and kinks
 //   (runs of samples with |p''| > 5) for limit and facet anchors, printed. The blend's own kinks
 //   (weights, chord feet) dominate the largest |p''| for both; the assertions are what was
@@ -27,8 +28,10 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkPointData.h"
+#include "vtkSphereSource.h"
 #include "vtkTransform.h"
 #include "vtkTransformFilter.h"
+#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -253,6 +256,71 @@ bool TestTears()
   return ok;
 }
 
+/// Where the anchors' ptex maps meet: a sphere near the pentagons of the prism, the top pentagon
+/// twisted and one corner raised; the largest edge stretch at L1 and L3 (the sphere split 1-to-4
+/// once and three times) with limit anchors against facet anchors (Limit off), Loop (pentagons
+/// as fans) and Catmull-Clark (pentagons as 5 ptex quads). Both grow with refinement here (the
+/// blend's own steep transitions near the raised corner, measured about 2x from L1 to L3 for
+/// either kind of anchor), so the check is the comparison: a wrong ptex map would tear the limit
+/// anchors alone.
+bool TestPentagonContinuity()
+{
+  auto prism = PentagonalPrism();
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  moved->DeepCopy(prism);
+  for (vtkIdType i = 5; i < 10; ++i)
+  {
+    double p[3];
+    moved->GetPoint(i, p);
+    const double angle = vtkMath::RadiansFromDegrees(25.0);
+    const double x = std::cos(angle) * p[0] - std::sin(angle) * p[1];
+    const double y = std::sin(angle) * p[0] + std::cos(angle) * p[1];
+    moved->GetPoints()->SetPoint(i, x, y, p[2] + (i == 5 ? 0.3 : 0.0));
+  }
+  vtkNew<vtkSphereSource> source;
+  source->SetRadius(0.75);
+  source->SetCenter(0.1, 0.0, 0.1);
+  source->SetThetaResolution(24);
+  source->SetPhiResolution(24);
+  source->Update();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(source->GetOutputPort());
+  triangles->Update();
+  vtkPolyData* sphere = triangles->GetOutput();
+  bool ok = true;
+  vtkNew<vtkFFDBind> defaults;
+  for (int scheme : { vtkFFDControlSurface::LOOP, vtkFFDControlSurface::CATMULL_CLARK })
+  {
+    double largest[2][2]; // [facet, limit][L1, L3]
+    for (int k = 0; k < 2; ++k)
+    {
+      const ffdtest::Setting setting{ scheme, k == 1 };
+      auto rest = vtkSmartPointer<vtkPolyData>::New();
+      rest->ShallowCopy(ffdtest::MakeSurface(prism, setting, 2)->GetOutput());
+      auto after = vtkSmartPointer<vtkPolyData>::New();
+      after->ShallowCopy(ffdtest::MakeSurface(moved, setting, 2)->GetOutput());
+      for (int level = 0; level < 2; ++level)
+      {
+        largest[k][level] =
+          ffdtears::Measure(ffdtears::Refined(sphere, 1 + 2 * level), rest, after,
+            vtkFFDBind::BLENDED, defaults->GetBlendWidth(), defaults->GetMaximumAnchors())
+            .MaxStretch;
+      }
+    }
+    const std::string name = ffdtest::Setting{ scheme, true }.Name();
+    std::cout << "  pentagonal prism " << name
+              << " level 2, blended: largest stretch facet anchors " << largest[0][0] << " (L1), "
+              << largest[0][1] << " (L3); limit anchors " << largest[1][0] << ", "
+              << largest[1][1] << std::endl;
+    ok &= Check(largest[1][0] <= 1.25 * largest[0][0] && largest[1][1] <= 1.25 * largest[0][1],
+      "pentagonal prism " + name + ": largest stretch with limit anchors " +
+        Format(largest[1][0]) + " (L1), " + Format(largest[1][1]) +
+        " (L3), within 1.25x of facet anchors' " + Format(largest[0][0]) + ", " +
+        Format(largest[0][1]));
+  }
+  return ok;
+}
+
 vtkSmartPointer<vtkPolyData> Segment(int samples)
 {
   vtkNew<vtkPoints> points;
@@ -394,5 +462,6 @@ int TestFFDBlendedLimit(int, char*[])
   bool ok = TestIdentityAndRigid();
   ok &= TestSegment();
   ok &= TestTears();
+  ok &= TestPentagonContinuity();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
