@@ -541,6 +541,7 @@ void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
   }
   if (bound->GetPointData()->GetArray("FFDBlendLimitPatch"))
   {
+    ++Counts.BoundBlendedLimit;
     CheckBlendedLimitBound(bound, n);
     return;
   }

@@ -23,6 +23,7 @@ struct FFDFuzzCounts
   long Runs = 0;
   long SurfacesMade = 0;
   long Bound = 0;
+  long BoundBlendedLimit = 0; // of them, blended with limit anchors
   long Deformed = 0;
   long Refined = 0;
   long OneStepDeformed = 0;

@@ -49,7 +49,8 @@ int main(int argc, char* argv[])
   }
   const FFDFuzzCounts& counts = FFDFuzzGetCounts();
   std::cout << "replayed " << counts.Runs << " inputs: " << counts.SurfacesMade
-            << " control surfaces made, " << counts.Bound << " objects bound, " << counts.Deformed
+            << " control surfaces made, " << counts.Bound << " objects bound ("
+            << counts.BoundBlendedLimit << " blended with limit anchors), " << counts.Deformed
             << " deformed, " << counts.Refined << " refined, " << counts.OneStepDeformed
             << " one-step deformations, " << counts.SelectionMoves
             << " selections moved; every contract held" << std::endl;
