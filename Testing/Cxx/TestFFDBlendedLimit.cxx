@@ -17,6 +17,7 @@
 //   measured: limit anchors no worse (1.25x) at the default BlendWidth and with no more kinks,
 //   and at BlendWidth 0.05 at most half the facet anchors' kinks and a smooth bend between them
 //   where facet anchors are piecewise straight.
+// - FFDInfluence of a blended limit binding: over all control points the influences sum to 1.
 
 #include "FFDTestTears.h"
 #include "FFDTestUtilities.h"
@@ -200,6 +201,47 @@ bool TestIdentityAndRigid()
     }
   }
   return ok;
+}
+
+/// FFDInfluence of a blended limit binding: the weight of each control point in the blend of the
+/// point's limit anchors; over all control points they sum to 1 (subdivision is affine).
+bool TestInfluence()
+{
+  auto control = PentagonalPrism();
+  auto object = ffdtest::MakePointShells({ 0.4, 0.9, 1.5 }, 100, 1.0);
+  auto surface =
+    ffdtest::MakeSurface(control, ffdtest::Setting{ vtkFFDControlSurface::CATMULL_CLARK, true }, 2);
+  vtkNew<vtkFFDBind> bind;
+  bind->SetInputData(object);
+  bind->SetSurfaceConnection(surface->GetOutputPort());
+  bind->SetBindingModeToBlended();
+  std::vector<double> sum(object->GetNumberOfPoints(), 0.0);
+  double lowest = 0.0;
+  for (vtkIdType k = 0; k < control->GetNumberOfPoints(); ++k)
+  {
+    bind->SetInfluenceControlPoint(k);
+    bind->Update();
+    vtkDataArray* influence = bind->GetOutput()->GetPointData()->GetArray("FFDInfluence");
+    if (!influence || influence->GetNumberOfTuples() != object->GetNumberOfPoints())
+    {
+      return Check(false, "blended limit binding: FFDInfluence of control point " +
+          std::to_string(k) + " covers every point");
+    }
+    for (vtkIdType i = 0; i < object->GetNumberOfPoints(); ++i)
+    {
+      sum[i] += influence->GetComponent(i, 0);
+      lowest = std::min(lowest, influence->GetComponent(i, 0));
+    }
+  }
+  double worst = 0.0;
+  for (double total : sum)
+  {
+    worst = std::max(worst, std::abs(total - 1.0));
+  }
+  return Check(worst < 1e-12 && bind->GetNumberOfBindings() == 1,
+    "blended limit binding: the influences of the " +
+      std::to_string(control->GetNumberOfPoints()) + " control points sum to 1 within " +
+      Format(worst) + " (lowest " + Format(lowest) + "), from one binding");
 }
 
 /// The tear measure with limit anchors beside facet anchors.
@@ -463,5 +505,6 @@ int TestFFDBlendedLimit(int, char*[])
   ok &= TestSegment();
   ok &= TestTears();
   ok &= TestPentagonContinuity();
+  ok &= TestInfluence();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
