@@ -91,7 +91,8 @@
           When on, output the exact limit-surface positions and normals instead of the level's
           vertices and averaged normals, and let FFD Bind (nearest mode) bind every point to its
           nearest point on the exact limit surface (a limit patch and its parameters) rather
-          than to a facet: the deformation then has no kinks along the facets. Loop and
+          than to a facet: the deformation then has no kinks along the facets. In blended mode
+          the anchors become limit points too. Loop and
           Catmull-Clark only: with Doo-Sabin or Modified Butterfly it reports an error. Default
           off.
         </Documentation>
@@ -182,7 +183,9 @@
           surface are about equally near. Blended: up to Maximum Anchors anchors with smooth
           weights ("FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal",
           "FFDBlendWeight"), continuous everywhere, no tears, for 56 bytes an anchor slot and
-          about as many times the deformation cost.
+          about as many times the deformation cost. On a surface made with Limit the blended
+          anchors are exact limit points ("FFDBlendLimitPatch", "FFDBlendLimitParameter",
+          "FFDBlendLimitLocal", "FFDBlendLimitWeight"), with the same search and weights.
         </Documentation>
       </IntVectorProperty>
 
