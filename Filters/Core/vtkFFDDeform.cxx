@@ -224,13 +224,13 @@ struct MoveLimitPoints
       }
       vtkFFDLimitPatches::Sample sample;
       this->Patches.Evaluate(this->PatchPoints, static_cast<int>(patch), s, t, sample, false);
-      vtkFFDLimitFrame frame;
-      if (!frame.Set(sample))
-      {
-        frame.SetDegenerate(sample);
-      }
       double* p = this->Moved + 3 * i;
-      frame.ToWorld(this->Local + 3 * i, p);
+      if (!vtkFFDLimitFrame::Place(sample, this->Local + 3 * i, p))
+      {
+        vtkFFDLimitFrame frame;
+        frame.SetDegenerate(sample);
+        frame.ToWorld(this->Local + 3 * i, p);
+      }
       if (!std::isfinite(p[0] + p[1] + p[2]))
       {
         ++nonFinite;

@@ -55,6 +55,39 @@ struct vtkFFDLimitFrame
     return true;
   }
 
+  /**
+   * ToWorld() of the frame Set() would build at `sample`, in fewer steps (what a deformation
+   * runs for every point): p = q + (a / |Ds|) Ds + (b / (|Ds| |n|)) n x Ds + (c / |n|) n, with
+   * n = Ds x Dt, so the square roots only scale three numbers. The same point as Set() and
+   * ToWorld() to rounding; false, and `p` untouched, where Set() refuses.
+   */
+  static bool Place(const vtkFFDLimitPatches::Sample& sample, const double local[3], double p[3])
+  {
+    const double* ds = sample.Ds;
+    const double* dt = sample.Dt;
+    const double n[3] = { ds[1] * dt[2] - ds[2] * dt[1], ds[2] * dt[0] - ds[0] * dt[2],
+      ds[0] * dt[1] - ds[1] * dt[0] };
+    const double nds[3] = { n[1] * ds[2] - n[2] * ds[1], n[2] * ds[0] - n[0] * ds[2],
+      n[0] * ds[1] - n[1] * ds[0] };
+    const double ds2 = ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2];
+    const double dt2 = dt[0] * dt[0] + dt[1] * dt[1] + dt[2] * dt[2];
+    const double n2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    if (!(n2 > 1e-24 * ds2 * dt2) || !(ds2 > 0.0))
+    {
+      return false;
+    }
+    const double nLength = std::sqrt(n2), sLength = std::sqrt(ds2);
+    const double inverse = 1.0 / (nLength * sLength);
+    const double a = local[0] * nLength * inverse;
+    const double b = local[1] * inverse;
+    const double c = local[2] * sLength * inverse;
+    for (int i = 0; i < 3; ++i)
+    {
+      p[i] = sample.P[i] + a * ds[i] + b * nds[i] + c * n[i];
+    }
+    return true;
+  }
+
   /** The frame where Set() refuses: some orthonormal frame at q, the same for the same sample. */
   void SetDegenerate(const vtkFFDLimitPatches::Sample& sample)
   {
