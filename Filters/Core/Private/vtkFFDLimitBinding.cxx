@@ -2,6 +2,7 @@
 #include "vtkFFDLimitBinding.h"
 
 #include "vtkFFDLimitFrame.h"
+#include "vtkFFDThreading.h"
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
@@ -129,7 +130,7 @@ void vtkFFDLimitBinding::Parameters(
   this->Patches->Clamp(s, t);
 }
 
-vtkFFDLimitBinding::Foot vtkFFDLimitBinding::Project(
+FFD_HEAVY_LOOP vtkFFDLimitBinding::Foot vtkFFDLimitBinding::Project(
   const double p[3], int face, double s, double t) const
 {
   const vtkFFDLimitPatches& patches = *this->Patches;
