@@ -26,9 +26,10 @@
  * EvaluatePatchPoints() appends every such patch's coefficients in the power basis (from its
  * points relative to the first, so far-off coordinates lose no digits), and Evaluate(), inline
  * in the caller's loop, costs a point a few dozen vector multiply-adds by Horner's rule
- * (vtkFFDHorner): no basis functions, no gather of patch points, no call. Measured on case b's
- * million points (`ffd_benchmark --case limit`), that halves a limit update against evaluating
- * the B-spline basis at each point. The other patches go through Far::PatchTable::EvaluateBasis.
+ * (vtkFFDHorner): no basis functions, no gather of patch points, no call (callgrind, 100,000
+ * points, Catmull-Clark: the deform loop fell from 548 to 186 instructions a point against
+ * evaluating the B-spline basis at each point). The other patches go through
+ * Far::PatchTable::EvaluateBasis.
  * GetDescription() names the patch layout (faces, patches, isolation) for the binding signature.
  */
 
