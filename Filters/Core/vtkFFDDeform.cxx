@@ -283,6 +283,32 @@ struct MoveBlendedLimitPoints
   }
 };
 
+/// What the limit loops counted, as the error to report (empty when nothing): patch ids
+/// outside the `patches` of the surface, parameters not a patch's, non-finite results (from
+/// the values `values` names).
+template <typename Move>
+std::string LimitProblems(const Move& move, int patches, const char* patchName,
+  const char* parameterName, const std::string& values)
+{
+  std::ostringstream problem;
+  if (move.BadPatches > 0)
+  {
+    problem << move.BadPatches << " points of '" << patchName
+            << "' name a patch outside the limit surface's " << patches << " patches";
+  }
+  else if (move.BadParameters > 0)
+  {
+    problem << move.BadParameters << " points of '" << parameterName
+            << "' hold parameters (s, t) that are not finite or outside their patch";
+  }
+  else if (move.NonFinite > 0)
+  {
+    problem << move.NonFinite << " points would move to NaN or infinite positions: their "
+            << values << " values are not finite or too large";
+  }
+  return problem.str();
+}
+
 /// What a local update compares and indexes: the surface's vertices and triangles,
 vtkFFDLocalPlacement::Surface MakeLocalSurface(const MovedSurface& moved, vtkPolyData* surface)
 {
@@ -608,23 +634,12 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
     this->NumberOfPlacedPoints = numberOfPoints;
   }
   this->UpdateProgress(1.0);
-  if (move.BadPatches > 0)
+  const std::string moveProblem = LimitProblems(move, this->LimitPatches->GetNumberOfPatches(),
+    names::LimitPatchName, names::LimitParameterName,
+    std::string("'") + names::LimitLocalName + "'");
+  if (!moveProblem.empty())
   {
-    vtkErrorMacro(<< move.BadPatches << " points of '" << names::LimitPatchName
-                  << "' name a patch outside the limit surface's "
-                  << this->LimitPatches->GetNumberOfPatches() << " patches");
-    return false;
-  }
-  if (move.BadParameters > 0)
-  {
-    vtkErrorMacro(<< move.BadParameters << " points of '" << names::LimitParameterName
-                  << "' hold parameters (s, t) that are not finite or outside their patch");
-    return false;
-  }
-  if (move.NonFinite > 0)
-  {
-    vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
-                  << names::LimitLocalName << "' values are not finite or too large");
+    vtkErrorMacro(<< moveProblem);
     return false;
   }
   this->HandOut(object, movedPoints, output);
@@ -706,24 +721,12 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
     this->NumberOfPlacedPoints = numberOfPoints;
   }
   this->UpdateProgress(1.0);
-  if (move.BadPatches > 0)
+  const std::string moveProblem = LimitProblems(move, this->LimitPatches->GetNumberOfPatches(),
+    names::BlendLimitPatchName, names::BlendLimitParameterName,
+    std::string("'") + names::BlendLimitLocalName + "' or '" + names::BlendLimitWeightName + "'");
+  if (!moveProblem.empty())
   {
-    vtkErrorMacro(<< move.BadPatches << " points of '" << names::BlendLimitPatchName
-                  << "' name a patch outside the limit surface's "
-                  << this->LimitPatches->GetNumberOfPatches() << " patches");
-    return false;
-  }
-  if (move.BadParameters > 0)
-  {
-    vtkErrorMacro(<< move.BadParameters << " points of '" << names::BlendLimitParameterName
-                  << "' hold parameters (s, t) that are not finite or outside their patch");
-    return false;
-  }
-  if (move.NonFinite > 0)
-  {
-    vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
-                  << names::BlendLimitLocalName << "' or '" << names::BlendLimitWeightName
-                  << "' values are not finite or too large");
+    vtkErrorMacro(<< moveProblem);
     return false;
   }
   this->HandOut(object, movedPoints, output);

@@ -19,6 +19,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTransform.h"
+#include "vtkTransformFilter.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <cmath>
@@ -271,6 +273,17 @@ inline vtkSmartPointer<vtkFFDControlSurface> MakeSurface(
   surface->SetLevel(level);
   surface->Update();
   return surface;
+}
+
+/// `data` moved by `motion`, in double precision (the rigid-motion tests).
+inline vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform* motion)
+{
+  vtkNew<vtkTransformFilter> filter;
+  filter->SetInputData(data);
+  filter->SetTransform(motion);
+  filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  filter->Update();
+  return filter->GetOutput();
 }
 
 /// Report a check; returns whether it held.

@@ -35,15 +35,7 @@ namespace
 using ffdtest::Check;
 using ffdtest::Format;
 
-vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform* motion)
-{
-  vtkNew<vtkTransformFilter> filter;
-  filter->SetInputData(data);
-  filter->SetTransform(motion);
-  filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  filter->Update();
-  return filter->GetOutput();
-}
+using ffdtest::Transformed;
 
 /// The object deformed from `control` to `moved`, blended, at `level`.
 vtkSmartPointer<vtkPointSet> Blended(vtkPolyData* control, vtkPolyData* moved,

@@ -20,6 +20,7 @@
 // - FFDInfluence of a blended limit binding: over all control points the influences sum to 1.
 
 #include "FFDTestTears.h"
+#include "FFDTestSegment.h"
 #include "FFDTestUtilities.h"
 
 #include "vtkFFDBind.h"
@@ -45,17 +46,9 @@ namespace
 using ffdtest::Check;
 using ffdtest::Format;
 
-constexpr double Top = 1.0;
+using ffdsegment::Top;
 
-vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform* motion)
-{
-  vtkNew<vtkTransformFilter> filter;
-  filter->SetInputData(data);
-  filter->SetTransform(motion);
-  filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  filter->Update();
-  return filter->GetOutput();
-}
+using ffdtest::Transformed;
 
 /// `object` bound blended to `control`'s surface and deformed with `moved`'s.
 vtkSmartPointer<vtkPointSet> Blended(vtkPolyData* control, vtkPolyData* moved,
@@ -363,81 +356,10 @@ bool TestPentagonContinuity()
   return ok;
 }
 
-vtkSmartPointer<vtkPolyData> Segment(int samples)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (int i = 0; i < samples; ++i)
-  {
-    points->InsertNextPoint(-0.35 + 0.7 * i / (samples - 1), 0.0, Top - 0.55);
-  }
-  auto segment = vtkSmartPointer<vtkPolyData>::New();
-  segment->SetPoints(points);
-  return segment;
-}
-
-vtkSmartPointer<vtkPolyData> Bent(vtkPolyData* box)
-{
-  auto bent = vtkSmartPointer<vtkPolyData>::New();
-  bent->DeepCopy(box);
-  for (vtkIdType i = 0; i < bent->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    bent->GetPoint(i, p);
-    if (p[2] > Top - 1e-9)
-    {
-      p[2] += 0.4 * std::cos(1.3 * p[0]);
-      bent->GetPoints()->SetPoint(i, p);
-    }
-  }
-  return bent;
-}
-
-struct Smoothness
-{
-  double SecondDifference = 0.0;
-  double LargestTurn = 0.0;
-  double MedianTurn = 0.0;
-  double MedianSecondDifference = 0.0;
-  double P90SecondDifference = 0.0;
-  vtkIdType Kinks = 0; // runs of samples whose |p''| exceeds KinkLevel
-};
-constexpr double KinkLevel = 5.0;
-
-Smoothness Measure(vtkPointSet* deformed, double spacing)
-{
-  Smoothness result;
-  std::vector<double> turns, seconds;
-  bool inKink = false;
-  const vtkIdType n = deformed->GetNumberOfPoints();
-  for (vtkIdType i = 1; i + 1 < n; ++i)
-  {
-    double a[3], b[3], c[3];
-    deformed->GetPoint(i - 1, a);
-    deformed->GetPoint(i, b);
-    deformed->GetPoint(i + 1, c);
-    double second[3], before[3], after[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      second[k] = (a[k] - 2.0 * b[k] + c[k]) / (spacing * spacing);
-      before[k] = b[k] - a[k];
-      after[k] = c[k] - b[k];
-    }
-    result.SecondDifference = std::max(result.SecondDifference, vtkMath::Norm(second));
-    seconds.push_back(vtkMath::Norm(second));
-    const bool kink = vtkMath::Norm(second) > KinkLevel;
-    result.Kinks += kink && !inKink ? 1 : 0;
-    inKink = kink;
-    turns.push_back(vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(before, after)));
-  }
-  result.LargestTurn = *std::max_element(turns.begin(), turns.end());
-  std::nth_element(turns.begin(), turns.begin() + turns.size() / 2, turns.end());
-  result.MedianTurn = turns[turns.size() / 2];
-  std::sort(seconds.begin(), seconds.end());
-  result.MedianSecondDifference = seconds[seconds.size() / 2];
-  result.P90SecondDifference = seconds[seconds.size() * 9 / 10];
-  return result;
-}
+using ffdsegment::Bent;
+using ffdsegment::Measure;
+using ffdsegment::Segment;
+using ffdsegment::Smoothness;
 
 bool TestSegment()
 {
@@ -451,7 +373,7 @@ bool TestSegment()
               << s.MedianTurn << " deg (ratio " << s.LargestTurn / s.MedianTurn
               << "); |p''| median " << s.MedianSecondDifference << ", 90th percentile "
               << s.P90SecondDifference << ", " << s.Kinks << " kinks (runs of |p''| > "
-              << KinkLevel << "; " << fine.Kinks << " at 4x finer sampling)\n";
+              << ffdsegment::KinkLevel << "; " << fine.Kinks << " at 4x finer sampling)\n";
   };
   // The default BlendWidth (2), and a narrow one (0.05) where the anchors come from the top's
   // sheet alone, so that the anchors' own kinks are not hidden by the blend's.
@@ -464,7 +386,7 @@ bool TestSegment()
     for (int r = 0; r < 2; ++r)
     {
       auto segment = Segment(samples[r]);
-      const double spacing = 0.7 / (samples[r] - 1);
+      const double spacing = ffdsegment::Spacing(samples[r]);
       limit[w][r] = Measure(Blended(box, bent, segment, vtkFFDControlSurface::CATMULL_CLARK,
                               true, 3, nullptr, widths[w]),
         spacing);

@@ -13,6 +13,7 @@
 // - Identity (1e-9 of the diagonal) and rigid motion (1e-7) on control meshes with
 //   extraordinary vertices of valence 3 and 5, closed and open.
 
+#include "FFDTestSegment.h"
 #include "FFDTestUtilities.h"
 
 #include "vtkFFDBind.h"
@@ -34,73 +35,11 @@
 
 namespace
 {
-constexpr double Top = 1.0; // the box's half size: its top at z = 1
-
-vtkSmartPointer<vtkPolyData> Segment(int samples)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (int i = 0; i < samples; ++i)
-  {
-    points->InsertNextPoint(-0.35 + 0.7 * i / (samples - 1), 0.0, Top - 0.55);
-  }
-  auto segment = vtkSmartPointer<vtkPolyData>::New();
-  segment->SetPoints(points);
-  return segment;
-}
-
-/// The box with its top bent: z += 0.4 cos(1.3 x) on the top's control points.
-vtkSmartPointer<vtkPolyData> Bent(vtkPolyData* box)
-{
-  auto bent = vtkSmartPointer<vtkPolyData>::New();
-  bent->DeepCopy(box);
-  for (vtkIdType i = 0; i < bent->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    bent->GetPoint(i, p);
-    if (p[2] > Top - 1e-9)
-    {
-      p[2] += 0.4 * std::cos(1.3 * p[0]);
-      bent->GetPoints()->SetPoint(i, p);
-    }
-  }
-  return bent;
-}
-
-/// Largest |p''|, largest and median turn (degrees) between neighbouring samples.
-struct Smoothness
-{
-  double SecondDifference = 0.0;
-  double LargestTurn = 0.0;
-  double MedianTurn = 0.0;
-};
-
-Smoothness Measure(vtkPointSet* deformed, double spacing)
-{
-  Smoothness result;
-  std::vector<double> turns;
-  const vtkIdType n = deformed->GetNumberOfPoints();
-  for (vtkIdType i = 1; i + 1 < n; ++i)
-  {
-    double a[3], b[3], c[3];
-    deformed->GetPoint(i - 1, a);
-    deformed->GetPoint(i, b);
-    deformed->GetPoint(i + 1, c);
-    double second[3], before[3], after[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      second[k] = (a[k] - 2.0 * b[k] + c[k]) / (spacing * spacing);
-      before[k] = b[k] - a[k];
-      after[k] = c[k] - b[k];
-    }
-    result.SecondDifference = std::max(result.SecondDifference, vtkMath::Norm(second));
-    turns.push_back(vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(before, after)));
-  }
-  result.LargestTurn = *std::max_element(turns.begin(), turns.end());
-  std::nth_element(turns.begin(), turns.begin() + turns.size() / 2, turns.end());
-  result.MedianTurn = turns[turns.size() / 2];
-  return result;
-}
+using ffdsegment::Bent;
+using ffdsegment::Measure;
+using ffdsegment::Segment;
+using ffdsegment::Smoothness;
+using ffdsegment::Top;
 
 vtkSmartPointer<vtkPointSet> DeformFFD(vtkPolyData* control, vtkPolyData* moved,
   vtkPointSet* object, bool limit, int level = 3, int scheme = vtkFFDControlSurface::CATMULL_CLARK)
@@ -143,7 +82,7 @@ bool TestSegment()
   for (int r = 0; r < 2; ++r)
   {
     auto segment = Segment(samples[r]);
-    const double spacing = 0.7 / (samples[r] - 1);
+    const double spacing = ffdsegment::Spacing(samples[r]);
     limit[r] = Measure(DeformFFD(box, bent, segment, true), spacing);
     facet[r] = Measure(DeformFFD(box, bent, segment, false), spacing);
     if (r == 0)
@@ -224,15 +163,7 @@ bool TestLimitPointsStay()
   return ok;
 }
 
-vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform* motion)
-{
-  vtkNew<vtkTransformFilter> filter;
-  filter->SetInputData(data);
-  filter->SetTransform(motion);
-  filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  filter->Update();
-  return filter->GetOutput();
-}
+using ffdtest::Transformed;
 
 /// Identity and rigid motion of limit bindings on meshes with extraordinary vertices of valence
 /// 3 (box corners) and 5 (icosahedron), closed and open (the box without its top face).

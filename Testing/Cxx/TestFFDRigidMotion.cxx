@@ -17,15 +17,7 @@
 
 namespace
 {
-vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform* motion)
-{
-  vtkNew<vtkTransformFilter> filter;
-  filter->SetInputData(data);
-  filter->SetTransform(motion);
-  filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  filter->Update();
-  return filter->GetOutput();
-}
+using ffdtest::Transformed;
 
 double RigidError(
   vtkPolyData* control, vtkPointSet* object, vtkTransform* motion, const ffdtest::Setting& setting)
