@@ -85,11 +85,13 @@ fi
 # together), run without their large cases or not at all: TestFFDLocalUpdates with --small
 # (without its 500,000- and 100,000-point threaded cases), and neither TestFFDAdaptiveRefine
 # (most of its time in VTK's cell locator over a 92k-point reference sphere) nor
-# TestFFDBlendedBinding (stretch measurements on three refinements of spot), whose binding,
-# surface and placement code the other tests run; ASan + UBSan above run both in full.
+# TestFFDBlendedBinding and TestFFDBlendedLimit (stretch measurements on three refinements of
+# spot, and 16,000-sample segments), whose binding, surface and placement code the other tests
+# run (the blended limit binding: TestFFDLocalUpdates --small, TestFFDBadInputLimit,
+# TestFFDSaveLoad and the fuzz seeds); ASan + UBSan above run all of them in full.
 tests=$(sed -n '/^set(cxx_tests/,/)/p' "$root/Testing/Cxx/CMakeLists.txt" \
   | grep -o 'TestFFD[A-Za-z0-9]*' \
-  | grep -vE '^TestFFD([A-Za-z]*Render|Determinism|Scale|AutoControlMesh|BooleanUnion|AdaptiveRefine|BlendedBinding)$')
+  | grep -vE '^TestFFD([A-Za-z]*Render|Determinism|Scale|AutoControlMesh|BooleanUnion|AdaptiveRefine|BlendedBinding|BlendedLimit)$')
 # The slowest first, so that the two workers finish together.
 slow="TestFFDMultiresolution TestFFDLimit TestFFDIdentity"
 tests="$(for t in $slow; do grep -qx "$t" <<< "$tests" && echo "$t"; done) $(grep -vxF -f <(tr ' ' '\n' <<< "$slow") <<< "$tests")"

@@ -6,8 +6,9 @@
  * A limit binding stores a point in the frame of its nearest limit point q: E1 the unit first
  * limit tangent (d/ds), N the unit limit normal (Ds x Dt), E2 = N x E1. The frame is
  * orthonormal, so it moves rigidly with a rigid motion of the control mesh and gives every point
- * back to rounding when nothing moves; both binding and deformation build it here, by the same
- * arithmetic. Set() refuses a frame whose tangents are (nearly) parallel or vanish; a moved
+ * back to rounding when nothing moves. The binding builds it here (Set(), ToLocal()); the
+ * deformation places a point in it without building it (Place(), the same point to rounding,
+ * in fewer steps). Set() refuses a frame whose tangents are (nearly) parallel or vanish; a moved
  * control mesh can make them so (control points collapsed onto one another), and there
  * SetDegenerate() gives the deformation a finite frame all the same: E1 along the tangent that
  * does not vanish (else x), N perpendicular to it.
