@@ -46,6 +46,17 @@ vtkFFDDeform::~vtkFFDDeform() = default;
 
 namespace
 {
+/// Adds a thread's count of problem points to a shared total, touching the atomic only when
+/// there is something to count: a local update runs a loop once per run of points, from
+/// several threads.
+void AddCount(std::atomic<vtkIdType>& total, vtkIdType count)
+{
+  if (count)
+  {
+    total += count;
+  }
+}
+
 /// Shares `array` when it already holds doubles, else a double copy of it.
 vtkSmartPointer<vtkDoubleArray> AsDoubles(vtkDataArray* array)
 {
@@ -176,16 +187,8 @@ struct MovePoints
         ++nonFinite;
       }
     }
-    // Atomics only when there is something to count: a local update calls this once per run of
-    // points, from several threads.
-    if (badTriangles)
-    {
-      this->BadTriangles += badTriangles;
-    }
-    if (nonFinite)
-    {
-      this->NonFinite += nonFinite;
-    }
+    AddCount(this->BadTriangles, badTriangles);
+    AddCount(this->NonFinite, nonFinite);
   }
 };
 
@@ -216,8 +219,7 @@ struct MoveLimitPoints
         ++badPatches;
         continue;
       }
-      // Parameters outside [-1, 2] are not a patch's: refused, as NaN is.
-      if (!(std::abs(s - 0.5) <= 1.5) || !(std::abs(t - 0.5) <= 1.5))
+      if (!vtkFFDLimitPatches::IsStoredParameter(s, t))
       {
         ++badParameters;
         continue;
@@ -236,18 +238,9 @@ struct MoveLimitPoints
         ++nonFinite;
       }
     }
-    if (badPatches)
-    {
-      this->BadPatches += badPatches;
-    }
-    if (badParameters)
-    {
-      this->BadParameters += badParameters;
-    }
-    if (nonFinite)
-    {
-      this->NonFinite += nonFinite;
-    }
+    AddCount(this->BadPatches, badPatches);
+    AddCount(this->BadParameters, badParameters);
+    AddCount(this->NonFinite, nonFinite);
   }
 };
 
@@ -268,18 +261,9 @@ struct MoveBlendedLimitPoints
     vtkFFDBlendedLimit::Problems problems;
     this->Limit.MoveRange(
       this->PatchPoints, this->Frames, this->Bound, first, last, this->Moved, problems);
-    if (problems.BadPatches)
-    {
-      this->BadPatches += problems.BadPatches;
-    }
-    if (problems.BadParameters)
-    {
-      this->BadParameters += problems.BadParameters;
-    }
-    if (problems.NonFinite)
-    {
-      this->NonFinite += problems.NonFinite;
-    }
+    AddCount(this->BadPatches, problems.BadPatches);
+    AddCount(this->BadParameters, problems.BadParameters);
+    AddCount(this->NonFinite, problems.NonFinite);
   }
 };
 
@@ -380,14 +364,8 @@ struct BlendedMove
   {
     vtkFFDBlendedDeformation::Problems problems;
     vtkFFDBlendedDeformation::MoveRange(this->On, this->Bound, first, last, this->Moved, problems);
-    if (problems.BadTriangles)
-    {
-      this->BadTriangles += problems.BadTriangles;
-    }
-    if (problems.NonFinite)
-    {
-      this->NonFinite += problems.NonFinite;
-    }
+    AddCount(this->BadTriangles, problems.BadTriangles);
+    AddCount(this->NonFinite, problems.NonFinite);
   }
 
   /** What a local update compares and indexes: each triangle reads six surface points. */

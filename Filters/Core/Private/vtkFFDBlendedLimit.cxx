@@ -3,6 +3,7 @@
 
 #include "vtkFFDLimitPatches.h"
 #include "vtkFFDSurfacePatches.h"
+#include "vtkFFDThreading.h"
 
 #include <algorithm>
 #include <cmath>
@@ -242,7 +243,7 @@ void vtkFFDBlendedLimit::AnchorVertices(
   }
 }
 
-void vtkFFDBlendedLimit::MoveRange(const double* patchPoints, const double* frames,
+FFD_HEAVY_LOOP void vtkFFDBlendedLimit::MoveRange(const double* patchPoints, const double* frames,
   const Binding& binding, vtkIdType first, vtkIdType last, double* moved,
   Problems& problems) const
 {
@@ -263,8 +264,7 @@ void vtkFFDBlendedLimit::MoveRange(const double* patchPoints, const double* fram
         break;
       }
       const double s = parameter[2 * j], t = parameter[2 * j + 1];
-      // Parameters outside [-1, 2] are not a patch's: refused, as NaN is.
-      if (!(std::abs(s - 0.5) <= 1.5) || !(std::abs(t - 0.5) <= 1.5))
+      if (!vtkFFDLimitPatches::IsStoredParameter(s, t))
       {
         ++problems.BadParameters;
         break;

@@ -39,6 +39,7 @@
 #include "vtkFFDHorner.h"
 #include "vtkType.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -74,6 +75,14 @@ public:
   int GetPatchOf(int face, double s, double t) const;
   /** Moves (s, t) into the ptex face's domain. */
   void Clamp(double& s, double& t) const;
+  /**
+   * Whether a binding's stored (s, t) can be a patch's: finite and within [-1, 2], the
+   * deformation's refusal of damaged parameters (a foot may lie a little outside its face).
+   */
+  static bool IsStoredParameter(double s, double t)
+  {
+    return std::abs(s - 0.5) <= 1.5 && std::abs(t - 0.5) <= 1.5;
+  }
 
   vtkIdType GetNumberOfPatchPoints() const
   {
