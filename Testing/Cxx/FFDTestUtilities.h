@@ -286,6 +286,13 @@ inline vtkSmartPointer<vtkPointSet> Transformed(vtkPointSet* data, vtkTransform*
   return filter->GetOutput();
 }
 
+/// Whether `data` is an empty data set: what a filter that refused its input must output.
+inline bool IsEmpty(vtkDataObject* data)
+{
+  auto* set = vtkDataSet::SafeDownCast(data);
+  return set && set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0;
+}
+
 /// Report a check; returns whether it held.
 inline bool Check(bool ok, const std::string& what)
 {

@@ -50,11 +50,7 @@ using ffdtest::MessageObserver;
 
 using Words = std::vector<std::string>;
 
-bool IsEmpty(vtkDataObject* data)
-{
-  auto* set = vtkDataSet::SafeDownCast(data);
-  return set && set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0;
-}
+using ffdtest::IsEmpty;
 
 std::string SignatureOf(vtkDataObject* data)
 {

@@ -37,11 +37,7 @@ using ffdtest::Check;
 using ffdtest::MessageObserver;
 using Words = std::vector<std::string>;
 
-bool IsEmpty(vtkDataObject* data)
-{
-  auto* set = vtkDataSet::SafeDownCast(data);
-  return set && set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0;
-}
+using ffdtest::IsEmpty;
 
 /// Update `deform` and check it fails, naming every one of `words`, with an empty output.
 bool ExpectError(vtkFFDDeform* deform, MessageObserver* observer, const Words& words,

@@ -44,11 +44,7 @@ using Words = std::vector<std::string>;
 int ErrorCases = 0;
 int AcceptedCases = 0;
 
-bool IsEmpty(vtkDataObject* data)
-{
-  auto* set = vtkDataSet::SafeDownCast(data);
-  return set && set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0;
-}
+using ffdtest::IsEmpty;
 
 bool Says(MessageObserver* observer, const Words& words, const std::string& what)
 {

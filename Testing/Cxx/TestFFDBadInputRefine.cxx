@@ -25,11 +25,7 @@ namespace
 {
 using ffdtest::Check;
 
-bool IsEmpty(vtkDataObject* data)
-{
-  auto* set = vtkDataSet::SafeDownCast(data);
-  return set && set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0;
-}
+using ffdtest::IsEmpty;
 
 struct Fixture
 {

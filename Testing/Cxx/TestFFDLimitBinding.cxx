@@ -138,14 +138,9 @@ bool TestLimitPointsStay()
     auto movedSurface = ffdtest::MakeSurface(moved, setting, 3);
     auto object = vtkSmartPointer<vtkPolyData>::New();
     object->SetPoints(rest->GetOutput()->GetPoints());
-    vtkNew<vtkFFDBind> bind;
-    bind->SetInputData(object);
-    bind->SetSurfaceConnection(rest->GetOutputPort());
-    vtkNew<vtkFFDDeform> deform;
-    deform->SetInputConnection(bind->GetOutputPort());
-    deform->SetSurfaceConnection(movedSurface->GetOutputPort());
-    deform->Update();
-    vtkPointData* arrays = bind->GetOutput()->GetPointData();
+    // The deformed object carries its binding's arrays.
+    auto deformed = DeformFFD(control, moved, object, true, 3, scheme);
+    vtkPointData* arrays = deformed->GetPointData();
     int bytes = 0;
     for (const char* name : { "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal" })
     {
@@ -154,7 +149,7 @@ bool TestLimitPointsStay()
     }
     ok &= ffdtest::Check(bytes == 48 && !arrays->GetArray("FFDTriangle"),
       setting.Name() + ": a limit binding of " + std::to_string(bytes) + " bytes a point");
-    const double error = ffdtest::MaxDistance(deform->GetOutput(), movedSurface->GetOutput()) /
+    const double error = ffdtest::MaxDistance(deformed, movedSurface->GetOutput()) /
       ffdtest::Diagonal(object);
     ok &= ffdtest::Check(error < 1e-6,
       setting.Name() + ": limit points move onto the moved limit surface, error / diagonal " +
