@@ -293,6 +293,15 @@ std::string LimitProblems(const Move& move, int patches, const char* patchName,
   return problem.str();
 }
 
+/// `values` as an id array (what vtkFFDLocalPlacement remembers as the anchors' connectivity).
+vtkSmartPointer<vtkIdTypeArray> AsIdArray(const std::vector<vtkIdType>& values)
+{
+  auto array = vtkSmartPointer<vtkIdTypeArray>::New();
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+
 /// What a local update compares and indexes: the surface's vertices and triangles,
 vtkFFDLocalPlacement::Surface MakeLocalSurface(const MovedSurface& moved, vtkPolyData* surface)
 {
@@ -304,6 +313,22 @@ vtkFFDLocalPlacement::Surface MakeLocalSurface(const MovedSurface& moved, vtkPol
   local.VerticesPerAnchor = 3;
   local.NumberOfAnchors = moved.GetNumberOfTriangles();
   local.Connectivity = surface->GetPolys()->GetConnectivityArray();
+  return local;
+}
+
+/// or, for a limit binding, the patch points and those each anchor reads (`vertices` from
+/// `offsets[a]` for anchor a: a patch, or a patch with its face's frame corners);
+vtkFFDLocalPlacement::Surface LimitLocalSurface(const std::vector<double>& patchPoints,
+  vtkIdType numberOfPatchPoints, vtkIdTypeArray* vertices, const std::vector<vtkIdType>& offsets)
+{
+  vtkFFDLocalPlacement::Surface local;
+  local.Points = patchPoints.data();
+  local.Normals = patchPoints.data();
+  local.NumberOfVertices = numberOfPatchPoints;
+  local.AnchorVertices = vertices->GetPointer(0);
+  local.AnchorVertexOffsets = offsets.data();
+  local.NumberOfAnchors = static_cast<vtkIdType>(offsets.size()) - 1;
+  local.Connectivity = vertices;
   return local;
 }
 
@@ -543,9 +568,7 @@ vtkDoubleArray* vtkFFDDeform::PrepareLimitPatches(vtkPointSet* object, vtkPolyDa
     this->LimitPatchesSignature = signature;
     std::vector<vtkIdType> vertices;
     this->LimitPatches->GetPatchVertices(this->LimitPatchOffsets, vertices);
-    this->LimitPatchVertices = vtkSmartPointer<vtkIdTypeArray>::New();
-    this->LimitPatchVertices->SetNumberOfValues(static_cast<vtkIdType>(vertices.size()));
-    std::copy(vertices.begin(), vertices.end(), this->LimitPatchVertices->GetPointer(0));
+    this->LimitPatchVertices = AsIdArray(vertices);
   }
   const std::string bound = names::GetSignature(object);
   const std::string boundPatches = names::GetFieldString(object, names::LimitSignatureName);
@@ -583,14 +606,9 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
   this->LimitPatches->EvaluatePatchPoints(controlPoints->GetPointer(0), patchPoints);
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   // Local update: only the points whose patch reads a changed patch point are placed again.
-  vtkFFDLocalPlacement::Surface patches;
-  patches.Points = patchPoints.data();
-  patches.Normals = patchPoints.data();
-  patches.NumberOfVertices = this->LimitPatches->GetNumberOfPatchPoints();
-  patches.AnchorVertices = this->LimitPatchVertices->GetPointer(0);
-  patches.AnchorVertexOffsets = this->LimitPatchOffsets.data();
-  patches.NumberOfAnchors = this->LimitPatches->GetNumberOfPatches();
-  patches.Connectivity = this->LimitPatchVertices;
+  const vtkFFDLocalPlacement::Surface patches = LimitLocalSurface(patchPoints,
+    this->LimitPatches->GetNumberOfPatchPoints(), this->LimitPatchVertices,
+    this->LimitPatchOffsets);
   vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches,
     MakeLocalBinding(object, binding.Patch->GetPointer(0), 1,
       { names::LimitPatchName, names::LimitParameterName, names::LimitLocalName }),
@@ -654,9 +672,7 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
     }
     std::vector<vtkIdType> vertices;
     faces->AnchorVertices(this->BlendedLimitOffsets, vertices);
-    this->BlendedLimitVertices = vtkSmartPointer<vtkIdTypeArray>::New();
-    this->BlendedLimitVertices->SetNumberOfValues(static_cast<vtkIdType>(vertices.size()));
-    std::copy(vertices.begin(), vertices.end(), this->BlendedLimitVertices->GetPointer(0));
+    this->BlendedLimitVertices = AsIdArray(vertices);
     this->BlendedLimit = std::move(faces);
   }
 
@@ -665,14 +681,9 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
   this->BlendedLimit->Frames(patchPoints.data(), frames);
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   // Local update: only the points one of whose anchors reads a changed patch point.
-  vtkFFDLocalPlacement::Surface patches;
-  patches.Points = patchPoints.data();
-  patches.Normals = patchPoints.data();
-  patches.NumberOfVertices = this->LimitPatches->GetNumberOfPatchPoints();
-  patches.AnchorVertices = this->BlendedLimitVertices->GetPointer(0);
-  patches.AnchorVertexOffsets = this->BlendedLimitOffsets.data();
-  patches.NumberOfAnchors = this->LimitPatches->GetNumberOfPatches();
-  patches.Connectivity = this->BlendedLimitVertices;
+  const vtkFFDLocalPlacement::Surface patches = LimitLocalSurface(patchPoints,
+    this->LimitPatches->GetNumberOfPatchPoints(), this->BlendedLimitVertices,
+    this->BlendedLimitOffsets);
   vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches,
     MakeLocalBinding(object, binding.Patch->GetPointer(0), binding.Anchors,
       { names::BlendLimitPatchName, names::BlendLimitParameterName, names::BlendLimitLocalName,
