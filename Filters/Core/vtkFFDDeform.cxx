@@ -192,6 +192,22 @@ struct MovePoints
   }
 };
 
+/// The problems the limit loops count, totalled over threads: patch ids outside the surface's
+/// patches, parameters not finite or far outside their patch, points moved to NaN or infinity.
+struct LimitTotals
+{
+  std::atomic<vtkIdType> BadPatches{ 0 };
+  std::atomic<vtkIdType> BadParameters{ 0 };
+  std::atomic<vtkIdType> NonFinite{ 0 };
+
+  void Add(vtkIdType badPatches, vtkIdType badParameters, vtkIdType nonFinite)
+  {
+    AddCount(this->BadPatches, badPatches);
+    AddCount(this->BadParameters, badParameters);
+    AddCount(this->NonFinite, nonFinite);
+  }
+};
+
 /// Moves a range of limit-bound points: the limit frame at (patch, s, t) of the moved patch
 /// points, p' = q' + a E1' + b E2' + c N'.
 struct MoveLimitPoints
@@ -202,9 +218,7 @@ struct MoveLimitPoints
   const double* Parameter;
   const double* Local;
   double* Moved;
-  std::atomic<vtkIdType> BadPatches{ 0 };
-  std::atomic<vtkIdType> BadParameters{ 0 }; // not finite, or far outside the patch
-  std::atomic<vtkIdType> NonFinite{ 0 };
+  LimitTotals Totals;
 
   FFD_HEAVY_LOOP void operator()(vtkIdType first, vtkIdType last)
   {
@@ -238,9 +252,7 @@ struct MoveLimitPoints
         ++nonFinite;
       }
     }
-    AddCount(this->BadPatches, badPatches);
-    AddCount(this->BadParameters, badParameters);
-    AddCount(this->NonFinite, nonFinite);
+    this->Totals.Add(badPatches, badParameters, nonFinite);
   }
 };
 
@@ -252,42 +264,37 @@ struct MoveBlendedLimitPoints
   const double* Frames;
   vtkFFDBlendedLimit::Binding Bound;
   double* Moved;
-  std::atomic<vtkIdType> BadPatches{ 0 };
-  std::atomic<vtkIdType> BadParameters{ 0 };
-  std::atomic<vtkIdType> NonFinite{ 0 };
+  LimitTotals Totals;
 
   void operator()(vtkIdType first, vtkIdType last)
   {
     vtkFFDBlendedLimit::Problems problems;
     this->Limit.MoveRange(
       this->PatchPoints, this->Frames, this->Bound, first, last, this->Moved, problems);
-    AddCount(this->BadPatches, problems.BadPatches);
-    AddCount(this->BadParameters, problems.BadParameters);
-    AddCount(this->NonFinite, problems.NonFinite);
+    this->Totals.Add(problems.BadPatches, problems.BadParameters, problems.NonFinite);
   }
 };
 
 /// What the limit loops counted, as the error to report (empty when nothing): patch ids
 /// outside the `patches` of the surface, parameters not a patch's, non-finite results (from
 /// the values `values` names).
-template <typename Move>
-std::string LimitProblems(const Move& move, int patches, const char* patchName,
+std::string LimitProblems(const LimitTotals& totals, int patches, const char* patchName,
   const char* parameterName, const std::string& values)
 {
   std::ostringstream problem;
-  if (move.BadPatches > 0)
+  if (totals.BadPatches > 0)
   {
-    problem << move.BadPatches << " points of '" << patchName
+    problem << totals.BadPatches << " points of '" << patchName
             << "' name a patch outside the limit surface's " << patches << " patches";
   }
-  else if (move.BadParameters > 0)
+  else if (totals.BadParameters > 0)
   {
-    problem << move.BadParameters << " points of '" << parameterName
+    problem << totals.BadParameters << " points of '" << parameterName
             << "' hold parameters (s, t) that are not finite or outside their patch";
   }
-  else if (move.NonFinite > 0)
+  else if (totals.NonFinite > 0)
   {
-    problem << move.NonFinite << " points would move to NaN or infinite positions: their "
+    problem << totals.NonFinite << " points would move to NaN or infinite positions: their "
             << values << " values are not finite or too large";
   }
   return problem.str();
@@ -630,8 +637,8 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
     this->NumberOfPlacedPoints = numberOfPoints;
   }
   this->UpdateProgress(1.0);
-  const std::string moveProblem = LimitProblems(move, this->LimitPatches->GetNumberOfPatches(),
-    names::LimitPatchName, names::LimitParameterName,
+  const std::string moveProblem = LimitProblems(move.Totals,
+    this->LimitPatches->GetNumberOfPatches(), names::LimitPatchName, names::LimitParameterName,
     std::string("'") + names::LimitLocalName + "'");
   if (!moveProblem.empty())
   {
@@ -710,8 +717,9 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
     this->NumberOfPlacedPoints = numberOfPoints;
   }
   this->UpdateProgress(1.0);
-  const std::string moveProblem = LimitProblems(move, this->LimitPatches->GetNumberOfPatches(),
-    names::BlendLimitPatchName, names::BlendLimitParameterName,
+  const std::string moveProblem = LimitProblems(move.Totals,
+    this->LimitPatches->GetNumberOfPatches(), names::BlendLimitPatchName,
+    names::BlendLimitParameterName,
     std::string("'") + names::BlendLimitLocalName + "' or '" + names::BlendLimitWeightName + "'");
   if (!moveProblem.empty())
   {
