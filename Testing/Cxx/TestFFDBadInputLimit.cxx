@@ -6,8 +6,9 @@
 // limit surface whose control arrays are damaged, and adaptive refinement of a limit binding
 // (not supported yet): each is refused with an error that names the problem, and the output
 // is empty. The same for a blended binding with limit anchors (FFDBlendLimitPatch, ...: bad
-// patch ids, NaN or far-off parameters, wrong components, signature mismatches). A good run comes first each time, so the error is not
-// the leftover of a first execution.
+// patch ids, NaN or far-off parameters, wrong components, signature mismatches), and for a
+// control mesh whose limit patches would not fit in memory. A good run comes first each time,
+// so the error is not the leftover of a first execution.
 
 #include "FFDTestUtilities.h"
 

@@ -204,7 +204,8 @@ inline void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, d
   }
 }
 
-inline double vtkFFDLimitPatches::ToSquare(int patch, double s, double t, double& x, double& y) const
+inline double vtkFFDLimitPatches::ToSquare(
+  int patch, double s, double t, double& x, double& y) const
 {
   const double scale = this->PatchScale[patch];
   x = (s - this->PatchCorner[2 * patch]) * scale;
