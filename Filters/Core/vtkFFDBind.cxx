@@ -461,7 +461,7 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
   return true;
 }
 
-bool vtkFFDBind::PrepareLimitPatches(vtkPolyData* surface)
+vtkDoubleArray* vtkFFDBind::PrepareLimitPatches(vtkPolyData* surface)
 {
   vtkInternals& internals = *this->Internals;
   vtkFFDBindingArrays::LimitSurface limit;
@@ -469,51 +469,38 @@ bool vtkFFDBind::PrepareLimitPatches(vtkPolyData* surface)
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
-    return false;
+    return nullptr;
   }
   const std::string signature = vtkFFDBindingArrays::GetSignature(surface);
   if (signature != internals.LimitPatchesSignature)
   {
     internals.LimitPatchesSignature.clear();
     internals.BlendedLimitFaces.reset();
-    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
-      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
-    const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
-      limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
-    if (!internals.LimitPatches.Build(limit.Loop, limit.ControlPoints->GetNumberOfTuples(),
-          offsets, points, vtkFFDAvailableMemory::Bytes()))
+    if (!internals.LimitPatches.Build(limit, vtkFFDAvailableMemory::Bytes()))
     {
       vtkErrorMacro(<< internals.LimitPatches.Error());
-      return false;
+      return nullptr;
     }
     internals.LimitPatchesSignature = signature;
   }
-  return true;
+  return limit.ControlPoints;
 }
 
 bool vtkFFDBind::PrepareBlendedLimit(vtkPolyData* surface)
 {
   vtkInternals& internals = *this->Internals;
-  if (!this->PrepareLimitPatches(surface))
+  vtkDoubleArray* controlPoints = this->PrepareLimitPatches(surface);
+  if (!controlPoints)
   {
     return false;
   }
-  vtkFFDBindingArrays::LimitSurface limit;
-  vtkFFDBindingArrays::GetLimitSurface(surface, limit); // checked above
   if (!internals.BlendedLimitFaces)
   {
-    std::unique_ptr<vtkFFDBlendedLimit> faces(new vtkFFDBlendedLimit);
-    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
-      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
-    if (!faces->Build(internals.LimitPatches, offsets))
-    {
-      vtkErrorMacro(<< faces->Error());
-      return false;
-    }
-    internals.BlendedLimitFaces = std::move(faces);
+    internals.BlendedLimitFaces.reset(new vtkFFDBlendedLimit);
+    internals.BlendedLimitFaces->Build(internals.LimitPatches);
   }
   internals.LimitPatches.EvaluatePatchPoints(
-    limit.ControlPoints->GetPointer(0), internals.BlendedLimitPoints);
+    controlPoints->GetPointer(0), internals.BlendedLimitPoints);
   return true;
 }
 
@@ -527,14 +514,13 @@ bool vtkFFDBind::PrepareLimit(vtkPolyData* surface)
   }
   internals.LimitSurface = nullptr;
   internals.LimitBinding.reset();
-  if (!this->PrepareLimitPatches(surface))
+  vtkDoubleArray* controlPoints = this->PrepareLimitPatches(surface);
+  if (!controlPoints)
   {
     return false;
   }
-  vtkFFDBindingArrays::LimitSurface limit;
-  vtkFFDBindingArrays::GetLimitSurface(surface, limit); // checked above
   std::unique_ptr<vtkFFDLimitBinding> binding(new vtkFFDLimitBinding);
-  if (!binding->Prepare(internals.LimitPatches, limit.ControlPoints->GetPointer(0),
+  if (!binding->Prepare(internals.LimitPatches, controlPoints->GetPointer(0),
         SegmentsPerSide(surface, internals.LimitPatches)))
   {
     vtkErrorMacro(<< binding->Error());

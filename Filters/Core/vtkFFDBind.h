@@ -93,6 +93,8 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkDoubleArray;
+
 class SUBDIVISIONFFDFILTERS_EXPORT vtkFFDBind : public vtkFFDSurfaceInputAlgorithm
 {
 public:
@@ -193,7 +195,11 @@ private:
   bool PrepareBlended(vtkPolyData* surface);
   bool BindBlended(vtkPointSet* object, vtkPolyData* surface);
   bool AddInfluence(vtkPolyData* surface, vtkPointSet* output);
-  bool PrepareLimitPatches(vtkPolyData* surface);
+  /**
+   * The limit patches of `surface`, built when its signature changed. Returns the surface's
+   * control points, or null after an error.
+   */
+  vtkDoubleArray* PrepareLimitPatches(vtkPolyData* surface);
   bool PrepareBlendedLimit(vtkPolyData* surface);
   bool PrepareLimit(vtkPolyData* surface);
   bool BindLimit(vtkPointSet* object, vtkPolyData* surface);

@@ -561,13 +561,7 @@ vtkDoubleArray* vtkFFDDeform::PrepareLimitPatches(vtkPointSet* object, vtkPolyDa
   {
     this->LimitPatchesSignature.clear();
     this->BlendedLimit.reset();
-    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
-      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
-    const std::vector<vtkIdType> points(limit.FacePoints->GetPointer(0),
-      limit.FacePoints->GetPointer(0) + limit.FacePoints->GetNumberOfValues());
-    if (!this->LimitPatches->Build(
-          limit.Loop, limit.ControlPoints->GetNumberOfTuples(), offsets, points,
-          vtkFFDAvailableMemory::Bytes()))
+    if (!this->LimitPatches->Build(limit, vtkFFDAvailableMemory::Bytes()))
     {
       vtkErrorMacro(<< this->LimitPatches->Error());
       return nullptr;
@@ -667,20 +661,11 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
   }
   if (!this->BlendedLimit)
   {
-    names::LimitSurface limit;
-    names::GetLimitSurface(surface, limit); // checked by PrepareLimitPatches
-    const std::vector<vtkIdType> offsets(limit.FaceOffsets->GetPointer(0),
-      limit.FaceOffsets->GetPointer(0) + limit.FaceOffsets->GetNumberOfValues());
-    std::unique_ptr<vtkFFDBlendedLimit> faces(new vtkFFDBlendedLimit);
-    if (!faces->Build(*this->LimitPatches, offsets))
-    {
-      vtkErrorMacro(<< faces->Error());
-      return false;
-    }
+    this->BlendedLimit.reset(new vtkFFDBlendedLimit);
+    this->BlendedLimit->Build(*this->LimitPatches);
     std::vector<vtkIdType> vertices;
-    faces->AnchorVertices(this->BlendedLimitOffsets, vertices);
+    this->BlendedLimit->AnchorVertices(this->BlendedLimitOffsets, vertices);
     this->BlendedLimitVertices = AsIdArray(vertices);
-    this->BlendedLimit = std::move(faces);
   }
 
   std::vector<double> patchPoints, frames;

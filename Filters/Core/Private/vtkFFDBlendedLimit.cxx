@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace
 {
@@ -29,51 +28,26 @@ bool Solve2D(const double a[2], const double e1[2], const double e2[2], const do
 }
 }
 
-bool vtkFFDBlendedLimit::Build(
-  const vtkFFDLimitPatches& patches, const std::vector<vtkIdType>& offsets)
+void vtkFFDBlendedLimit::Build(const vtkFFDLimitPatches& patches)
 {
   this->Patches = &patches;
-  this->FaceSize.clear();
+  this->FaceSize = patches.GetBaseFaceSizes();
   this->FirstPtex.clear();
-  int ptex = 0;
-  for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
-  {
-    const int size = static_cast<int>(offsets[f + 1] - offsets[f]);
-    if (patches.IsTriangular())
-    {
-      // The fan of vtkFFDLimitPatches::Build: one triangle, one ptex face, each.
-      for (int k = 1; k + 1 < size; ++k)
-      {
-        this->FaceSize.push_back(3);
-        this->FirstPtex.push_back(ptex++);
-      }
-      continue;
-    }
-    this->FaceSize.push_back(size);
-    this->FirstPtex.push_back(ptex);
-    ptex += size == 4 ? 1 : size;
-  }
-  if (ptex != patches.GetNumberOfPtexFaces())
-  {
-    std::ostringstream why;
-    why << "the limit surface's " << patches.GetNumberOfPtexFaces()
-        << " ptex faces are not the " << ptex << " of its control polygons";
-    this->ErrorMessage = why.str();
-    return false;
-  }
-  // The face of each patch, through its ptex face.
-  std::vector<vtkIdType> faceOfPtex(ptex, -1);
+  // A Catmull-Clark quad and a Loop triangle are one ptex face, another n-gon n of them.
+  std::vector<vtkIdType> faceOfPtex;
   for (std::size_t f = 0; f < this->FaceSize.size(); ++f)
   {
-    const int count = (patches.IsTriangular() || this->FaceSize[f] == 4) ? 1 : this->FaceSize[f];
-    std::fill_n(faceOfPtex.begin() + this->FirstPtex[f], count, static_cast<vtkIdType>(f));
+    const int size = this->FaceSize[f];
+    this->FirstPtex.push_back(static_cast<int>(faceOfPtex.size()));
+    faceOfPtex.insert(faceOfPtex.end(), (patches.IsTriangular() || size == 4) ? 1 : size,
+      static_cast<vtkIdType>(f));
   }
+  // The face of each patch, through its ptex face.
   this->PatchFace.resize(patches.GetNumberOfPatches());
   for (int p = 0; p < patches.GetNumberOfPatches(); ++p)
   {
     this->PatchFace[p] = faceOfPtex[patches.GetPtexFaceOfPatch(p)];
   }
-  return true;
 }
 
 void vtkFFDBlendedLimit::Corner(vtkIdType face, int k, int& ptex, double& s, double& t) const

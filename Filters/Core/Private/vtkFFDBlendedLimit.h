@@ -31,7 +31,6 @@
 
 #include "vtkType.h"
 
-#include <string>
 #include <vector>
 
 class vtkFFDLimitPatches;
@@ -40,12 +39,10 @@ class vtkFFDBlendedLimit
 {
 public:
   /**
-   * Build the faces of `patches` (kept by reference) from the control polygons it was built
-   * from (`offsets`, one more than the polygons). False and Error() when their ptex faces are
-   * not those of the patches.
+   * Take the faces of `patches` (kept by reference): the faces it gave OpenSubdiv, each with
+   * its first ptex face, and the face of each patch.
    */
-  bool Build(const vtkFFDLimitPatches& patches, const std::vector<vtkIdType>& offsets);
-  const std::string& Error() const { return this->ErrorMessage; }
+  void Build(const vtkFFDLimitPatches& patches);
 
   /** The faces: the patches of the surface (Loop: the fanned triangles). */
   vtkIdType GetNumberOfFaces() const { return static_cast<vtkIdType>(this->FaceSize.size()); }
@@ -99,7 +96,6 @@ private:
   std::vector<int> FaceSize;   // corners of each face
   std::vector<int> FirstPtex;  // each face's first ptex face
   std::vector<vtkIdType> PatchFace; // the face of each limit patch
-  std::string ErrorMessage;
 };
 
 #endif

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDLimitPatches.h"
 
+#include "vtkFFDBindingArrays.h"
 #include "vtkFFDThreading.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
 
 #include <opensubdiv/far/patchMap.h>
 #include <opensubdiv/far/patchTable.h>
@@ -49,14 +53,20 @@ vtkFFDLimitPatches::vtkFFDLimitPatches()
 
 vtkFFDLimitPatches::~vtkFFDLimitPatches() = default;
 
-bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
-  const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& points, double memoryBudget)
+bool vtkFFDLimitPatches::Build(
+  const vtkFFDBindingArrays::LimitSurface& limit, double memoryBudget)
 {
+  const bool loop = limit.Loop;
+  const vtkIdType numberOfControlPoints = limit.ControlPoints->GetNumberOfTuples();
+  const vtkIdType* offsets = limit.FaceOffsets->GetPointer(0);
+  const vtkIdType* points = limit.FacePoints->GetPointer(0);
   this->Loop = loop;
   this->NumberOfControlPoints = numberOfControlPoints;
   this->IsolationLevel = Isolation;
   // OpenSubdiv wants the used points only, numbered compactly.
-  std::vector<int> compact(numberOfControlPoints, -1), sizes, corners;
+  std::vector<int> compact(numberOfControlPoints, -1), corners;
+  std::vector<int>& sizes = this->BaseFaceSizes;
+  sizes.clear();
   std::vector<vtkIdType> original;
   auto addCorner = [&](vtkIdType point)
   {
@@ -68,9 +78,9 @@ bool vtkFFDLimitPatches::Build(bool loop, vtkIdType numberOfControlPoints,
     }
     corners.push_back(id);
   };
-  for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
+  for (vtkIdType f = 0; f + 1 < limit.FaceOffsets->GetNumberOfValues(); ++f)
   {
-    const vtkIdType* face = points.data() + offsets[f];
+    const vtkIdType* face = points + offsets[f];
     const int size = static_cast<int>(offsets[f + 1] - offsets[f]);
     if (!loop)
     {

@@ -44,6 +44,11 @@
 #include <string>
 #include <vector>
 
+namespace vtkFFDBindingArrays
+{
+struct LimitSurface;
+}
+
 class vtkFFDLimitPatches
 {
 public:
@@ -53,17 +58,21 @@ public:
   vtkFFDLimitPatches& operator=(const vtkFFDLimitPatches&) = delete;
 
   /**
-   * Build the patches of the control polygons (`offsets` into `points`, original control point
-   * ids below `numberOfControlPoints`), Loop (other polygons split into fans from their first
-   * vertex, as vtkFFDSubdivisionStencils does) or Catmull-Clark. False and Error() when
+   * Build the patches of a limit surface's control polygons (its `FaceOffsets` into
+   * `FacePoints`, ids of its `ControlPoints`), Loop (other polygons split into fans from their
+   * first vertex, as vtkFFDSubdivisionStencils does) or Catmull-Clark. False and Error() when
    * OpenSubdiv refuses the topology, or when the patches would take more than `memoryBudget`
    * bytes (estimated from the base topology, before anything is refined).
    */
-  bool Build(bool loop, vtkIdType numberOfControlPoints, const std::vector<vtkIdType>& offsets,
-    const std::vector<vtkIdType>& points, double memoryBudget);
+  bool Build(const vtkFFDBindingArrays::LimitSurface& limit, double memoryBudget);
   const std::string& Error() const { return this->ErrorMessage; }
 
   bool IsTriangular() const { return this->Loop; }
+  /**
+   * The sizes of the faces given to OpenSubdiv, in order: the control polygons (Catmull-Clark)
+   * or the triangles of their fans (Loop).
+   */
+  const std::vector<int>& GetBaseFaceSizes() const { return this->BaseFaceSizes; }
   int GetNumberOfPtexFaces() const;
   int GetNumberOfPatches() const { return static_cast<int>(this->PatchFaces.size()); }
   /** The ptex face `patch` lies in. */
@@ -157,6 +166,7 @@ private:
   bool Loop = false;
   vtkIdType NumberOfControlPoints = 0;
   int IsolationLevel = 0;
+  std::vector<int> BaseFaceSizes;
   std::vector<int> PatchFaces; // ptex face of each patch
   // How a patch is evaluated: by OpenSubdiv's basis, or as a polynomial of its own (interior
   // regular Catmull-Clark patches, most of such a surface, are bicubic; regular Loop patches
