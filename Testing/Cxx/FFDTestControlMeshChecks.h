@@ -12,7 +12,6 @@
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
 #include "vtkFFDDeform.h"
-#include "vtkFeatureEdges.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkMassProperties.h"
@@ -27,18 +26,6 @@
 
 namespace ffdtest
 {
-inline vtkIdType CountFeatureEdges(vtkPolyData* mesh, bool boundary)
-{
-  vtkNew<vtkFeatureEdges> edges;
-  edges->SetInputData(mesh);
-  edges->SetBoundaryEdges(boundary);
-  edges->SetNonManifoldEdges(!boundary);
-  edges->SetFeatureEdges(false);
-  edges->SetManifoldEdges(false);
-  edges->Update();
-  return edges->GetOutput()->GetNumberOfCells();
-}
-
 /// V - E + F of the polygons of `mesh`.
 inline vtkIdType EulerCharacteristic(vtkPolyData* mesh)
 {

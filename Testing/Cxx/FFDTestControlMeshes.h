@@ -17,7 +17,6 @@
 #include "vtkExecutive.h"
 #include "vtkFFDCheckControlMesh.h"
 #include "vtkFFDControlSurface.h"
-#include "vtkFeatureEdges.h"
 
 #ifdef FFD_TEST_WITH_CGAL
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -71,18 +70,6 @@ inline std::vector<std::array<double, 3>> Circle(int count, double radius,
     points.push_back(p);
   }
   return points;
-}
-
-inline vtkIdType CountFeatureEdges(vtkPolyData* mesh, bool boundary)
-{
-  vtkNew<vtkFeatureEdges> edges;
-  edges->SetInputData(mesh);
-  edges->FeatureEdgesOff();
-  edges->ManifoldEdgesOff();
-  edges->SetBoundaryEdges(boundary);
-  edges->SetNonManifoldEdges(!boundary);
-  edges->Update();
-  return edges->GetOutput()->GetNumberOfLines();
 }
 
 /// Every property a tool's output must have; `bounds` (or nullptr) within `tolerance`.

@@ -7,6 +7,8 @@
 #ifndef FFDTestRefinement_h
 #define FFDTestRefinement_h
 
+#include "FFDTestUtilities.h"
+
 #include "vtkFFDAdaptiveRefine.h"
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
@@ -17,7 +19,6 @@
 #include "vtkCleanPolyData.h"
 #include "vtkCubeSource.h"
 #include "vtkDoubleArray.h"
-#include "vtkFeatureEdges.h"
 #include "vtkGenericCell.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
@@ -278,19 +279,7 @@ inline double DistanceToReference(vtkPolyData* mesh, vtkPolyData* reference)
 /// Boundary and non-manifold edge counts (vtkFeatureEdges).
 inline std::pair<vtkIdType, vtkIdType> OpenAndNonManifoldEdges(vtkPolyData* mesh)
 {
-  vtkIdType counts[2];
-  for (int kind = 0; kind < 2; ++kind)
-  {
-    vtkNew<vtkFeatureEdges> edges;
-    edges->SetInputData(mesh);
-    edges->FeatureEdgesOff();
-    edges->ManifoldEdgesOff();
-    edges->SetBoundaryEdges(kind == 0);
-    edges->SetNonManifoldEdges(kind == 1);
-    edges->Update();
-    counts[kind] = edges->GetOutput()->GetNumberOfLines();
-  }
-  return { counts[0], counts[1] };
+  return { ffdtest::CountFeatureEdges(mesh, true), ffdtest::CountFeatureEdges(mesh, false) };
 }
 
 /// How many edges two faces cross in the same direction (0 when the orientation agrees).

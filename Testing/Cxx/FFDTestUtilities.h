@@ -10,6 +10,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkFeatureEdges.h"
 #include "vtkFFDControlSurface.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
@@ -300,6 +301,20 @@ inline bool Check(bool ok, const std::string& what)
   return ok;
 }
 
+/// The boundary edges (`boundary`) or the non-manifold edges of `mesh`, as vtkFeatureEdges
+/// finds them: an independent check of the project's own mesh check.
+inline vtkIdType CountFeatureEdges(vtkPolyData* mesh, bool boundary)
+{
+  vtkNew<vtkFeatureEdges> edges;
+  edges->SetInputData(mesh);
+  edges->SetBoundaryEdges(boundary);
+  edges->SetNonManifoldEdges(!boundary);
+  edges->SetFeatureEdges(false);
+  edges->SetManifoldEdges(false);
+  edges->Update();
+  return edges->GetOutput()->GetNumberOfCells();
+}
+
 /// The cases of a test that read the shared data folder (../shared/data beside the checkout)
 /// run on their own when the test's first argument is "shared-data": CTest runs them as
 /// Cxx.<Test>.SharedData (Testing/Cxx/CMakeLists.txt), which it reports as skipped when the
@@ -313,7 +328,7 @@ inline bool SharedDataCases(int argc, char* argv[])
 /// the cases are skipped, when the file is absent.
 inline std::string SharedDataFile(const std::string& name)
 {
-  const std::string path = std::string(SUBDIVFFD_SHARED_DATA) + "/" + name;
+  const std::string path = std::string(SUBDIVFFD_DATA_DIR) + "/" + name;
   if (!vtksys::SystemTools::FileExists(path, true))
   {
     std::cout << "skipped: " << path << " is absent" << std::endl;
