@@ -20,7 +20,7 @@ target_link_libraries(ffd_benchmark PRIVATE
 # The tear measurement is shared with Cxx.TestFFDBlendedBinding.
 target_include_directories(ffd_benchmark PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
 target_compile_definitions(ffd_benchmark PRIVATE
-  SUBDIVFFD_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+  SUBDIVFFD_DATA_DIR="${SUBDIVFFD_DATA_DIR}")
 
 add_test(NAME Benchmark.Quick COMMAND ffd_benchmark --quick)
 set_tests_properties(Benchmark.Quick PROPERTIES

@@ -136,9 +136,6 @@
 #include <sys/stat.h>
 #include <vector>
 
-#ifndef SUBDIVFFD_SHARED_DATA
-#define SUBDIVFFD_SHARED_DATA "../shared/data"
-#endif
 
 namespace
 {
@@ -533,7 +530,7 @@ struct Options
   int Updates = 20;
   double DPSCapSeconds = 120.0;
   double DPSMemoryGB = 4.0;
-  std::string DataDir = SUBDIVFFD_SHARED_DATA;
+  std::string DataDir = SUBDIVFFD_DATA_DIR;
 };
 
 std::string SchemeLabel(const Config& c)
@@ -1707,8 +1704,13 @@ struct Benchmark
   /// largest and 99.9th-percentile edge stretch against anchors, bytes, bind and update time.
   void CaseTears()
   {
-    std::string name;
-    auto object = ffdtears::LoadObject(this->Opts.DataDir, name);
+    auto object = ffdtears::LoadSpot(this->Opts.DataDir);
+    if (!object)
+    {
+      std::cout << "\n(tears) skipped: its figures are spot's" << std::endl;
+      return;
+    }
+    const std::string name = "spot";
     if (this->Opts.Quick)
     {
       object = ffdtears::Refined(object, 0);
@@ -1986,7 +1988,7 @@ void PrintUsage()
        "  --updates   control-point moves timed per configuration (default 20)\n"
        "  --dps-cap   skip vtkDeformPointSet above this many seconds (default 120), estimate\n"
        "  --dps-mem   skip it above this many GB of weights (default 4)\n"
-       "  --data      directory of stanford-bunny.obj (default " SUBDIVFFD_SHARED_DATA ")\n"
+       "  --data      directory of stanford-bunny.obj (default " SUBDIVFFD_DATA_DIR ")\n"
        "Columns (ms are medians): build = first control-surface execution, bind1 = first\n"
        "vtkFFDBind (builds the surface's BVH), bind = vtkFFDBind of a modified object (BVH kept),\n"
        "surf upd / deform / upd total = one update after every control point moved, floor = plain\n"

@@ -53,7 +53,7 @@ create_test_sourcelist(driver_sources SubdivisionFFDCxxTests.cxx ${cxx_test_sour
 add_executable(SubdivisionFFDCxxTests ${driver_sources})
 target_include_directories(SubdivisionFFDCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(SubdivisionFFDCxxTests PRIVATE
-  SUBDIVFFD_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+  SUBDIVFFD_DATA_DIR="${SUBDIVFFD_DATA_DIR}")
 target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   SubdivisionFFD::Filters
   SubdivisionFFD::ControlMesh
@@ -90,21 +90,38 @@ foreach (source IN LISTS cxx_test_sources)
   endif ()
   set_tests_properties(Cxx.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
 endforeach ()
-# The cases that read ../shared/data run as tests of their own, which CTest reports as skipped
-# (VTK_SKIP_RETURN_CODE) when the data is absent (ffdtest::SharedDataCases).
-foreach (test IN ITEMS TestFFDAutoControlMesh TestFFDReferenceSchemes)
-  if (TEST Cxx.${test} AND SUBDIVFFD_WITH_CGAL)
-    add_test(NAME Cxx.${test}.SharedData COMMAND SubdivisionFFDCxxTests ${test} shared-data)
-    set_tests_properties(Cxx.${test}.SharedData PROPERTIES
-      FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:"
-      SKIP_RETURN_CODE        125
-      LABELS                  "SharedData")
-  endif ()
+# The cases that read a mesh of SUBDIVFFD_DATA_DIR run as tests of their own, which CTest reports
+# as skipped (VTK_SKIP_RETURN_CODE) when the mesh is absent (ffdtest::SharedDataCases).
+set(shared_data_tests TestFFDBlendedBinding TestFFDBlendedLimit)
+if (SUBDIVFFD_WITH_CGAL)
+  list(APPEND shared_data_tests TestFFDAutoControlMesh TestFFDReferenceSchemes)
+endif ()
+foreach (test IN LISTS shared_data_tests)
+  add_test(NAME Cxx.${test}.SharedData COMMAND SubdivisionFFDCxxTests ${test} shared-data)
+  set_tests_properties(Cxx.${test}.SharedData PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:"
+    SKIP_RETURN_CODE        125
+    LABELS                  "SharedData")
 endforeach ()
 # 5 million points: not in the default run (-LE long); `ctest -L scale` runs it.
 if (TEST Cxx.TestFFDScale)
   set_tests_properties(Cxx.TestFFDScale PROPERTIES LABELS "long;scale" TIMEOUT 900)
 endif ()
+
+# Valgrind (Scripts/sanitize.sh: ctest -T memcheck -L memcheck) where ASan is blind, inside the
+# libraries built without it: the bad-input tests, identity, save/load and the local updates
+# without their large threaded cases (Cxx.TestFFDLocalUpdates.Small; every binding kind
+# between them), each about 45 times slower there than here.
+add_test(NAME Cxx.TestFFDLocalUpdates.Small COMMAND SubdivisionFFDCxxTests TestFFDLocalUpdates --small)
+set_tests_properties(Cxx.TestFFDLocalUpdates.Small PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
+foreach (test IN ITEMS TestFFDBadInput TestFFDBadInputFreeFormDeformation TestFFDBadInputLimit
+    TestFFDBadInputPipeline TestFFDBadInputRefine TestFFDControlMeshToolsBadInput TestFFDIdentity
+    TestFFDSaveLoad TestFFDLocalUpdates.Small)
+  set_property(TEST Cxx.${test} APPEND PROPERTY LABELS memcheck)
+endforeach ()
+# Without CGAL these run other code (FFDTestControlMeshes.h checks against CGAL when it is there).
+ffd_label_pip_build_tests(Cxx.TestFFDCheckControlMesh Cxx.TestFFDControlMeshToolsBadInput
+  Cxx.TestFFDSweepFrames)
 
 # The C++ example, built against an installed copy of this build with find_package.
 add_test(NAME Cxx.InstalledExample

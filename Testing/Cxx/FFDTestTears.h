@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The tear measurement of issue 15, shared by Cxx.TestFFDBlendedBinding and ffd_benchmark: an
-// object (spot from ../shared/data, else a generated ellipsoid) in a loose box control mesh (4 x
+// object (spot from the shared data folder, SUBDIVFFD_DATA_DIR) in a loose box control mesh (4 x
 // 4 x 4 quads, margin 5 % of the object's size, triangulated), the edit of
 // Testing/Benchmarks/ffd_band_blend_study.py, Loop level 3, and the edge stretch |e'| / |e| of
 // the deformed object at L0, L1 and L2 (the object split 1-to-4 once and twice by
@@ -28,9 +28,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkSphereSource.h"
-#include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
@@ -45,34 +42,22 @@
 
 namespace ffdtears
 {
-/// Spot (duplicates merged, triangles) from `dataDir`, or a generated ellipsoid without it.
-inline vtkSmartPointer<vtkPolyData> LoadObject(const std::string& dataDir, std::string& name)
+/// Spot (duplicates merged, triangles) from `dataDir`, or nullptr, with a line that says so,
+/// when the file is absent: the thresholds of the tear tests were measured on spot, so a caller
+/// skips rather than measuring another object against them.
+inline vtkSmartPointer<vtkPolyData> LoadSpot(const std::string& dataDir)
 {
   const std::string file = dataDir + "/spot.obj";
   struct stat info;
-  vtkSmartPointer<vtkAlgorithm> source;
-  if (stat(file.c_str(), &info) == 0)
+  if (stat(file.c_str(), &info) != 0)
   {
-    auto reader = vtkSmartPointer<vtkOBJReader>::New();
-    reader->SetFileName(file.c_str());
-    source = reader;
-    name = "spot";
+    std::cout << "skipped: " << file << " is absent" << std::endl;
+    return nullptr;
   }
-  else
-  {
-    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-    sphere->SetThetaResolution(60);
-    sphere->SetPhiResolution(40);
-    vtkNew<vtkTransform> scale;
-    scale->Scale(1.0, 0.7, 0.5);
-    auto transform = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
-    transform->SetInputConnection(sphere->GetOutputPort());
-    transform->SetTransform(scale);
-    source = transform;
-    name = "generated ellipsoid";
-  }
+  vtkNew<vtkOBJReader> reader;
+  reader->SetFileName(file.c_str());
   vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(source->GetOutputPort());
+  clean->SetInputConnection(reader->GetOutputPort());
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputConnection(clean->GetOutputPort());
   triangles->Update();

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Blended binding (vtkFFDBind::SetBindingModeToBlended, issue 15):
-// - no tears: on the tear measurement of FFDTestTears.h (spot, or a generated ellipsoid without
-//   ../shared/data, in a loose 98-point box, the study's edit), the nearest rule's largest edge
+// - no tears (Cxx.TestFFDBlendedBinding.SharedData, skipped without spot): on the tear
+//   measurement of FFDTestTears.h (spot in a loose 98-point box, the study's edit), the nearest
+//   rule's largest edge
 //   stretch grows with the object's refinement L0 -> L2 (it tears: x3.8 on spot), the blended
 //   one's stays within 1.2x its L0 value, under 3.2 (99.9th percentile under 2.7), the targets
 //   of issue 15. The edit's 20 % of the points break ties by point id (the study's numpy
@@ -19,6 +20,7 @@
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
 #include "vtkFFDDeform.h"
+#include "vtkTesting.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
@@ -185,12 +187,16 @@ bool CheckPiecesAndReExecution(vtkPolyData* control)
   return ok;
 }
 
-/// The tear measurement: nearest tears (its largest stretch grows with refinement), blended
-/// does not.
-bool CheckTears()
+/// The tear measurement on spot: nearest tears (its largest stretch grows with refinement),
+/// blended does not. VTK_SKIP_RETURN_CODE when spot is absent.
+int TearCases()
 {
-  std::string name;
-  auto object = ffdtears::LoadObject(SUBDIVFFD_SHARED_DATA, name);
+  auto object = ffdtears::LoadSpot(SUBDIVFFD_DATA_DIR);
+  if (!object)
+  {
+    return VTK_SKIP_RETURN_CODE;
+  }
+  const std::string name = "spot";
   auto control = ffdtears::MakeBox(object);
   auto moved = ffdtears::IssueEdit(control, ffdtears::Diagonal(object));
   auto rest = ffdtears::Surface(control);
@@ -229,12 +235,16 @@ bool CheckTears()
         Format(blended[level].MaxStretch) + " (at most 3.2), 99.9th percentile " +
         Format(blended[level].P999Stretch) + " (at most 2.7)");
   }
-  return ok;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 }
 
-int TestFFDBlendedBinding(int, char*[])
+int TestFFDBlendedBinding(int argc, char* argv[])
 {
+  if (ffdtest::SharedDataCases(argc, argv))
+  {
+    return TearCases();
+  }
   auto box = ffdtest::MakeBox(2);
   // An open control mesh: the cube without its top face (a boundary loop of 4 edges).
   std::vector<double> corners;
@@ -247,6 +257,5 @@ int TestFFDBlendedBinding(int, char*[])
   bool ok = CheckExactness("box 2x2", box);
   ok &= CheckExactness("open cube", openCube);
   ok &= CheckPiecesAndReExecution(box);
-  ok &= CheckTears();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -7,8 +7,8 @@
 //   origin) on control meshes with extraordinary vertices: the icosahedron (valence 5, closed),
 //   the box without its top (valence 3, open), a pentagonal prism (pentagons: Catmull-Clark
 //   n-gons of 5 ptex faces, Loop fans).
-// - Continuity: the tear measure of TestFFDBlendedBinding (FFDTestTears.h) with Limit on, Loop
-//   level 3: the largest stretch at L0, L1, L2 within 10 % of the facet anchors' (Limit off),
+// - Continuity (Cxx.TestFFDBlendedLimit.SharedData, skipped without spot): the tear measure of
+//   TestFFDBlendedBinding (FFDTestTears.h) with Limit on, Loop level 3: the largest stretch at L0, L1, L2 within 10 % of the facet anchors' (Limit off),
 //   and its growth from L0 to L2 within 5 % of theirs; near the pentagons of the prism, where
 //   the ptex maps of n-gons and fans meet, within 1.25x of facet anchors' at L1 and L3.
 // - The segment of issue 20 (TestFFDLimitBinding), blended: largest |p''|, turns and kinks
@@ -26,6 +26,7 @@
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
 #include "vtkFFDDeform.h"
+#include "vtkTesting.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -237,11 +238,16 @@ bool TestInfluence()
       Format(worst) + " (lowest " + Format(lowest) + "), from one binding");
 }
 
-/// The tear measure with limit anchors beside facet anchors.
-bool TestTears()
+/// The tear measure on spot with limit anchors beside facet anchors; VTK_SKIP_RETURN_CODE when
+/// spot is absent.
+int TearCases()
 {
-  std::string name;
-  auto object = ffdtears::LoadObject(SUBDIVFFD_SHARED_DATA, name);
+  auto object = ffdtears::LoadSpot(SUBDIVFFD_DATA_DIR);
+  if (!object)
+  {
+    return VTK_SKIP_RETURN_CODE;
+  }
+  const std::string name = "spot";
   auto control = ffdtears::MakeBox(object);
   auto moved = ffdtears::IssueEdit(control, ffdtears::Diagonal(object));
   const ffdtest::Setting facetSetting{ vtkFFDControlSurface::LOOP, false };
@@ -288,7 +294,7 @@ bool TestTears()
   ok &= Check(growth[1] <= 1.05 * growth[0] && growth[1] <= 1.3,
     "limit anchors tear no more than facet anchors: largest stretch grows " + Format(growth[1]) +
       "x from L0 to L2 (facet anchors " + Format(growth[0]) + "x; at most 5 % more, and 1.3x)");
-  return ok;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
 /// Where the anchors' ptex maps meet: a sphere near the pentagons of the prism, the top pentagon
@@ -421,11 +427,14 @@ bool TestSegment()
 }
 }
 
-int TestFFDBlendedLimit(int, char*[])
+int TestFFDBlendedLimit(int argc, char* argv[])
 {
+  if (ffdtest::SharedDataCases(argc, argv))
+  {
+    return TearCases();
+  }
   bool ok = TestIdentityAndRigid();
   ok &= TestSegment();
-  ok &= TestTears();
   ok &= TestPentagonContinuity();
   ok &= TestInfluence();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
