@@ -5,8 +5,8 @@
 //   98-point Catmull-Clark box, the top bent by z += 0.4 cos(1.3 x), level 3. The largest second
 //   difference |p''| of the deformed segment is within 3 times vtkDeformPointSet's on the same
 //   segment, grows at most 1.2 times with 4 times finer sampling, and the largest turn between
-//   neighbouring samples is within 3 times the median turn (the facet binding, Limit off, is
-//   printed beside it).
+//   neighbouring samples is within 3 times the median turn; the facet binding (Limit off) on the
+//   same segment must fail all three bounds, so the measure is shown to see kinks.
 // - The binding is the limit one (arrays FFDLimitPatch, FFDLimitParameter, FFDLimitLocal; 48
 //   bytes a point) and points on the limit surface stay on the moved limit surface: the rest
 //   surface's vertices (exact limit points) move to the moved surface's vertices.
@@ -112,6 +112,17 @@ bool TestSegment()
   ok &= ffdtest::Check(limit[0].LargestTurn <= 3.0 * limit[0].MedianTurn,
     "limit largest turn " + ffdtest::Format(limit[0].LargestTurn) + " within 3x the median " +
       ffdtest::Format(limit[0].MedianTurn));
+  // The measure must tell the two apart: the facet binding kinks at the facets' edges, so it
+  // fails each of the three bounds the limit binding meets (measured: 175 against 0.32, 5.3x,
+  // 711x); a measure blind to kinks would pass it too.
+  ok &= ffdtest::Check(facet[0].SecondDifference > 3.0 * cage.SecondDifference &&
+      facet[1].SecondDifference > 1.2 * facet[0].SecondDifference &&
+      facet[0].LargestTurn > 3.0 * facet[0].MedianTurn,
+    "the measure sees the facet binding's kinks: |p''| " +
+      ffdtest::Format(facet[0].SecondDifference) + ", growth " +
+      ffdtest::Format(facet[1].SecondDifference / facet[0].SecondDifference) +
+      "x, turn ratio " + ffdtest::Format(facet[0].LargestTurn / facet[0].MedianTurn) +
+      " (each over its bound)");
   return ok;
 }
 
