@@ -6,8 +6,9 @@ Usage:
         [--mpiexec <mpiexec> --ranks 2]
 
 The pipeline of TestPVFFDMPI.py (a sphere tagged with its rest coordinates and rank, bound to
-the Loop surface of a box, the box edited by FFDMoveControlPoints, FFDDeform), and the same
-edit through the one-step FFDFreeFormDeformation, run first in the built-in session, then on a
+the Loop surface of a box, the box edited by FFDMoveControlPoints, FFDDeform) for every binding
+kind (nearest and blended, each with Limit off and on), and the same edit through the one-step
+FFDFreeFormDeformation (Limit off and on), run first in the built-in session, then on a
 pvserver on localhost (serial, or under mpiexec with --ranks ranks) with this pvpython as its
 client: the plugin loaded on the server and the client, the proxies created from the client,
 the results fetched to it. Each result must cover the built-in session's points and put every
@@ -42,20 +43,32 @@ def parse_arguments():
     return args
 
 
+# Every binding kind: (FFD Bind's BindingMode, Limit). Their arrays and field data are what a
+# client/server split could lose or alter.
+BINDING_KINDS = (("Nearest", False), ("Blended", False), ("Nearest", True), ("Blended", True))
+
+
 def run_workflow():
-    """Both deformations of the test pipeline, fetched to this process (detached copies)."""
-    deform = TestPVFFDMPI.build_pipeline("Nearest")
-    bind = deform.Input
-    move = deform.Surface.Input
-    # The one-step filter's scheme and level default to FFD Control Surface's, as in the
-    # three-filter pipeline.
-    one_step = globals()["FFDFreeFormDeformation"](Object=bind.Input, ControlMesh=move.Input,
-                                                   MovedControlMesh=move)
+    """Every deformation of the test pipelines, fetched to this process (detached copies): the
+    three filters for each binding kind, and the one-step filter with Limit off and on."""
     results = {}
-    for name, proxy in (("three filters", deform), ("one-step filter", one_step)):
-        data = vtkPolyData()
-        data.DeepCopy(servermanager.Fetch(proxy))
-        results[name] = data
+    for binding, limit in BINDING_KINDS:
+        deform = TestPVFFDMPI.build_pipeline(binding, limit)
+        kind = "%s%s" % (binding.lower(), ", limit" if limit else "")
+        proxies = [("three filters, " + kind, deform)]
+        if binding == "Nearest":
+            bind = deform.Input
+            move = deform.Surface.Input
+            # The one-step filter's scheme and level default to FFD Control Surface's, as in
+            # the three-filter pipeline.
+            one_step = globals()["FFDFreeFormDeformation"](
+                Object=bind.Input, ControlMesh=move.Input, MovedControlMesh=move,
+                Limit=int(limit))
+            proxies.append(("one-step filter, " + kind, one_step))
+        for name, proxy in proxies:
+            data = vtkPolyData()
+            data.DeepCopy(servermanager.Fetch(proxy))
+            results[name] = data
     return results
 
 

@@ -46,17 +46,20 @@ def parse_arguments():
     return args
 
 
-def build_pipeline(binding):
+def build_pipeline(binding, limit=False):
+    """The test pipeline, FFDDeform last; `limit` binds to the exact limit surface (Limit on
+    both control surfaces)."""
     sphere = Sphere(Radius=0.7, ThetaResolution=48, PhiResolution=32)
     tagged = Calculator(Input=ProcessIdScalars(Input=sphere), ResultArrayName="Rest",
                         Function="coords")
     control = Clean(Input=Box(XLength=2.0, YLength=2.0, ZLength=2.0))
-    bind = FFDBind(Input=tagged, Surface=FFDControlSurface(Input=control), BindingMode=binding)
+    bind = FFDBind(Input=tagged, Surface=FFDControlSurface(Input=control, Limit=int(limit)),
+                   BindingMode=binding)
     move = FFDMoveControlPoints(Input=control)
     move.PointIds = [6, 7]  # the two top corners at y > 0 of the cleaned box
     move.HandlePosition = [0.3, 0.5, 0.8]
     move.FalloffRadius = 2.2
-    return FFDDeform(Input=bind, Surface=FFDControlSurface(Input=move))
+    return FFDDeform(Input=bind, Surface=FFDControlSurface(Input=move, Limit=int(limit)))
 
 
 def rest_key(rest, i):

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -27,6 +28,25 @@ double Distance2(const double a[3], const double b[3])
 {
   const double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
   return Dot(d, d);
+}
+
+/// The squared length of the gradient of half the squared distance to p, in (s, t), at a
+/// sample: zero at the foot.
+double Gradient2(const vtkFFDLimitPatches::Sample& at, const double p[3])
+{
+  const double r[3] = { at.P[0] - p[0], at.P[1] - p[1], at.P[2] - p[2] };
+  const double gs = Dot(at.Ds, r), gt = Dot(at.Dt, r);
+  return gs * gs + gt * gt;
+}
+
+/// How far rounding can move a squared distance d2 = |q - p|^2: twice the distance times the
+/// rounding of q - p. Near the foot the squared distance changes by less than this, so it can
+/// no longer tell a better (s, t) from a worse one; the gradient still can.
+double Distance2Rounding(double d2, const double q[3], const double p[3])
+{
+  const double size = std::sqrt(Dot(q, q)) + std::sqrt(Dot(p, p));
+  const double rounding = 4.0 * std::numeric_limits<double>::epsilon() * size;
+  return 2.0 * rounding * (std::sqrt(d2) + rounding);
 }
 
 /// Whether (s, t) lies on the border of a ptex face's domain.
@@ -174,7 +194,12 @@ FFD_HEAVY_LOOP vtkFFDLimitBinding::Foot vtkFFDLimitBinding::Project(
         break;
       }
       const double next = evaluate(nextS, nextT, trial);
-      if (next <= current)
+      // A lower distance, or one equal to it within rounding with a smaller gradient: without
+      // the second, the foot would stop about sqrt(epsilon) from the true one, and points a
+      // rounding apart (the seam of two pieces) would move 1e-10 apart.
+      if (next <= current ||
+        (next <= current + Distance2Rounding(current, here.P, p) &&
+          Gradient2(trial, p) < Gradient2(here, p)))
       {
         moved = std::abs(nextS - s) + std::abs(nextT - t);
         s = nextS;
