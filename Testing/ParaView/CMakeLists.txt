@@ -316,11 +316,15 @@ endif ()
 
 get_property(_ffd_tests DIRECTORY PROPERTY TESTS)
 if (_ffd_tests)
-  set_tests_properties(${_ffd_tests}
-    PROPERTIES
-      LABELS  "ParaView"
-      TIMEOUT 300)
+  set_property(TEST ${_ffd_tests} APPEND PROPERTY LABELS ParaView)
+  set_tests_properties(${_ffd_tests} PROPERTIES TIMEOUT 300)
 endif ()
+# The plugin without its CGAL proxies: its pipeline and tool tests run in pip's build too.
+foreach (test IN ITEMS ParaView.Pipeline ParaView.ControlMeshTools)
+  if (TEST ${test})
+    ffd_label_pip_build_tests(${test})
+  endif ()
+endforeach ()
 if (TEST ParaView.Install AND NOT SKBUILD)
   # Six ParaView start-ups and an install.
   set_tests_properties(ParaView.Install PROPERTIES TIMEOUT 600)

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# pytest tests of the Python package `subdivffd` and its pyvista helpers, run as one CTest test.
+# pytest tests of the Python package `subdivffd` and its pyvista helpers, one CTest test a file.
 #
 # They use the virtual environment of Scripts/setup.sh (<repo>/.venv), which imports
 # `subdivffd` from this build tree through a .pth file. The venv is made after the build, so it
@@ -28,30 +28,31 @@ fi
 exec "$@"
 ]=])
 
-# The tests of the CGAL tools (and of the manual's blocks that use them) are a test of their
-# own, skipped in a build without CGAL.
-set(_ffd_cgal_tests
-  "${CMAKE_CURRENT_SOURCE_DIR}/test_control_mesh_cgal.py"
-  "${CMAKE_CURRENT_SOURCE_DIR}/test_readme_cgal.py")
-list(TRANSFORM _ffd_cgal_tests PREPEND "--ignore=" OUTPUT_VARIABLE _ffd_cgal_ignores)
-add_test(
-  NAME    Python.pytest
-  COMMAND sh -c "${_ffd_check_venv}" check-venv "${SUBDIVFFD_VENV_PYTHON}"
-          ${_ffd_pytest_launcher} "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q
-          -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}" ${_ffd_cgal_ignores}
-  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
-if (SUBDIVFFD_WITH_CGAL)
+# One CTest test a file (Python.pytest.<file>), so that `ctest -j` runs them beside the C++
+# tests instead of as one long test at the end. The tests of the CGAL tools (and of the manual's
+# blocks that use them) are skipped in a build without CGAL.
+set(_ffd_cgal_tests test_control_mesh_cgal test_readme_cgal)
+file(GLOB _ffd_pytest_files RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+  CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
+set(_ffd_pytest_tests)
+foreach (_ffd_file IN LISTS _ffd_pytest_files)
+  get_filename_component(_ffd_stem "${_ffd_file}" NAME_WE)
+  set(_ffd_test "Python.pytest.${_ffd_stem}")
+  if (_ffd_stem IN_LIST _ffd_cgal_tests AND NOT SUBDIVFFD_WITH_CGAL)
+    ffd_add_skipped_test("${_ffd_test}" "needs CGAL")
+    continue ()
+  endif ()
   add_test(
-    NAME    Python.pytestCGAL
+    NAME    "${_ffd_test}"
     COMMAND sh -c "${_ffd_check_venv}" check-venv "${SUBDIVFFD_VENV_PYTHON}"
-            "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q -p no:cacheprovider ${_ffd_cgal_tests}
+            ${_ffd_pytest_launcher} "${SUBDIVFFD_VENV_PYTHON}" -m pytest -q
+            -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/${_ffd_file}"
     WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
-else ()
-  ffd_add_skipped_test(Python.pytestCGAL "needs CGAL")
-endif ()
-set_tests_properties(Python.pytest Python.pytestCGAL
+  list(APPEND _ffd_pytest_tests "${_ffd_test}")
+endforeach ()
+set_tests_properties(${_ffd_pytest_tests}
   PROPERTIES
-    LABELS      "Python"
+    LABELS      "Python;PipBuild"
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT     600)
 
@@ -63,7 +64,7 @@ if (SKBUILD)
             --version "${PROJECT_VERSION}"
             --dist-info "${CMAKE_SOURCE_DIR}/Filters/Python/dist-info"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-  set_tests_properties(Python.PipInstalled PROPERTIES LABELS "Python")
+  set_tests_properties(Python.PipInstalled PROPERTIES LABELS "Python;PipBuild")
 endif ()
 
 # Plain VTK Python (Debian's, without pyvista) imports the package and uses the filters.
@@ -74,7 +75,7 @@ add_test(
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
 set_tests_properties(Python.ImportWithoutPyvista
   PROPERTIES
-    LABELS      "Python"
+    LABELS      "Python;PipBuild"
     ENVIRONMENT "PYTHONPATH=${SUBDIVFFD_PYTHON_DIR}"
     PASS_REGULAR_EXPRESSION "filters without pyvista: ok")
 

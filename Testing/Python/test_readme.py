@@ -25,8 +25,8 @@ RUN_BY = {
     ("README.md", 4): "test_readme_cxx_lines_are_the_manuals_program",
     ("Documentation/pyvista.md", 0): "test_pyvista_quick_start",
     ("Documentation/pyvista.md", 1): "test_pyvista_accessor",
-    ("Documentation/pyvista.md", 2): "Python.pytestCGAL (test_readme_cgal.py)",
-    ("Documentation/pyvista.md", 3): "Python.pytestCGAL (test_readme_cgal.py)",
+    ("Documentation/pyvista.md", 2): "Python.pytest.test_readme_cgal",
+    ("Documentation/pyvista.md", 3): "Python.pytest.test_readme_cgal",
     ("Documentation/pyvista.md", 4): "test_pyvista_multiresolution",
     ("Documentation/vtk-python.md", 0): "test_vtk_python_pipeline",
     ("Documentation/vtk-python.md", 1): "test_vtk_python_save_and_read_back",
@@ -37,9 +37,9 @@ RUN_BY = {
     ("Documentation/cxx.md", 2): "test_cxx_installed_build",
     ("Documentation/install.md", 0): "ParaView.Install (TestPVFFDInstall.py installs the build)",
     ("Documentation/install.md", 1): "Scripts/test-pip-install.sh in .ci/run, Python.PipInstalled",
-    ("Documentation/adaptive-refine.md", 0): "Python.pytest (test_adaptive_refine.py)",
+    ("Documentation/adaptive-refine.md", 0): "Python.pytest.test_adaptive_refine",
     ("Documentation/adaptive-refine.md", 1): "the calls of Cxx.TestFFDAdaptiveRefine",
-    ("Documentation/local_updates.md", 0): "Python.pytest (test_local_updates.py)",
+    ("Documentation/local_updates.md", 0): "Python.pytest.test_local_updates",
 }
 
 FENCE = re.compile(r"^```(\w+)\n(.*?)^```$", re.S | re.M)

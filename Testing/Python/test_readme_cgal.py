@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The blocks of the manual that use the CGAL tools, run as printed (see test_readme.py).
 
-They are part of Python.pytestCGAL, which a build without the CGAL module reports as skipped.
+They are Python.pytest.test_readme_cgal, which a build without the CGAL module reports as skipped.
 """
 
 from test_readme import block, run_script
