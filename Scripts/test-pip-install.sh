@@ -8,9 +8,8 @@
 # 2. `pip install .` into it: scikit-build-core configures and builds CMakeLists.txt in
 #    build-pip/ (kept between runs) with SUBDIVFFD_ENABLE_CGAL=OFF and the tests on, and installs
 #    the wheel; the tests' Python is that venv's, so they import the installed package;
-# 3. CTest in build-pip/, without the tests labelled long and those that run the same code as
-#    in build/ (below): every test that does not need CGAL passes, the ones that do are
-#    reported skipped.
+# 3. CTest in build-pip/ over the tests whose code differs there (label PipBuild, below): every
+#    one that does not need CGAL passes, the ones that do are reported skipped.
 # Needs the Debian packages of Scripts/setup.sh (run it first). build-pip/ sits beside build/
 # so that ccache (Scripts/ccache.sh) gives both the same relative paths and compiles shared
 # objects once.
@@ -35,16 +34,14 @@ echo "== pip install . into $venv (build in $build, CGAL off, tests on)"
   --config-settings=build-dir="$build" \
   --config-settings=cmake.define.SUBDIVFFD_ENABLE_CGAL=OFF \
   --config-settings=cmake.define.BUILD_TESTING=ON \
+  --config-settings=cmake.define.SUBDIVFFD_BUILD_BENCHMARK=OFF \
   --config-settings=cmake.define.SUBDIVFFD_VENV_PYTHON="$venv/bin/python"
 
-# The tests whose code or set-up differs in this build: the C++ tests (those of CGAL reported
-# skipped), the Python tests (they import the installed package), the fuzz replay and the
-# plugin's pipeline and tool tests (the plugin without its CGAL proxies). The GUI, MPI,
-# client/server, render and example tests run the same code as in build/, where
-# Scripts/run-tests.sh ran them: they are left out here, which keeps CI short.
-# Two at a time, as run-tests.sh.
+# Only the tests whose code or set-up differs in this build (label PipBuild, Testing/CMakeLists.txt):
+# the Python tests (they import the installed package), the plugin's pipeline and tool tests
+# (the plugin without its CGAL proxies), the C++ tests that check against CGAL where it is
+# there, and the placeholders of the CGAL tests, reported skipped. Every other test runs the
+# same code as in build/, where Scripts/run-tests.sh ran it. Two at a time, as run-tests.sh.
 echo "== running the tests in $build"
-ctest --test-dir "$build" --output-on-failure --no-tests=error -LE long --timeout 600 \
-  --parallel 2 \
-  -E '^(Example\.|ParaView\.(GUI|MPI|ClientServer|Time|Render|ExampleState|PipelineBatch|Multiresolution|AdaptiveRefine))' \
-  "$@"
+ctest --test-dir "$build" --output-on-failure --no-tests=error -L PipBuild -LE long \
+  --timeout 600 --parallel 2 "$@"
