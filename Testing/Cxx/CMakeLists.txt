@@ -120,8 +120,8 @@ foreach (test IN ITEMS TestFFDBadInput TestFFDBadInputFreeFormDeformation TestFF
   set_property(TEST Cxx.${test} APPEND PROPERTY LABELS memcheck)
 endforeach ()
 # Without CGAL these run other code (FFDTestControlMeshes.h checks against CGAL when it is there).
-ffd_label_pip_build_tests(Cxx.TestFFDCheckControlMesh Cxx.TestFFDControlMeshToolsBadInput
-  Cxx.TestFFDSweepFrames)
+ffd_label_pip_build_tests(Cxx.TestFFDCheckControlMesh Cxx.TestFFDControlMeshTools
+  Cxx.TestFFDControlMeshToolsBadInput Cxx.TestFFDSweepFrames)
 
 # The C++ example, built against an installed copy of this build with find_package.
 add_test(NAME Cxx.InstalledExample
