@@ -315,7 +315,7 @@ inline vtkIdType CountFeatureEdges(vtkPolyData* mesh, bool boundary)
   return edges->GetOutput()->GetNumberOfCells();
 }
 
-/// The cases of a test that read the shared data folder (../shared/data beside the checkout)
+/// The cases of a test that read the public meshes (SUBDIVFFD_DATA_DIR, a CMake cache variable)
 /// run on their own when the test's first argument is "shared-data": CTest runs them as
 /// Cxx.<Test>.SharedData (Testing/Cxx/CMakeLists.txt), which it reports as skipped when the
 /// folder or the file is absent.
