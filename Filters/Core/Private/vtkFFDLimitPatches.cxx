@@ -417,6 +417,22 @@ namespace
 constexpr int QuarticX[15] = { 0, 1, 2, 3, 4, 0, 1, 2, 3, 0, 1, 2, 0, 1, 0 };
 constexpr int QuarticY[15] = { 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 3, 3, 4 };
 
+/// The 15 monomials x^QuarticX[m] y^QuarticY[m] of a quartic at (x, y), by products (std::pow
+/// took a third of a limit binding's preparation).
+void QuarticMonomials(double x, double y, double monomials[15])
+{
+  double xPower[5] = { 1.0 }, yPower[5] = { 1.0 };
+  for (int e = 1; e < 5; ++e)
+  {
+    xPower[e] = xPower[e - 1] * x;
+    yPower[e] = yPower[e - 1] * y;
+  }
+  for (int m = 0; m < 15; ++m)
+  {
+    monomials[m] = xPower[QuarticX[m]] * yPower[QuarticY[m]];
+  }
+}
+
 /// Solves a x = b in place for n unknowns and `columns` right-hand sides (row-major, b is
 /// n x columns), with partial pivoting. False when a is singular.
 bool Solve(std::vector<double>& a, std::vector<double>& b, int n, int columns)
@@ -501,11 +517,7 @@ bool vtkFFDLimitPatches::FitQuartic(
   }
   for (int k = 0; k < 15; ++k)
   {
-    for (int m = 0; m < 15; ++m)
-    {
-      vandermonde[15 * k + m] =
-        std::pow(xs[k] - center[0], QuarticX[m]) * std::pow(ys[k] - center[1], QuarticY[m]);
-    }
+    QuarticMonomials(xs[k] - center[0], ys[k] - center[1], &vandermonde[15 * k]);
   }
   // Solved, then refined twice on the residual (the lattice's Vandermonde matrix loses a few
   // digits), then made affine: the constant's weights sum to 1, the others' to 0, so a rigid
@@ -557,15 +569,15 @@ bool vtkFFDLimitPatches::FitQuartic(
   const double checks[3][2] = { { 0.2, 0.3 }, { 0.6, 0.1 }, { 0.1, 0.7 } };
   for (const auto& check : checks)
   {
-    double expected[12], x, y;
+    double expected[12], x, y, monomials[15];
     weightsAt(check[0], check[1], expected, x, y);
+    QuarticMonomials(x - center[0], y - center[1], monomials);
     for (int c = 0; c < 12; ++c)
     {
       double fitted = 0.0;
       for (int m = 0; m < 15; ++m)
       {
-        fitted += weights[12 * m + c] * std::pow(x - center[0], QuarticX[m]) *
-          std::pow(y - center[1], QuarticY[m]);
+        fitted += weights[12 * m + c] * monomials[m];
       }
       if (!(std::abs(fitted - expected[c]) < 1e-12))
       {
