@@ -16,7 +16,9 @@
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace
@@ -167,6 +169,7 @@ bool vtkFFDLimitPatches::Build(
   this->PatchScale.clear();
   this->FirstPatchVertex.clear();
   this->BSplineVertices.clear();
+  std::map<std::array<int, 4>, int> fits; // FindOrFitQuartic's fits by patch parametrization
   for (int a = 0; a < internals.Patches->GetNumPatchArrays(); ++a)
   {
     const int perPatch = internals.Patches->GetPatchArrayDescriptor(a).GetNumControlVertices();
@@ -186,21 +189,15 @@ bool vtkFFDLimitPatches::Build(
       this->PatchCorner.push_back(param.GetU() * fraction);
       this->PatchCorner.push_back(param.GetV() * fraction);
       this->PatchScale.push_back(1.0 / fraction); // a power of 2: exact
-      std::vector<double> map;
-      double center[2];
-      const bool quartic =
-        internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::LOOP &&
-        this->FitQuartic(a, p, map, center);
-      if (quartic)
-      {
-        this->QuarticCenters.insert(this->QuarticCenters.end(), center, center + 2);
-      }
+      const int q =
+        internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::LOOP
+        ? this->FindOrFitQuartic(static_cast<int>(internals.Handles.size()) - 1, fits)
+        : -1;
+      const bool quartic = q >= 0;
       this->Kinds.push_back(bspline ? BICUBIC : (quartic ? QUARTIC : GENERAL));
       this->CoefficientStart.push_back(bspline || quartic ? this->PatchValues : -1);
       this->PatchValues += bspline ? 48 : (quartic ? 45 : 0);
-      this->QuarticIndex.push_back(
-        quartic ? static_cast<int>(this->QuarticMaps.size() / (15 * 12)) : -1);
-      this->QuarticMaps.insert(this->QuarticMaps.end(), map.begin(), map.end());
+      this->QuarticIndex.push_back(q);
       this->FirstPatchVertex.push_back(static_cast<int>(this->BSplineVertices.size()));
       if (bspline || quartic)
       {
@@ -484,34 +481,55 @@ bool Solve(std::vector<double>& a, std::vector<double>& b, int n, int columns)
 }
 }
 
-bool vtkFFDLimitPatches::FitQuartic(
-  int array, int patch, std::vector<double>& map, double center[2]) const
+int vtkFFDLimitPatches::FindOrFitQuartic(int flat, std::map<std::array<int, 4>, int>& fits)
 {
   const vtkInternals& internals = *this->Internals;
-  const Far::PatchParam param = internals.Patches->GetPatchParam(array, patch);
-  const int flat = static_cast<int>(this->PatchFaces.size()) - 1; // this patch, just added
-  const Far::PatchTable::PatchHandle& handle = internals.Handles[flat];
-  if (internals.Patches->GetPatchVertices(handle).size() != 12)
+  if (internals.Patches->GetPatchVertices(internals.Handles[flat]).size() != 12)
   {
-    return false;
+    return -1;
   }
-  const double s0 = this->PatchCorner[2 * flat], t0 = this->PatchCorner[2 * flat + 1];
-  const double scale = this->PatchScale[flat];
-  // OpenSubdiv's 12 weights at a point of the patch (normalized triangle coordinates), and the
-  // point in the patch's square.
-  auto weightsAt = [&](double u, double v, double weights[12], double& x, double& y)
+  const Far::PatchParam param = internals.Patches->GetPatchParam(internals.Handles[flat]);
+  const std::array<int, 4> key = { param.GetBoundary(), param.GetDepth(), param.NonQuadRoot(),
+    param.IsTriangleRotated() };
+  const auto fit = fits.find(key);
+  if (fit != fits.end() &&
+    this->ReproducesBasis(flat, &this->QuarticMaps[15 * 12 * fit->second],
+      &this->QuarticCenters[2 * fit->second]))
   {
-    param.UnnormalizeTriangle(u, v);
-    double ws[12], wt[12];
-    internals.Patches->EvaluateBasis(handle, u, v, weights, ws, wt);
-    x = (u - s0) * scale;
-    y = (v - t0) * scale;
-  };
+    return fit->second;
+  }
+  std::vector<double> map;
+  double center[2];
+  if (!this->FitQuartic(flat, map, center))
+  {
+    return -1;
+  }
+  const int q = static_cast<int>(this->QuarticMaps.size() / (15 * 12));
+  this->QuarticMaps.insert(this->QuarticMaps.end(), map.begin(), map.end());
+  this->QuarticCenters.insert(this->QuarticCenters.end(), center, center + 2);
+  fits[key] = q;
+  return q;
+}
+
+void vtkFFDLimitPatches::BasisAt(
+  int flat, double u, double v, double weights[12], double& x, double& y) const
+{
+  const vtkInternals& internals = *this->Internals;
+  const Far::PatchTable::PatchHandle& handle = internals.Handles[flat];
+  internals.Patches->GetPatchParam(handle).UnnormalizeTriangle(u, v);
+  double ws[12], wt[12];
+  internals.Patches->EvaluateBasis(handle, u, v, weights, ws, wt);
+  x = (u - this->PatchCorner[2 * flat]) * this->PatchScale[flat];
+  y = (v - this->PatchCorner[2 * flat + 1]) * this->PatchScale[flat];
+}
+
+bool vtkFFDLimitPatches::FitQuartic(int flat, std::vector<double>& map, double center[2]) const
+{
   std::vector<double> vandermonde(15 * 15), weights(15 * 12), xs(15), ys(15);
   center[0] = center[1] = 0.0;
   for (int k = 0; k < 15; ++k)
   {
-    weightsAt(QuarticX[k] / 4.0, QuarticY[k] / 4.0, &weights[12 * k], xs[k], ys[k]);
+    this->BasisAt(flat, QuarticX[k] / 4.0, QuarticY[k] / 4.0, &weights[12 * k], xs[k], ys[k]);
     center[0] += xs[k] / 15.0;
     center[1] += ys[k] / 15.0;
   }
@@ -564,20 +582,31 @@ bool vtkFFDLimitPatches::FitQuartic(
       fit[12 * m + c] -= excess;
     }
   }
-  weights = fit;
+  map = fit;
   // The fit must reproduce the basis elsewhere, or the patch is not this quartic.
-  const double checks[3][2] = { { 0.2, 0.3 }, { 0.6, 0.1 }, { 0.1, 0.7 } };
-  for (const auto& check : checks)
+  return this->ReproducesBasis(flat, map.data(), center);
+}
+
+bool vtkFFDLimitPatches::ReproducesBasis(int flat, const double* map, const double center[2]) const
+{
+  // The 15 lattice points the fit interpolates (they determine the quartic), then three more.
+  double points[18][2] = { { 0.2, 0.3 }, { 0.6, 0.1 }, { 0.1, 0.7 } };
+  for (int k = 0; k < 15; ++k)
+  {
+    points[3 + k][0] = QuarticX[k] / 4.0;
+    points[3 + k][1] = QuarticY[k] / 4.0;
+  }
+  for (const auto& point : points)
   {
     double expected[12], x, y, monomials[15];
-    weightsAt(check[0], check[1], expected, x, y);
+    this->BasisAt(flat, point[0], point[1], expected, x, y);
     QuarticMonomials(x - center[0], y - center[1], monomials);
     for (int c = 0; c < 12; ++c)
     {
       double fitted = 0.0;
       for (int m = 0; m < 15; ++m)
       {
-        fitted += weights[12 * m + c] * monomials[m];
+        fitted += map[12 * m + c] * monomials[m];
       }
       if (!(std::abs(fitted - expected[c]) < 1e-12))
       {
@@ -585,7 +614,6 @@ bool vtkFFDLimitPatches::FitQuartic(
       }
     }
   }
-  map = weights;
   return true;
 }
 

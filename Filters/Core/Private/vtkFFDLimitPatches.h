@@ -39,7 +39,9 @@
 #include "vtkFFDHorner.h"
 #include "vtkType.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -158,8 +160,19 @@ private:
   /** EvaluatePatchPoints() of the coefficients of a quartic and of a bicubic patch. */
   void FillQuartic(int patch, std::vector<double>& patchPoints) const;
   void FillBicubic(int patch, std::vector<double>& patchPoints) const;
+  /**
+   * The row among the quartic maps of regular Loop patch `flat` (its index in Handles), or -1
+   * when it is not a quartic. Patches with the same parametrization (boundary, depth, rotation)
+   * have the same map: one found in `fits` is taken when it reproduces this patch's basis,
+   * else the patch is fitted and its map added (most patches of a mesh share a few maps).
+   */
+  int FindOrFitQuartic(int flat, std::map<std::array<int, 4>, int>& fits);
   /** The map from a regular Loop patch's 12 points to its quartic's 15 coefficients, or false. */
-  bool FitQuartic(int array, int patch, std::vector<double>& map, double center[2]) const;
+  bool FitQuartic(int flat, std::vector<double>& map, double center[2]) const;
+  /** Whether `map` gives patch `flat`'s 12 basis weights to 1e-12 at 18 points of the patch. */
+  bool ReproducesBasis(int flat, const double* map, const double center[2]) const;
+  /** Patch `flat`'s 12 basis weights at normalized (u, v), and the point in the patch's square. */
+  void BasisAt(int flat, double u, double v, double weights[12], double& x, double& y) const;
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
