@@ -29,6 +29,8 @@ namespace Sdc = OpenSubdiv::Sdc;
 /// Refinement around extraordinary vertices: the Gregory end caps that approximate the limit
 /// surface there shrink by half with each level.
 constexpr int Isolation = 6;
+// The most maps FindOrFitQuartic tries for one parametrization (rotated triangles have a few).
+constexpr std::size_t MaximumSharedFits = 8;
 /// The most control vertices a patch has (a Gregory basis patch: 20).
 constexpr int MaximumPatchPoints = 20;
 /// Memory a patch takes with its share of the refinement, the patch table, the stencils of its
@@ -169,7 +171,7 @@ bool vtkFFDLimitPatches::Build(
   this->PatchScale.clear();
   this->FirstPatchVertex.clear();
   this->BSplineVertices.clear();
-  std::map<std::array<int, 4>, int> fits; // FindOrFitQuartic's fits by patch parametrization
+  QuarticFits fits; // FindOrFitQuartic's fits by patch parametrization
   for (int a = 0; a < internals.Patches->GetNumPatchArrays(); ++a)
   {
     const int perPatch = internals.Patches->GetPatchArrayDescriptor(a).GetNumControlVertices();
@@ -481,7 +483,7 @@ bool Solve(std::vector<double>& a, std::vector<double>& b, int n, int columns)
 }
 }
 
-int vtkFFDLimitPatches::FindOrFitQuartic(int flat, std::map<std::array<int, 4>, int>& fits)
+int vtkFFDLimitPatches::FindOrFitQuartic(int flat, QuarticFits& fits)
 {
   const vtkInternals& internals = *this->Internals;
   if (internals.Patches->GetPatchVertices(internals.Handles[flat]).size() != 12)
@@ -489,14 +491,16 @@ int vtkFFDLimitPatches::FindOrFitQuartic(int flat, std::map<std::array<int, 4>, 
     return -1;
   }
   const Far::PatchParam param = internals.Patches->GetPatchParam(internals.Handles[flat]);
-  const std::array<int, 4> key = { param.GetBoundary(), param.GetDepth(), param.NonQuadRoot(),
+  const QuarticKey key = { param.GetBoundary(), param.GetDepth(), param.NonQuadRoot(),
     param.IsTriangleRotated() };
-  const auto fit = fits.find(key);
-  if (fit != fits.end() &&
-    this->ReproducesBasis(flat, &this->QuarticMaps[15 * 12 * fit->second],
-      &this->QuarticCenters[2 * fit->second]))
+  std::vector<int>& candidates = fits[key];
+  for (const int q : candidates)
   {
-    return fit->second;
+    const double* map = &this->QuarticMaps[15 * 12 * q];
+    if (this->ReproducesBasis(flat, map, &this->QuarticCenters[2 * q]))
+    {
+      return q;
+    }
   }
   std::vector<double> map;
   double center[2];
@@ -507,7 +511,10 @@ int vtkFFDLimitPatches::FindOrFitQuartic(int flat, std::map<std::array<int, 4>, 
   const int q = static_cast<int>(this->QuarticMaps.size() / (15 * 12));
   this->QuarticMaps.insert(this->QuarticMaps.end(), map.begin(), map.end());
   this->QuarticCenters.insert(this->QuarticCenters.end(), center, center + 2);
-  fits[key] = q;
+  if (candidates.size() < MaximumSharedFits)
+  {
+    candidates.push_back(q);
+  }
   return q;
 }
 

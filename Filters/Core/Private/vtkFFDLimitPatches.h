@@ -163,10 +163,13 @@ private:
   /**
    * The row among the quartic maps of regular Loop patch `flat` (its index in Handles), or -1
    * when it is not a quartic. Patches with the same parametrization (boundary, depth, rotation)
-   * have the same map: one found in `fits` is taken when it reproduces this patch's basis,
-   * else the patch is fitted and its map added (most patches of a mesh share a few maps).
+   * mostly share a map (rotated triangles come in a few variants): a map of `fits` for that
+   * key is taken when it reproduces this patch's basis, else the patch is fitted and its map
+   * added (a mesh's patches then share a few dozen maps).
    */
-  int FindOrFitQuartic(int flat, std::map<std::array<int, 4>, int>& fits);
+  using QuarticKey = std::array<int, 4>; // boundary, depth, non-quad root, rotated
+  using QuarticFits = std::map<QuarticKey, std::vector<int>>;
+  int FindOrFitQuartic(int flat, QuarticFits& fits);
   /** The map from a regular Loop patch's 12 points to its quartic's 15 coefficients, or false. */
   bool FitQuartic(int flat, std::vector<double>& map, double center[2]) const;
   /** Whether `map` gives patch `flat`'s 12 basis weights to 1e-12 at 18 points of the patch. */
