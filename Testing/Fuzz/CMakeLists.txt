@@ -12,9 +12,10 @@ if (BUILD_TESTING)
   add_test(NAME Fuzz.Regressions
     COMMAND ffd_fuzz_replay "${CMAKE_CURRENT_SOURCE_DIR}/regressions"
       "${CMAKE_CURRENT_SOURCE_DIR}/seeds")
+  # Passes on the replay's exit code (a broken contract aborts), never on its output alone.
   set_tests_properties(Fuzz.Regressions PROPERTIES
-    PASS_REGULAR_EXPRESSION "every contract held"
-    FAIL_REGULAR_EXPRESSION "contract broken;ERROR:")
+    FAIL_REGULAR_EXPRESSION "contract broken;ERROR:"
+    LABELS                  memcheck)
 endif ()
 
 if (SUBDIVFFD_BUILD_FUZZER)

@@ -14,6 +14,7 @@
 #include "vtkFFDMoveControlPoints.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkGarbageCollector.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
@@ -536,6 +537,7 @@ void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
   }
   if (bound->GetPointData()->GetArray("FFDLimitPatch"))
   {
+    ++Counts.BoundLimit;
     CheckLimitBound(bound, n);
     return;
   }
@@ -547,6 +549,7 @@ void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
   }
   // A nearest binding, or a blended one (K anchors, unused slots -1 after the used ones).
   const bool blended = bound->GetPointData()->GetArray("FFDBlendTriangle") != nullptr;
+  ++(blended ? Counts.BoundBlended : Counts.BoundNearest);
   const std::string prefix = blended ? "FFDBlend" : "FFD";
   vtkDataArray* triangle = bound->GetPointData()->GetArray((prefix + "Triangle").c_str());
   vtkDataArray* barycentric = bound->GetPointData()->GetArray((prefix + "Barycentric").c_str());
@@ -924,8 +927,38 @@ const FFDFuzzCounts& FFDFuzzGetCounts()
   return Counts;
 }
 
+std::string FFDFuzzDescribeCounts()
+{
+  const FFDFuzzCounts& c = Counts;
+  return "FFD fuzz paths: " + std::to_string(c.Runs) + " inputs, " +
+    std::to_string(c.SurfacesMade) + " control surfaces made, " + std::to_string(c.Bound) +
+    " objects bound (nearest " + std::to_string(c.BoundNearest) + ", blended " +
+    std::to_string(c.BoundBlended) + ", limit " + std::to_string(c.BoundLimit) +
+    ", blended limit " + std::to_string(c.BoundBlendedLimit) + "), " +
+    std::to_string(c.Deformed) + " deformed (" + std::to_string(c.TamperedBindings) +
+    " from tampered bindings), " + std::to_string(c.LocalUpdates) + " local updates, " +
+    std::to_string(c.Refined) + " refined, " + std::to_string(c.OneStepDeformed) +
+    " one-step deformations, " + std::to_string(c.SelectionMoves) + " selections moved";
+}
+
+namespace
+{
+/// Defers VTK's garbage collection to the end of one input: each filter's Delete would
+/// otherwise walk the whole pipeline of the input for reference loops, which took a third of an
+/// input's time.
+class DeferredCollection
+{
+public:
+  DeferredCollection() { vtkGarbageCollector::DeferredCollectionPush(); }
+  ~DeferredCollection() { vtkGarbageCollector::DeferredCollectionPop(); }
+  DeferredCollection(const DeferredCollection&) = delete;
+  DeferredCollection& operator=(const DeferredCollection&) = delete;
+};
+}
+
 int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
 {
+  const DeferredCollection collectOnce;
   ++Counts.Runs;
   Reader in(data, size);
   const double scales[] = { 1.0, 1.0, 1.0, 1e-8, 1e8, 1e-150, 1e150, 1.0 };
@@ -938,17 +971,22 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
   messages->Watch(surface);
   surface->SetInputData(control);
   surface->SetScheme(in.Int(0, 3));
-  surface->SetLimit(in.Chance(3));
+  const bool limit = in.Chance(3);
+  surface->SetLimit(limit);
   const bool triangles = !in.Chance(8);
   surface->SetOutputTriangles(triangles);
-  // Levels 0 to 4, lowered for big meshes so one input stays quick and small.
+  // Levels 0 to 4, lowered so that the surface has at most about 1,500 face corners, 300 with
+  // Limit on (a limit patch costs a small least-squares fit), so that most inputs take a few
+  // milliseconds; 20,000 when the level's byte is 240 or more.
   std::size_t corners = 0;
   for (const auto& face : mesh.Faces)
   {
     corners += face.size();
   }
-  int level = in.Int(0, 4);
-  while (level > 0 && corners * (std::size_t(1) << (2 * level)) > 20000)
+  const std::uint8_t levelByte = in.Byte();
+  const std::size_t budget = levelByte >= 240 ? 20000 : (limit ? 300 : 1500);
+  int level = levelByte % 5;
+  while (level > 0 && corners * (std::size_t(1) << (2 * level)) > budget)
   {
     --level;
   }
@@ -1023,6 +1061,7 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     vtkNew<vtkPolyData> moved;
     moved->DeepCopy(movedSurface->GetOutput());
     Corrupt(in, copy, moved);
+    ++Counts.TamperedBindings;
     deform->SetInputData(copy);
     deform->SetSurfaceData(moved);
   }
@@ -1071,6 +1110,7 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     movedControl->Modified();
     if (Run(deform, messages, "vtkFFDDeform (a local update)"))
     {
+      ++Counts.LocalUpdates;
       CheckAgainstFullUpdate(movedSurface, deform);
     }
   }
@@ -1095,8 +1135,12 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     RefineStage(in, bind, surface, movedSurface, messages);
   }
 
-  // The one-step filter and the selection input of the control-point move (issue 19).
-  FuzzOneStep(in, messages, object, control, movedControl, surface);
+  // The one-step filter against a chain of its own (every other input: it runs the whole
+  // pipeline twice more), and the selection input of the control-point move.
+  if (in.Chance(2))
+  {
+    FuzzOneStep(in, messages, object, control, movedControl, surface);
+  }
   FuzzSelectionMove(in, messages, control);
   return 0;
 }

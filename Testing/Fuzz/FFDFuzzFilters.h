@@ -13,22 +13,32 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 /** Run one input; returns 0 (libFuzzer's convention). Aborts when a contract is broken. */
 int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size);
 
-/** Counts over the inputs run so far in this process, for the replay driver's summary. */
+/** How many inputs reached each path, over the inputs run so far in this process: the
+ * replay's summary and the fuzzer's last line, so a path that no input reaches shows. */
 struct FFDFuzzCounts
 {
   long Runs = 0;
   long SurfacesMade = 0;
   long Bound = 0;
-  long BoundBlendedLimit = 0; // of them, blended with limit anchors
+  long BoundNearest = 0; // of them, by binding kind
+  long BoundBlended = 0;
+  long BoundLimit = 0;
+  long BoundBlendedLimit = 0;
   long Deformed = 0;
+  long TamperedBindings = 0; // deformations of a damaged copy of the binding
+  long LocalUpdates = 0;     // control points dragged after a deformation, checked bitwise
   long Refined = 0;
   long OneStepDeformed = 0;
   long SelectionMoves = 0;
 };
 const FFDFuzzCounts& FFDFuzzGetCounts();
+
+/** The counts as one line, "FFD fuzz paths: N inputs, N surfaces, ...". */
+std::string FFDFuzzDescribeCounts();
 
 #endif

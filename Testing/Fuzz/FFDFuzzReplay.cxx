@@ -2,9 +2,11 @@
 // Replays fuzz inputs through the same entry point as the libFuzzer target, with any compiler:
 // `ffd_fuzz_replay <file or directory>...`. ctest runs it on Testing/Fuzz/regressions (every
 // crash the fuzzer found, kept after the fix) and Testing/Fuzz/seeds. A broken contract aborts.
+// Each input's time is printed: an input that costs much of the fuzzer's minute shows.
 #include "FFDFuzzFilters.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -44,15 +46,12 @@ int main(int argc, char* argv[])
     const std::vector<unsigned char> bytes(
       (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
     std::cout << "replaying " << file.filename().string() << " (" << bytes.size() << " bytes)"
-              << std::endl;
+              << std::flush;
+    const auto start = std::chrono::steady_clock::now();
     FFDFuzzOneInput(bytes.data(), bytes.size());
+    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+    std::cout << ": " << took.count() << " ms" << std::endl;
   }
-  const FFDFuzzCounts& counts = FFDFuzzGetCounts();
-  std::cout << "replayed " << counts.Runs << " inputs: " << counts.SurfacesMade
-            << " control surfaces made, " << counts.Bound << " objects bound ("
-            << counts.BoundBlendedLimit << " blended with limit anchors), " << counts.Deformed
-            << " deformed, " << counts.Refined << " refined, " << counts.OneStepDeformed
-            << " one-step deformations, " << counts.SelectionMoves
-            << " selections moved; every contract held" << std::endl;
+  std::cout << FFDFuzzDescribeCounts() << "; every contract held" << std::endl;
   return 0;
 }
