@@ -1,44 +1,21 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Fuzzing of vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform (Testing/Fuzz): builds the
-# libFuzzer target with clang in build-fuzz/ (our Filters sources instrumented with
-# -fsanitize=fuzzer-no-link,address,undefined, linked against ParaView's gcc-built VTK) and runs
-# it for FUZZ_SECONDS (default 60) on 2 workers' worth of time, starting from Testing/Fuzz/seeds
-# and regressions. Prints the number of executions. A crash input is copied to
+# Fuzzing of the filters (Testing/Fuzz): the libFuzzer target ffd_fuzz of the instrumented tree
+# build-sanitize/ (Scripts/sanitizer-build.sh: clang, -fsanitize=fuzzer-no-link,address,undefined,
+# linked against ParaView's gcc-built VTK), run for FUZZ_SECONDS (default 60) from
+# Testing/Fuzz/seeds and regressions. Prints the number of executions and how many inputs
+# reached each path (surface, bind per binding kind, deform, local updates, refinement, ...),
+# so a path that no input reaches any more shows. A crash input is copied to
 # Testing/Fuzz/regressions/ (replayed by ctest as Fuzz.Regressions once fixed) and fails the run.
-# Run as root on Debian 12; installs clang-14 and libclang-rt-14-dev when missing.
+# Run as root on Debian 12.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 seconds=${FUZZ_SECONDS:-60}
-build="$root/build-fuzz"
+build="$root/build-sanitize"
 start=$(date +%s)
 
-packages=(clang-14 libclang-rt-14-dev)
-missing=()
-for package in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \
-    || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "== installing Debian packages: ${missing[*]}"
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
-
-echo "== building the fuzz target in $build"
-mkdir -p "$build"
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
-flags="$flags -fno-omit-frame-pointer -g -O1"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None \
-  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DBUILD_TESTING=OFF -DSUBDIVFFD_WRAP_PYTHON=OFF -DSUBDIVFFD_BUILD_PLUGIN=OFF \
-  -DSUBDIVFFD_BUILD_FUZZER=ON -DPython3_EXECUTABLE=/usr/bin/python3 > "$build/configure.log" \
-  || { cat "$build/configure.log"; exit 1; }
-cmake --build "$build" --target ffd_fuzz
+bash "$root/Scripts/sanitizer-build.sh" ffd_fuzz
 echo "== fuzz target built after $(($(date +%s) - start)) s"
 
 # The working corpus starts from the seeds and every regression input; it is kept in the build
@@ -56,7 +33,7 @@ status=0
 "$build/bin/ffd_fuzz" "$corpus" "$root/Testing/Fuzz/seeds" "$root/Testing/Fuzz/regressions" \
   -max_total_time="$seconds" -rss_limit_mb=3072 -malloc_limit_mb=2048 -timeout=20 \
   -max_len=1024 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$log" 2>&1 || status=$?
-grep -E "^stat::|Done [0-9]+ runs" "$log" || true
+grep -E "^stat::|Done [0-9]+ runs|^FFD fuzz paths:" "$log" || true
 runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
 echo "== fuzzing: ${runs:-?} executions in $seconds s, $(ls "$corpus" | wc -l) inputs in the corpus"
 if [ "$status" -ne 0 ] || ls "$artifacts"/* > /dev/null 2>&1; then

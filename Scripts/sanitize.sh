@@ -1,25 +1,26 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Memory and undefined-behaviour checks of the three filters (issue 10), after
-# Scripts/run-tests.sh has built build/:
-# 1. AddressSanitizer + UndefinedBehaviorSanitizer: the module and its C++ tests configured in
-#    build-asan/ with -fsanitize=address,undefined (no Python wrapping, no plugin), then every
-#    C++ ctest test (the rendering one included) with any report fatal. LeakSanitizer is on
-#    when it works on this machine (it does not under ptrace); the script checks first.
-# 2. Valgrind memcheck over the non-rendering C++ tests of the normal build/, which also sees
-#    reads inside libraries built without ASan (OpenSubdiv, Embree, VTK). Left out: the
-#    rendering tests, the 5M-point scale test and the determinism test (60 runs of the same
-#    code paths, 40 times slower under valgrind), and the two CGAL tools' tests: CGAL's
-#    interval arithmetic switches the FPU's rounding mode, which valgrind does not emulate, so
-#    its filtered predicates give wrong answers there (the alpha wrap then divides by zero in
-#    GMP, SIGFPE). ASan covers those.
+# Memory and undefined-behaviour checks of the filters, after Scripts/run-tests.sh has built
+# build/:
+# 1. AddressSanitizer + UndefinedBehaviorSanitizer: the instrumented tree build-sanitize/ of
+#    Scripts/sanitizer-build.sh (clang; the same tree gives Scripts/fuzz.sh its fuzzer), then
+#    every C++ ctest test there (the rendering ones included) with any report fatal.
+#    LeakSanitizer is on when it works on this machine (it does not under ptrace); the script
+#    checks first.
+# 2. Valgrind memcheck where ASan is blind: inside the libraries built without it (OpenSubdiv,
+#    Embree, VTK). `ctest -T memcheck -L memcheck` over the normal build/ runs the tests labelled
+#    memcheck (Testing/Cxx/CMakeLists.txt, Testing/Fuzz/CMakeLists.txt): the fuzz replay, the
+#    bad-input tests, identity, save/load and the small cases of the local updates, which
+#    between them call every entry point of those libraries that the filters use, for every
+#    binding kind. The CGAL tools are not among them: CGAL's interval arithmetic switches the
+#    FPU's rounding mode, which valgrind does not emulate (ASan covers them).
 # SANITIZE_SKIP_ASAN=1 runs the valgrind part alone.
 # Run as root on Debian 12; installs valgrind when missing. Exits non-zero on any report.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 start=$(date +%s)
-build="$root/build-asan"
+build="$root/build-sanitize"
 jobs=${CMAKE_BUILD_PARALLEL_LEVEL:-2}
 
 if ! dpkg-query -W -f='${Status}' valgrind 2>/dev/null | grep -q "install ok installed"; then
@@ -45,19 +46,7 @@ fi
 rm -rf "$probe"
 
 # --- ASan + UBSan build and tests -----------------------------------------------------------
-echo "== building the module and C++ tests with -fsanitize=address,undefined in $build"
-mkdir -p "$build"
-# -g1: line tables only, enough for the file and line of every frame of a report, and a
-# quicker build than full debug information (CGAL's templates are most of the build).
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1 -O1"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None \
-  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DBUILD_TESTING=ON -DSUBDIVFFD_WRAP_PYTHON=OFF -DSUBDIVFFD_BUILD_PLUGIN=OFF \
-  -DPython3_EXECUTABLE=/usr/bin/python3 > "$build/configure.log" \
-  || { cat "$build/configure.log"; exit 1; }
-cmake --build "$build" --parallel "$jobs" --target SubdivisionFFDCxxTests ffd_fuzz_replay
+bash "$root/Scripts/sanitizer-build.sh" SubdivisionFFDCxxTests ffd_fuzz_replay
 echo "== sanitizer build done after $(($(date +%s) - start)) s"
 
 # Leaks of the GL stack (Mesa, X) are not ours: suppressed for the rendering test only.
@@ -80,47 +69,16 @@ echo "== ASan + UBSan: all passed after $(($(date +%s) - start)) s"
 fi
 
 # --- Valgrind over the normal build ---------------------------------------------------------
-# To keep CI within its time, the slowest tests, whose time goes on data size rather than on
-# other code (each about 45 times slower under valgrind, over 15 minutes of CI on two workers
-# together), run without their large cases or not at all: TestFFDLocalUpdates with --small
-# (without its 500,000- and 100,000-point threaded cases), and neither TestFFDAdaptiveRefine
-# (most of its time in VTK's cell locator over a 92k-point reference sphere) nor
-# TestFFDBlendedBinding and TestFFDBlendedLimit (stretch measurements on three refinements of
-# spot, and 16,000-sample segments), whose binding, surface and placement code the other tests
-# run (the blended limit binding: TestFFDLocalUpdates --small, TestFFDBadInputLimit,
-# TestFFDSaveLoad and the fuzz seeds); ASan + UBSan above run all of them in full.
-tests=$(sed -n '/^set(cxx_tests/,/)/p' "$root/Testing/Cxx/CMakeLists.txt" \
-  | grep -o 'TestFFD[A-Za-z0-9]*' \
-  | grep -vE '^TestFFD([A-Za-z]*Render|Determinism|Scale|AutoControlMesh|BooleanUnion|AdaptiveRefine|BlendedBinding|BlendedLimit)$')
-# The slowest first, so that the two workers finish together.
-slow="TestFFDMultiresolution TestFFDLimit TestFFDIdentity"
-tests="$(for t in $slow; do grep -qx "$t" <<< "$tests" && echo "$t"; done) $(grep -vxF -f <(tr ' ' '\n' <<< "$slow") <<< "$tests")"
-logs="$root/build/valgrind"
-mkdir -p "$logs"
-run_valgrind() {
-  local name=$1
-  shift
-  if valgrind --error-exitcode=99 --leak-check=no --track-origins=no --quiet \
-    --suppressions=/dev/null "$@" > "$logs/$name.log" 2>&1; then
-    echo "valgrind clean: $name"
-  else
-    echo "valgrind FAILED: $name (see $logs/$name.log)"
-    tail -40 "$logs/$name.log"
-    return 1
-  fi
-}
-export -f run_valgrind
-export logs root
-status=0
-{
-  for test in $tests; do
-    # No trailing blank: xargs -L would join the next line to this one.
-    small=$([ "$test" = TestFFDLocalUpdates ] && echo " --small" || true)
-    echo "$test $root/build/bin/SubdivisionFFDCxxTests $test$small"
+# Two tests at a time; valgrind's report fails a test through its exit code.
+logs="$root/build/Testing/Temporary"
+echo "== valgrind memcheck over the tests labelled memcheck in $root/build"
+if ! ctest --test-dir "$root/build" -T memcheck -L memcheck --no-tests=error --output-on-failure \
+  --timeout 1800 --parallel "$jobs" \
+  --overwrite MemoryCheckCommand="$(command -v valgrind)" \
+  --overwrite MemoryCheckCommandOptions="--error-exitcode=99 --leak-check=no --track-origins=no"; then
+  for log in "$logs"/MemoryChecker.*.log; do
+    [ -s "$log" ] && { echo "--- $log"; tail -40 "$log"; }
   done
-  echo "FuzzRegressions $root/build/bin/ffd_fuzz_replay $root/Testing/Fuzz/regressions $root/Testing/Fuzz/seeds"
-} | xargs -P "$jobs" -L 1 bash -c 'run_valgrind "$@"' _ || status=1
-if [ "$status" -ne 0 ]; then
   echo "== valgrind FAILED"
   exit 1
 fi
