@@ -1,0 +1,235 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""A :class:`CageEditor` in a pyvista Plotter: the object, the control mesh, its surface and
+one draggable sphere per control point.
+
+The sphere widgets are VTK's (``Plotter.add_sphere_widget``): they take the mouse through the
+plotter's interactor, in a desktop window as in a trame view rendered on the server, where the
+browser's mouse events reach that interactor. Pressing a sphere starts a drag of its control
+point, every mouse move while it is held is a drag event (the editor's local update), the
+release ends it (one step of undo).
+"""
+
+import math
+import time
+
+import numpy as np
+import pyvista as pv
+from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.vtkCommonCore import vtkCommand
+
+#: The point array the object is coloured by (see :meth:`CageEditor.colours`).
+COLOUR_ARRAY = "FFDColour"
+OBJECT_COLOUR = "lightsteelblue"
+SURFACE_COLOUR = "khaki"
+HANDLE_COLOUR = "crimson"
+PICKED_COLOUR = "gold"
+
+
+def camera_for(bounds, view_angle=30.0):
+    """Return the camera the scene starts with for objects of these bounds.
+
+    A view from the front right and above, at a distance that fits the bounding sphere in a
+    square window: the same picture for the same bounds, whatever the window's size.
+
+    Parameters
+    ----------
+    bounds : sequence of 6 floats
+        (xmin, xmax, ymin, ymax, zmin, zmax) of what is shown.
+    view_angle : float, default: 30.0
+        The vertical view angle in degrees.
+
+    Returns
+    -------
+    dict
+        ``position``, ``focal_point``, ``view_up`` (3 floats each) and ``view_angle``.
+
+    Examples
+    --------
+    >>> from subdivffd._scene import camera_for
+    >>> camera = camera_for((-1, 1, -1, 1, -1, 1))
+    >>> camera["focal_point"]
+    (0.0, 0.0, 0.0)
+    """
+    low, high = np.array(bounds, dtype=float).reshape(3, 2).T
+    center = 0.5 * (low + high)
+    radius = 0.5 * float(np.linalg.norm(high - low)) or 1.0
+    direction = np.array([0.55, -1.0, 0.6])
+    direction /= np.linalg.norm(direction)
+    distance = 1.1 * radius / math.sin(math.radians(0.5 * view_angle))
+    return {
+        "position": tuple(float(x) for x in center + distance * direction),
+        "focal_point": tuple(float(x) for x in center),
+        "view_up": (0.0, 0.0, 1.0),
+        "view_angle": float(view_angle),
+    }
+
+
+def apply_camera(renderer, camera):
+    """Set a pyvista renderer's camera from :func:`camera_for`'s dict.
+
+    Through pyvista's camera properties, so the camera counts as set (pyvista's trame view
+    would reset one it thinks nobody placed).
+    """
+    renderer.camera_position = (camera["position"], camera["focal_point"], camera["view_up"])
+    renderer.camera.view_angle = camera["view_angle"]
+    renderer.ResetCameraClippingRange()
+
+
+class EditorScene:
+    """Show a :class:`subdivffd.CageEditor` in a pyvista Plotter and let the mouse drag it.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+        The plotter to fill (a trame view shows it in the browser).
+    editor : subdivffd.CageEditor
+        What is edited; :meth:`set_editor` replaces it.
+    on_change : callable, optional
+        Called with ``"press"``, ``"drag"`` or ``"release"`` after the mouse took, moved or
+        let go of a control point, for a user interface to follow.
+
+    Attributes
+    ----------
+    colouring : str
+        The current colouring, one of :data:`subdivffd._editor.COLOURINGS`.
+    event_milliseconds : list of float
+        How long each drag event of the current (or last) drag took on the server: the
+        editor's filters and the update of what is shown (the render that follows is VTK's).
+    """
+
+    def __init__(self, plotter, editor, on_change=None):
+        self.plotter = plotter
+        self.on_change = on_change or (lambda event: None)
+        self.colouring = "none"
+        self.event_milliseconds = []
+        self.editor = None
+        self._object = None
+        self._surface = pv.PolyData()
+        self._actors = []
+        self._widgets = []
+        self.set_editor(editor)
+
+    # --- building --------------------------------------------------------------------------
+
+    def set_editor(self, editor):
+        """Show ``editor`` instead of the current one, with the starting camera."""
+        self._clear()
+        self.editor = editor
+        self.event_milliseconds = []
+        output = editor.output()
+        self._object = type(pv.wrap(output))()
+        self._object.ShallowCopy(output)
+        self._object.point_data[COLOUR_ARRAY] = np.zeros(self._object.n_points)
+        self._surface.ShallowCopy(editor.surface_output())
+        add = self.plotter.add_mesh
+        self._actors = [
+            add(self._object, color=OBJECT_COLOUR, scalars=COLOUR_ARRAY, cmap="viridis",
+                show_scalar_bar=False, name="ffd-object", reset_camera=False),
+            add(self._surface, color=SURFACE_COLOUR, opacity=0.25, name="ffd-surface",
+                reset_camera=False),
+            add(editor.moved_control, style="wireframe", color="black", line_width=1.5,
+                name="ffd-control", reset_camera=False),
+        ]
+        self._actors[0].mapper.SetScalarVisibility(False)
+        self._actors[0].prop.color = OBJECT_COLOUR  # add_mesh ignores it next to scalars
+        self._add_widgets()
+        self.reset_camera()
+
+    def _add_widgets(self):
+        control = self.editor.moved_control
+        radius = 0.012 * control.length
+        widgets = self.plotter.add_sphere_widget(
+            self._on_drag, center=np.array(control.points), radius=radius, color=HANDLE_COLOUR,
+            selected_color=PICKED_COLOUR, test_callback=False, interaction_event="always")
+        self._widgets = widgets if isinstance(widgets, list) else [widgets]
+        for widget in self._widgets:
+            widget.AddObserver(vtkCommand.StartInteractionEvent, self._on_press)
+            widget.AddObserver(vtkCommand.EndInteractionEvent, self._on_release)
+
+    def _clear(self):
+        for actor in self._actors:
+            self.plotter.remove_actor(actor, render=False)
+        self._actors = []
+        if self._widgets:
+            self.plotter.clear_sphere_widgets()
+        self._widgets = []
+
+    def reset_camera(self):
+        """Go back to the starting camera (:func:`camera_for` of the control mesh)."""
+        apply_camera(self.plotter.renderer, camera_for(self.editor.moved_control.bounds))
+
+    # --- mouse -----------------------------------------------------------------------------
+
+    def _on_press(self, widget, _event):
+        self.editor.begin_drag(widget.WIDGET_INDEX)
+        self.event_milliseconds = []
+        self.on_change("press")
+
+    def _on_drag(self, center, _index):
+        start = time.perf_counter()
+        self.editor.drag_to(center)
+        self.refresh(widgets=self.editor.falloff > 0)
+        self.event_milliseconds.append(1e3 * (time.perf_counter() - start))
+        self.on_change("drag")
+
+    def _on_release(self, _widget, _event):
+        self.editor.end_drag()
+        self.refresh(widgets=False)
+        self.on_change("release")
+
+    # --- following the editor --------------------------------------------------------------
+
+    def refresh(self, widgets=True):
+        """Show the editor's current state: points, surface, colours, sphere positions.
+
+        Parameters
+        ----------
+        widgets : bool, default: True
+            Also move the spheres to the control points (after an undo or a falloff drag;
+            the dragged sphere is where the mouse put it).
+        """
+        self._object.SetPoints(self.editor.output().GetPoints())
+        self._surface.ShallowCopy(self.editor.surface_output())
+        if self.colouring == "stretch":
+            self._set_colours()
+        self._object.Modified()
+        if widgets:
+            for widget, point in zip(self._widgets, self.editor.moved_control.points):
+                widget.SetCenter(*point)
+
+    def set_colouring(self, colouring):
+        """Colour the object by ``colouring`` (see :meth:`CageEditor.colours`).
+
+        Returns
+        -------
+        tuple of 2 floats or None
+            The range of the values shown, None for no colouring.
+        """
+        self.colouring = colouring
+        return self._set_colours()
+
+    def _set_colours(self):
+        values = self.editor.colours(self.colouring)
+        mapper = self._actors[0].mapper
+        mapper.SetScalarVisibility(values is not None)
+        if values is None:
+            return None
+        array = numpy_to_vtk(values, deep=True)
+        array.SetName(COLOUR_ARRAY)
+        self._object.GetPointData().AddArray(array)
+        self._object.GetPointData().SetActiveScalars(COLOUR_ARRAY)
+        low, high = float(values.min()), float(values.max())
+        if self.colouring == "stretch":
+            high = max(abs(low), abs(high), 1e-6)
+            low = -high
+        mapper.SetScalarRange(low, high if high > low else low + 1.0)
+        return low, high
+
+    def set_visibility(self, surface=None, control=None):
+        """Show or hide the subdivision surface and the control mesh (with its spheres)."""
+        if surface is not None:
+            self._actors[1].SetVisibility(bool(surface))
+        if control is not None:
+            self._actors[2].SetVisibility(bool(control))
+            for widget in self._widgets:
+                widget.SetEnabled(bool(control))
