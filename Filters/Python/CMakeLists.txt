@@ -6,12 +6,19 @@ file(WRITE "${CMAKE_BINARY_DIR}/subdivffd-python-dir.txt" "${SUBDIVFFD_PYTHON_DI
 set(python_files
   __init__.py
   _accessor.py
+  _app_ui.py
   _check.py
   _control_mesh.py
   _control_mesh_cgal.py
+  _editor.py
   _ffd.py
+  _mesh_io.py
+  _notebook.py
+  _paths.py
   _refine.py
-  _vtk.py)
+  _scene.py
+  _vtk.py
+  app.py)
 
 # configure_file makes each copy a configure dependency: editing a file re-copies it.
 foreach (python_file IN LISTS python_files)

@@ -24,7 +24,11 @@ What is here:
   :meth:`Binding.influence` for the region a control point moves), :class:`AdaptiveRefinement`
   (a deformation that refines the object where it bends, issue 18), which take and return
   pyvista meshes, and the ``ffd`` accessor registered on every pyvista dataset
-  (``mesh.ffd.bind(control)``, ``mesh.ffd.deform(control, moved)``).
+  (``mesh.ffd.bind(control)``, ``mesh.ffd.deform(control, moved)``);
+- interactive editing: :class:`CageEditor` (drags with falloff, undo and redo, settings,
+  colours, files; no window), :func:`edit` and ``mesh.ffd.edit(control)`` (the editor in a
+  Jupyter cell through pyvista's trame backend), and the trame app
+  ``python -m subdivffd.app OBJECT [--control CAGE]`` (:mod:`subdivffd.app`).
 
 Examples
 --------
@@ -68,7 +72,7 @@ from ._version import __version__
 _PYVISTA_HELPERS = (
     "SCHEMES", "BINDINGS", "AdaptiveRefinement", "Binding", "FFDAccessor", "bind",
     "control_surface", "refine_control", "primitive_control_mesh", "revolution_control_mesh",
-    "sweep_control_mesh", "extrude_faces",
+    "sweep_control_mesh", "extrude_faces", "CageEditor", "edit",
 )
 _CGAL_CLASSES = ("vtkFFDAutoControlMesh", "vtkFFDBooleanUnion")
 _CGAL_HELPERS = ("AutoControlMeshReport", "auto_control_mesh", "boolean_union")
@@ -87,6 +91,8 @@ else:
     from ._ffd import BINDINGS, SCHEMES, Binding, bind, control_surface, refine_control
     from ._refine import AdaptiveRefinement
     from ._accessor import FFDAccessor
+    from ._editor import CageEditor
+    from ._notebook import edit
 
     if HAS_CGAL:
         from ._control_mesh_cgal import AutoControlMeshReport, auto_control_mesh, boolean_union

@@ -12,6 +12,7 @@ same.
 import pyvista as pv
 
 from ._ffd import Binding, _scheme_name, control_surface, refine_control
+from ._notebook import edit as _edit
 
 
 @pv.register_dataset_accessor("ffd", pv.DataSet)
@@ -202,6 +203,43 @@ class FFDAccessor:
         98
         """
         return refine_control(self._mesh, scheme, progress_bar=progress_bar)
+
+    def edit(self, control=None, *, scheme="catmull-clark", level=3, limit=False,
+             binding="nearest", root=None, rendering="server", height="640px"):
+        """Edit this mesh's control mesh in a Jupyter cell: drag control points, watch it follow.
+
+        The editor of ``python -m subdivffd.app`` inline, through pyvista's trame backend.
+        Needs the packages of the trame app (``Scripts/app-requirements.txt``).
+
+        Parameters
+        ----------
+        control : pyvista.PolyData, optional
+            The control mesh; by default a box around this mesh.
+        scheme, level, limit, binding
+            The binding's settings, see :class:`subdivffd.CageEditor`.
+        root : str or pathlib.Path, optional
+            The folder the page's file names are relative to (default: the working folder).
+        rendering : str, default: "server"
+            ``"server"``, ``"local"`` (vtk.js, view only) or ``"both"``.
+        height : str, default: "640px"
+            The height of the cell's iframe.
+
+        Returns
+        -------
+        subdivffd._notebook.EditSession
+            Shown as the editor; ``.control`` and ``.deformed`` are the edited control mesh
+            and object, see :func:`subdivffd.edit`.
+
+        Examples
+        --------
+        In a notebook cell:
+
+        >>> import pyvista as pv
+        >>> session = pv.Sphere().ffd.edit()  # doctest: +SKIP
+        >>> session  # doctest: +SKIP
+        """
+        return _edit(self._mesh, control, scheme=scheme, level=level, limit=limit,
+                    binding=binding, root=root, rendering=rendering, height=height)
 
     def boolean_union(self, other, remove_slivers=True):
         """Return the union of this closed mesh and ``other``, as one closed control mesh.
