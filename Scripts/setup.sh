@@ -21,6 +21,8 @@ debian_packages=(
   # Progress bars (progress_bar=True) and the GIF of Examples/animate_bend.py.
   python3-tqdm python3-imageio
   xvfb xauth
+  # The browser tests of the trame app drive it through Playwright (Scripts/app-requirements.txt).
+  chromium
 )
 
 install_debian_packages() {
