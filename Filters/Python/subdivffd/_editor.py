@@ -69,7 +69,7 @@ class CageEditor:
     >>> import pyvista as pv
     >>> import subdivffd
     >>> editor = subdivffd.CageEditor(pv.Sphere(radius=0.5))
-    >>> top = int(editor.control.points[:, 2].argmax())
+    >>> top = editor.control.find_closest_point((0.0, 0.0, 1.0))
     >>> editor.move(top, (0.0, 0.0, 0.3))
     >>> editor.deformed.bounds.z_max > 0.55
     True

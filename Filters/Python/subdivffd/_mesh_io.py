@@ -87,6 +87,6 @@ def read_control(path):
     mesh = read_mesh(path)
     if not isinstance(mesh, vtkPolyData):
         mesh = mesh.extract_surface()
-    if mesh.n_faces_strict == 0:
+    if mesh.GetNumberOfPolys() == 0:
         raise MeshFileError(f"{path}: a control mesh needs polygons, the file has none")
     return mesh.clean()
