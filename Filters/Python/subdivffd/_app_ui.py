@@ -98,6 +98,9 @@ class EditorPage:
                   f"{editor.rest_control.n_points} control points; last update "
                   f"{editor.update_milliseconds:.2f} ms, {placed:,} points placed")
         events = self.scene.event_milliseconds
+        # The last drag's times per event, for Testing/App/app_latency.py to read.
+        self.state[self.name("drag_ms")] = [round(ms, 4) for ms in events]
+        self.state[self.name("filter_ms")] = [round(ms, 4) for ms in editor.drag_milliseconds]
         if events:
             status += (f"; last drag: {len(events)} events, server median "
                        f"{np.median(events):.2f} ms, max {max(events):.2f} ms (filters median "

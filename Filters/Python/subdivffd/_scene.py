@@ -107,6 +107,7 @@ class EditorScene:
         self._surface = pv.PolyData()
         self._actors = []
         self._widgets = []
+        self._grab = None
         self.set_editor(editor)
 
     # --- building --------------------------------------------------------------------------
@@ -119,6 +120,9 @@ class EditorScene:
         output = editor.output()
         self._object = type(pv.wrap(output))()
         self._object.ShallowCopy(output)
+        # Normals read from the file are those at rest: shown with the moved points they
+        # would shade the object as if it had not moved; VTK shades it from its faces instead.
+        self._object.GetPointData().SetNormals(None)
         self._object.point_data[COLOUR_ARRAY] = np.zeros(self._object.n_points)
         self._surface.ShallowCopy(editor.surface_output())
         add = self.plotter.add_mesh
@@ -140,7 +144,8 @@ class EditorScene:
         radius = 0.012 * control.length
         widgets = self.plotter.add_sphere_widget(
             self._on_drag, center=np.array(control.points), radius=radius, color=HANDLE_COLOUR,
-            selected_color=PICKED_COLOUR, test_callback=False, interaction_event="always")
+            selected_color=PICKED_COLOUR, test_callback=False, interaction_event="always",
+            pass_widget=True)
         self._widgets = widgets if isinstance(widgets, list) else [widgets]
         for widget in self._widgets:
             widget.AddObserver(vtkCommand.StartInteractionEvent, self._on_press)
@@ -162,11 +167,18 @@ class EditorScene:
 
     def _on_press(self, widget, _event):
         self.editor.begin_drag(widget.WIDGET_INDEX)
+        center = self._display(widget.GetCenter())
+        self._grab = (center[2], center[:2] - self._mouse())
         self.event_milliseconds = []
         self.on_change("press")
 
-    def _on_drag(self, center, _index):
+    def _on_drag(self, _center, _index, widget):
         start = time.perf_counter()
+        # The point goes where the mouse is, keeping where it was taken: vtkSphereWidget's own
+        # translation runs ahead of the mouse under the remote view's events (by about 30%).
+        depth, offset = self._grab
+        center = self._world(*(self._mouse() + offset), depth)
+        widget.SetCenter(*center)
         self.editor.drag_to(center)
         self.refresh(widgets=self.editor.falloff > 0)
         self.event_milliseconds.append(1e3 * (time.perf_counter() - start))
@@ -176,6 +188,24 @@ class EditorScene:
         self.editor.end_drag()
         self.refresh(widgets=False)
         self.on_change("release")
+
+    def _mouse(self):
+        return np.array(self.plotter.iren.interactor.GetEventPosition(), dtype=float)
+
+    def _display(self, point):
+        """Display coordinates (x, y, depth) of a world point."""
+        renderer = self.plotter.renderer
+        renderer.SetWorldPoint(*point, 1.0)
+        renderer.WorldToDisplay()
+        return np.array(renderer.GetDisplayPoint())
+
+    def _world(self, x, y, depth):
+        """The world point drawn at display (x, y) and ``depth``."""
+        renderer = self.plotter.renderer
+        renderer.SetDisplayPoint(x, y, depth)
+        renderer.DisplayToWorld()
+        world = np.array(renderer.GetWorldPoint())
+        return world[:3] / world[3]
 
     # --- following the editor --------------------------------------------------------------
 
@@ -189,7 +219,9 @@ class EditorScene:
             the dragged sphere is where the mouse put it).
         """
         self._object.SetPoints(self.editor.output().GetPoints())
+        # The local update moves the filter's points in place: tell the mappers.
         self._surface.ShallowCopy(self.editor.surface_output())
+        self._surface.Modified()
         if self.colouring == "stretch":
             self._set_colours()
         self._object.Modified()

@@ -106,8 +106,9 @@ def main(argv=None):
         print(f"serving http://{arguments.host}:{server.port}/", flush=True)
 
     server.controller.on_server_ready.add(announce)
+    # timeout=0: serve until stopped, not only 300 s after the last page closed (wslink's).
     server.start(host=arguments.host, port=arguments.port, open_browser=False,
-                 show_connection_info=False, disable_logging=True)
+                 show_connection_info=False, disable_logging=True, timeout=0)
 
 
 if __name__ == "__main__":
