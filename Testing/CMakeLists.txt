@@ -34,6 +34,8 @@ add_subdirectory(Cxx)
 # pytest tests of the Python package and its pyvista helpers.
 if (SUBDIVFFD_WRAP_PYTHON)
   add_subdirectory(Python)
+  # The trame app in a real browser and the example notebook, label App.
+  add_subdirectory(App)
 endif ()
 # pvpython and pvbatch tests of the ParaView plugin.
 if (SUBDIVFFD_BUILD_PLUGIN AND SUBDIVFFD_WRAP_PYTHON)
