@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# The trame app (python -m subdivffd.app) in a real browser, and the example notebook, one
-# CTest test per pytest case, label App. Each runs run_app_test.py, which exits 125 (skipped,
-# with the reason) where Chromium, Playwright or the notebook tools are missing, so a machine
-# without them shows the tests skipped, not passed. The app renders with VTK through X: the
-# tests run under ffd-xvfb-run.sh (the app sees its DISPLAY) and take the X display lock.
+# The trame app (python -m subdivffd.app) in a real browser, and the example notebook: one
+# CTest test per pytest file (the two cases of test_browser_files.py share one app), label
+# App. Each runs run_app_test.py, which exits 125 (skipped, with the reason) where Chromium,
+# Playwright or the notebook tools are missing, so a machine without them shows the tests
+# skipped, not passed. The app renders with VTK through X: the tests run under
+# ffd-xvfb-run.sh (the app sees its DISPLAY) and then take the X display lock.
 # SUBDIVFFD_VENV_PYTHON comes from Testing/Python, _ffd_xvfb_run from Testing.
 
 set(_ffd_app_launcher)
@@ -12,10 +13,9 @@ if (_ffd_xvfb_run)
 endif ()
 
 set(_ffd_app_tests
-  "BrowserDrag|browser|test_browser.py::test_drag_in_the_browser_equals_the_scripted_edit"
-  "BrowserBadFile|browser|test_browser.py::test_a_bad_file_shows_an_error_and_the_server_still_serves"
-  "BrowserPaths|browser|test_browser.py::test_paths_outside_the_served_folder_are_refused"
-  "Notebook|notebook|test_notebook.py::test_the_example_notebook_runs_from_a_clean_kernel")
+  "BrowserDrag|browser|test_browser_drag.py"
+  "BrowserFiles|browser|test_browser_files.py"
+  "Notebook|notebook|test_notebook.py")
 foreach (app_test IN LISTS _ffd_app_tests)
   string(REPLACE "|" ";" app_test "${app_test}")
   list(GET app_test 0 name)

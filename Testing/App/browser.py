@@ -73,12 +73,7 @@ def running_app(arguments, cwd, timeout=60.0):
         url = _wait_for_url(process, timeout)
         yield process, url, time.perf_counter() - start
     finally:
-        process.terminate()
-        try:
-            process.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            process.wait()
+        _stop(process)
 
 
 def _wait_for_url(process, timeout):
@@ -109,6 +104,34 @@ def chromium_page(width=1280, height=800):
             yield browser.new_page(viewport={"width": width, "height": height})
         finally:
             browser.close()
+
+
+@contextlib.contextmanager
+def app_in_chromium(arguments, cwd, timeout=60.0):
+    """Start the app and Chromium side by side; yield ``(process, page, url)`` once it shows.
+
+    The page has loaded the app and shown its first picture (:func:`open_app`).
+    """
+    port = free_port()
+    command = [sys.executable, "-u", "-m", "subdivffd.app", *arguments, "--port", str(port)]
+    process = subprocess.Popen(command, cwd=cwd, stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True)
+    try:
+        with chromium_page() as page:
+            url = _wait_for_url(process, timeout)
+            open_app(page, url)
+            yield process, page, url
+    finally:
+        _stop(process)
+
+
+def _stop(process):
+    process.terminate()
+    try:
+        process.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.wait()
 
 
 #: JavaScript that counts the view's pictures and timestamps them (performance.now()).

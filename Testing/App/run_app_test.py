@@ -3,7 +3,7 @@
 
 pytest alone would report a case it skips as passed; CTest should show a browser test that
 could not run (no Chromium, no Playwright, no notebook kernel) as skipped, with the reason.
-Usage: ``python run_app_test.py browser|notebook TEST_FILE::CASE``.
+Usage: ``python run_app_test.py browser|notebook TEST_FILE[::CASE]``.
 """
 
 import sys

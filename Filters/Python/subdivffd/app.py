@@ -88,6 +88,9 @@ def build(arguments, root):
     server = get_server(SERVER_NAME, client_type="vue3")
     plotter = pv.Plotter(off_screen=True, window_size=list(arguments.size))
     scene = EditorScene(plotter, editor)
+    # The first render builds the OpenGL context and its shaders (seconds with Mesa's
+    # software renderer): done now, not while the first page waits for its picture.
+    plotter.render()
     EditorPage(server, scene, root, rendering=arguments.rendering, ui_name="main",
                title=f"SubdivisionFFD: {Path(arguments.object).name}")
     return server

@@ -1,13 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""The trame app in a real browser: headless Debian Chromium driven by Playwright.
+"""A control point dragged in a real browser moves the object as a script moving it does.
 
-Each test starts ``python -m subdivffd.app`` on a free localhost port in a scratch folder,
-opens it in Chromium and uses it with real mouse and keyboard events. They skip (CTest shows
-them skipped) where Playwright or Chromium is missing.
+The test starts ``python -m subdivffd.app`` on a free localhost port in a scratch folder,
+opens it in headless Debian Chromium (Playwright) and drags with real mouse events; CTest's
+App.BrowserDrag, skipped where Playwright or Chromium is missing (run_app_test.py).
 """
 
-import re
-import urllib.request
 from pathlib import Path
 
 import numpy as np
@@ -58,9 +56,7 @@ def test_drag_in_the_browser_equals_the_scripted_edit(folder, tmp_path):
     rest = subdivffd.primitive_control_mesh(sphere)
     camera = camera_for(rest.bounds)
     index = browser.nearest_point(camera, rest.points)
-    with browser.running_app(["sphere.vtp"], folder) as (_, url, _), \
-            browser.chromium_page() as page:
-        browser.open_app(page, url)
+    with browser.app_in_chromium(["sphere.vtp"], folder) as (_, page, _):
         browser.wait_until_still(page)
         box, size = browser.view_geometry(page)
         start = np.array(browser.page_position(camera, rest.points[index], box, size))
@@ -86,45 +82,3 @@ def test_drag_in_the_browser_equals_the_scripted_edit(folder, tmp_path):
     assert np.max(np.abs(dragged.points - scripted.points)) <= 1e-9 * sphere.length
     assert np.max(np.linalg.norm(dragged.points - sphere.points, axis=1)) > 0.02 * sphere.length
     compare_with_baseline(tmp_path / "view.png", BASELINE)
-
-
-def test_a_bad_file_shows_an_error_and_the_server_still_serves(folder):
-    (folder / "broken.vtp").write_text("<VTKFile>this is not a mesh</VTKFile>\n")
-    (folder / "empty.stl").write_bytes(b"")
-    with browser.running_app(["sphere.vtp"], folder) as (process, url, _), \
-            browser.chromium_page() as page:
-        browser.open_app(page, url)
-        for name in ("broken.vtp", "empty.stl", "missing.ply"):
-            browser.fill_and_click(page, {"ffd-load-object": name}, "ffd-load")
-            text = browser.wait_for_text(page, "ffd-error", re.escape(name))
-            assert "cannot be read" in text or "no points" in text or "no such file" in text
-        assert process.poll() is None, "the server stopped"
-
-        pictures = page.evaluate("() => window.ffdPictures.length")
-        browser.fill_and_click(page, {"ffd-load-object": "sphere.vtp"}, "ffd-load")
-        browser.wait_for_text(page, "ffd-message", "loaded sphere.vtp")
-        assert page.query_selector(".ffd-error").inner_text().strip() == ""
-        page.wait_for_function(f"() => window.ffdPictures.length > {pictures}")
-        with urllib.request.urlopen(url) as answer:
-            assert answer.status == 200
-
-
-def test_paths_outside_the_served_folder_are_refused(folder):
-    outside = folder.parent / "outside.vtp"
-    pv.Sphere().save(outside)
-    with browser.running_app(["sphere.vtp"], folder) as (_, url, _), \
-            browser.chromium_page() as page:
-        browser.open_app(page, url)
-        for name, reason in (("../outside.vtp", "'..'"), (str(outside), "absolute path")):
-            browser.fill_and_click(page, {"ffd-load-object": name}, "ffd-load")
-            assert reason in browser.wait_for_text(page, "ffd-error", re.escape(reason))
-        written = {"ffd-save-object": "../escaped.vtp", "ffd-save-control": str(outside)}
-        browser.fill_and_click(page, written, "ffd-save")
-        browser.wait_for_text(page, "ffd-error", "'..'")
-        written = {"ffd-save-object": "fine.vtp", "ffd-save-control": "/tmp/../abs.vtp"}
-        browser.fill_and_click(page, written, "ffd-save")
-        browser.wait_for_text(page, "ffd-error", "absolute path")
-    assert not (folder.parent / "escaped.vtp").exists()
-    assert not Path("/abs.vtp").exists()
-    assert not (folder / "fine.vtp").exists(), "a refused save wrote one of its two files"
-    assert pv.read(outside).n_points == pv.Sphere().n_points
