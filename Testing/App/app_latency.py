@@ -10,10 +10,10 @@ It writes a sphere of about ``--points`` points into a scratch folder, starts
 Chromium and prints
 
 - startup: from the launch to the line ``serving ...``, and to the first picture in the page;
-- per drag event (real mouse moves over a control point, one at a time): the server's time in
+- per drag event (real mouse moves over a control point, ``--pause`` apart): the server's time in
   the editor's filters (vtkFFDMoveControlPoints, vtkFFDControlSurface, vtkFFDDeform: the local
   update), the server's time with the update of what is shown, and the time from the mouse
-  event sent to the next picture shown in the page (server render, JPEG, websocket, decode);
+  move reaching the page to the next picture shown there (server render, JPEG, websocket);
 
 as median, 90th percentile and maximum, against the issue's targets (5 ms, 100 ms, 5 s).
 """
@@ -40,24 +40,33 @@ def sphere_of(points):
     return pv.Sphere(radius=0.5, theta_resolution=theta, phi_resolution=int(points / theta) + 2)
 
 
-def drag_events(page, start, end, events):
-    """Drag from ``start`` to ``end`` in ``events`` moves, each waiting for its picture.
+#: JavaScript that timestamps the mouse moves the page receives (performance.now()).
+_WATCH_MOVES = """() => { window.ffdMoves = [];
+  window.addEventListener('pointermove', () => window.ffdMoves.push(performance.now()), true); }"""
 
-    Returns the milliseconds from each mouse move to the next picture in the page.
+
+def drag_events(page, start, end, events, pause=0.03):
+    """Drag from ``start`` to ``end`` in ``events`` moves ``pause`` seconds apart.
+
+    Returns, per move, the milliseconds from the move reaching the page to the next picture
+    the page showed (NaN when none came after it), both on the page's clock.
     """
+    page.evaluate(_WATCH_MOVES)
     page.mouse.move(*start)
     page.mouse.down()
-    browser.wait_until_still(page, quiet=0.3)
-    latencies = []
+    page.evaluate("() => window.ffdMoves.length = 0")
     for step in range(1, events + 1):
-        count = page.evaluate("() => window.ffdPictures.length")
-        fraction = step / events
-        sent = time.perf_counter()
-        page.mouse.move(*(start + fraction * (end - start)))
-        page.wait_for_function(f"() => window.ffdPictures.length > {count}", timeout=10e3)
-        latencies.append(1e3 * (time.perf_counter() - sent))
+        page.mouse.move(*(start + step / events * (end - start)))
+        time.sleep(pause)
     page.mouse.up()
-    return latencies
+    browser.wait_until_still(page, quiet=1.0)
+    moves = np.array(page.evaluate("() => window.ffdMoves"))
+    pictures = np.array(page.evaluate("() => window.ffdPictures"))
+    following = np.searchsorted(pictures, moves)
+    shown = following < len(pictures)
+    latency = np.full(len(moves), np.nan)
+    latency[shown] = pictures[following[shown]] - moves[shown]
+    return latency
 
 
 def server_times(page):
@@ -70,6 +79,7 @@ def server_times(page):
 def summary(name, values, target=None):
     """One line: median, 90th percentile and maximum of ``values``."""
     values = np.asarray(values, dtype=float)
+    values = values[np.isfinite(values)]
     line = (f"{name:<42} n={len(values):3d}  median {np.median(values):8.2f}  "
             f"p90 {np.percentile(values, 90):8.2f}  max {values.max():8.2f}")
     return line + ("" if target is None else f"   (target {target})")
@@ -80,6 +90,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=200_000)
     parser.add_argument("--events", type=int, default=100)
+    parser.add_argument("--pause", type=float, default=0.03, help="seconds between moves")
     arguments = parser.parse_args()
     missing = browser.missing_tools()
     if missing:
@@ -95,11 +106,14 @@ def main():
                 browser.chromium_page() as page:
             browser.open_app(page, url)
             first_picture = time.perf_counter() - launched
+            pictures_before = page.evaluate("() => window.ffdPictures.length")
             browser.wait_until_still(page)
             box, size = browser.view_geometry(page)
             start = np.array(browser.page_position(camera, rest.points[index], box, size))
-            refresh = drag_events(page, start, start + (80.0, -60.0), arguments.events)
+            refresh = drag_events(page, start, start + (80.0, -60.0), arguments.events,
+                                  arguments.pause)
             filters, scene = server_times(page)
+            pictures = page.evaluate("() => window.ffdPictures.length") - pictures_before
     print(f"object: {obj.n_points:,} points, control mesh {rest.n_points} points, "
           f"catmull-clark level 3, server-side rendering, window {size[0]}x{size[1]}")
     print(f"startup: serving after {serving:.2f} s, first picture in the page after "
@@ -107,7 +121,9 @@ def main():
     print("per drag event, milliseconds:")
     print(summary("server: the editor's filters (local update)", filters, "5 ms"))
     print(summary("server: filters and the scene's update", scene))
-    print(summary("mouse event to the next picture shown", refresh, "100 ms"))
+    print(summary("mouse move to the next picture shown", refresh, "100 ms"))
+    print(f"{len(refresh)} moves sent {1e3 * arguments.pause:.0f} ms apart reached the page, "
+          f"{len(filters)} reached the editor, the page showed {pictures} pictures")
 
 
 if __name__ == "__main__":
