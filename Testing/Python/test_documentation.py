@@ -8,7 +8,7 @@ import pytest
 import pyvista as pv
 
 import subdivffd
-from subdivffd import _accessor, _control_mesh, _ffd
+from subdivffd import _accessor, _control_mesh, _editor, _ffd, _paths, _scene
 
 PUBLIC = [
     subdivffd.bind,
@@ -23,6 +23,9 @@ PUBLIC = [
     subdivffd.FFDAccessor.deform,
     subdivffd.FFDAccessor.control_surface,
     subdivffd.FFDAccessor.refine_control,
+    subdivffd.FFDAccessor.edit,
+    subdivffd.CageEditor,
+    subdivffd.edit,
 ]
 
 #: The long steps take ``progress_bar`` (keyword only, default off), as pyvista's filters do.
@@ -42,7 +45,7 @@ WITH_PROGRESS_BAR = [
 #: Docstrings whose examples need the CGAL module: not run in a build without it.
 CGAL_EXAMPLES = ("FFDAccessor.boolean_union", "FFDAccessor.auto_control_mesh")
 
-DOCUMENTED_MODULES = [subdivffd, _ffd, _control_mesh, _accessor]
+DOCUMENTED_MODULES = [subdivffd, _ffd, _control_mesh, _accessor, _editor, _paths, _scene]
 if subdivffd.HAS_CGAL:
     from subdivffd import _control_mesh_cgal
 

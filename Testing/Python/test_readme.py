@@ -40,6 +40,9 @@ RUN_BY = {
     ("Documentation/adaptive-refine.md", 0): "Python.pytest (test_adaptive_refine.py)",
     ("Documentation/adaptive-refine.md", 1): "the calls of Cxx.TestFFDAdaptiveRefine",
     ("Documentation/local_updates.md", 0): "Python.pytest (test_local_updates.py)",
+    ("Documentation/app.md", 0): "App.BrowserDrag and App.BrowserFiles start the app so; "
+                                 "Testing/App/app_latency.py printed the page's figures",
+    ("Documentation/app.md", 1): "App.Notebook (Examples/edit_in_notebook.ipynb: these calls)",
 }
 
 FENCE = re.compile(r"^```(\w+)\n(.*?)^```$", re.S | re.M)
