@@ -259,8 +259,10 @@ class EditorPage:
                 # its canvas, and would otherwise go under the page's background.
                 with v3.VContainer(fluid=True, classes="pa-0 fill-height",
                                    style="position: relative; z-index: 0"):
+                    # While the mouse drags, pictures at half the size: a quarter of the
+                    # pixels for VTK to render and encode; the still picture after is full.
                     self.view = plotter_ui(self.scene.plotter, mode=mode, add_menu=False,
-                                           server=self.server)
+                                           server=self.server, interactive_ratio=0.5)
         if mode == "trame":
             viewer = get_viewer(self.scene.plotter, server=self.server)
             self.state.change(viewer.SERVER_RENDERING)(viewer.on_rendering_mode_change)
