@@ -9,7 +9,8 @@ It writes a sphere of about ``--points`` points into a scratch folder, starts
 ``python -m subdivffd.app`` on it (server-side rendering), opens it in headless Debian
 Chromium and prints
 
-- startup: from the launch to the line ``serving ...``, and to the first picture in the page;
+- startup: from the launch to the line ``serving ...``, and to the first picture in the page
+  (Chromium starts beside the app, as a browser a user has open);
 - per drag event (real mouse moves over a control point, ``--pause`` apart): the server's time in
   the editor's filters (vtkFFDMoveControlPoints, vtkFFDControlSurface, vtkFFDDeform: the local
   update), the server's time with the update of what is shown, and the time from the mouse
@@ -101,11 +102,8 @@ def main():
         rest = subdivffd.primitive_control_mesh(obj)
         camera = camera_for(rest.bounds)
         index = browser.nearest_point(camera, rest.points)
-        launched = time.perf_counter()
-        with browser.running_app(["object.vtp"], folder) as (_, url, serving), \
-                browser.chromium_page() as page:
-            browser.open_app(page, url)
-            first_picture = time.perf_counter() - launched
+        with browser.app_in_chromium(["object.vtp"], folder) as (_, page, _, times):
+            serving, first_picture = times
             pictures_before = page.evaluate("() => window.ffdPictures.length")
             browser.wait_until_still(page)
             box, size = browser.view_geometry(page)

@@ -57,25 +57,6 @@ def free_port():
         return probe.getsockname()[1]
 
 
-@contextlib.contextmanager
-def running_app(arguments, cwd, timeout=60.0):
-    """Start the app with ``arguments`` in folder ``cwd``; yield ``(process, url, seconds)``.
-
-    ``seconds`` is the time from the launch to the line ``serving http://...``. The app is
-    stopped (its process, by id) when the block ends.
-    """
-    port = free_port()
-    command = [sys.executable, "-u", "-m", "subdivffd.app", *arguments, "--port", str(port)]
-    start = time.perf_counter()
-    process = subprocess.Popen(command, cwd=cwd, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
-    try:
-        url = _wait_for_url(process, timeout)
-        yield process, url, time.perf_counter() - start
-    finally:
-        _stop(process)
-
-
 def _wait_for_url(process, timeout):
     deadline = time.monotonic() + timeout
     lines = []
@@ -108,19 +89,22 @@ def chromium_page(width=1280, height=800):
 
 @contextlib.contextmanager
 def app_in_chromium(arguments, cwd, timeout=60.0):
-    """Start the app and Chromium side by side; yield ``(process, page, url)`` once it shows.
+    """Start the app and Chromium side by side; yield ``(process, page, url, times)``.
 
-    The page has loaded the app and shown its first picture (:func:`open_app`).
+    The page has loaded the app and shown its first picture (:func:`open_app`); ``times``
+    holds the seconds from the launch to the line ``serving ...`` and to that picture.
     """
     port = free_port()
     command = [sys.executable, "-u", "-m", "subdivffd.app", *arguments, "--port", str(port)]
+    start = time.perf_counter()
     process = subprocess.Popen(command, cwd=cwd, stdout=subprocess.PIPE,
                                stderr=subprocess.STDOUT, text=True)
     try:
         with chromium_page() as page:
             url = _wait_for_url(process, timeout)
+            serving = time.perf_counter() - start
             open_app(page, url)
-            yield process, page, url
+            yield process, page, url, (serving, time.perf_counter() - start)
     finally:
         _stop(process)
 

@@ -39,7 +39,7 @@ def app_picture(path):
         rest = subdivffd.primitive_control_mesh(sphere)
         camera = camera_for(rest.bounds)
         index = browser.nearest_point(camera, rest.points)
-        with browser.app_in_chromium(["sphere.vtp"], folder) as (_, page, _):
+        with browser.app_in_chromium(["sphere.vtp"], folder) as (_, page, _, _):
             browser.wait_until_still(page)
             page.evaluate("() => window.trame.state.set('ffd1_falloff', 0.6)")
             page.evaluate("() => window.trame.state.set('ffd1_colouring', 'influence')")

@@ -56,7 +56,7 @@ def test_drag_in_the_browser_equals_the_scripted_edit(folder, tmp_path):
     rest = subdivffd.primitive_control_mesh(sphere)
     camera = camera_for(rest.bounds)
     index = browser.nearest_point(camera, rest.points)
-    with browser.app_in_chromium(["sphere.vtp"], folder) as (_, page, _):
+    with browser.app_in_chromium(["sphere.vtp"], folder) as (_, page, _, _):
         browser.wait_until_still(page)
         box, size = browser.view_geometry(page)
         start = np.array(browser.page_position(camera, rest.points[index], box, size))

@@ -34,13 +34,13 @@ def folder(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def app(folder):
-    """``(process, page, url)`` of the app serving ``folder``, shown in Chromium."""
+    """``(process, page, url, times)`` of the app serving ``folder``, shown in Chromium."""
     with browser.app_in_chromium(["sphere.vtp"], folder) as running:
         yield running
 
 
 def test_a_bad_file_shows_an_error_and_the_server_still_serves(app):
-    process, page, url = app
+    process, page, url, _ = app
     for name, reason in (("broken.vtp", "cannot be read|no points"),
                          ("empty.stl", "cannot be read|no points"),
                          ("missing.ply", "no such file")):
@@ -58,7 +58,7 @@ def test_a_bad_file_shows_an_error_and_the_server_still_serves(app):
 
 
 def test_paths_outside_the_served_folder_are_refused(app, folder):
-    _, page, _ = app
+    _, page, _, _ = app
     outside = folder.parent / "outside.vtp"
     for name, reason in (("../outside.vtp", "has a '..' part"),
                          (str(outside), "is an absolute path")):
