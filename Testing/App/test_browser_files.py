@@ -1,13 +1,17 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Files named in the page of the trame app: bad ones are reported, outside ones refused.
+"""Files named in the page of the trame app: bad ones are reported, outside ones refused;
+and the app answers on the loopback address only.
 
 One ``python -m subdivffd.app`` in a scratch folder, opened in headless Debian Chromium
-(Playwright), serves both tests (CTest's App.BrowserFiles, skipped where Playwright or
+(Playwright), serves these tests (CTest's App.BrowserFiles, skipped where Playwright or
 Chromium is missing, see run_app_test.py): names are typed into the page's fields and its
 buttons clicked, as a user does.
 """
 
 import re
+import socket
+import subprocess
+import urllib.parse
 import urllib.request
 from pathlib import Path
 
@@ -74,3 +78,22 @@ def test_paths_outside_the_served_folder_are_refused(app, folder):
     assert not Path("/abs.vtp").exists()
     assert not (folder / "fine.vtp").exists(), "a refused save wrote one of its two files"
     assert pv.read(outside).n_points == pv.Sphere().n_points, "the file outside was changed"
+
+
+def _other_addresses():
+    """This machine's addresses that are not loopback ones (``hostname -I``)."""
+    listed = subprocess.run(["hostname", "-I"], capture_output=True, text=True).stdout.split()
+    return [address for address in listed if ":" not in address and
+            not address.startswith("127.")]
+
+
+def test_the_app_listens_on_localhost_only(app):
+    _, _, url, _ = app
+    address = urllib.parse.urlsplit(url)
+    assert address.hostname == "127.0.0.1"
+    others = _other_addresses()
+    if not others:
+        pytest.skip("no address other than loopback to try")
+    for other in others:
+        with pytest.raises(OSError), socket.create_connection((other, address.port), 2):
+            pass
