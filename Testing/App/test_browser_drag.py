@@ -66,6 +66,11 @@ def test_drag_in_the_browser_equals_the_scripted_edit(folder, tmp_path):
         page.query_selector(browser.VIEW_IMAGE).screenshot(path=tmp_path / "view.png")
         browser.fill_and_click(page, {}, "ffd-save")
         browser.wait_for_text(page, "ffd-message", "saved deformed.vtp and control.vtp")
+        page.click(".ffd-undo")
+        page.wait_for_selector(".ffd-undo:disabled")
+        undone = {"ffd-save-object": "undone.vtp", "ffd-save-control": "undone-control.vtp"}
+        browser.fill_and_click(page, undone, "ffd-save")
+        browser.wait_for_text(page, "ffd-message", "saved undone.vtp")
 
     control = pv.read(folder / "control.vtp")
     others = np.delete(np.arange(rest.n_points), index)
@@ -82,3 +87,7 @@ def test_drag_in_the_browser_equals_the_scripted_edit(folder, tmp_path):
     assert np.max(np.abs(dragged.points - scripted.points)) <= 1e-9 * sphere.length
     assert np.max(np.linalg.norm(dragged.points - sphere.points, axis=1)) > 0.02 * sphere.length
     compare_with_baseline(tmp_path / "view.png", BASELINE)
+    # Undo in the page puts the control mesh back at rest, and the object with it.
+    np.testing.assert_array_equal(pv.read(folder / "undone-control.vtp").points, rest.points)
+    np.testing.assert_allclose(pv.read(folder / "undone.vtp").points, sphere.points,
+                               rtol=0, atol=1e-6 * sphere.length)
