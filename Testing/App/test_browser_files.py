@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Files named in the page of the trame app: bad ones are reported, outside ones refused;
-and the app answers on the loopback address only.
+the app answers on the loopback address only, and the settings in the page bind again.
 
 One ``python -m subdivffd.app`` in a scratch folder, opened in headless Debian Chromium
 (Playwright), serves these tests (CTest's App.BrowserFiles, skipped where Playwright or
@@ -97,3 +97,17 @@ def test_the_app_listens_on_localhost_only(app):
     for other in others:
         with pytest.raises(OSError), socket.create_connection((other, address.port), 2):
             pass
+
+
+def test_settings_rebind_and_a_refused_one_is_reported(app):
+    _, page, _, _ = app
+    page.focus(".ffd-level .v-slider-thumb")
+    page.keyboard.press("ArrowRight")
+    browser.wait_for_text(page, "ffd-message", r"bound again: .*level 4")
+    page.click(".ffd-limit input")
+    browser.wait_for_text(page, "ffd-message", r"bound again: .*limit True")
+    page.click(".ffd-scheme")
+    page.click(".v-overlay .v-list-item:has-text('doo-sabin')")
+    browser.wait_for_text(page, "ffd-error", "(?i)limit")
+    assert "catmull-clark" in page.query_selector(".ffd-scheme").inner_text(), \
+        "a refused setting goes back to the one in use"
