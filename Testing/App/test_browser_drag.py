@@ -34,11 +34,13 @@ def folder(tmp_path):
     return served
 
 
-def compare_with_baseline(picture, baseline, tolerance=0.02):
+def compare_with_baseline(picture, baseline, tolerance=0.001):
     """Fail unless ``picture`` differs from ``baseline`` in under ``tolerance`` of its pixels.
 
     A pixel differs when a channel is off by more than 40 levels (JPEG and anti-aliasing
-    stay below). Without a baseline, the picture is kept beside it as ``*.new.png``.
+    stay below). Repeated runs here gave the same picture to the pixel; the view before the
+    drag differs from the baseline in 0.36% of its pixels, so 0.1% tells the two apart.
+    Without a baseline, the picture is kept beside it as ``*.new.png``.
     """
     if not baseline.is_file():
         candidate = baseline.with_suffix(".new.png")
@@ -48,7 +50,7 @@ def compare_with_baseline(picture, baseline, tolerance=0.02):
     expected = np.asarray(Image.open(baseline).convert("RGB"), dtype=int)
     assert shown.shape == expected.shape, (shown.shape, expected.shape)
     differing = (np.abs(shown - expected).max(axis=2) > 40).mean()
-    assert differing < tolerance, f"{differing:.1%} of the pixels differ from {baseline.name}"
+    assert differing < tolerance, f"{differing:.2%} of the pixels differ from {baseline.name}"
 
 
 def test_drag_in_the_browser_equals_the_scripted_edit(folder, tmp_path):
