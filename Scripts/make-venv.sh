@@ -3,8 +3,9 @@
 # bash Scripts/make-venv.sh DIR: a virtual environment in DIR on Debian's Python that sees
 # ParaView's VTK and Debian's numpy (system site packages), with pyvista 0.48.4 and pytest, and
 # the trame app's packages, the notebook tools and Playwright (Scripts/app-requirements.txt).
-# Scripts/setup.sh makes .venv with it, Scripts/test-pip-install.sh a fresh one for `pip install .`.
-# Safe to run again on the same DIR.
+# Scripts/setup.sh makes .venv with it, Scripts/test-pip-install.sh a fresh one for `pip install .`
+# with --without-app (the tests of pip's build do not drive the browser). Safe to run again on
+# the same DIR.
 #
 # pyvista is installed without dependencies so pip can neither pull the PyPI vtk wheel (it would
 # shadow ParaView's VTK) nor upgrade numpy past the one ParaView's VTK was built with; its other
@@ -12,6 +13,8 @@
 # end the venv must still import ParaView's VTK and Debian's numpy, or the script fails.
 set -euo pipefail
 venv=$1
+with_app=1
+[ "${2:-}" = --without-app ] && with_app=0
 requirements="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/app-requirements.txt"
 if [ ! -x "$venv/bin/python" ]; then
   echo "== creating $venv"
@@ -27,7 +30,7 @@ if ! "$venv/bin/python" -c "import pyvista, pooch, scooby, cyclopts, pytest" 2>/
     pooch scooby typing-extensions cyclopts pytest
 fi
 # The app's set, checked by its version pins: a changed pin installs again.
-if ! "$venv/bin/python" - "$requirements" <<'CHECK' 2>/dev/null; then
+if [ "$with_app" = 1 ] && ! "$venv/bin/python" - "$requirements" <<'CHECK' 2>/dev/null; then
 import re, sys
 from importlib.metadata import version
 for line in open(sys.argv[1]):

@@ -20,7 +20,7 @@ venv="$root/build-pip-venv"
 build="$root/build-pip"
 
 rm -rf "$venv"
-bash "$root/Scripts/make-venv.sh" "$venv"
+bash "$root/Scripts/make-venv.sh" "$venv" --without-app
 
 # shellcheck source=Scripts/ccache.sh
 source "$root/Scripts/ccache.sh"
