@@ -23,11 +23,9 @@ start=$(date +%s)
 build="$root/build-sanitize"
 jobs=${CMAKE_BUILD_PARALLEL_LEVEL:-2}
 
-if ! dpkg-query -W -f='${Status}' valgrind 2>/dev/null | grep -q "install ok installed"; then
-  echo "== installing Debian packages: valgrind"
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends valgrind
-fi
+# shellcheck source=Scripts/debian-packages.sh
+source "$root/Scripts/debian-packages.sh"
+install_debian_packages valgrind
 
 if [ "${SANITIZE_SKIP_ASAN:-0}" != 1 ]; then
 # --- LeakSanitizer: does it work here? ---------------------------------------------------------

@@ -14,17 +14,9 @@ cd "$root"
 build="$root/build-sanitize"
 start=$(date +%s)
 
-packages=(clang-14 libclang-rt-14-dev)
-missing=()
-for package in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \
-    || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "== installing Debian packages: ${missing[*]}"
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+# shellcheck source=Scripts/debian-packages.sh
+source "$root/Scripts/debian-packages.sh"
+install_debian_packages clang-14 libclang-rt-14-dev
 
 # shellcheck source=Scripts/ccache.sh
 source "$root/Scripts/ccache.sh"

@@ -25,19 +25,6 @@ debian_packages=(
   chromium
 )
 
-install_debian_packages() {
-  local missing=()
-  for package in "${debian_packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \
-      || missing+=("$package")
-  done
-  if [ ${#missing[@]} -gt 0 ]; then
-    echo "== installing Debian packages: ${missing[*]}"
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-  fi
-}
-
 build_project() {
   echo "== building in $root/build"
   # Debian's Python, the one ParaView's VTK was built with: another python3 earlier in PATH
@@ -58,7 +45,9 @@ make_venv() {
   "$venv/bin/python" -c "import subdivffd, pyvista; print('subdivffd from', subdivffd.__file__)"
 }
 
-install_debian_packages
+# shellcheck source=Scripts/debian-packages.sh
+source "$root/Scripts/debian-packages.sh"
+install_debian_packages "${debian_packages[@]}"
 # shellcheck source=Scripts/ccache.sh
 source "$root/Scripts/ccache.sh"
 build_project
