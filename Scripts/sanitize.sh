@@ -59,10 +59,11 @@ SUPP
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=$leaks:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$build/lsan.supp:print_suppressions=0"
-# The installed example is a separate non-instrumented build of its own: left out. Two tests at
-# a time, as valgrind below.
+# The installed example is a separate non-instrumented build of its own, and
+# Cxx.TestFFDLocalUpdates.Small (valgrind's share) a subset of Cxx.TestFFDLocalUpdates: both
+# left out (the subset took 151 s here). Two tests at a time, as valgrind below.
 ctest --test-dir "$build" --output-on-failure --no-tests=error -LE long \
-  -E 'Cxx.InstalledExample' --timeout 900 --parallel "$jobs"
+  -E '^Cxx\.(InstalledExample|TestFFDLocalUpdates\.Small)$' --timeout 900 --parallel "$jobs"
 echo "== ASan + UBSan: all passed after $(($(date +%s) - start)) s"
 fi
 
