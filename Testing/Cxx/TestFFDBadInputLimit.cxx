@@ -24,13 +24,14 @@
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 
 namespace
 {
@@ -291,9 +292,19 @@ bool TestAdaptiveRefine(
   return ok;
 }
 
-/// A control mesh whose exact limit surface would not fit in memory is refused by name, quickly,
-/// before anything is refined: Catmull-Clark on 360,000 triangles makes a ptex face and two
-/// irregular corners for each of their corners, about 3.6e7 patches, over 100 GB.
+/// The process's peak resident memory so far, in MiB.
+double PeakMemoryMiB()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0; // KiB on Linux
+}
+
+/// A control mesh whose exact limit surface would not fit in memory is refused by name before
+/// anything is refined: Catmull-Clark on 360,000 triangles makes a ptex face and two irregular
+/// corners for each of their corners, about 3.6e7 patches, over 100 GB. "Before" is checked on
+/// the process's peak memory, which a refinement would raise by gigabytes (a clock would not
+/// do: under valgrind the refusal itself takes seconds).
 bool TestLimitTooLarge()
 {
   auto surface = ffdtest::MakeSurface(ffdtest::MakeRegularTorus(600, 300),
@@ -304,18 +315,18 @@ bool TestLimitTooLarge()
   bind->SetInputData(ffdtest::MakePointShells({ 0.5 }, 20, 1.0));
   bind->SetSurfaceConnection(surface->GetOutputPort());
   observer->Clear();
-  const auto start = std::chrono::steady_clock::now();
+  const double peakBefore = PeakMemoryMiB();
   bool ok = Check(bind->GetExecutive()->Update() == 0, "a limit surface too large: Update fails");
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double growth = PeakMemoryMiB() - peakBefore;
   for (const char* word : { "exact limit surface", "patches", "MiB available", "Limit off" })
   {
     ok &= Check(observer->ErrorSays(word),
       std::string("a limit surface too large: the error says '") + word + "'");
   }
   ok &= Check(IsEmpty(bind->GetOutputDataObject(0)), "a limit surface too large: empty output");
-  ok &= Check(seconds < 5.0,
-    "a limit surface too large: refused in " + ffdtest::Format(seconds) + " s (< 5: not refined)");
+  ok &= Check(growth < 1024.0,
+    "a limit surface too large: the peak memory grew " + ffdtest::Format(growth) +
+      " MiB (< 1 GiB: not refined)");
   if (!ok)
   {
     std::cout << "  the errors were: " << observer->Errors << std::endl;
