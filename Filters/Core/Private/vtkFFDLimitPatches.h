@@ -160,6 +160,8 @@ private:
   /** EvaluatePatchPoints() of the coefficients of a quartic and of a bicubic patch. */
   void FillQuartic(int patch, std::vector<double>& patchPoints) const;
   void FillBicubic(int patch, std::vector<double>& patchPoints) const;
+  using QuarticKey = std::array<int, 4>; // boundary, depth, non-quad root, rotated
+  using QuarticFits = std::map<QuarticKey, std::vector<int>>;
   /**
    * The row among the quartic maps of regular Loop patch `flat` (its index in Handles), or -1
    * when it is not a quartic. Patches with the same parametrization (boundary, depth, rotation)
@@ -167,8 +169,6 @@ private:
    * key is taken when it reproduces this patch's basis, else the patch is fitted and its map
    * added (a mesh's patches then share a few dozen maps).
    */
-  using QuarticKey = std::array<int, 4>; // boundary, depth, non-quad root, rotated
-  using QuarticFits = std::map<QuarticKey, std::vector<int>>;
   int FindOrFitQuartic(int flat, QuarticFits& fits);
   /** The map from a regular Loop patch's 12 points to its quartic's 15 coefficients, or false. */
   bool FitQuartic(int flat, std::vector<double>& map, double center[2]) const;
