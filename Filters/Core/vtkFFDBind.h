@@ -23,8 +23,8 @@
  * Ties between equally near triangles go to the lowest triangle id, so the binding does not
  * depend on Embree's traversal order or the number of threads. The query radius is seeded with
  * the distance to the nearest surface vertex, so points far from the surface stay cheap. The
- * loop over points is threaded (on TBB, or through the application's vtkSMPTools backend when
- * it chose one; VTK's own setting is never changed) and reports progress.
+ * loop over points is threaded (as many threads as VTK's SMP backend gives, one under
+ * Sequential; the setting is never changed) and reports progress.
  *
  * Properties (defaults): BindingMode (NEAREST), BlendWidth (2), MaximumAnchors (24),
  * InfluenceControlPoint (-1, off). Read-only counters for tests:

@@ -16,7 +16,7 @@
  * array `Normals` and the field-data `FFDSignature`.
  *
  * The work per point is a handful of multiply-adds on three surface vertices, threaded in one
- * loop (on TBB, or through the application's vtkSMPTools backend when it chose one; a million
+ * loop (on as many threads as VTK's SMP backend gives: one under Sequential; a million
  * points move in a few milliseconds, so progress is reported once, at the end). Nothing is
  * searched: the surface is never re-bound.
  *

@@ -44,9 +44,9 @@
 //                       update), a drag of the 10 vertices nearest to it, and the one-vertex drag
 //                       while a reference to the last output's points is held (a ParaView
 //                       representation does: the update copies the array first)
-//   --threads    thread counts to run every measurement with (default 1,2): a tbb::global_control
-//                for our filters (they thread on TBB while VTK's backend is its default), and
-//                STDThread with as many threads for vtkDeformPointSet (vtkSMPTools::LocalScope)
+//   --threads    thread counts to run every measurement with (default 1,2): VTK's SMP backend
+//                STDThread (or VTK_SMP_BACKEND_IN_USE's) with that many threads, which both our
+//                filters and vtkDeformPointSet follow
 //   --updates    control-point moves timed per configuration (default 20)
 //   --dps-cap    skip vtkDeformPointSet where its bind plus deforms would take longer than this
 //                (default 120 s); the skipped figures are estimated from a run on a subsample
@@ -1331,10 +1331,17 @@ struct Benchmark
   std::vector<std::string> Notes;
   int Failures = 0;
 
-  /// Our filters thread on TBB, vtkDeformPointSet through vtkSMPTools (STDThread, see Run).
+  /// Our filters and vtkDeformPointSet thread as VTK's SMP backend says: the benchmark is the
+  /// application that chooses it (STDThread unless VTK_SMP_BACKEND_IN_USE names one) and its
+  /// thread count. The memory floor's own TBB loop gets as many through a tbb::global_control.
   std::unique_ptr<tbb::global_control> ThreadLimit;
   void SetThreads(int threads)
   {
+    if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+    {
+      vtkSMPTools::SetBackend("STDThread");
+    }
+    vtkSMPTools::Initialize(threads);
     this->ThreadLimit =
       std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
   }
@@ -1364,10 +1371,7 @@ struct Benchmark
         {
           if (!dpsDone)
           {
-            // VTK's filter threads only through vtkSMPTools, Sequential by default here: give it
-            // STDThread with the same thread count for this measurement alone.
-            vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
-              [&] { dps = MeasureDPS(object, control, move, this->Opts); });
+            dps = MeasureDPS(object, control, move, this->Opts);
             dpsDone = true;
             if (!dps.Note.empty())
             {
@@ -1984,7 +1988,8 @@ void PrintUsage()
        "              blendcost: bind and update time of that frontier on case b's 1M points\n"
        "  b, c and bunny also run blended binding (rows b:blend, c:blend, bunny:blend)\n"
        "              drag: local updates, 1 and 10 vertices dragged, 1M and 5M points\n"
-       "  --threads   thread counts (default 1,2; STDThread unless VTK_SMP_BACKEND_IN_USE)\n"
+       "  --threads   thread counts (default 1,2) of VTK's SMP backend: STDThread unless\n"
+       "              VTK_SMP_BACKEND_IN_USE names one; our filters follow it\n"
        "  --updates   control-point moves timed per configuration (default 20)\n"
        "  --dps-cap   skip vtkDeformPointSet above this many seconds (default 120), estimate\n"
        "  --dps-mem   skip it above this many GB of weights (default 4)\n"
@@ -2074,8 +2079,9 @@ int main(int argc, char* argv[])
   }
 
   std::cout << "ffd_benchmark" << (options.Quick ? " --quick" : "")
-            << ": our filters on TBB (VTK's SMP backend stays " << vtkSMPTools::GetBackend()
-            << "), vtkDeformPointSet on STDThread, thread counts";
+            << ": our filters and vtkDeformPointSet on VTK's SMP backend "
+            << (std::getenv("VTK_SMP_BACKEND_IN_USE") ? vtkSMPTools::GetBackend() : "STDThread")
+            << " (our loops on TBB's pool with as many threads), thread counts";
   std::ostringstream dispatch;
   for (int t : options.Threads)
   {
@@ -2105,6 +2111,8 @@ int main(int argc, char* argv[])
 
   Benchmark benchmark;
   benchmark.Opts = options;
+  // Cases that do not go through every thread count run on the largest.
+  benchmark.SetThreads(*std::max_element(options.Threads.begin(), options.Threads.end()));
   for (const std::string& c : options.Cases)
   {
     if (c == "a")

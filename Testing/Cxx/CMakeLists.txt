@@ -103,9 +103,11 @@ foreach (test IN LISTS shared_data_tests)
     SKIP_RETURN_CODE        125
     LABELS                  "SharedData")
 endforeach ()
-# 5 million points: not in the default run (-LE long); `ctest -L scale` runs it.
+# 5 million points: not in the default run (-LE long); `ctest -L scale` runs it, threaded the
+# way a user asks for threads (VTK's default backend, Sequential, gives the filters one).
 if (TEST Cxx.TestFFDScale)
-  set_tests_properties(Cxx.TestFFDScale PROPERTIES LABELS "long;scale" TIMEOUT 900)
+  set_tests_properties(Cxx.TestFFDScale PROPERTIES LABELS "long;scale" TIMEOUT 900
+    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
 endif ()
 
 # Valgrind (Scripts/sanitize.sh: ctest -T memcheck -L memcheck) where ASan is blind, inside the

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Determinism across threads: the surface, the binding (FFDTriangle, FFDBarycentric, FFDLocal;
 // with Limit FFDLimitPatch, FFDLimitParameter, FFDLimitLocal)
-// and the deformed points are bitwise identical on the filters' own TBB threads (1 and 2, the
-// default while VTK's backend is Sequential) and through an application's vtkSMPTools choice
-// (STDThread on 1 and 2 threads, TBB on 2 when this VTK has it), ten runs in a row each, for a
-// Loop surface and a Catmull-Clark limit surface. The object has enough points (60 000) that
-// the threaded loops really split. And the filters leave VTK's SMP backend as they found it.
+// and the deformed points are bitwise identical under every SMP backend the application can
+// choose (Sequential; STDThread on 1 and 2 threads; TBB on 2 when this VTK has it), ten runs in
+// a row each, for a Loop surface and a Catmull-Clark limit surface. The object has enough points
+// (60 000) that the threaded loops really split. Sequential means one thread: no TBB worker
+// enters the loops or Embree's build, where two STDThread threads let one in. And the filters
+// leave VTK's SMP backend as they found it.
 
 #include "FFDTestUtilities.h"
 
@@ -19,7 +20,10 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
-#include <tbb/global_control.h>
+#include <tbb/task_scheduler_observer.h>
+
+#include <atomic>
+#include <thread>
 
 #include <cstring>
 #include <string>
@@ -97,6 +101,57 @@ Result Run(const ffdtest::Setting& setting, vtkPolyData* object, int level)
     Bytes(vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0))->GetPoints()->GetData()) };
   return result;
 }
+
+/// Counts the TBB worker threads that enter the default arena while it observes.
+class WorkerCounter : public tbb::task_scheduler_observer
+{
+public:
+  WorkerCounter() { this->observe(true); }
+  ~WorkerCounter() override { this->observe(false); }
+  void on_scheduler_entry(bool isWorker) override
+  {
+    if (isWorker)
+    {
+      ++this->Entries;
+    }
+  }
+  std::atomic<int> Entries{ 0 };
+};
+
+/// TBB workers that joined one pipeline run (Limit on: the patch loops too) under `backend`.
+int WorkersInRun(const char* backend, int threads, vtkPolyData* object)
+{
+  int entries = -1;
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, backend, false },
+    [&]
+    {
+      WorkerCounter counter;
+      counter.Entries = 0;
+      if (Run({ vtkFFDControlSurface::CATMULL_CLARK, true }, object, 3).Ok)
+      {
+        entries = counter.Entries;
+      }
+    });
+  return entries;
+}
+
+/// An application's Sequential means one thread; a threaded backend's threads are used.
+bool TestSequentialMeansOneThread(vtkPolyData* object)
+{
+  const int sequential = WorkersInRun("Sequential", 1, object);
+  bool ok = Check(sequential == 0,
+    "Sequential chosen by the application: TBB workers in the run: " + std::to_string(sequential));
+  if (std::thread::hardware_concurrency() < 2)
+  {
+    std::cout << "note: one hardware thread; the threaded half of the check is left out" << std::endl;
+    return ok;
+  }
+  const int threaded = WorkersInRun("STDThread", 2, object);
+  ok &= Check(threaded > 0,
+    "STDThread on 2 threads: TBB workers in the run: " + std::to_string(threaded) +
+      " (the count sees threads)");
+  return ok;
+}
 }
 
 int TestFFDDeterminism(int, char*[])
@@ -107,17 +162,17 @@ int TestFFDDeterminism(int, char*[])
   const char* names[] = { "surface points", "surface normals", "moved surface points",
     "FFDTriangle (FFDLimitPatch)", "FFDBarycentric (FFDLimitParameter)",
     "FFDLocal (FFDLimitLocal)", "deformed points" };
-  // Backend "" is the default: VTK's Sequential backend untouched, the filters on TBB.
+  const std::string initialBackend = vtkSMPTools::GetBackend();
+  bool ok = Check(Run({ vtkFFDControlSurface::LOOP, false }, object, 2).Ok &&
+      vtkSMPTools::GetBackend() == initialBackend,
+    "a pipeline run leaves VTK's SMP backend at " + initialBackend);
+  ok &= TestSequentialMeansOneThread(object);
   struct Backend
   {
     const char* Name;
     int Threads;
   };
-  std::vector<Backend> backends = { { "", 1 }, { "", 2 }, { "STDThread", 1 }, { "STDThread", 2 } };
-  const std::string initialBackend = vtkSMPTools::GetBackend();
-  bool ok = Check(Run({ vtkFFDControlSurface::LOOP, false }, object, 2).Ok &&
-      vtkSMPTools::GetBackend() == initialBackend,
-    "a pipeline run leaves VTK's SMP backend at " + initialBackend);
+  std::vector<Backend> backends = { { "Sequential", 1 }, { "STDThread", 1 }, { "STDThread", 2 } };
   if (vtkSMPTools::SetBackend("TBB"))
   {
     backends.push_back({ "TBB", 2 });
@@ -135,12 +190,10 @@ int TestFFDDeterminism(int, char*[])
     Result reference;
     for (const Backend& backend : backends)
     {
-      const std::string name = *backend.Name ? backend.Name : "TBB of the filters";
-      const char* selected = *backend.Name ? backend.Name : initialBackend.c_str();
-      ok &= Check(vtkSMPTools::SetBackend(selected) && vtkSMPTools::GetBackend() == std::string(selected),
-        "backend " + std::string(selected) + " selected");
+      const std::string name = backend.Name;
+      ok &= Check(vtkSMPTools::SetBackend(backend.Name) && vtkSMPTools::GetBackend() == name,
+        "backend " + name + " selected");
       vtkSMPTools::Initialize(backend.Threads);
-      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, backend.Threads);
       for (int run = 0; run < 10; ++run)
       {
         Result result = Run(setting, object, 3);

@@ -29,6 +29,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
@@ -512,17 +513,23 @@ int TestFFDLocalUpdates(int argc, char* argv[])
               << " (--small: without the threaded cases)" << std::endl;
     return ok ? EXIT_SUCCESS : EXIT_FAILURE;
   }
-  // Enough points for the threaded placement (vtkFFDThreading, from 65,536 points).
-  Pipeline large(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 250000, 1.0),
-    ffdtest::AllSettings[1], 3, "500,000 points");
-  ok &= TestRandomEdits(large, 8, seed++);
-  Pipeline largeBlended(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0),
-    ffdtest::AllSettings[1], 3, "100,000 points", true);
-  ok &= TestRandomEdits(largeBlended, 8, seed++);
-  Pipeline largeBlendedLimit(ffdtest::MakeBox(4),
-    ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0), ffdtest::AllSettings[5], 3,
-    "100,000 points, limit anchors", true);
-  ok &= TestRandomEdits(largeBlendedLimit, 8, seed++);
+  // Enough points for the threaded placement (vtkFFDThreading, from 65,536 points), on two
+  // threads (VTK's default backend, Sequential, gives the filters one).
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 2, "STDThread", false },
+    [&]
+    {
+      Pipeline large(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 250000, 1.0),
+        ffdtest::AllSettings[1], 3, "500,000 points");
+      ok &= TestRandomEdits(large, 8, seed++);
+      Pipeline largeBlended(ffdtest::MakeBox(4),
+        ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0), ffdtest::AllSettings[1], 3,
+        "100,000 points", true);
+      ok &= TestRandomEdits(largeBlended, 8, seed++);
+      Pipeline largeBlendedLimit(ffdtest::MakeBox(4),
+        ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0), ffdtest::AllSettings[5], 3,
+        "100,000 points, limit anchors", true);
+      ok &= TestRandomEdits(largeBlendedLimit, 8, seed++);
+    });
   std::cout << (ok ? "TestFFDLocalUpdates passed" : "TestFFDLocalUpdates FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

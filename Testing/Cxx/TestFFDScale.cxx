@@ -18,8 +18,6 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
-#include <tbb/global_control.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -160,8 +158,8 @@ int TestFFDScale(int argc, char* argv[])
 
   std::cout << "scale: " << count << " points, Loop level 3 of a " << control->GetNumberOfPoints()
             << "-point box (" << surface->GetOutput()->GetNumberOfPolys() << " triangles), "
-            << tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)
-            << " TBB threads (VTK's SMP backend: " << vtkSMPTools::GetBackend() << ")" << std::endl;
+            << vtkSMPTools::GetEstimatedNumberOfThreads()
+            << " thread(s) (VTK's SMP backend: " << vtkSMPTools::GetBackend() << ")" << std::endl;
   std::cout << "scale: bind " << bindSeconds << " s, first deform " << firstDeform
             << " s, update after a control edit " << update << " s" << std::endl;
   std::cout << "scale: peak memory " << afterBind << " MiB after binding, " << PeakMiB()

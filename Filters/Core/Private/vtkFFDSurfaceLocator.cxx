@@ -4,6 +4,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkFFDThreading.h"
 #include "vtkMath.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -246,7 +247,8 @@ bool vtkFFDSurfaceLocator::Build(vtkPolyData* surface)
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(this->Scene, geometry);
   rtcReleaseGeometry(geometry);
-  rtcCommitScene(this->Scene);
+  // Embree builds on TBB: as many threads as the filters' loops get.
+  vtkFFDThreading::Run([this] { rtcCommitScene(this->Scene); });
   if (rtcGetDeviceError(this->Device) != RTC_ERROR_NONE)
   {
     this->ErrorMessage = "Embree failed to build the search structure of the surface";

@@ -3,15 +3,16 @@
  * @class   vtkFFDThreading
  * @brief   Threads for the heavy loops, and progress between blocks of them (private helper).
  *
- * The filters thread their loops without touching any process-wide setting: VTK's SMP backend
- * (Sequential by default in this build) stays whatever the application made it, so its other
- * filters behave as if ours were not loaded.
- * - While the application keeps VTK's default backend, the loops run on TBB directly (TBB's own
- *   thread pool, the one Embree uses too). Its workers stay alive between loops, where this
- *   VTK's STDThread backend starts threads anew for every loop (60-105 microseconds, as much as
- *   a whole small update). `tbb::global_control` limits them, as for any TBB program.
- * - When the application chose a backend (vtkSMPTools::SetBackend, or VTK_SMP_BACKEND_IN_USE in
- *   the environment, Sequential included), the loops follow that choice through vtkSMPTools.
+ * The filters thread their loops as many ways as VTK's SMP backend says, without changing it:
+ * vtkSMPTools::GetEstimatedNumberOfThreads() of whatever backend the application runs
+ * (vtkSMPTools::SetBackend, vtkSMPTools::LocalScope, vtkSMPTools::Initialize, or
+ * VTK_SMP_BACKEND_IN_USE and VTK_SMP_MAX_THREADS in the environment). Sequential, this VTK's
+ * default, means one thread: the loops run in the calling thread, as every VTK filter's do.
+ * A threaded backend's count runs the loops on TBB's thread pool (the one Embree uses too),
+ * in an arena of that many threads: its workers stay alive between loops, where this VTK's
+ * STDThread backend starts threads anew for every loop (60-105 microseconds, as much as a
+ * whole small update). Run() gives the same count to work that threads itself on TBB, such as
+ * Embree's build of a search structure.
  * For() runs ranges of up to a grain, and every loop when one thread is available, in the
  * calling thread. ForInBlocks() runs For() in a few sequential blocks and reports progress after
  * each, so ParaView shows a progress bar.
@@ -25,6 +26,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 
@@ -48,11 +50,31 @@ namespace vtkFFDThreading
 /** Smallest chunk of a threaded loop; shorter loops run in the calling thread. */
 constexpr vtkIdType Grain = 16384;
 
-/** True when the application chose VTK's SMP backend: our loops then go through vtkSMPTools. */
-bool ApplicationChoseBackend();
-
-/** Threads a loop can use now: TBB's limit, or the chosen VTK backend's estimate. */
+/** Threads a loop can use now: the estimate of VTK's SMP backend (1 for Sequential). */
 int GetNumberOfThreads();
+
+/**
+ * `work()` with TBB limited to `threads` threads: in the calling thread's arena when that has
+ * no more, else in an arena of its own. Parallel TBB code inside it (ours, Embree's) uses no more.
+ */
+template <typename Work>
+void RunOnThreads(int threads, Work&& work)
+{
+  if (threads >= tbb::this_task_arena::max_concurrency())
+  {
+    work();
+    return;
+  }
+  tbb::task_arena arena(threads);
+  arena.execute(work);
+}
+
+/** `work()` with TBB limited to the threads of VTK's SMP backend (GetNumberOfThreads()). */
+template <typename Work>
+void Run(Work&& work)
+{
+  RunOnThreads(GetNumberOfThreads(), work);
+}
 
 /**
  * `functor(begin, end)` over [first, last) in chunks of at least `grain` items (pass a larger
@@ -61,7 +83,8 @@ int GetNumberOfThreads();
 template <typename Functor>
 void For(vtkIdType first, vtkIdType last, Functor&& functor, vtkIdType grain = Grain)
 {
-  if (last - first <= grain || GetNumberOfThreads() <= 1)
+  const int threads = GetNumberOfThreads();
+  if (last - first <= grain || threads <= 1)
   {
     if (first < last)
     {
@@ -69,14 +92,13 @@ void For(vtkIdType first, vtkIdType last, Functor&& functor, vtkIdType grain = G
     }
     return;
   }
-  if (ApplicationChoseBackend())
-  {
-    vtkSMPTools::For(first, last, grain, functor);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<vtkIdType>(first, last, grain),
-    [&functor](const tbb::blocked_range<vtkIdType>& range)
-    { functor(range.begin(), range.end()); });
+  RunOnThreads(threads,
+    [&]
+    {
+      tbb::parallel_for(tbb::blocked_range<vtkIdType>(first, last, grain),
+        [&functor](const tbb::blocked_range<vtkIdType>& range)
+        { functor(range.begin(), range.end()); });
+    });
 }
 
 template <typename Functor>
