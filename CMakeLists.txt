@@ -53,11 +53,13 @@ find_package(embree 3 REQUIRED)
 # The filters thread on TBB directly, leaving VTK's process-wide SMP backend alone.
 find_package(TBB REQUIRED)
 # CGAL's corefinement, alpha wrap and simplification are GPL-3.0-or-later: with the CGAL module the
-# build is GPL-3.0-or-later as a whole, without it BSD-3-Clause (LICENSE).
+# build is GPL-3.0-or-later as a whole, without it BSD-3-Clause (LICENSE), which is the default.
 option(SUBDIVFFD_ENABLE_CGAL
-  "Build SubdivisionFFD::ControlMeshCGAL (Boolean union, automatic control mesh) when CGAL is found" ON)
+  "Build SubdivisionFFD::ControlMeshCGAL (Boolean union, automatic control mesh; makes the build GPL-3.0-or-later)" OFF)
 set(SUBDIVFFD_WITH_CGAL OFF)
-if (SUBDIVFFD_ENABLE_CGAL)
+if (NOT SUBDIVFFD_ENABLE_CGAL)
+  message(STATUS "SubdivisionFFD: without the CGAL module (BSD-3-Clause); -DSUBDIVFFD_ENABLE_CGAL=ON adds it (GPL-3.0-or-later)")
+else ()
   find_package(CGAL QUIET)
   if (CGAL_FOUND)
     set(SUBDIVFFD_WITH_CGAL ON)

@@ -28,9 +28,10 @@ debian_packages=(
 build_project() {
   echo "== building in $root/build"
   # Debian's Python, the one ParaView's VTK was built with: another python3 earlier in PATH
-  # (pyenv, conda) would otherwise give the wrapping its headers.
+  # (pyenv, conda) would otherwise give the wrapping its headers. The project's own build has
+  # every module, the GPL-3.0-or-later CGAL one too (the default leaves it out).
   cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON \
-    -DPython3_EXECUTABLE=/usr/bin/python3
+    -DSUBDIVFFD_ENABLE_CGAL=ON -DPython3_EXECUTABLE=/usr/bin/python3
   cmake --build "$root/build"
 }
 
