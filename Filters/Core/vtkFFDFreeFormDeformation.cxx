@@ -105,11 +105,15 @@ vtkFFDFreeFormDeformation::vtkFFDFreeFormDeformation()
   : Internals(new vtkInternals(this))
 {
   this->SetNumberOfInputPorts(3);
-  // A failed update, here or upstream, leaves an empty output rather than a stale one.
-  this->SetExecutive(vtkSmartPointer<vtkFFDEmptyOnFailurePipeline>::New());
 }
 
 vtkFFDFreeFormDeformation::~vtkFFDFreeFormDeformation() = default;
+
+vtkExecutive* vtkFFDFreeFormDeformation::CreateDefaultExecutive()
+{
+  // A failed update, here or upstream, leaves an empty output rather than a stale one.
+  return vtkFFDEmptyOnFailurePipeline::New();
+}
 
 void vtkFFDFreeFormDeformation::SetControlMeshConnection(vtkAlgorithmOutput* output)
 {

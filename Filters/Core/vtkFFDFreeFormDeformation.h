@@ -130,6 +130,7 @@ protected:
   vtkFFDFreeFormDeformation();
   ~vtkFFDFreeFormDeformation() override;
 
+  vtkExecutive* CreateDefaultExecutive() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int ExecuteInformation(
     vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*) override;
