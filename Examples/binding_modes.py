@@ -3,7 +3,7 @@
 
 The object (spot from ``../shared/data/spot.obj``, or a generated ellipsoid when that is absent)
 sits deep inside a loose box control mesh (4 x 4 x 4 quads, margin 5 % of the object's size,
-as ParaView's Box or ``primitive_control_mesh`` make it). The edit of issue 15 moves the top
+as ParaView's Box or ``primitive_control_mesh`` make it). The edit of the tear study moves the top
 fifth of the control points sideways and turns the left fifth: a strong non-rigid edit. The
 object is deformed twice, once bound by the nearest-point rule (``binding="nearest"``, the
 paper's), once by blended binding (``binding="blended"``), and the two results are drawn side

@@ -49,7 +49,7 @@
  * with triangle -1 and weight 0; it needs the patch arrays vtkFFDControlSurface writes
  * (`FFDPatch`, `FFDPatchDomain`, `FFDPatchOffsets`, `FFDPatchCorners`).
  *
- * Limit binding (issue 20): when the surface comes from vtkFFDControlSurface with Limit on (Loop
+ * Limit binding: when the surface comes from vtkFFDControlSurface with Limit on (Loop
  * or Catmull-Clark), the nearest rule binds each point to its nearest point on the exact limit
  * surface instead of the facets: a limit patch, its ptex parameters (s, t) and the point's
  * coordinates in the orthonormal frame of the limit tangent and normal there (point arrays

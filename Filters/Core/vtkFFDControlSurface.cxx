@@ -58,7 +58,6 @@ vtkSmartPointer<vtkCellArray> MakeTriangles(const std::vector<vtkIdType>& corner
   return MakeCells(offsets, corners);
 }
 
-/// Four fifths of the memory this process may use (vtksys reports it in KiB).
 /// The surface's rows over the control points as named arrays, for vtkFFDBind's influence.
 vtkFFDBindingArrays::Stencils MakeStencilArrays(const vtkFFDSparseRows& rows, vtkIdType points)
 {

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# ffd_benchmark: speed and memory against vtkDeformPointSet (issue 8). The full benchmark is run
+# ffd_benchmark: speed and memory against vtkDeformPointSet. The full benchmark is run
 # by hand (build-dir/bin/ffd_benchmark, see --help); ctest runs only its --quick smoke run.
 add_executable(ffd_benchmark ffd_benchmark.cxx ffd_benchmark_refine.cxx)
 # The refine case shares the set-up and measures of the C++ test of vtkFFDAdaptiveRefine.

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""How wide must a blend band be to stop the nearest-point rule's tears? (issue 9)
+"""How wide must a blend band be to stop the nearest-point rule's tears?
 
-Issue 9 asks for a blended binding: each object point bound to the nearest points of the surface
+A blended binding: each object point bound to the nearest points of the surface
 regions within a band ``d < (1 + w) d0`` of its nearest distance ``d0``, with weights falling
 smoothly to zero at the band's edge, a fixed maximum number of anchors, and on the issue's spot
 edit a maximum edge stretch within 1.5x that of vtkDeformPointSet (mean value coordinates) and no

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// ffd_benchmark: speed and memory of SubdivisionFFD against VTK's vtkDeformPointSet (issue 8,
-// SPEC section 4), measured in one run on the same object and the same control mesh.
+// ffd_benchmark: speed and memory of SubdivisionFFD against VTK's vtkDeformPointSet (SPEC
+// section 4), measured in one run on the same object and the same control mesh.
 //
 // Usage:
 //   ffd_benchmark [--quick] [--case a|b|c|bunny|refine|tears|drag|limit|all[,...]] [--threads 1,2]
@@ -19,16 +19,16 @@
 //                       per-point cost of each kind of point
 //                c      a 100k-point sphere in boxes of about 100, 2,000 and 20,000 vertices,
 //                       Loop level 2
-//                refine vtkFFDAdaptiveRefine (issue 18): a 362-point sphere and the spot cow
+//                refine vtkFFDAdaptiveRefine: a 362-point sphere and the spot cow
 //                       (DIR/spot.obj) under a multiresolution bump, against the uniform split
 //                       reaching the same distance to a fine reference (ffd_benchmark_refine.cxx)
-//                tears  issue 15: the largest and 99.9th-percentile edge stretch of the spot
+//                tears  the largest and 99.9th-percentile edge stretch of the spot
 //                       edit (FFDTestTears.h) at L0, L1, L2 for nearest and blended binding, and
 //                       blended over BlendWidth 1, 2, 3 and MaximumAnchors 8, 16, 24: anchors,
 //                       bytes per point, bind and deform time
 //                blendcost  the cost side of that frontier: case b's 1M points and box, Loop
 //                       level 3, nearest and blended over the same BlendWidth and MaximumAnchors
-//                limit  issue 20: case b's object, Loop and Catmull-Clark level 3, the facet
+//                limit  case b's object, Loop and Catmull-Clark level 3, the facet
 //                       binding (Limit off) beside the limit binding (Limit on: nearest point on
 //                       the exact limit surface), same run; b runs these rows too
 //                b, c and bunny also run blended binding (Loop; rows b:blend, c:blend,
@@ -37,7 +37,7 @@
 //                       box cage (4 divisions per edge, margin 5% of the diagonal), the cage
 //                       stretched up, against Blender's Surface Deform figures (80 ms bind, 4.5 ms
 //                       update)
-//                drag   local updates (issue 17): case b's object at 1M and 5M points in its
+//                drag   local updates: case b's object at 1M and 5M points in its
 //                       98-vertex box, Loop and CatmullClark level 3, through 5 rounds of 10
 //                       updates of each edit: every vertex moved (the full update), a drag of one
 //                       vertex (a corner, edge, face point: one a round, further out at each
@@ -84,7 +84,7 @@
 // edit's, ns/placed = deform time per placed point (median); below each, the first local update
 // (it builds the binding's anchor index), a least-squares fit of the local updates' total time
 // against the points placed, and a bitwise comparison of the last output with a fresh full update.
-// A closing section checks the targets of issues 8 and 17 against the figures.
+// A closing section checks the speed targets (SPEC section 4, local updates) against the figures.
 
 #include "FFDTestTears.h"
 #include "ffd_benchmark_refine.h"
@@ -1013,7 +1013,7 @@ void PrintRow(const Row& row)
 }
 
 // ------------------------------------------------------------------------------------------
-// The drag case (issue 17): local updates against the full update of the same run
+// The drag case: local updates against the full update of the same run
 
 /// The edits of the drag case. Each changes the moved control mesh (no update is a cache hit).
 struct DragEdits
@@ -1437,7 +1437,7 @@ struct Benchmark
     return scene;
   }
 
-  /// Issue 20: the limit binding beside the facet binding, case b's object.
+  /// The limit binding beside the facet binding, case b's object.
   void CaseLimit()
   {
     vtkNew<vtkMinimalStandardRandomSequence> random;
@@ -1493,7 +1493,7 @@ struct Benchmark
     }
   }
 
-  /// The cost side of blended binding's frontier (issue 15): case b's object and box, Loop
+  /// The cost side of blended binding's frontier: case b's object and box, Loop
   /// level 3, nearest and blended over BlendWidth 1, 2, 3 and MaximumAnchors 8, 16, 24, in one
   /// run (the stretch side is case tears). No vtkDeformPointSet.
   void CaseBlendCost()
@@ -1527,7 +1527,7 @@ struct Benchmark
     }
     this->Run(configs, object, control, ScaleMover(control, 0.02));
 
-    // Memory (issue 15): binding bytes per point in boxes of 98, 1,946 and 20,186 control
+    // Memory: binding bytes per point in boxes of 98, 1,946 and 20,186 control
     // points, Loop level 2 as in case c, on a small sphere (the bytes do not depend on it).
     auto small = MakeSphereWithPoints(this->Opts.Quick ? 200 : 1000);
     std::cout << "\n(blendcost) bytes per point: a sphere of " << small->GetNumberOfPoints()
@@ -1559,7 +1559,7 @@ struct Benchmark
     }
   }
 
-  /// Local updates (issue 17): drags of one and of ten control vertices of case b's box, on case
+  /// Local updates: drags of one and of ten control vertices of case b's box, on case
   /// b's object at 1M and 5M points, against whole-mesh edits (full updates) of the same run.
   void CaseDrag()
   {
@@ -1649,7 +1649,7 @@ struct Benchmark
     this->Run(configs, object, control, TopMover{ lo[2], hi[2], 0.1 * (hi[2] - lo[2]) });
   }
 
-  /// Issue 17: a dragged vertex of case b's box costs the points it moves.
+  /// A dragged vertex of case b's box costs the points it moves.
   void DragSummary(int threads)
   {
     auto verdict = [](bool ok) { return ok ? "MET    " : "NOT MET"; };
@@ -1704,7 +1704,7 @@ struct Benchmark
     }
   }
 
-  /// The tear measurement of issue 15 (FFDTestTears.h), and the frontier of blended binding:
+  /// The tear measurement (FFDTestTears.h), and the frontier of blended binding:
   /// largest and 99.9th-percentile edge stretch against anchors, bytes, bind and update time.
   void CaseTears()
   {
@@ -1785,7 +1785,7 @@ struct Benchmark
 
   void Summary()
   {
-    std::cout << "\nTargets of issues 8 and 17 (from the rows above; 'n/a' where a case did not run)"
+    std::cout << "\nSpeed targets (from the rows above; 'n/a' where a case did not run)"
               << std::endl;
     auto rows = [&](const std::string& name, int threads)
     {
@@ -1908,8 +1908,8 @@ struct Benchmark
         break;
       }
     }
-    // Issue 15: blended binding's cost and memory.
-    std::cout << "\nTargets of issue 15 (blended binding, default settings)" << std::endl;
+    // Blended binding's cost and memory.
+    std::cout << "\nTargets of blended binding (default settings)" << std::endl;
     for (const Row* r : rows("b:blend", maxThreads))
     {
       const double bind = r->Build + r->Bind;
@@ -1973,7 +1973,7 @@ std::vector<std::string> Split(const std::string& text)
 void PrintUsage()
 {
   std::cout
-    << "ffd_benchmark: SubdivisionFFD against vtkDeformPointSet (issue 8)\n"
+    << "ffd_benchmark: SubdivisionFFD against vtkDeformPointSet\n"
        "  ffd_benchmark [--quick] [--case a|b|c|bunny|refine|tears|drag|all[,...]]\n"
        "                [--threads 1,2]\n"
        "                [--updates N] [--dps-cap SECONDS] [--dps-mem GB] [--data DIR]\n"
@@ -1983,7 +1983,7 @@ void PrintUsage()
        "              c: 100k points, boxes of ~100, 2,000, 20,000 vertices, Loop level 2\n"
        "              bunny: Stanford bunny in a 98-vertex cage vs Blender's 80 ms / 4.5 ms\n"
        "              refine: vtkFFDAdaptiveRefine on a sphere and spot vs a uniform split\n"
-       "              tears: edge stretch of nearest and blended binding (issue 15), and the\n"
+       "              tears: edge stretch of nearest and blended binding, and the\n"
        "              blended frontier over BlendWidth and MaximumAnchors\n"
        "              blendcost: bind and update time of that frontier on case b's 1M points\n"
        "  b, c and bunny also run blended binding (rows b:blend, c:blend, bunny:blend)\n"

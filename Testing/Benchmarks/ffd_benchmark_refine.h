@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The "refine" case of ffd_benchmark (issue 18): vtkFFDAdaptiveRefine on coarse objects under a
+// The "refine" case of ffd_benchmark: vtkFFDAdaptiveRefine on coarse objects under a
 // multiresolution bump, against the uniform split that reaches the same distance.
 
 #ifndef ffd_benchmark_refine_h

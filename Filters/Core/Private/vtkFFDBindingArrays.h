@@ -4,10 +4,13 @@
  * @brief   Names and checks of the data that travels between the filters (private helper).
  *
  * Everything vtkFFDControlSurface, vtkFFDBind and vtkFFDDeform pass to each other is a plain
- * named array, so a chain survives a saved file and ParaView's client/server split: the surface
- * carries point `Normals` and field `FFDSignature`; a bound object carries point `FFDTriangle`,
- * `FFDBarycentric`, `FFDLocal` and the same `FFDSignature`. The checks here return an empty
- * string when all is well, otherwise the message for vtkErrorMacro.
+ * named array, so a chain survives a saved file and ParaView's client/server split. The surface
+ * carries point `Normals`, field `FFDSignature`, the stencil rows over the control points (for
+ * the influence colour), the patches of the refined faces and, with Limit on, the limit
+ * signature, control points and face points. A bound object carries the arrays of its binding
+ * kind (below, one group a kind: nearest facet, blended facet, nearest limit, blended limit)
+ * and the same signature. The checks here return an empty string when all is well, otherwise
+ * the message for vtkErrorMacro.
  */
 
 #ifndef vtkFFDBindingArrays_h

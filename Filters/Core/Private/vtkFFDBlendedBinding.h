@@ -31,7 +31,7 @@
  *   crosses from one surface triangle to the next.
  * The weights are normalised; unused slots hold triangle -1 and weight 0, after the used ones.
  *
- * Limit anchors (issue 20): after UseLimit(), the same search carries each anchor's domain point
+ * Limit anchors: after UseLimit(), the same search carries each anchor's domain point
  * to the exact limit surface instead of a surface triangle (vtkFFDBlendedLimit): an anchor's
  * slots then hold its limit patch (for the triangle), its ptex (s, t) (for the barycentric
  * weights), the offset p - S(patch, s, t) in the frame of its face built from the face's limit

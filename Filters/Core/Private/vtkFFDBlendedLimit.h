@@ -4,7 +4,7 @@
  * @brief   Limit anchors of the blended binding: control-face domains on the limit surface.
  *
  * With Limit on (Loop, Catmull-Clark), a blended binding (vtkFFDBlendedBinding) anchors its
- * points on the exact limit surface instead of the facets of a level (issue 20). The blended
+ * points on the exact limit surface instead of the facets of a level. The blended
  * search is unchanged: it ends, for each anchor, at a point of a control face's domain (the
  * regular n-gon of vtkFFDSurfacePatches). This class carries that domain point to the limit
  * surface and moves the anchors with it:

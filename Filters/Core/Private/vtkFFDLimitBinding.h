@@ -4,7 +4,7 @@
  * @brief   Binds points to their nearest point on the exact limit surface (private).
  *
  * With Limit on, Loop and Catmull-Clark surfaces are bound to the limit surface itself, not to
- * the facets of a level (issue 20): facets give each point a frame that jumps from one triangle
+ * the facets of a level: facets give each point a frame that jumps from one triangle
  * to the next, and the deformed object kinks there; the limit surface's tangents and normal
  * change smoothly, and so does the deformation.
  *

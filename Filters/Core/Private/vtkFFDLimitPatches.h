@@ -3,7 +3,7 @@
  * @class   vtkFFDLimitPatches
  * @brief   The exact limit surface of a Loop or Catmull-Clark control mesh as patches (private).
  *
- * A limit binding (issue 20) anchors each object point at a point of the limit surface itself,
+ * A limit binding anchors each object point at a point of the limit surface itself,
  * named by a patch and its ptex parameters (s, t), not at a facet of a refined level. This class
  * holds what that needs, built once per control connectivity from OpenSubdiv: the topology
  * refined adaptively around extraordinary vertices (Far::TopologyRefiner::RefineAdaptive), the

@@ -22,7 +22,7 @@ What is here:
 - pyvista helpers: :func:`control_surface`, :func:`refine_control`, :func:`bind` and
   :class:`Binding` (with :meth:`Binding.refine` for multiresolution editing and
   :meth:`Binding.influence` for the region a control point moves), :class:`AdaptiveRefinement`
-  (a deformation that refines the object where it bends, issue 18), which take and return
+  (a deformation that refines the object where it bends), which take and return
   pyvista meshes, and the ``ffd`` accessor registered on every pyvista dataset
   (``mesh.ffd.bind(control)``, ``mesh.ffd.deform(control, moved)``);
 - interactive editing: :class:`CageEditor` (drags with falloff, undo and redo, settings,
