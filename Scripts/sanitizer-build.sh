@@ -6,6 +6,7 @@
 # ParaView's gcc-built VTK. The fuzzer's coverage instrumentation costs the tests little, and one
 # tree instead of a gcc ASan tree beside a clang fuzzer tree compiles every source once.
 #   bash Scripts/sanitizer-build.sh [targets...]   (default: the tests, the replay and the fuzzer)
+#   bash Scripts/sanitizer-build.sh --packages     (only install what it needs)
 # Run as root on Debian 12, after Scripts/setup.sh; installs clang-14 and libclang-rt-14-dev
 # when missing. ccache (Scripts/ccache.sh) keeps its objects between runs.
 set -euo pipefail
@@ -17,6 +18,7 @@ start=$(date +%s)
 # shellcheck source=Scripts/debian-packages.sh
 source "$root/Scripts/debian-packages.sh"
 install_debian_packages clang-14 libclang-rt-14-dev
+[ "${1:-}" != --packages ] || exit 0
 
 # shellcheck source=Scripts/ccache.sh
 source "$root/Scripts/ccache.sh"
