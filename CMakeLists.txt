@@ -139,20 +139,21 @@ if (SUBDIVFFD_BUILD_PLUGIN)
     PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
     ENABLE_BY_DEFAULT ON
     PROVIDES_PLUGINS  ffd_plugins)
-  # ParaView's own layout: <libdir>/paraview-5.11/plugins/SubdivisionFFD/SubdivisionFFD.so, and
-  # beside the plugin folders a plugin configuration file naming them, which ParaView reads from
+  # ParaView's own layout: <libdir>/<PARAVIEW_PLUGIN_SUBDIR>/SubdivisionFFD/SubdivisionFFD.so
+  # (the subdirectory is paraview-5.11/plugins here), and beside the plugin folders a plugin
+  # configuration file naming them, which ParaView reads from
   # PV_PLUGIN_CONFIG_FILE or from the paraview.conf beside its executables
   # (Documentation/install.md; installed below as the component paraview_conf).
   paraview_plugin_build(
     RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
-    LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+    LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
     PLUGINS_FILE_NAME    "SubdivisionFFD.plugins.xml"
     PLUGINS ${ffd_plugins})
-  set(SUBDIVFFD_PLUGINS_FILE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins")
+  set(SUBDIVFFD_PLUGINS_FILE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}")
   include(cmake/SubdivisionFFDParaViewConf.cmake)
   set(SUBDIVFFD_PLUGIN_FILE
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/SubdivisionFFD/SubdivisionFFD.so")
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/SubdivisionFFD/SubdivisionFFD.so")
 endif ()
 
 # The libFuzzer target of Testing/Fuzz (clang only; Scripts/fuzz.sh configures it).

@@ -8,9 +8,9 @@ set(classes
   vtkFFDRevolutionControlMesh
   vtkFFDSweepControlMesh)
 
-# Private helpers in Private/. SubdivisionFFD::Filters and SubdivisionFFD::ControlMeshCGAL read
-# the topology and the polygon lists too, so the folder is on their include path in the build
-# tree (never installed).
+# Private helpers in Private/, never installed. SubdivisionFFD::Filters reads the topology and
+# the polygon lists too: it puts the folder on its own private include path, and these classes
+# are exported for it alone.
 set(private_classes
   vtkFFDControlMeshBuilder
   vtkFFDControlMeshTopology)
@@ -26,4 +26,4 @@ vtk_module_add_module(SubdivisionFFD::ControlMesh
   SOURCES         ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(SubdivisionFFD::ControlMesh
-  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Private>")
+  PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Private>")

@@ -48,7 +48,10 @@ vtk_module_add_module(SubdivisionFFD::Filters
   SOURCES         ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(SubdivisionFFD::Filters
-  PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Private>")
+  PRIVATE
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Private>"
+    # The control-mesh topology of SubdivisionFFD::ControlMesh (a private dependency).
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../ControlMesh/Private>")
 vtk_module_link(SubdivisionFFD::Filters
   PRIVATE
     OpenSubdiv::osdCPU
