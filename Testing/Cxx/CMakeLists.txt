@@ -70,6 +70,8 @@ target_link_libraries(SubdivisionFFDCxxTests PRIVATE
   VTK::TestingRendering
   TBB::tbb)
 if (SUBDIVFFD_WITH_CGAL)
+  # CGAL's verdict on control meshes, compiled once for the tests that ask for it.
+  target_sources(SubdivisionFFDCxxTests PRIVATE FFDTestCGALChecks.cxx)
   target_link_libraries(SubdivisionFFDCxxTests PRIVATE SubdivisionFFD::ControlMeshCGAL CGAL::CGAL)
   target_compile_definitions(SubdivisionFFDCxxTests PRIVATE FFD_TEST_WITH_CGAL)
 endif ()

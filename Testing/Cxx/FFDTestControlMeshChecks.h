@@ -6,7 +6,8 @@
 #ifndef FFDTestControlMeshChecks_h
 #define FFDTestControlMeshChecks_h
 
-#include "FFDTestCGAL.h"
+#include "FFDTestCGALChecks.h"
+#include "FFDTestUtilities.h"
 
 #include "vtkCellLocator.h"
 #include "vtkFFDBind.h"
@@ -16,9 +17,6 @@
 #include "vtkIdList.h"
 #include "vtkMassProperties.h"
 #include "vtkPolyDataConnectivityFilter.h"
-
-#include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/boost/graph/helpers.h>
 
 #include <map>
 #include <set>
@@ -110,10 +108,7 @@ inline bool CheckClosedControlMesh(vtkPolyData* mesh, const std::string& what)
   }
   ok &= Check(separate, what + ": no two points at the same place (points shared)");
 
-  const CGALMesh cgal = ToCGAL(mesh);
-  ok &= Check(CGAL::is_closed(cgal), what + ": CGAL is_closed");
-  ok &= Check(CGAL::Polygon_mesh_processing::is_outward_oriented(cgal),
-    what + ": CGAL is_outward_oriented");
+  ok &= CheckClosedOutwardWithCGAL(mesh, what);
   ok &= Check(SignedVolume(mesh) > 0.0, what + ": positive enclosed volume");
   return ok;
 }

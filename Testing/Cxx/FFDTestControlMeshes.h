@@ -10,7 +10,7 @@
 
 #include "FFDTestUtilities.h"
 #ifdef FFD_TEST_WITH_CGAL
-#include "FFDTestCGAL.h"
+#include "FFDTestCGALChecks.h"
 #endif
 
 #include "vtkCellArray.h"
@@ -18,10 +18,6 @@
 #include "vtkFFDCheckControlMesh.h"
 #include "vtkFFDControlSurface.h"
 
-#ifdef FFD_TEST_WITH_CGAL
-#include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/boost/graph/helpers.h>
-#endif
 
 #include <array>
 #include <string>
@@ -104,21 +100,8 @@ inline bool CheckControlMesh(vtkPolyData* mesh, const std::string& name, bool cl
     name + ": boundary edge counts agree (vtkFeatureEdges and the check filter)");
 
 #ifdef FFD_TEST_WITH_CGAL
-  // Independent: CGAL refuses non-manifold or inconsistently oriented faces in add_face.
-  CGALMesh cgal = ToCGAL(mesh);
-  ok &= Check(cgal.number_of_faces() == static_cast<std::size_t>(mesh->GetNumberOfPolys()),
-    name + ": CGAL Surface_mesh accepts every face (manifold, consistently oriented)");
-  ok &= Check(CGAL::is_valid_polygon_mesh(cgal), name + ": CGAL is_valid_polygon_mesh");
-  ok &= Check(CGAL::is_closed(cgal) == closed, name + ": CGAL is_closed agrees");
-  const long cgalEuler = static_cast<long>(cgal.number_of_vertices()) -
-    static_cast<long>(cgal.number_of_edges()) + static_cast<long>(cgal.number_of_faces());
-  ok &= Check(cgalEuler == euler, name + ": CGAL V - E + F = " + std::to_string(cgalEuler));
-  if (closed)
-  {
-    CGALMesh triangles = ToCGAL(FanTriangulated(mesh));
-    ok &= Check(CGAL::Polygon_mesh_processing::is_outward_oriented(triangles),
-      name + ": CGAL is_outward_oriented");
-  }
+  // Independent: CGAL.
+  ok &= CheckControlMeshWithCGAL(mesh, name, closed, euler);
 #endif
   if (closed)
   {
