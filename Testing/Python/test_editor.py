@@ -121,3 +121,29 @@ def test_bad_files_give_plain_errors(tmp_path):
     assert read_object(tmp_path / "cloud.vtp").n_points == 5
     with pytest.raises(MeshFileError, match="needs polygons"):
         read_control(tmp_path / "cloud.vtp")
+
+
+@pytest.mark.parametrize("kind", ["surface", "volume", "cloud"])
+def test_the_drag_proxy_is_made_of_the_objects_points(kind):
+    from subdivffd._scene import drag_proxy
+
+    objects = {
+        "surface": lambda: pv.Sphere(theta_resolution=300, phi_resolution=300),
+        "volume": lambda: pv.ImageData(dimensions=(50, 50, 50)).cast_to_unstructured_grid(),
+        "cloud": lambda: pv.PolyData(np.random.default_rng(3).random((50_000, 3))),
+    }
+    obj = objects[kind]()
+    proxy, ids = drag_proxy(obj, points=4000)
+    assert 1000 < proxy.n_points < 8000 < obj.n_points
+    np.testing.assert_array_equal(proxy.points, obj.points[ids])
+    assert len(np.unique(ids)) == len(ids)
+    if kind == "cloud":
+        assert proxy.n_faces == 0
+    else:
+        # Triangles between the proxy's own points, none collapsed, covering the surface.
+        faces = proxy.regular_faces
+        assert len(faces) > proxy.n_points
+        assert np.all((faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2])
+                      & (faces[:, 2] != faces[:, 0]))
+        np.testing.assert_allclose(proxy.bounds, obj.bounds, atol=0.05 * obj.length)
+    assert drag_proxy(pv.Sphere(), points=4000) is None

@@ -6,7 +6,8 @@ The sphere widgets are VTK's (``Plotter.add_sphere_widget``): they take the mous
 plotter's interactor, in a desktop window as in a trame view rendered on the server, where the
 browser's mouse events reach that interactor. Pressing a sphere starts a drag of its control
 point, every mouse move while it is held is a drag event (the editor's local update), the
-release ends it (one step of undo).
+release ends it (one step of undo). While the mouse drags, the view shows a lighter scene: a
+proxy of a big object (:func:`drag_proxy`) and no multisampling; the release shows it all again.
 """
 
 import math
@@ -14,7 +15,7 @@ import time
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 
 #: The point array the object is coloured by (see :meth:`CageEditor.colours`).
@@ -23,6 +24,72 @@ OBJECT_COLOUR = "lightsteelblue"
 SURFACE_COLOUR = "khaki"
 HANDLE_COLOUR = "crimson"
 PICKED_COLOUR = "gold"
+#: About how many points the object shown while the mouse drags has (:func:`drag_proxy`).
+DRAG_PROXY_POINTS = 5_000
+
+
+def _cluster(points, divisions):
+    """The first point of each cell of a ``divisions``-cube grid over ``points``, and for each
+    point the index of its cell's first point in that list."""
+    low = points.min(axis=0)
+    size = np.ptp(points, axis=0).max() / divisions or 1.0
+    cells = np.minimum((points - low) // size, divisions - 1).astype(np.int64)
+    keys = (cells[:, 0] * divisions + cells[:, 1]) * divisions + cells[:, 2]
+    _, first, cluster = np.unique(keys, return_index=True, return_inverse=True)
+    return first, cluster.ravel()
+
+
+def drag_proxy(mesh, points=DRAG_PROXY_POINTS):
+    """Return a lighter stand-in for ``mesh``'s surface, made of some of its own points.
+
+    Vertex clustering: the surface points are grouped by the cells of a regular grid, each
+    group stands for one of its points, and the surface triangles are kept with their corners
+    replaced by those points, less the triangles that collapse. The proxy's points being
+    points of ``mesh``, the deformed points of ``mesh`` at ``ids`` deform it.
+
+    Parameters
+    ----------
+    mesh : pyvista.DataSet
+        The object.
+    points : int, default: DRAG_PROXY_POINTS
+        About how many points the proxy has.
+
+    Returns
+    -------
+    tuple of (pyvista.PolyData, numpy.ndarray) or None
+        The proxy and, per proxy point, its point id in ``mesh``; None when ``mesh`` has no
+        more than ``points`` points (it is light enough).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pyvista as pv
+    >>> from subdivffd._scene import drag_proxy
+    >>> sphere = pv.Sphere(theta_resolution=400, phi_resolution=400)
+    >>> proxy, ids = drag_proxy(sphere)
+    >>> proxy.n_points < 10_000, np.array_equal(proxy.points, sphere.points[ids])
+    (True, True)
+    """
+    if mesh.n_points <= points:
+        return None
+    surface = mesh.extract_surface(pass_pointid=True, pass_cellid=False,
+                                   algorithm="dataset_surface")
+    if not surface.is_all_triangles:
+        surface = surface.triangulate()
+    surface_ids = np.asarray(surface.point_data["vtkOriginalPointIds"], dtype=np.int64)
+    surface_points = np.asarray(surface.points, dtype=float)
+    # Points on a surface fill about divisions**2 grid cells: one try, then the right grid.
+    divisions = 64
+    first, cluster = _cluster(surface_points, divisions)
+    divisions = max(2, int(divisions * math.sqrt(points / len(first))))
+    first, cluster = _cluster(surface_points, divisions)
+    kept_points, ids = surface_points[first], surface_ids[first]
+    if not surface.faces.size:  # a point cloud: its kept points
+        return pv.PolyData(kept_points), ids
+    corners = cluster[surface.regular_faces]
+    kept = ((corners[:, 0] != corners[:, 1]) & (corners[:, 1] != corners[:, 2])
+            & (corners[:, 2] != corners[:, 0]))
+    return pv.PolyData.from_regular_faces(kept_points, corners[kept]), ids
 
 
 def camera_for(bounds, view_angle=30.0):
@@ -104,10 +171,12 @@ class EditorScene:
         self.event_milliseconds = []
         self.editor = None
         self._object = None
+        self._proxy = self._proxy_ids = self._proxy_actor = None
         self._surface = pv.PolyData()
         self._actors = []
         self._widgets = []
         self._grab = None
+        self._multi_samples = plotter.render_window.GetMultiSamples()
         self.set_editor(editor)
 
     # --- building --------------------------------------------------------------------------
@@ -136,6 +205,18 @@ class EditorScene:
         ]
         self._actors[0].mapper.SetScalarVisibility(False)
         self._actors[0].prop.color = OBJECT_COLOUR  # add_mesh ignores it next to scalars
+        proxy = drag_proxy(editor.rest_object)
+        if proxy is not None:
+            self._proxy, self._proxy_ids = proxy
+            self._proxy.point_data[COLOUR_ARRAY] = np.zeros(self._proxy.n_points)
+            actor = add(self._proxy, color=OBJECT_COLOUR, scalars=COLOUR_ARRAY,
+                        cmap="viridis", show_scalar_bar=False, name="ffd-proxy",
+                        reset_camera=False)
+            actor.mapper.SetScalarVisibility(False)
+            actor.mapper.SetLookupTable(self._actors[0].mapper.GetLookupTable())
+            actor.prop.color = OBJECT_COLOUR
+            actor.SetVisibility(False)
+            self._proxy_actor = actor
         self._add_widgets()
         self.reset_camera()
 
@@ -152,9 +233,11 @@ class EditorScene:
             widget.AddObserver(vtkCommand.EndInteractionEvent, self._on_release)
 
     def _clear(self):
-        for actor in self._actors:
-            self.plotter.remove_actor(actor, render=False)
+        for actor in [*self._actors, self._proxy_actor]:
+            if actor is not None:
+                self.plotter.remove_actor(actor, render=False)
         self._actors = []
+        self._proxy = self._proxy_ids = self._proxy_actor = None
         if self._widgets:
             self.plotter.clear_sphere_widgets()
         self._widgets = []
@@ -170,6 +253,7 @@ class EditorScene:
         center = self._display(widget.GetCenter())
         self._grab = (center[2], center[:2] - self._mouse())
         self.event_milliseconds = []
+        self._show_light(True)
         self.on_change("press")
 
     def _on_drag(self, _center, _index, widget):
@@ -186,8 +270,25 @@ class EditorScene:
 
     def _on_release(self, _widget, _event):
         self.editor.end_drag()
+        self._show_light(False)
         self.refresh(widgets=False)
         self.on_change("release")
+
+    def _show_light(self, light):
+        """Show the scene light for the pictures of a drag, or all of it (the still picture).
+
+        Mesa's software rasterizer spends most of a picture on the object's triangles and on
+        multisampling: while the mouse drags, the proxy stands for a big object and the
+        pictures are not multisampled.
+        """
+        self.plotter.render_window.SetMultiSamples(0 if light else self._multi_samples)
+        if self._proxy_actor is not None:
+            self._actors[0].SetVisibility(not light)
+            self._proxy_actor.SetVisibility(light)
+
+    @property
+    def _light(self):
+        return self._proxy_actor is not None and bool(self._proxy_actor.GetVisibility())
 
     def _mouse(self):
         return np.array(self.plotter.iren.interactor.GetEventPosition(), dtype=float)
@@ -219,6 +320,10 @@ class EditorScene:
             the dragged sphere is where the mouse put it).
         """
         self._object.SetPoints(self.editor.output().GetPoints())
+        if self._light:
+            deformed = vtk_to_numpy(self._object.GetPoints().GetData())
+            vtk_to_numpy(self._proxy.GetPoints().GetData())[:] = deformed[self._proxy_ids]
+            self._proxy.GetPoints().Modified()
         # The local update moves the filter's points in place: tell the mappers.
         self._surface.ShallowCopy(self.editor.surface_output())
         self._surface.Modified()
@@ -242,19 +347,24 @@ class EditorScene:
 
     def _set_colours(self):
         values = self.editor.colours(self.colouring)
-        mapper = self._actors[0].mapper
-        mapper.SetScalarVisibility(values is not None)
+        mappers = [actor.mapper for actor in (self._actors[0], self._proxy_actor)
+                   if actor is not None]
+        for mapper in mappers:
+            mapper.SetScalarVisibility(values is not None)
         if values is None:
             return None
         array = numpy_to_vtk(values, deep=True)
         array.SetName(COLOUR_ARRAY)
         self._object.GetPointData().AddArray(array)
         self._object.GetPointData().SetActiveScalars(COLOUR_ARRAY)
+        if self._proxy is not None:
+            self._proxy.point_data[COLOUR_ARRAY] = values[self._proxy_ids]
         low, high = float(values.min()), float(values.max())
         if self.colouring == "stretch":
             high = max(abs(low), abs(high), 1e-6)
             low = -high
-        mapper.SetScalarRange(low, high if high > low else low + 1.0)
+        for mapper in mappers:
+            mapper.SetScalarRange(low, high if high > low else low + 1.0)
         return low, high
 
     def set_visibility(self, surface=None, control=None):
