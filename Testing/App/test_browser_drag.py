@@ -39,7 +39,7 @@ def compare_with_baseline(picture, baseline, tolerance=0.001):
 
     A pixel differs when a channel is off by more than 40 levels (JPEG and anti-aliasing
     stay below). Repeated runs here gave the same picture to the pixel; the view before the
-    drag differs from the baseline in 0.36% of its pixels, so 0.1% tells the two apart.
+    drag differs from the baseline in 0.41% of its pixels, so 0.1% tells the two apart.
     Without a baseline, the picture is kept beside it as ``*.new.png``.
     """
     if not baseline.is_file():

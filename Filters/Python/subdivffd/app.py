@@ -87,10 +87,14 @@ def build(arguments, root):
                         binding=arguments.binding)
     server = get_server(SERVER_NAME, client_type="vue3")
     plotter = pv.Plotter(off_screen=True, window_size=list(arguments.size))
+    # FXAA, one pass over the picture, instead of pyvista's 8 samples a pixel, which made
+    # each picture of a big object 2-3 times as slow with Mesa's software rasterizer.
+    plotter.enable_anti_aliasing("fxaa")
     scene = EditorScene(plotter, editor)
     # The first render builds the OpenGL context and its shaders (seconds with Mesa's
-    # software renderer): done now, not while the first page waits for its picture.
-    plotter.render()
+    # software renderer): done now, while the browser starts, not while the first page waits
+    # for its picture. The render window's own Render: Plotter.render waits for a show().
+    plotter.render_window.Render()
     EditorPage(server, scene, root, rendering=arguments.rendering, ui_name="main",
                title=f"SubdivisionFFD: {Path(arguments.object).name}")
     return server
