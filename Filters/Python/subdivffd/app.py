@@ -21,14 +21,8 @@ import shutil
 import sys
 from pathlib import Path
 
-import pyvista as pv
-from trame.app import get_server
-
-from ._app_ui import RENDERINGS, EditorPage
-from ._editor import CageEditor
 from ._ffd import BINDINGS, SCHEMES
 from ._mesh_io import MeshFileError, read_control, read_object
-from ._scene import EditorScene
 
 #: The trame server's name for the app.
 SERVER_NAME = "subdivffd-app"
@@ -36,6 +30,8 @@ SERVER_NAME = "subdivffd-app"
 
 def parse_arguments(argv=None):
     """Return the command-line arguments of the app."""
+    from ._app_ui import RENDERINGS
+
     parser = argparse.ArgumentParser(prog="python -m subdivffd.app",
                                      description=__doc__.splitlines()[0])
     parser.add_argument("object", help="the mesh file to deform")
@@ -81,6 +77,13 @@ def load_control(argument, obj):
 
 def build(arguments, root):
     """Return the trame server with the editor page of ``arguments``, not started yet."""
+    import pyvista as pv
+    from trame.app import get_server
+
+    from ._app_ui import EditorPage
+    from ._editor import CageEditor
+    from ._scene import EditorScene
+
     obj = read_object(arguments.object)
     editor = CageEditor(obj, load_control(arguments.control, obj), scheme=arguments.scheme,
                         level=arguments.level, limit=arguments.limit,
@@ -102,8 +105,9 @@ def build(arguments, root):
 
 def main(argv=None):
     """Run the app until it is stopped (Ctrl+C)."""
-    arguments = parse_arguments(argv)
+    # Before trame and its widgets are imported (a second or more): not twice.
     _rerun_under_xvfb()
+    arguments = parse_arguments(argv)
     try:
         server = build(arguments, Path.cwd())
     except (MeshFileError, ValueError, RuntimeError) as error:
