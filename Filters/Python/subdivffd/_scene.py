@@ -7,7 +7,7 @@ plotter's interactor, in a desktop window as in a trame view rendered on the ser
 browser's mouse events reach that interactor. Pressing a sphere starts a drag of its control
 point, every mouse move while it is held is a drag event (the editor's local update), the
 release ends it (one step of undo). While the mouse drags, the view shows a lighter scene: a
-proxy of a big object (:func:`drag_proxy`) and no multisampling; the release shows it all again.
+proxy of a big object (:func:`drag_proxy`) and no anti-aliasing; the release shows it all again.
 """
 
 import math
@@ -176,7 +176,8 @@ class EditorScene:
         self._actors = []
         self._widgets = []
         self._grab = None
-        self._multi_samples = plotter.render_window.GetMultiSamples()
+        self._anti_aliasing = (plotter.render_window.GetMultiSamples(),
+                               plotter.renderer.GetUseFXAA())
         self.set_editor(editor)
 
     # --- building --------------------------------------------------------------------------
@@ -278,10 +279,12 @@ class EditorScene:
         """Show the scene light for the pictures of a drag, or all of it (the still picture).
 
         Mesa's software rasterizer spends most of a picture on the object's triangles and on
-        multisampling: while the mouse drags, the proxy stands for a big object and the
-        pictures are not multisampled.
+        anti-aliasing: while the mouse drags, the proxy stands for a big object and the
+        pictures are not anti-aliased.
         """
-        self.plotter.render_window.SetMultiSamples(0 if light else self._multi_samples)
+        multi_samples, fxaa = (0, False) if light else self._anti_aliasing
+        self.plotter.render_window.SetMultiSamples(multi_samples)
+        self.plotter.renderer.SetUseFXAA(fxaa)
         if self._proxy_actor is not None:
             self._actors[0].SetVisibility(not light)
             self._proxy_actor.SetVisibility(light)
