@@ -12,6 +12,7 @@ import contextlib
 import os
 import re
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -97,8 +98,10 @@ def app_in_chromium(arguments, cwd, timeout=60.0):
     port = free_port()
     command = [sys.executable, "-u", "-m", "subdivffd.app", *arguments, "--port", str(port)]
     start = time.perf_counter()
+    # A session of its own: without a display the app runs itself again under xvfb-run,
+    # which does not pass a signal on to it; stopping the app is stopping that session.
     process = subprocess.Popen(command, cwd=cwd, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
+                               stderr=subprocess.STDOUT, text=True, start_new_session=True)
     try:
         with chromium_page() as page:
             url = _wait_for_url(process, timeout)
@@ -110,12 +113,18 @@ def app_in_chromium(arguments, cwd, timeout=60.0):
 
 
 def _stop(process):
-    process.terminate()
+    """Stop the app's session: the app, and xvfb-run and its Xvfb when it runs under them."""
+    _signal_session(process, signal.SIGTERM)
     try:
         process.wait(timeout=10)
     except subprocess.TimeoutExpired:
-        process.kill()
+        _signal_session(process, signal.SIGKILL)
         process.wait()
+
+
+def _signal_session(process, number):
+    with contextlib.suppress(ProcessLookupError):  # all of it has ended already
+        os.killpg(process.pid, number)
 
 
 #: JavaScript that counts the view's pictures and timestamps them (performance.now()).
