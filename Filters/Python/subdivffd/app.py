@@ -21,14 +21,8 @@ import shutil
 import sys
 from pathlib import Path
 
-import pyvista as pv
-from trame.app import get_server
-
-from ._app_ui import RENDERINGS, EditorPage
-from ._editor import CageEditor
 from ._ffd import BINDINGS, SCHEMES
 from ._mesh_io import MeshFileError, read_control, read_object
-from ._scene import EditorScene
 
 #: The trame server's name for the app.
 SERVER_NAME = "subdivffd-app"
@@ -36,6 +30,8 @@ SERVER_NAME = "subdivffd-app"
 
 def parse_arguments(argv=None):
     """Return the command-line arguments of the app."""
+    from ._app_ui import RENDERINGS
+
     parser = argparse.ArgumentParser(prog="python -m subdivffd.app",
                                      description=__doc__.splitlines()[0])
     parser.add_argument("object", help="the mesh file to deform")
@@ -81,16 +77,27 @@ def load_control(argument, obj):
 
 def build(arguments, root):
     """Return the trame server with the editor page of ``arguments``, not started yet."""
+    import pyvista as pv
+    from trame.app import get_server
+
+    from ._app_ui import EditorPage
+    from ._editor import CageEditor
+    from ._scene import EditorScene
+
     obj = read_object(arguments.object)
     editor = CageEditor(obj, load_control(arguments.control, obj), scheme=arguments.scheme,
                         level=arguments.level, limit=arguments.limit,
                         binding=arguments.binding)
     server = get_server(SERVER_NAME, client_type="vue3")
     plotter = pv.Plotter(off_screen=True, window_size=list(arguments.size))
+    # FXAA, one pass over the picture, instead of pyvista's 8 samples a pixel, which made
+    # each picture of a big object 2-3 times as slow with Mesa's software rasterizer.
+    plotter.enable_anti_aliasing("fxaa")
     scene = EditorScene(plotter, editor)
     # The first render builds the OpenGL context and its shaders (seconds with Mesa's
-    # software renderer): done now, not while the first page waits for its picture.
-    plotter.render()
+    # software renderer): done now, while the browser starts, not while the first page waits
+    # for its picture. The render window's own Render: Plotter.render waits for a show().
+    plotter.render_window.Render()
     EditorPage(server, scene, root, rendering=arguments.rendering, ui_name="main",
                title=f"SubdivisionFFD: {Path(arguments.object).name}")
     return server
@@ -98,8 +105,9 @@ def build(arguments, root):
 
 def main(argv=None):
     """Run the app until it is stopped (Ctrl+C)."""
-    arguments = parse_arguments(argv)
+    # Before trame and its widgets are imported (a second or more): not twice.
     _rerun_under_xvfb()
+    arguments = parse_arguments(argv)
     try:
         server = build(arguments, Path.cwd())
     except (MeshFileError, ValueError, RuntimeError) as error:
