@@ -102,12 +102,11 @@ Result Run(const ffdtest::Setting& setting, vtkPolyData* object, int level)
   return result;
 }
 
-/// Counts the TBB worker threads that enter the default arena while it observes.
+/// Counts the TBB worker threads that enter the default arena.
 class WorkerCounter : public tbb::task_scheduler_observer
 {
 public:
   WorkerCounter() { this->observe(true); }
-  ~WorkerCounter() override { this->observe(false); }
   void on_scheduler_entry(bool isWorker) override
   {
     if (isWorker)
@@ -118,6 +117,15 @@ public:
   std::atomic<int> Entries{ 0 };
 };
 
+/// The one counter of the process, never destroyed: oneTBB frees the record of an observer
+/// that stops observing only when the workers that saw it pass by again, which at exit they
+/// do not (LeakSanitizer reports it).
+WorkerCounter& Workers()
+{
+  static WorkerCounter* counter = new WorkerCounter;
+  return *counter;
+}
+
 /// TBB workers that joined one pipeline run (Limit on: the patch loops too) under `backend`.
 int WorkersInRun(const char* backend, int threads, vtkPolyData* object)
 {
@@ -125,7 +133,7 @@ int WorkersInRun(const char* backend, int threads, vtkPolyData* object)
   vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, backend, false },
     [&]
     {
-      WorkerCounter counter;
+      WorkerCounter& counter = Workers();
       counter.Entries = 0;
       if (Run({ vtkFFDControlSurface::CATMULL_CLARK, true }, object, 3).Ok)
       {
