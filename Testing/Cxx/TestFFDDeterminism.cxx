@@ -102,7 +102,7 @@ Result Run(const ffdtest::Setting& setting, vtkPolyData* object, int level)
   return result;
 }
 
-/// Counts the TBB worker threads that enter the default arena.
+/// Counts the entries of TBB worker threads into the default arena (a worker may enter twice).
 class WorkerCounter : public tbb::task_scheduler_observer
 {
 public:
@@ -126,7 +126,7 @@ WorkerCounter& Workers()
   return *counter;
 }
 
-/// TBB workers that joined one pipeline run (Limit on: the patch loops too) under `backend`.
+/// Entries of TBB workers into one pipeline run (Limit on: the patch loops too) under `backend`.
 int WorkersInRun(const char* backend, int threads, vtkPolyData* object)
 {
   int entries = -1;
@@ -148,15 +148,17 @@ bool TestSequentialMeansOneThread(vtkPolyData* object)
 {
   const int sequential = WorkersInRun("Sequential", 1, object);
   bool ok = Check(sequential == 0,
-    "Sequential chosen by the application: TBB workers in the run: " + std::to_string(sequential));
+    "Sequential chosen by the application: entries of TBB workers into the run: " +
+      std::to_string(sequential));
   if (std::thread::hardware_concurrency() < 2)
   {
-    std::cout << "note: one hardware thread; the threaded half of the check is left out" << std::endl;
+    std::cout << "note: one hardware thread; the threaded half of the check is left out"
+              << std::endl;
     return ok;
   }
   const int threaded = WorkersInRun("STDThread", 2, object);
   ok &= Check(threaded > 0,
-    "STDThread on 2 threads: TBB workers in the run: " + std::to_string(threaded) +
+    "STDThread on 2 threads: entries of TBB workers into the run: " + std::to_string(threaded) +
       " (the count sees threads)");
   return ok;
 }
