@@ -17,6 +17,7 @@ import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkFiltersCore import vtkBinnedDecimation
 
 #: The point array the object is coloured by (see :meth:`CageEditor.colours`).
 COLOUR_ARRAY = "FFDColour"
@@ -28,24 +29,28 @@ PICKED_COLOUR = "gold"
 DRAG_PROXY_POINTS = 5_000
 
 
-def _cluster(points, divisions):
-    """The first point of each cell of a ``divisions``-cube grid over ``points``, and for each
-    point the index of its cell's first point in that list."""
-    low = points.min(axis=0)
-    size = np.ptp(points, axis=0).max() / divisions or 1.0
-    cells = np.minimum((points - low) // size, divisions - 1).astype(np.int64)
-    keys = (cells[:, 0] * divisions + cells[:, 1]) * divisions + cells[:, 2]
-    _, first, cluster = np.unique(keys, return_index=True, return_inverse=True)
-    return first, cluster.ravel()
+def _binned_triangles(surface, divisions):
+    """``surface``'s triangles with their corners moved to one point of each bin of a
+    ``divisions``-cube grid (vtkBinnedDecimation, input points kept), less the collapsed
+    ones: an array of surface point ids, one row a triangle."""
+    decimation = vtkBinnedDecimation()
+    decimation.SetInputData(surface)
+    decimation.SetPointGenerationModeToUseInputPoints()
+    decimation.SetNumberOfDivisions(divisions, divisions, divisions)
+    decimation.ProducePointDataOff()
+    decimation.ProduceCellDataOff()
+    decimation.Update()
+    return pv.wrap(decimation.GetOutput()).regular_faces
 
 
 def drag_proxy(mesh, points=DRAG_PROXY_POINTS):
     """Return a lighter stand-in for ``mesh``'s surface, made of some of its own points.
 
-    Vertex clustering: the surface points are grouped by the cells of a regular grid, each
-    group stands for one of its points, and the surface triangles are kept with their corners
-    replaced by those points, less the triangles that collapse. The proxy's points being
-    points of ``mesh``, the deformed points of ``mesh`` at ``ids`` deform it.
+    Vertex clustering (VTK's vtkBinnedDecimation): the surface points are grouped by the bins
+    of a regular grid, each group stands for one of its points, and the surface triangles are
+    kept with their corners replaced by those points, less the triangles that collapse. The
+    proxy's points being points of ``mesh``, the deformed points of ``mesh`` at ``ids`` deform
+    it. A point cloud's proxy is an evenly strided subset of its points.
 
     Parameters
     ----------
@@ -77,19 +82,17 @@ def drag_proxy(mesh, points=DRAG_PROXY_POINTS):
     if not surface.is_all_triangles:
         surface = surface.triangulate()
     surface_ids = np.asarray(surface.point_data["vtkOriginalPointIds"], dtype=np.int64)
-    surface_points = np.asarray(surface.points, dtype=float)
-    # Points on a surface fill about divisions**2 grid cells: one try, then the right grid.
+    if not surface.faces.size:  # a point cloud: every k-th point
+        ids = surface_ids[::-(-surface.n_points // points)]
+        return pv.PolyData(np.asarray(mesh.points)[ids]), ids
+    # Points on a surface fill about divisions**2 bins: one try, then the right grid.
     divisions = 64
-    first, cluster = _cluster(surface_points, divisions)
-    divisions = max(2, int(divisions * math.sqrt(points / len(first))))
-    first, cluster = _cluster(surface_points, divisions)
-    kept_points, ids = surface_points[first], surface_ids[first]
-    if not surface.faces.size:  # a point cloud: its kept points
-        return pv.PolyData(kept_points), ids
-    corners = cluster[surface.regular_faces]
-    kept = ((corners[:, 0] != corners[:, 1]) & (corners[:, 1] != corners[:, 2])
-            & (corners[:, 2] != corners[:, 0]))
-    return pv.PolyData.from_regular_faces(kept_points, corners[kept]), ids
+    used = np.unique(_binned_triangles(surface, divisions))
+    divisions = max(2, int(divisions * math.sqrt(points / len(used))))
+    used, corners = np.unique(_binned_triangles(surface, divisions), return_inverse=True)
+    proxy = pv.PolyData.from_regular_faces(np.asarray(surface.points)[used],
+                                           corners.reshape(-1, 3))
+    return proxy, surface_ids[used]
 
 
 def camera_for(bounds, view_angle=30.0):
