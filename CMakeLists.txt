@@ -50,15 +50,17 @@ if (SUBDIVFFD_BUILD_PLUGIN AND PARAVIEW_USE_QT)
 endif ()
 find_package(OpenSubdiv REQUIRED)
 find_package(embree 3 REQUIRED)
-# The filters thread on TBB directly, leaving VTK's process-wide SMP backend alone.
+# The filters run their threads on TBB's pool, as many as VTK's SMP backend gives (vtkFFDThreading).
 find_package(TBB REQUIRED)
 # CGAL's corefinement, alpha wrap and simplification are GPL-3.0-or-later: with the CGAL module the
 # build is GPL-3.0-or-later as a whole, without it BSD-3-Clause (LICENSE), which is the default.
 option(SUBDIVFFD_ENABLE_CGAL
-  "Build SubdivisionFFD::ControlMeshCGAL (Boolean union, automatic control mesh; makes the build GPL-3.0-or-later)" OFF)
+  "Build SubdivisionFFD::ControlMeshCGAL (Boolean union, automatic control mesh; GPL-3.0-or-later)"
+  OFF)
 set(SUBDIVFFD_WITH_CGAL OFF)
 if (NOT SUBDIVFFD_ENABLE_CGAL)
-  message(STATUS "SubdivisionFFD: without the CGAL module (BSD-3-Clause); -DSUBDIVFFD_ENABLE_CGAL=ON adds it (GPL-3.0-or-later)")
+  message(STATUS "SubdivisionFFD: without the CGAL module (BSD-3-Clause); "
+    "-DSUBDIVFFD_ENABLE_CGAL=ON adds it (GPL-3.0-or-later)")
 else ()
   find_package(CGAL QUIET)
   if (CGAL_FOUND)
@@ -152,8 +154,8 @@ if (SUBDIVFFD_BUILD_PLUGIN)
     PLUGINS ${ffd_plugins})
   set(SUBDIVFFD_PLUGINS_FILE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}")
   include(cmake/SubdivisionFFDParaViewConf.cmake)
-  set(SUBDIVFFD_PLUGIN_FILE
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/SubdivisionFFD/SubdivisionFFD.so")
+  set(ffd_plugin_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}")
+  set(SUBDIVFFD_PLUGIN_FILE "${ffd_plugin_dir}/SubdivisionFFD/SubdivisionFFD.so")
 endif ()
 
 # The libFuzzer target of Testing/Fuzz (clang only; Scripts/fuzz.sh configures it).
