@@ -33,7 +33,8 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DBUILD_TESTING=ON -DSUBDIVFFD_ENABLE_CGAL=ON -DSUBDIVFFD_WRAP_PYTHON=OFF -DSUBDIVFFD_BUILD_PLUGIN=OFF \
+  -DBUILD_TESTING=ON -DSUBDIVFFD_ENABLE_CGAL=ON \
+  -DSUBDIVFFD_WRAP_PYTHON=OFF -DSUBDIVFFD_BUILD_PLUGIN=OFF \
   -DSUBDIVFFD_BUILD_BENCHMARK=OFF -DSUBDIVFFD_BUILD_FUZZER=ON \
   -DPython3_EXECUTABLE=/usr/bin/python3 > "$build/configure.log" \
   || { cat "$build/configure.log"; exit 1; }
