@@ -114,8 +114,9 @@ endif ()
 
 # Valgrind (Scripts/sanitize.sh: ctest -T memcheck -L memcheck) where ASan is blind, inside the
 # libraries built without it: the bad-input tests, identity, save/load and the local updates
-# without their large threaded cases (Cxx.TestFFDLocalUpdates.Small; every binding kind
-# between them), each about 45 times slower there than here.
+# with each edit kind once instead of 25 random edits and without their large threaded cases
+# (Cxx.TestFFDLocalUpdates.Small; every binding kind between them), each about 45 times slower
+# there than here.
 add_test(NAME Cxx.TestFFDLocalUpdates.Small COMMAND SubdivisionFFDCxxTests TestFFDLocalUpdates --small)
 set_tests_properties(Cxx.TestFFDLocalUpdates.Small PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
 foreach (test IN ITEMS TestFFDBadInput TestFFDBadInputFreeFormDeformation TestFFDBadInputLimit

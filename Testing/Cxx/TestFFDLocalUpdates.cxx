@@ -288,7 +288,9 @@ void ApplyEdit(Pipeline& live, Edit kind, vtkMinimalStandardRandomSequence* rand
   moved->Modified();
 }
 
-/// A random sequence of edits; every update equals a full one, the counters say what ran.
+/// A sequence of edits, every update equal to a full one, the counters saying what ran. The
+/// kinds come in random order, or (edits = 0) each of them in turn, once: the same code paths
+/// in a third of the updates, for valgrind.
 bool TestRandomEdits(Pipeline& live, int edits, unsigned seed)
 {
   vtkNew<vtkMinimalStandardRandomSequence> random;
@@ -299,9 +301,12 @@ bool TestRandomEdits(Pipeline& live, int edits, unsigned seed)
   vtkIdType localEdits = 0;
   const Edit kinds[] = { Edit::One, Edit::One, Edit::One, Edit::Several, Edit::Neighbourhood,
     Edit::Whole, Edit::Unchanged, Edit::Collapse, Edit::Rest };
+  const bool eachKindOnce = edits == 0;
+  edits = eachKindOnce ? 9 : edits;
   for (int step = 0; step < edits && ok; ++step)
   {
-    const Edit kind = kinds[static_cast<int>(random->GetNextValue() * 9) % 9];
+    const int draw = static_cast<int>(random->GetNextValue() * 9) % 9;
+    const Edit kind = kinds[eachKindOnce ? step : draw];
     ApplyEdit(live, kind, random);
     const std::string when = "edit " + std::to_string(step + 1) + " (" + EditName(kind) + ")";
     ok &= live.Update(when) && live.MatchesFresh(when);
@@ -483,8 +488,10 @@ bool TestAfterFailure(Pipeline& live)
 
 int TestFFDLocalUpdates(int argc, char* argv[])
 {
-  // --small: without the large threaded cases (Scripts/sanitize.sh, under valgrind).
+  // --small: each edit kind once instead of 25 random edits, and without the large threaded
+  // cases (Scripts/sanitize.sh, under valgrind).
   const bool small = std::find(argv + 1, argv + argc, std::string("--small")) != argv + argc;
+  const int edits = small ? 0 : 25;
   bool ok = true;
   unsigned seed = 11;
   for (const Setting& setting : ffdtest::AllSettings)
@@ -496,11 +503,11 @@ int TestFFDLocalUpdates(int argc, char* argv[])
         Pipeline closed(ffdtest::MakeBox(4),
           ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0), setting, level, "closed box",
           blended);
-        ok &= TestRandomEdits(closed, 25, seed++);
+        ok &= TestRandomEdits(closed, edits, seed++);
       }
       Pipeline open(MakeOpenBox(4), ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0),
         setting, 2, "open box", blended);
-      ok &= TestRandomEdits(open, 25, seed++);
+      ok &= TestRandomEdits(open, edits, seed++);
       ok &= TestHeldAndChangedOutputs(open);
       ok &= TestHeldDrag(open);
       ok &= TestNewBinding(open);
@@ -510,7 +517,7 @@ int TestFFDLocalUpdates(int argc, char* argv[])
   if (small)
   {
     std::cout << (ok ? "TestFFDLocalUpdates passed" : "TestFFDLocalUpdates FAILED")
-              << " (--small: without the threaded cases)" << std::endl;
+              << " (--small: each edit kind once, without the threaded cases)" << std::endl;
     return ok ? EXIT_SUCCESS : EXIT_FAILURE;
   }
   // Enough points for the threaded placement (vtkFFDThreading, from 65,536 points), on two
