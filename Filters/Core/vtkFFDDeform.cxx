@@ -6,6 +6,7 @@
 #include "vtkFFDBlendedDeformation.h"
 #include "vtkFFDBlendedLimit.h"
 #include "vtkFFDCheckedTriangles.h"
+#include "vtkFFDCheckedWeights.h"
 #include "vtkFFDLimitFrame.h"
 #include "vtkFFDLimitPatches.h"
 #include "vtkFFDLocalFrame.h"
@@ -38,6 +39,7 @@ vtkFFDDeform::vtkFFDDeform()
   : MovedPoints(new vtkFFDRecycledArray)
   , LocalPlacement(new vtkFFDLocalPlacement)
   , CheckedTriangles(new vtkFFDCheckedTriangles)
+  , CheckedWeights(new vtkFFDCheckedWeights)
   , LimitPatches(new vtkFFDLimitPatches)
 {
 }
@@ -448,7 +450,8 @@ int vtkFFDDeform::RequestData(
     vtkFFDBindingArrays::CheckSurface(surface, !this->CheckedTriangles->Holds(surface));
   if (problem.empty())
   {
-    problem = isBlended ? vtkFFDBindingArrays::GetBlendedArrays(object, blended)
+    problem = isBlended
+      ? vtkFFDBindingArrays::GetBlendedArrays(object, blended, this->CheckedWeights.get())
                         : vtkFFDBindingArrays::GetArrays(object, binding);
   }
   if (problem.empty() && isBlended)
@@ -648,7 +651,8 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
 {
   namespace names = vtkFFDBindingArrays;
   names::BlendedLimitArrays binding;
-  const std::string problem = names::GetBlendedLimitArrays(object, binding);
+  const std::string problem =
+    names::GetBlendedLimitArrays(object, binding, this->CheckedWeights.get());
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);

@@ -78,6 +78,7 @@
 class vtkDoubleArray;
 class vtkFFDBlendedLimit;
 class vtkFFDCheckedTriangles;
+class vtkFFDCheckedWeights;
 class vtkFFDLimitPatches;
 class vtkIdTypeArray;
 class vtkFFDLocalPlacement;
@@ -127,6 +128,7 @@ private:
   std::unique_ptr<vtkFFDRecycledArray> MovedPoints;
   std::unique_ptr<vtkFFDLocalPlacement> LocalPlacement;
   std::unique_ptr<vtkFFDCheckedTriangles> CheckedTriangles;
+  std::unique_ptr<vtkFFDCheckedWeights> CheckedWeights;
   // The limit patches of the last limit surface, by its FFDSignature.
   std::unique_ptr<vtkFFDLimitPatches> LimitPatches;
   std::string LimitPatchesSignature;

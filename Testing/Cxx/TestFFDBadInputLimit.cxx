@@ -169,6 +169,64 @@ bool TestBindingArrays(const Scene& scene)
   return ok;
 }
 
+/// Weights of point 6 (its first two anchors) changed by `change`.
+vtkSmartPointer<vtkPointSet> WithWeights(
+  const Scene& scene, const std::function<void(double*)>& change)
+{
+  vtkNew<vtkDoubleArray> weights;
+  weights->DeepCopy(scene.Bound->GetPointData()->GetArray("FFDBlendLimitWeight"));
+  weights->SetName("FFDBlendLimitWeight");
+  change(weights->GetPointer(6 * weights->GetNumberOfComponents()));
+  return WithPointArray(scene.Bound, weights);
+}
+
+/// Blended weights that are not a partition of unity: all tripled, one negative (the sum kept
+/// 1), a NaN; and all tripled in place after a good run, which the filter must check again.
+bool TestBlendedWeights(const Scene& scene)
+{
+  const Words words = { "'FFDBlendLimitWeight' at point", "sum to 1" };
+  auto tripled = Edited<vtkPointSet>(scene.Bound,
+    [](vtkPointSet* copy)
+    {
+      auto* w = copy->GetPointData()->GetArray("FFDBlendLimitWeight");
+      for (vtkIdType i = 0; i < w->GetNumberOfValues(); ++i)
+      {
+        w->SetVariantValue(i, 3.0 * w->GetVariantValue(i).ToDouble());
+      }
+    });
+  bool ok = Rejected(scene, tripled, scene.Surface, words, "FFDBlendLimitWeight tripled");
+  const bool twoAnchors =
+    scene.Bound->GetPointData()->GetArray("FFDBlendLimitPatch")->GetComponent(6, 1) != -1;
+  ok &= Check(twoAnchors, "point 6 has two anchors (the case below needs them)");
+  const auto negative = [](double* w)
+  {
+    w[1] += w[0] + 0.5;
+    w[0] = -0.5;
+  };
+  ok &= Rejected(scene, WithWeights(scene, negative), scene.Surface, words,
+    "FFDBlendLimitWeight with a negative weight, the sum kept 1");
+  ok &= Rejected(scene,
+    WithWeights(scene, [](double* w) { w[0] = std::numeric_limits<double>::quiet_NaN(); }),
+    scene.Surface, words, "FFDBlendLimitWeight with a NaN");
+
+  vtkNew<MessageObserver> observer;
+  vtkNew<vtkFFDDeform> deform;
+  observer->Watch(deform);
+  auto bound = Edited<vtkPointSet>(scene.Bound, [](vtkPointSet*) {});
+  deform->SetInputData(bound);
+  deform->SetSurfaceData(scene.Surface);
+  ok &= Check(deform->GetExecutive()->Update() == 1 && observer->Errors.empty(),
+    "blended limit weights (good run before tripling them in place): the deformation succeeds");
+  auto* w = bound->GetPointData()->GetArray("FFDBlendLimitWeight");
+  for (vtkIdType i = 0; i < w->GetNumberOfValues(); ++i)
+  {
+    w->SetVariantValue(i, 3.0 * w->GetVariantValue(i).ToDouble());
+  }
+  w->Modified();
+  bound->Modified();
+  return ExpectError(deform, observer, words, "FFDBlendLimitWeight tripled in place") && ok;
+}
+
 /// A blended binding with limit anchors (K = 4): the same damage, named by its arrays.
 bool TestBlendedBindingArrays(const Scene& scene)
 {
@@ -220,7 +278,7 @@ bool TestBlendedBindingArrays(const Scene& scene)
   ok &= Rejected(scene, WithPointArray(scene.Bound, local), scene.Surface,
     { "1 points would move to NaN or infinite", "FFDBlendLimitLocal" },
     "FFDBlendLimitLocal with an infinite value");
-  return ok;
+  return TestBlendedWeights(scene) && ok;
 }
 
 bool TestSignatures(const Scene& scene)

@@ -736,7 +736,17 @@ bool TestBlendedFaults()
         b->GetPointData()->GetArray("FFDBlendWeight")->SetComponent(
           5, 0, std::numeric_limits<double>::quiet_NaN());
       },
-      { "1 points would move to NaN or infinite positions" } },
+      { "'FFDBlendWeight' at point 5", "sum to 1" } },
+    { "FFDBlendWeight tripled",
+      [](vtkPointSet* b)
+      {
+        auto* weight = b->GetPointData()->GetArray("FFDBlendWeight");
+        for (vtkIdType i = 0; i < weight->GetNumberOfValues(); ++i)
+        {
+          weight->SetVariantValue(i, 3.0 * weight->GetVariantValue(i).ToDouble());
+        }
+      },
+      { "'FFDBlendWeight' at point 0", "must be finite and non-negative and sum to 1" } },
   };
   for (const auto& fault : faults)
   {

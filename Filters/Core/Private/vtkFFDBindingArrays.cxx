@@ -2,6 +2,7 @@
 #include "vtkFFDBindingArrays.h"
 
 #include "vtkFFDChangedIds.h"
+#include "vtkFFDCheckedWeights.h"
 #include "vtkFFDThreading.h"
 
 #include "vtkCellArray.h"
@@ -18,6 +19,7 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -266,6 +268,90 @@ vtkSmartPointer<ArrayType> AsType(vtkDataArray* array)
   converted->DeepCopy(array);
   return converted.Get();
 }
+
+/// The four arrays of a blended binding, of either anchor kind: K anchor ids (a triangle or a
+/// limit patch; -1 ends a point's list), 2 K surface parameters, 3 K local coordinates, K
+/// weights.
+struct AnchorArrays
+{
+  int Anchors = 0;
+  vtkSmartPointer<vtkIdTypeArray> Anchor;
+  vtkSmartPointer<vtkDoubleArray> Parameter;
+  vtkSmartPointer<vtkDoubleArray> Local;
+  vtkSmartPointer<vtkDoubleArray> Weight;
+};
+
+/// The first point whose weights, over its anchors before the first -1, are not finite and
+/// non-negative with a sum of 1 (to rounding), or -1.
+vtkIdType FirstBadWeights(const AnchorArrays& arrays)
+{
+  const int k = arrays.Anchors;
+  const vtkIdType* anchor = arrays.Anchor->GetPointer(0);
+  const double* weight = arrays.Weight->GetPointer(0);
+  const vtkIdType points = arrays.Anchor->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < points; ++i)
+  {
+    double sum = 0.0;
+    bool valid = true;
+    for (int j = 0; j < k && anchor[k * i + j] != -1; ++j)
+    {
+      const double w = weight[k * i + j];
+      valid = valid && std::isfinite(w) && w >= 0.0;
+      sum += w;
+    }
+    if (!valid || !(std::abs(sum - 1.0) <= 1e-9))
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
+/// Find, check and convert the arrays `names` (anchor, parameter, local, weight) of a blended
+/// binding; the weights only when `checked` (if given) does not hold them. On failure returns
+/// the message.
+std::string GetAnchorArrays(vtkPointSet* object, const std::array<const char*, 4>& names,
+  AnchorArrays& arrays, vtkFFDCheckedWeights* checked)
+{
+  vtkDataArray* anchor = object->GetPointData()->GetArray(names[0]);
+  const int k = anchor ? anchor->GetNumberOfComponents() : 0;
+  const int components[4] = { k, 2 * k, 3 * k, k };
+  vtkDataArray* found[4];
+  for (int a = 0; a < 4; ++a)
+  {
+    const std::string why = CheckArray(object, names[a], components[a], found[a]);
+    if (!why.empty())
+    {
+      return why;
+    }
+  }
+  if (anchor->GetDataType() == VTK_FLOAT || anchor->GetDataType() == VTK_DOUBLE)
+  {
+    return std::string("point array '") + names[0] + "' must hold integers";
+  }
+  arrays.Anchors = k;
+  arrays.Anchor = AsType<vtkIdTypeArray>(found[0]);
+  arrays.Parameter = AsType<vtkDoubleArray>(found[1]);
+  arrays.Local = AsType<vtkDoubleArray>(found[2]);
+  arrays.Weight = AsType<vtkDoubleArray>(found[3]);
+  if (checked && checked->Holds(found[0], found[3]))
+  {
+    return "";
+  }
+  const vtkIdType bad = FirstBadWeights(arrays);
+  if (bad >= 0)
+  {
+    std::ostringstream why;
+    why << "point array '" << names[3] << "' at point " << bad
+        << ": the weights must be finite and non-negative and sum to 1";
+    return why.str();
+  }
+  if (checked)
+  {
+    checked->Remember(found[0], found[3]);
+  }
+  return "";
+}
 }
 
 std::string vtkFFDBindingArrays::GetArrays(vtkPointSet* object, Arrays& arrays)
@@ -379,37 +465,21 @@ bool vtkFFDBindingArrays::HasBlendedArrays(vtkPointSet* object)
   return object->GetPointData()->GetArray(BlendTriangleName) != nullptr;
 }
 
-std::string vtkFFDBindingArrays::GetBlendedArrays(vtkPointSet* object, BlendedArrays& arrays)
+std::string vtkFFDBindingArrays::GetBlendedArrays(
+  vtkPointSet* object, BlendedArrays& arrays, vtkFFDCheckedWeights* checked)
 {
-  vtkDataArray* triangle = object->GetPointData()->GetArray(BlendTriangleName);
-  const int anchors = triangle ? triangle->GetNumberOfComponents() : 0;
-  vtkDataArray *checked, *barycentric, *local, *weight;
-  std::string why = CheckArray(object, BlendTriangleName, anchors, checked);
-  if (why.empty())
-  {
-    why = CheckArray(object, BlendBarycentricName, 2 * anchors, barycentric);
-  }
-  if (why.empty())
-  {
-    why = CheckArray(object, BlendLocalName, 3 * anchors, local);
-  }
-  if (why.empty())
-  {
-    why = CheckArray(object, BlendWeightName, anchors, weight);
-  }
+  AnchorArrays found;
+  const std::string why = GetAnchorArrays(object,
+    { BlendTriangleName, BlendBarycentricName, BlendLocalName, BlendWeightName }, found, checked);
   if (!why.empty())
   {
     return why;
   }
-  if (triangle->GetDataType() == VTK_FLOAT || triangle->GetDataType() == VTK_DOUBLE)
-  {
-    return std::string("point array '") + BlendTriangleName + "' must hold integers";
-  }
-  arrays.Anchors = anchors;
-  arrays.Triangle = AsType<vtkIdTypeArray>(triangle);
-  arrays.Barycentric = AsType<vtkDoubleArray>(barycentric);
-  arrays.Local = AsType<vtkDoubleArray>(local);
-  arrays.Weight = AsType<vtkDoubleArray>(weight);
+  arrays.Anchors = found.Anchors;
+  arrays.Triangle = found.Anchor;
+  arrays.Barycentric = found.Parameter;
+  arrays.Local = found.Local;
+  arrays.Weight = found.Weight;
   return "";
 }
 
@@ -629,36 +699,20 @@ bool vtkFFDBindingArrays::HasBlendedLimitArrays(vtkPointSet* object)
 }
 
 std::string vtkFFDBindingArrays::GetBlendedLimitArrays(
-  vtkPointSet* object, BlendedLimitArrays& arrays)
+  vtkPointSet* object, BlendedLimitArrays& arrays, vtkFFDCheckedWeights* checked)
 {
-  vtkDataArray* patch = object->GetPointData()->GetArray(BlendLimitPatchName);
-  const int anchors = patch ? patch->GetNumberOfComponents() : 0;
-  vtkDataArray *checked, *parameter, *local, *weight;
-  std::string why = CheckArray(object, BlendLimitPatchName, anchors, checked);
-  if (why.empty())
-  {
-    why = CheckArray(object, BlendLimitParameterName, 2 * anchors, parameter);
-  }
-  if (why.empty())
-  {
-    why = CheckArray(object, BlendLimitLocalName, 3 * anchors, local);
-  }
-  if (why.empty())
-  {
-    why = CheckArray(object, BlendLimitWeightName, anchors, weight);
-  }
+  AnchorArrays found;
+  const std::string why = GetAnchorArrays(object,
+    { BlendLimitPatchName, BlendLimitParameterName, BlendLimitLocalName, BlendLimitWeightName },
+    found, checked);
   if (!why.empty())
   {
     return why;
   }
-  if (patch->GetDataType() == VTK_FLOAT || patch->GetDataType() == VTK_DOUBLE)
-  {
-    return std::string("point array '") + BlendLimitPatchName + "' must hold integers";
-  }
-  arrays.Anchors = anchors;
-  arrays.Patch = AsType<vtkIdTypeArray>(patch);
-  arrays.Parameter = AsType<vtkDoubleArray>(parameter);
-  arrays.Local = AsType<vtkDoubleArray>(local);
-  arrays.Weight = AsType<vtkDoubleArray>(weight);
+  arrays.Anchors = found.Anchors;
+  arrays.Patch = found.Anchor;
+  arrays.Parameter = found.Parameter;
+  arrays.Local = found.Local;
+  arrays.Weight = found.Weight;
   return "";
 }

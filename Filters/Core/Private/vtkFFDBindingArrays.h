@@ -25,6 +25,7 @@ class vtkDataArray;
 class vtkDataObject;
 class vtkDoubleArray;
 class vtkFFDChangedIds;
+class vtkFFDCheckedWeights;
 class vtkIdTypeArray;
 class vtkPointSet;
 class vtkPolyData;
@@ -159,9 +160,12 @@ bool HasBlendedArrays(vtkPointSet* object);
 /**
  * Find and check the blended binding arrays of `object`: K components of `FFDBlendTriangle`
  * and `FFDBlendWeight`, 2 K of `FFDBlendBarycentric`, 3 K of `FFDBlendLocal`, one tuple per
- * point, converting other numeric types. On failure returns the message.
+ * point, converting other numeric types; at every point, the weights of the anchors before the
+ * first -1 finite and non-negative with a sum of 1 (not checked again while `checked`, if
+ * given, holds them). On failure returns the message.
  */
-std::string GetBlendedArrays(vtkPointSet* object, BlendedArrays& arrays);
+std::string GetBlendedArrays(
+  vtkPointSet* object, BlendedArrays& arrays, vtkFFDCheckedWeights* checked = nullptr);
 
 /** What a limit surface carries for limit bindings. */
 struct LimitSurface
@@ -209,9 +213,11 @@ bool HasBlendedLimitArrays(vtkPointSet* object);
 /**
  * Find and check the blended limit binding arrays of `object`: K integer components of
  * `FFDBlendLimitPatch`, K of `FFDBlendLimitWeight`, 2 K of `FFDBlendLimitParameter`, 3 K of
- * `FFDBlendLimitLocal`, one tuple per point. On failure returns the message.
+ * `FFDBlendLimitLocal`, one tuple per point; the weights as GetBlendedArrays checks them. On
+ * failure returns the message.
  */
-std::string GetBlendedLimitArrays(vtkPointSet* object, BlendedLimitArrays& arrays);
+std::string GetBlendedLimitArrays(vtkPointSet* object, BlendedLimitArrays& arrays,
+  vtkFFDCheckedWeights* checked = nullptr);
 /** The string field `name` of `data`, or "". */
 std::string GetFieldString(vtkDataObject* data, const char* name);
 void SetFieldString(vtkDataObject* data, const char* name, const std::string& value);
