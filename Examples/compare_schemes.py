@@ -134,7 +134,7 @@ def rerun_under_xvfb_without_display():
     command = [sys.executable, *sys.argv]
     if "--off-screen" not in command:
         command.append("--off-screen")
-    os.execv(xvfb_run, [xvfb_run, "-a", "-s", "-screen 0 1024x768x24", *command])
+    os.execv(xvfb_run, [xvfb_run, "-a", "-s", "-screen 0 1024x768x24 -noreset", *command])
 
 
 def load_object(path, up):

@@ -12,8 +12,9 @@ bash "$root/Scripts/setup.sh"
 
 output_dir="$root/Examples/output"
 echo "== running Examples/bend_airplane.py"
-# xvfb-run -a gives the renderer a virtual X display on a machine without one.
-xvfb-run -a "$root/.venv/bin/python" "$root/Examples/bend_airplane.py" \
+# xvfb-run -a gives the renderer a virtual X display on a machine without one; -noreset keeps
+# it from resetting between two of the renderer's connections.
+xvfb-run -a -s "-screen 0 1024x768x24 -noreset" "$root/.venv/bin/python" "$root/Examples/bend_airplane.py" \
   --output-dir "$output_dir" "$@"
 
 echo "== pictures written to $output_dir:"

@@ -60,7 +60,7 @@ def _rerun_under_xvfb():
     if xvfb_run is None:
         sys.exit("no X display and no xvfb-run: VTK needs one of them to render")
     os.environ["SUBDIVFFD_NO_XVFB"] = "1"
-    os.execv(xvfb_run, [xvfb_run, "-a", "-s", "-screen 0 1920x1080x24", sys.executable,
+    os.execv(xvfb_run, [xvfb_run, "-a", "-s", "-screen 0 1920x1080x24 -noreset", sys.executable,
                         "-m", "subdivffd.app", *sys.argv[1:]])
 
 
