@@ -4,6 +4,7 @@
 set(classes
   vtkFFDAdaptiveRefine
   vtkFFDBind
+  vtkFFDBindingKind
   vtkFFDControlSurface
   vtkFFDDeform
   vtkFFDFreeFormDeformation
@@ -39,7 +40,8 @@ set(private_classes
 set(private_sources ${private_classes})
 list(TRANSFORM private_sources PREPEND "Private/")
 list(TRANSFORM private_sources APPEND ".cxx")
-set(private_headers ${private_classes} vtkFFDAvailableMemory vtkFFDCheckedTriangles vtkFFDHorner vtkFFDLimitFrame vtkFFDRecycledArray)
+set(private_headers ${private_classes} vtkFFDAvailableMemory vtkFFDCheckedTriangles
+  vtkFFDBindingLayouts vtkFFDCheckedWeights vtkFFDHorner vtkFFDLimitFrame vtkFFDRecycledArray)
 list(TRANSFORM private_headers PREPEND "Private/")
 list(TRANSFORM private_headers APPEND ".h")
 

@@ -3,6 +3,7 @@
 
 #include "vtkFFDBind.h"
 #include "vtkFFDBindingArrays.h"
+#include "vtkFFDBindingKind.h"
 #include "vtkFFDDeform.h"
 #include "vtkFFDRefinementForest.h"
 
@@ -212,9 +213,9 @@ struct vtkFFDAdaptiveRefine::vtkInternals
   /// number of anchors and BlendWidth (which vtkFFDBind stores with the binding).
   void BindLikeObject(vtkPointSet* object)
   {
-    vtkFFDBindingArrays::BlendedArrays blended;
-    if (!vtkFFDBindingArrays::HasBlendedArrays(object) ||
-      !vtkFFDBindingArrays::GetBlendedArrays(object, blended).empty())
+    vtkFFDBindingArrays::KindArrays blended;
+    if (vtkFFDBindingKind::Find(object) != vtkFFDBindingKind::BLENDED ||
+      !vtkFFDBindingArrays::GetKindArrays(object, vtkFFDBindingKind::BLENDED, blended).empty())
     {
       this->Binder->SetBindingModeToNearest();
       return;
@@ -307,34 +308,24 @@ bool vtkFFDAdaptiveRefine::CheckSettings()
 
 bool vtkFFDAdaptiveRefine::CheckInputs(vtkPointSet* object, vtkPolyData* restSurface)
 {
-  std::string unbound;
-  if (vtkFFDBindingArrays::HasBlendedLimitArrays(object))
+  // An object without any binding is read as a nearest one, whose check names the first array
+  // missing.
+  const int kind = std::max(static_cast<int>(vtkFFDBindingKind::NEAREST),
+    vtkFFDBindingKind::Find(object));
+  if (vtkFFDBindingKind::IsLimit(kind))
   {
-    vtkErrorMacro("the object carries a blended binding with limit anchors ('"
-      << vtkFFDBindingArrays::BlendLimitPatchName
+    vtkErrorMacro("the object carries a "
+      << (vtkFFDBindingKind::IsBlended(kind) ? "blended binding with limit anchors"
+                                             : "limit binding")
+      << " ('" << vtkFFDBindingKind::GetArrayName(kind, 0)
       << "'), which adaptive refinement does not refine yet; bind it with Limit off");
     return false;
   }
-  if (vtkFFDBindingArrays::HasLimitArrays(object))
+  vtkFFDBindingArrays::KindArrays arrays;
+  std::string unbound = vtkFFDBindingArrays::GetKindArrays(object, kind, arrays);
+  if (unbound.empty() && vtkFFDBindingKind::IsBlended(kind))
   {
-    vtkErrorMacro("the object carries a limit binding ('"
-      << vtkFFDBindingArrays::LimitPatchName
-      << "'), which adaptive refinement does not refine yet; bind it with Limit off");
-    return false;
-  }
-  if (vtkFFDBindingArrays::HasBlendedArrays(object))
-  {
-    vtkFFDBindingArrays::BlendedArrays blended;
-    unbound = vtkFFDBindingArrays::GetBlendedArrays(object, blended);
-    if (unbound.empty())
-    {
-      unbound = vtkFFDBindingArrays::CheckBlendWidth(object);
-    }
-  }
-  else
-  {
-    vtkFFDBindingArrays::Arrays nearest;
-    unbound = vtkFFDBindingArrays::GetArrays(object, nearest);
+    unbound = vtkFFDBindingArrays::CheckBlendWidth(object);
   }
   if (!unbound.empty())
   {

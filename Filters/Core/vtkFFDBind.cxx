@@ -3,6 +3,7 @@
 
 #include "vtkFFDAvailableMemory.h"
 #include "vtkFFDBindingArrays.h"
+#include "vtkFFDBindingKind.h"
 #include "vtkFFDBlendedBinding.h"
 #include "vtkFFDBlendedLimit.h"
 #include "vtkFFDLimitBinding.h"
@@ -195,6 +196,26 @@ vtkNew<ArrayType> MakeArray(const char* name, int components, vtkIdType tuples)
   array->SetNumberOfTuples(tuples);
   return array;
 }
+
+/// The point arrays of binding kind `kind` for `tuples` points with `anchors` slots each (1 for
+/// the nearest kinds), named and sized as vtkFFDBindingKind says, their values unset.
+vtkFFDBindingArrays::KindArrays MakeKindArrays(int kind, int anchors, vtkIdType tuples)
+{
+  const auto components = [&](int a)
+  { return vtkFFDBindingKind::GetComponentsPerAnchor(kind, a) * anchors; };
+  const auto name = [&](int a) { return vtkFFDBindingKind::GetArrayName(kind, a); };
+  vtkFFDBindingArrays::KindArrays arrays;
+  arrays.Kind = kind;
+  arrays.Anchors = anchors;
+  arrays.Anchor = MakeArray<vtkIdTypeArray>(name(0), components(0), tuples).Get();
+  arrays.Parameter = MakeArray<vtkDoubleArray>(name(1), components(1), tuples).Get();
+  arrays.Local = MakeArray<vtkDoubleArray>(name(2), components(2), tuples).Get();
+  if (vtkFFDBindingKind::HasWeights(kind))
+  {
+    arrays.Weight = MakeArray<vtkDoubleArray>(name(3), components(3), tuples).Get();
+  }
+  return arrays;
+}
 }
 
 bool vtkFFDBind::CheckObjectPoints(vtkPointSet* object)
@@ -222,12 +243,7 @@ bool vtkFFDBind::CheckObjectPoints(vtkPointSet* object)
 /// The last binding, kept so that a change of InfluenceControlPoint alone binds nothing anew.
 struct vtkFFDBind::vtkInternals
 {
-  vtkSmartPointer<vtkIdTypeArray> Triangle;
-  vtkSmartPointer<vtkDoubleArray> Barycentric;
-  vtkSmartPointer<vtkDoubleArray> Local;
-  vtkFFDBindingArrays::BlendedArrays Blended; // instead, in blended mode
-  vtkFFDBindingArrays::LimitArrays Limit;     // instead, on a limit surface
-  vtkFFDBindingArrays::BlendedLimitArrays BlendedLimit; // instead, blended on a limit surface
+  vtkFFDBindingArrays::KindArrays Bound; // of the kind the mode and the surface chose
   // What the arrays were made from: the same objects, unmodified since, and settings.
   vtkWeakPointer<vtkPointSet> Object;
   vtkWeakPointer<vtkPolyData> Surface;
@@ -266,9 +282,7 @@ struct vtkFFDBind::vtkInternals
     const bool sameSettings = this->Mode == bind->BindingMode &&
       (this->Mode == NEAREST ||
         (this->Width == bind->BlendWidth && this->Anchors == bind->MaximumAnchors));
-    const bool bound =
-      this->Triangle || this->Blended.Triangle || this->Limit.Patch || this->BlendedLimit.Patch;
-    return bound && sameSettings && this->Object == object &&
+    return this->Bound.Anchor && sameSettings && this->Object == object &&
       this->Surface == surface && this->ObjectTime == object->GetMTime() &&
       this->SurfaceTime == surface->GetMTime();
   }
@@ -309,14 +323,11 @@ bool vtkFFDBind::AddInfluence(vtkPolyData* surface, vtkPointSet* output)
     return false;
   }
   // A nearest binding is one anchor of weight 1; a blended one K, ended by triangle -1.
-  const vtkInternals& internals = *this->Internals;
-  const bool blended = internals.Blended.Triangle != nullptr;
-  const int anchors = blended ? internals.Blended.Anchors : 1;
-  const vtkIdType* triangle =
-    (blended ? internals.Blended.Triangle : internals.Triangle)->GetPointer(0);
-  const double* barycentric =
-    (blended ? internals.Blended.Barycentric : internals.Barycentric)->GetPointer(0);
-  const double* weight = blended ? internals.Blended.Weight->GetPointer(0) : nullptr;
+  const vtkFFDBindingArrays::KindArrays& bound = this->Internals->Bound;
+  const int anchors = bound.Anchors;
+  const vtkIdType* triangle = bound.Anchor->GetPointer(0);
+  const double* barycentric = bound.Parameter->GetPointer(0);
+  const double* weight = bound.Weight ? bound.Weight->GetPointer(0) : nullptr;
   vtkCellArray* triangles = surface->GetPolys();
   const vtkIdType n = output->GetNumberOfPoints();
   auto influence = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::InfluenceName, 1, n);
@@ -403,20 +414,8 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
   const int k = this->MaximumAnchors;
   // On a limit surface the same slots hold limit anchors: patch, (s, t), local, weight.
   const bool limit = names::HasLimitSurface(surface);
-  vtkFFDBindingArrays::BlendedArrays arrays;
-  arrays.Anchors = k;
-  arrays.Triangle =
-    MakeArray<vtkIdTypeArray>(limit ? names::BlendLimitPatchName : names::BlendTriangleName, k, n)
-      .Get();
-  arrays.Barycentric = MakeArray<vtkDoubleArray>(
-    limit ? names::BlendLimitParameterName : names::BlendBarycentricName, 2 * k, n)
-                         .Get();
-  arrays.Local = MakeArray<vtkDoubleArray>(
-    limit ? names::BlendLimitLocalName : names::BlendLocalName, 3 * k, n)
-                   .Get();
-  arrays.Weight = MakeArray<vtkDoubleArray>(
-    limit ? names::BlendLimitWeightName : names::BlendWeightName, k, n)
-                    .Get();
+  const vtkFFDBindingArrays::KindArrays arrays = MakeKindArrays(
+    limit ? vtkFFDBindingKind::BLENDED_LIMIT : vtkFFDBindingKind::BLENDED, k, n);
   if (limit && !this->PrepareBlendedLimit(surface))
   {
     return false;
@@ -434,8 +433,8 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
       vtkErrorMacro(<< internals.BlendedLocator->Error());
       return false;
     }
-    const vtkFFDBlendedBinding::Anchors all{ arrays.Triangle->GetPointer(0),
-      arrays.Barycentric->GetPointer(0), arrays.Local->GetPointer(0),
+    const vtkFFDBlendedBinding::Anchors all{ arrays.Anchor->GetPointer(0),
+      arrays.Parameter->GetPointer(0), arrays.Local->GetPointer(0),
       arrays.Weight->GetPointer(0) };
     vtkIdType first = -1;
     const vtkIdType failures = internals.BlendedLocator->BindAll(this,
@@ -449,15 +448,7 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
       return false;
     }
   }
-  if (limit)
-  {
-    internals.BlendedLimit = { k, arrays.Triangle, arrays.Barycentric, arrays.Local,
-      arrays.Weight };
-  }
-  else
-  {
-    internals.Blended = arrays;
-  }
+  internals.Bound = arrays;
   return true;
 }
 
@@ -535,13 +526,10 @@ bool vtkFFDBind::PrepareLimit(vtkPolyData* surface)
 
 bool vtkFFDBind::BindLimit(vtkPointSet* object, vtkPolyData* surface)
 {
-  namespace names = vtkFFDBindingArrays;
   vtkInternals& internals = *this->Internals;
   const vtkIdType n = object->GetNumberOfPoints();
-  vtkFFDBindingArrays::LimitArrays arrays;
-  arrays.Patch = MakeArray<vtkIdTypeArray>(names::LimitPatchName, 1, n).Get();
-  arrays.Parameter = MakeArray<vtkDoubleArray>(names::LimitParameterName, 2, n).Get();
-  arrays.Local = MakeArray<vtkDoubleArray>(names::LimitLocalName, 3, n).Get();
+  const vtkFFDBindingArrays::KindArrays arrays =
+    MakeKindArrays(vtkFFDBindingKind::NEAREST_LIMIT, 1, n);
   if (!this->PrepareLimit(surface))
   {
     return false;
@@ -550,7 +538,7 @@ bool vtkFFDBind::BindLimit(vtkPointSet* object, vtkPolyData* surface)
   {
     const std::vector<vtkIdType> order = SpatialOrder(object->GetPoints()->GetData());
     BindLimitPoints bind{ order.data(), object->GetPoints()->GetData(),
-      internals.LimitBinding.get(), arrays.Patch->GetPointer(0), arrays.Parameter->GetPointer(0),
+      internals.LimitBinding.get(), arrays.Anchor->GetPointer(0), arrays.Parameter->GetPointer(0),
       arrays.Local->GetPointer(0) };
     vtkFFDThreading::ForInBlocks(this, n, bind);
     if (bind.Failures > 0)
@@ -561,7 +549,7 @@ bool vtkFFDBind::BindLimit(vtkPointSet* object, vtkPolyData* surface)
       return false;
     }
   }
-  internals.Limit = arrays;
+  internals.Bound = arrays;
   return true;
 }
 
@@ -584,13 +572,11 @@ bool vtkFFDBind::AddLimitInfluence(vtkPointSet* output)
   const vtkIdType n = output->GetNumberOfPoints();
   auto influence = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::InfluenceName, 1, n);
   // A limit binding is one anchor of weight 1; a blended one K, ended by patch -1.
-  const bool blended = internals.BlendedLimit.Patch != nullptr;
-  const int anchors = blended ? internals.BlendedLimit.Anchors : 1;
-  const vtkIdType* patch =
-    (blended ? internals.BlendedLimit.Patch : internals.Limit.Patch)->GetPointer(0);
-  const double* parameter =
-    (blended ? internals.BlendedLimit.Parameter : internals.Limit.Parameter)->GetPointer(0);
-  const double* weight = blended ? internals.BlendedLimit.Weight->GetPointer(0) : nullptr;
+  const vtkFFDBindingArrays::KindArrays& bound = internals.Bound;
+  const int anchors = bound.Anchors;
+  const vtkIdType* patch = bound.Anchor->GetPointer(0);
+  const double* parameter = bound.Parameter->GetPointer(0);
+  const double* weight = bound.Weight ? bound.Weight->GetPointer(0) : nullptr;
   vtkFFDThreading::For(0, n,
     [&](vtkIdType first, vtkIdType last)
     {
@@ -614,10 +600,7 @@ bool vtkFFDBind::AddLimitInfluence(vtkPointSet* output)
 bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
 {
   vtkInternals& internals = *this->Internals;
-  internals.Triangle = nullptr;
-  internals.Blended = vtkFFDBindingArrays::BlendedArrays();
-  internals.Limit = vtkFFDBindingArrays::LimitArrays();
-  internals.BlendedLimit = vtkFFDBindingArrays::BlendedLimitArrays();
+  internals.Bound = vtkFFDBindingArrays::KindArrays();
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   if (numberOfPoints > 0 && !this->CheckObjectPoints(object))
   {
@@ -643,10 +626,8 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
     ++this->NumberOfBindings;
     return true;
   }
-  auto triangle = MakeArray<vtkIdTypeArray>(vtkFFDBindingArrays::TriangleName, 1, numberOfPoints);
-  auto barycentric =
-    MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::BarycentricName, 2, numberOfPoints);
-  auto local = MakeArray<vtkDoubleArray>(vtkFFDBindingArrays::LocalName, 3, numberOfPoints);
+  const vtkFFDBindingArrays::KindArrays arrays =
+    MakeKindArrays(vtkFFDBindingKind::NEAREST, 1, numberOfPoints);
   if (numberOfPoints > 0)
   {
     if (!this->PrepareLocator(surface))
@@ -656,7 +637,7 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
     const std::vector<vtkIdType> order = SpatialOrder(object->GetPoints()->GetData());
     BindPoints bind{ order.data(), object->GetPoints()->GetData(), internals.Locator.get(),
       internals.Normals->GetPointer(0),
-      triangle->GetPointer(0), barycentric->GetPointer(0), local->GetPointer(0) };
+      arrays.Anchor->GetPointer(0), arrays.Parameter->GetPointer(0), arrays.Local->GetPointer(0) };
     vtkFFDThreading::ForInBlocks(this, numberOfPoints, bind);
     if (bind.Failures > 0)
     {
@@ -666,9 +647,7 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
       return false;
     }
   }
-  internals.Triangle = triangle.Get();
-  internals.Barycentric = barycentric.Get();
-  internals.Local = local.Get();
+  internals.Bound = arrays;
   internals.Remember(object, surface, this);
   ++this->NumberOfBindings;
   return true;
@@ -694,43 +673,32 @@ int vtkFFDBind::RequestData(
   }
 
   output->ShallowCopy(object);
-  const vtkInternals& internals = *this->Internals;
-  if (internals.Blended.Triangle)
+  const vtkFFDBindingArrays::KindArrays& bound = this->Internals->Bound;
+  // An object bound before (of any kind) carries its old binding: only the new one goes out.
+  for (int kind = 0; kind < vtkFFDBindingKind::NUMBER_OF_KINDS; ++kind)
   {
-    output->GetPointData()->AddArray(internals.Blended.Triangle);
-    output->GetPointData()->AddArray(internals.Blended.Barycentric);
-    output->GetPointData()->AddArray(internals.Blended.Local);
-    output->GetPointData()->AddArray(internals.Blended.Weight);
+    for (int a = 0; a < vtkFFDBindingKind::GetNumberOfArrays(kind); ++a)
+    {
+      output->GetPointData()->RemoveArray(vtkFFDBindingKind::GetArrayName(kind, a));
+    }
+  }
+  for (int a = 0; a < vtkFFDBindingKind::GetNumberOfArrays(bound.Kind); ++a)
+  {
+    output->GetPointData()->AddArray(bound.Get(a));
+  }
+  if (vtkFFDBindingKind::IsBlended(bound.Kind))
+  {
     vtkFFDBindingArrays::SetBlendWidth(output, this->BlendWidth);
   }
-  else if (internals.BlendedLimit.Patch)
+  if (vtkFFDBindingKind::IsLimit(bound.Kind))
   {
-    output->GetPointData()->AddArray(internals.BlendedLimit.Patch);
-    output->GetPointData()->AddArray(internals.BlendedLimit.Parameter);
-    output->GetPointData()->AddArray(internals.BlendedLimit.Local);
-    output->GetPointData()->AddArray(internals.BlendedLimit.Weight);
-    vtkFFDBindingArrays::SetBlendWidth(output, this->BlendWidth);
     vtkFFDBindingArrays::SetFieldString(output, vtkFFDBindingArrays::LimitSignatureName,
-      internals.LimitPatches.GetDescription());
-  }
-  else if (internals.Limit.Patch)
-  {
-    output->GetPointData()->AddArray(internals.Limit.Patch);
-    output->GetPointData()->AddArray(internals.Limit.Parameter);
-    output->GetPointData()->AddArray(internals.Limit.Local);
-    vtkFFDBindingArrays::SetFieldString(output, vtkFFDBindingArrays::LimitSignatureName,
-      internals.LimitPatches.GetDescription());
-  }
-  else
-  {
-    output->GetPointData()->AddArray(internals.Triangle);
-    output->GetPointData()->AddArray(internals.Barycentric);
-    output->GetPointData()->AddArray(internals.Local);
+      this->Internals->LimitPatches.GetDescription());
   }
   vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
   const bool influence = this->InfluenceControlPoint >= 0 &&
-    ((internals.Limit.Patch || internals.BlendedLimit.Patch) ? this->AddLimitInfluence(output)
-                           : this->AddInfluence(surface, output));
+    (vtkFFDBindingKind::IsLimit(bound.Kind) ? this->AddLimitInfluence(output)
+                                            : this->AddInfluence(surface, output));
   if (this->InfluenceControlPoint >= 0 && !influence)
   {
     output->Initialize();

@@ -3,6 +3,7 @@
 
 #include "vtkFFDAvailableMemory.h"
 #include "vtkFFDBindingArrays.h"
+#include "vtkFFDBindingKind.h"
 #include "vtkFFDBlendedDeformation.h"
 #include "vtkFFDBlendedLimit.h"
 #include "vtkFFDCheckedTriangles.h"
@@ -343,16 +344,17 @@ vtkFFDLocalPlacement::Surface LimitLocalSurface(const std::vector<double>& patch
 
 /// and the binding: `anchorsPerPoint` anchors a point, placed from the object's arrays `names`
 /// (another of them, or one modified, is another binding).
-vtkFFDLocalPlacement::Binding MakeLocalBinding(vtkPointSet* object, const vtkIdType* anchors,
-  int anchorsPerPoint, std::initializer_list<const char*> names)
+vtkFFDLocalPlacement::Binding MakeLocalBinding(
+  vtkPointSet* object, const vtkFFDBindingArrays::KindArrays& binding)
 {
   vtkFFDLocalPlacement::Binding local;
-  local.Anchors = anchors;
-  local.AnchorsPerPoint = anchorsPerPoint;
+  local.Anchors = binding.Anchor->GetPointer(0);
+  local.AnchorsPerPoint = binding.Anchors;
   local.NumberOfPoints = object->GetNumberOfPoints();
-  for (const char* name : names)
+  for (int a = 0; a < vtkFFDBindingKind::GetNumberOfArrays(binding.Kind); ++a)
   {
-    local.Arrays.push_back(object->GetPointData()->GetArray(name));
+    local.Arrays.push_back(
+      object->GetPointData()->GetArray(vtkFFDBindingKind::GetArrayName(binding.Kind, a)));
   }
   return local;
 }
@@ -375,13 +377,13 @@ struct BlendedMove
   std::atomic<vtkIdType> NonFinite{ 0 };
 
   BlendedMove(vtkPolyData* input, const MovedSurface& surface,
-    const vtkFFDBindingArrays::BlendedArrays& arrays)
+    const vtkFFDBindingArrays::KindArrays& arrays)
   {
     vtkFFDBlendedDeformation::PatchFrames(input, this->Frames, this->TrianglePatch);
     this->On = { surface.Points->GetPointer(0), surface.Corners, surface.GetNumberOfTriangles(),
       this->TrianglePatch.data(), this->Frames.data() };
-    this->Bound = { arrays.Anchors, arrays.Triangle->GetPointer(0),
-      arrays.Barycentric->GetPointer(0), arrays.Local->GetPointer(0),
+    this->Bound = { arrays.Anchors, arrays.Anchor->GetPointer(0),
+      arrays.Parameter->GetPointer(0), arrays.Local->GetPointer(0),
       arrays.Weight->GetPointer(0) };
   }
 
@@ -431,10 +433,13 @@ int vtkFFDDeform::RequestData(
     output->ShallowCopy(object);
     return 1;
   }
-  if (vtkFFDBindingArrays::HasBlendedLimitArrays(object) ||
-    vtkFFDBindingArrays::HasLimitArrays(object))
+  // An object without any binding is read as a nearest one, whose check then names the first
+  // array missing.
+  const int kind = std::max(static_cast<int>(vtkFFDBindingKind::NEAREST),
+    vtkFFDBindingKind::Find(object));
+  if (vtkFFDBindingKind::IsLimit(kind))
   {
-    const bool moved = vtkFFDBindingArrays::HasBlendedLimitArrays(object)
+    const bool moved = vtkFFDBindingKind::IsBlended(kind)
       ? this->DeformBlendedOnLimit(object, surface, output)
       : this->DeformOnLimit(object, surface, output);
     if (!moved)
@@ -443,16 +448,14 @@ int vtkFFDDeform::RequestData(
     }
     return moved ? 1 : 0;
   }
-  vtkFFDBindingArrays::Arrays binding;
-  vtkFFDBindingArrays::BlendedArrays blended;
-  const bool isBlended = vtkFFDBindingArrays::HasBlendedArrays(object);
+  vtkFFDBindingArrays::KindArrays binding;
+  const bool isBlended = vtkFFDBindingKind::IsBlended(kind);
   std::string problem =
     vtkFFDBindingArrays::CheckSurface(surface, !this->CheckedTriangles->Holds(surface));
   if (problem.empty())
   {
-    problem = isBlended
-      ? vtkFFDBindingArrays::GetBlendedArrays(object, blended, this->CheckedWeights.get())
-                        : vtkFFDBindingArrays::GetArrays(object, binding);
+    problem =
+      vtkFFDBindingArrays::GetKindArrays(object, kind, binding, this->CheckedWeights.get());
   }
   if (problem.empty() && isBlended)
   {
@@ -480,26 +483,18 @@ int vtkFFDDeform::RequestData(
   // Local update (paper section 3.4): when only some anchor triangles moved, the last output
   // with only their points placed again.
   std::unique_ptr<BlendedMove> blendedMove =
-    isBlended ? std::make_unique<BlendedMove>(surface, movedSurface, blended) : nullptr;
-  namespace names = vtkFFDBindingArrays;
-  vtkDoubleArray* movedPoints = isBlended
-    ? this->LocalPlacement->Begin(blendedMove->LocalSurface(movedSurface, surface),
-        MakeLocalBinding(object, blended.Triangle->GetPointer(0), blended.Anchors,
-          { names::BlendTriangleName, names::BlendBarycentricName, names::BlendLocalName,
-            names::BlendWeightName }),
-        *this->MovedPoints)
-    : this->LocalPlacement->Begin(MakeLocalSurface(movedSurface, surface),
-        MakeLocalBinding(object, binding.Triangle->GetPointer(0), 1,
-          { names::TriangleName, names::BarycentricName, names::LocalName }),
-        *this->MovedPoints);
+    isBlended ? std::make_unique<BlendedMove>(surface, movedSurface, binding) : nullptr;
+  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(isBlended
+      ? blendedMove->LocalSurface(movedSurface, surface)
+      : MakeLocalSurface(movedSurface, surface),
+    MakeLocalBinding(object, binding), *this->MovedPoints);
   const bool local = movedPoints != nullptr;
   if (!local)
   {
     movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   }
-  MovePoints move(movedSurface, isBlended ? nullptr : binding.Triangle->GetPointer(0),
-    isBlended ? nullptr : binding.Barycentric->GetPointer(0),
-    isBlended ? nullptr : binding.Local->GetPointer(0), movedPoints->GetPointer(0));
+  MovePoints move(movedSurface, binding.Anchor->GetPointer(0), binding.Parameter->GetPointer(0),
+    binding.Local->GetPointer(0), movedPoints->GetPointer(0));
   if (isBlended)
   {
     blendedMove->Moved = movedPoints->GetPointer(0);
@@ -531,8 +526,7 @@ int vtkFFDDeform::RequestData(
   if (move.BadTriangles > 0)
   {
     vtkErrorMacro(<< move.BadTriangles << " points of '"
-                  << (isBlended ? vtkFFDBindingArrays::BlendTriangleName
-                                : vtkFFDBindingArrays::TriangleName)
+                  << vtkFFDBindingKind::GetArrayName(kind, 0)
                   << "' name a triangle outside the surface's "
                   << movedSurface.GetNumberOfTriangles() << " triangles");
     return 0;
@@ -540,8 +534,8 @@ int vtkFFDDeform::RequestData(
   if (move.NonFinite > 0)
   {
     vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
-                  << vtkFFDBindingArrays::BarycentricName << "' or '"
-                  << vtkFFDBindingArrays::LocalName << "' values are not finite or too large");
+                  << vtkFFDBindingKind::GetArrayName(kind, 1) << "' or '"
+                  << vtkFFDBindingKind::GetArrayName(kind, 2) << "' values are not finite or too large");
     return 0;
   }
 
@@ -594,8 +588,9 @@ vtkDoubleArray* vtkFFDDeform::PrepareLimitPatches(vtkPointSet* object, vtkPolyDa
 bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output)
 {
   namespace names = vtkFFDBindingArrays;
-  names::LimitArrays binding;
-  const std::string problem = names::GetLimitArrays(object, binding);
+  names::KindArrays binding;
+  const std::string problem =
+    names::GetKindArrays(object, vtkFFDBindingKind::NEAREST_LIMIT, binding);
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
@@ -614,15 +609,13 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
     this->LimitPatches->GetNumberOfPatchPoints(), this->LimitPatchVertices,
     this->LimitPatchOffsets);
   vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches,
-    MakeLocalBinding(object, binding.Patch->GetPointer(0), 1,
-      { names::LimitPatchName, names::LimitParameterName, names::LimitLocalName }),
-    *this->MovedPoints);
+    MakeLocalBinding(object, binding), *this->MovedPoints);
   const bool placeChanged = movedPoints != nullptr;
   if (!placeChanged)
   {
     movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   }
-  MoveLimitPoints move{ *this->LimitPatches, patchPoints.data(), binding.Patch->GetPointer(0),
+  MoveLimitPoints move{ *this->LimitPatches, patchPoints.data(), binding.Anchor->GetPointer(0),
     binding.Parameter->GetPointer(0), binding.Local->GetPointer(0), movedPoints->GetPointer(0) };
   if (placeChanged)
   {
@@ -650,9 +643,9 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
   vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output)
 {
   namespace names = vtkFFDBindingArrays;
-  names::BlendedLimitArrays binding;
-  const std::string problem =
-    names::GetBlendedLimitArrays(object, binding, this->CheckedWeights.get());
+  names::KindArrays binding;
+  const std::string problem = names::GetKindArrays(
+    object, vtkFFDBindingKind::BLENDED_LIMIT, binding, this->CheckedWeights.get());
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
@@ -681,17 +674,14 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
     this->LimitPatches->GetNumberOfPatchPoints(), this->BlendedLimitVertices,
     this->BlendedLimitOffsets);
   vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches,
-    MakeLocalBinding(object, binding.Patch->GetPointer(0), binding.Anchors,
-      { names::BlendLimitPatchName, names::BlendLimitParameterName, names::BlendLimitLocalName,
-        names::BlendLimitWeightName }),
-    *this->MovedPoints);
+    MakeLocalBinding(object, binding), *this->MovedPoints);
   const bool placeChanged = movedPoints != nullptr;
   if (!placeChanged)
   {
     movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
   }
   MoveBlendedLimitPoints move{ *this->BlendedLimit, patchPoints.data(), frames.data(),
-    { binding.Anchors, binding.Patch->GetPointer(0), binding.Parameter->GetPointer(0),
+    { binding.Anchors, binding.Anchor->GetPointer(0), binding.Parameter->GetPointer(0),
       binding.Local->GetPointer(0), binding.Weight->GetPointer(0) },
     movedPoints->GetPointer(0) };
   if (placeChanged)

@@ -9,6 +9,7 @@ set(cxx_tests
   TestFFDBadInputPipeline
   TestFFDBadInputRefine
   TestFFDBindProgress
+  TestFFDBindingKinds
   TestFFDBlendedBinding
   TestFFDBlendedLimit
   TestFFDCheckControlMesh

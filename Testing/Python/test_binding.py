@@ -65,6 +65,22 @@ def test_bound_object_carries_the_binding_arrays(box, sphere):
     np.testing.assert_array_equal(bound.point_data["height"], sphere.point_data["height"])
 
 
+@pytest.mark.parametrize("mode, limit, kind", [
+    ("nearest", False, "Nearest"), ("nearest", True, "NearestLimit"),
+    ("blended", False, "Blended"), ("blended", True, "BlendedLimit")])
+def test_binding_arrays_are_the_kinds_of_the_cxx_table(box, sphere, mode, limit, kind):
+    """The names the package strips and reads are vtkFFDBindingKind's, as vtkFFDBind writes."""
+    kinds = subdivffd.vtkFFDBindingKind
+    bound = subdivffd.bind(sphere, box, scheme="catmull-clark", level=2, limit=limit,
+                           binding=mode, max_anchors=4).bound
+    found = kinds.Find(bound)
+    assert kinds.GetName(found) == kind
+    expected = {kinds.GetArrayName(found, index) for index in range(kinds.GetNumberOfArrays(found))}
+    written = set(bound.point_data.keys()) & set(subdivffd._ffd.BINDING_POINT_ARRAYS)
+    assert written == expected
+    assert len(subdivffd._ffd.BINDING_POINT_ARRAYS) == 14
+
+
 def test_properties_and_repr(box, hex_grid):
     binding = subdivffd.bind(hex_grid, box, scheme="Catmull_Clark", level=2)
     assert binding.scheme == "catmull-clark"

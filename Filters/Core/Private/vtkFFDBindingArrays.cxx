@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDBindingArrays.h"
 
+#include "vtkFFDBindingLayouts.h"
 #include "vtkFFDChangedIds.h"
 #include "vtkFFDCheckedWeights.h"
 #include "vtkFFDThreading.h"
@@ -27,9 +28,12 @@
 
 const char* const vtkFFDBindingArrays::SignatureName = "FFDSignature";
 const char* const vtkFFDBindingArrays::NormalsName = "Normals";
-const char* const vtkFFDBindingArrays::TriangleName = "FFDTriangle";
-const char* const vtkFFDBindingArrays::BarycentricName = "FFDBarycentric";
-const char* const vtkFFDBindingArrays::LocalName = "FFDLocal";
+const char* const vtkFFDBindingArrays::TriangleName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::NEAREST].Arrays[0];
+const char* const vtkFFDBindingArrays::BarycentricName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::NEAREST].Arrays[1];
+const char* const vtkFFDBindingArrays::LocalName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::NEAREST].Arrays[2];
 const char* const vtkFFDBindingArrays::InfluenceName = "FFDInfluence";
 const char* const vtkFFDBindingArrays::StencilOffsetsName = "FFDStencilOffsets";
 const char* const vtkFFDBindingArrays::StencilIndicesName = "FFDStencilIndices";
@@ -39,18 +43,29 @@ const char* const vtkFFDBindingArrays::PatchName = "FFDPatch";
 const char* const vtkFFDBindingArrays::PatchDomainName = "FFDPatchDomain";
 const char* const vtkFFDBindingArrays::PatchOffsetsName = "FFDPatchOffsets";
 const char* const vtkFFDBindingArrays::PatchCornersName = "FFDPatchCorners";
-const char* const vtkFFDBindingArrays::BlendTriangleName = "FFDBlendTriangle";
-const char* const vtkFFDBindingArrays::BlendBarycentricName = "FFDBlendBarycentric";
-const char* const vtkFFDBindingArrays::BlendLocalName = "FFDBlendLocal";
-const char* const vtkFFDBindingArrays::BlendWeightName = "FFDBlendWeight";
+const char* const vtkFFDBindingArrays::BlendTriangleName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::BLENDED].Arrays[0];
+const char* const vtkFFDBindingArrays::BlendBarycentricName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::BLENDED].Arrays[1];
+const char* const vtkFFDBindingArrays::BlendLocalName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::BLENDED].Arrays[2];
+const char* const vtkFFDBindingArrays::BlendWeightName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::BLENDED].Arrays[3];
 const char* const vtkFFDBindingArrays::BlendWidthName = "FFDBlendWidth";
-const char* const vtkFFDBindingArrays::BlendLimitPatchName = "FFDBlendLimitPatch";
-const char* const vtkFFDBindingArrays::BlendLimitParameterName = "FFDBlendLimitParameter";
-const char* const vtkFFDBindingArrays::BlendLimitLocalName = "FFDBlendLimitLocal";
-const char* const vtkFFDBindingArrays::BlendLimitWeightName = "FFDBlendLimitWeight";
-const char* const vtkFFDBindingArrays::LimitPatchName = "FFDLimitPatch";
-const char* const vtkFFDBindingArrays::LimitParameterName = "FFDLimitParameter";
-const char* const vtkFFDBindingArrays::LimitLocalName = "FFDLimitLocal";
+const char* const vtkFFDBindingArrays::BlendLimitPatchName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::BLENDED_LIMIT].Arrays[0];
+const char* const vtkFFDBindingArrays::BlendLimitParameterName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::BLENDED_LIMIT].Arrays[1];
+const char* const vtkFFDBindingArrays::BlendLimitLocalName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::BLENDED_LIMIT].Arrays[2];
+const char* const vtkFFDBindingArrays::BlendLimitWeightName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::BLENDED_LIMIT].Arrays[3];
+const char* const vtkFFDBindingArrays::LimitPatchName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::NEAREST_LIMIT].Arrays[0];
+const char* const vtkFFDBindingArrays::LimitParameterName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::NEAREST_LIMIT].Arrays[1];
+const char* const vtkFFDBindingArrays::LimitLocalName =
+  vtkFFDBindingLayouts::Rows[vtkFFDBindingKind::NEAREST_LIMIT].Arrays[2];
 const char* const vtkFFDBindingArrays::LimitSignatureName = "FFDLimitSignature";
 const char* const vtkFFDBindingArrays::LimitControlPointsName = "FFDLimitControlPoints";
 const char* const vtkFFDBindingArrays::LimitFaceOffsetsName = "FFDLimitFaceOffsets";
@@ -269,21 +284,9 @@ vtkSmartPointer<ArrayType> AsType(vtkDataArray* array)
   return converted.Get();
 }
 
-/// The four arrays of a blended binding, of either anchor kind: K anchor ids (a triangle or a
-/// limit patch; -1 ends a point's list), 2 K surface parameters, 3 K local coordinates, K
-/// weights.
-struct AnchorArrays
-{
-  int Anchors = 0;
-  vtkSmartPointer<vtkIdTypeArray> Anchor;
-  vtkSmartPointer<vtkDoubleArray> Parameter;
-  vtkSmartPointer<vtkDoubleArray> Local;
-  vtkSmartPointer<vtkDoubleArray> Weight;
-};
-
 /// The first point whose weights, over its anchors before the first -1, are not finite and
 /// non-negative with a sum of 1 (to rounding), or -1.
-vtkIdType FirstBadWeights(const AnchorArrays& arrays)
+vtkIdType FirstBadWeights(const vtkFFDBindingArrays::KindArrays& arrays)
 {
   const int k = arrays.Anchors;
   const vtkIdType* anchor = arrays.Anchor->GetPointer(0);
@@ -306,78 +309,6 @@ vtkIdType FirstBadWeights(const AnchorArrays& arrays)
   }
   return -1;
 }
-
-/// Find, check and convert the arrays `names` (anchor, parameter, local, weight) of a blended
-/// binding; the weights only when `checked` (if given) does not hold them. On failure returns
-/// the message.
-std::string GetAnchorArrays(vtkPointSet* object, const std::array<const char*, 4>& names,
-  AnchorArrays& arrays, vtkFFDCheckedWeights* checked)
-{
-  vtkDataArray* anchor = object->GetPointData()->GetArray(names[0]);
-  const int k = anchor ? anchor->GetNumberOfComponents() : 0;
-  const int components[4] = { k, 2 * k, 3 * k, k };
-  vtkDataArray* found[4];
-  for (int a = 0; a < 4; ++a)
-  {
-    const std::string why = CheckArray(object, names[a], components[a], found[a]);
-    if (!why.empty())
-    {
-      return why;
-    }
-  }
-  if (anchor->GetDataType() == VTK_FLOAT || anchor->GetDataType() == VTK_DOUBLE)
-  {
-    return std::string("point array '") + names[0] + "' must hold integers";
-  }
-  arrays.Anchors = k;
-  arrays.Anchor = AsType<vtkIdTypeArray>(found[0]);
-  arrays.Parameter = AsType<vtkDoubleArray>(found[1]);
-  arrays.Local = AsType<vtkDoubleArray>(found[2]);
-  arrays.Weight = AsType<vtkDoubleArray>(found[3]);
-  if (checked && checked->Holds(found[0], found[3]))
-  {
-    return "";
-  }
-  const vtkIdType bad = FirstBadWeights(arrays);
-  if (bad >= 0)
-  {
-    std::ostringstream why;
-    why << "point array '" << names[3] << "' at point " << bad
-        << ": the weights must be finite and non-negative and sum to 1";
-    return why.str();
-  }
-  if (checked)
-  {
-    checked->Remember(found[0], found[3]);
-  }
-  return "";
-}
-}
-
-std::string vtkFFDBindingArrays::GetArrays(vtkPointSet* object, Arrays& arrays)
-{
-  vtkDataArray *triangle, *barycentric, *local;
-  std::string why = CheckArray(object, TriangleName, 1, triangle);
-  if (why.empty())
-  {
-    why = CheckArray(object, BarycentricName, 2, barycentric);
-  }
-  if (why.empty())
-  {
-    why = CheckArray(object, LocalName, 3, local);
-  }
-  if (!why.empty())
-  {
-    return why;
-  }
-  if (triangle->GetDataType() == VTK_FLOAT || triangle->GetDataType() == VTK_DOUBLE)
-  {
-    return std::string("point array '") + TriangleName + "' must hold integers";
-  }
-  arrays.Triangle = AsType<vtkIdTypeArray>(triangle);
-  arrays.Barycentric = AsType<vtkDoubleArray>(barycentric);
-  arrays.Local = AsType<vtkDoubleArray>(local);
-  return "";
 }
 
 namespace
@@ -457,29 +388,6 @@ std::string vtkFFDBindingArrays::CheckPatches(vtkPolyData* surface)
         << "' has a NaN or infinite value";
     return why.str();
   }
-  return "";
-}
-
-bool vtkFFDBindingArrays::HasBlendedArrays(vtkPointSet* object)
-{
-  return object->GetPointData()->GetArray(BlendTriangleName) != nullptr;
-}
-
-std::string vtkFFDBindingArrays::GetBlendedArrays(
-  vtkPointSet* object, BlendedArrays& arrays, vtkFFDCheckedWeights* checked)
-{
-  AnchorArrays found;
-  const std::string why = GetAnchorArrays(object,
-    { BlendTriangleName, BlendBarycentricName, BlendLocalName, BlendWeightName }, found, checked);
-  if (!why.empty())
-  {
-    return why;
-  }
-  arrays.Anchors = found.Anchors;
-  arrays.Triangle = found.Anchor;
-  arrays.Barycentric = found.Parameter;
-  arrays.Local = found.Local;
-  arrays.Weight = found.Weight;
   return "";
 }
 
@@ -662,57 +570,59 @@ std::string vtkFFDBindingArrays::GetLimitSurface(vtkPolyData* surface, LimitSurf
   return "";
 }
 
-bool vtkFFDBindingArrays::HasLimitArrays(vtkPointSet* object)
+vtkDataArray* vtkFFDBindingArrays::KindArrays::Get(int index) const
 {
-  return object->GetPointData()->GetAbstractArray(LimitPatchName) != nullptr;
+  vtkDataArray* const arrays[4] = { this->Anchor, this->Parameter, this->Local, this->Weight };
+  return index >= 0 && index < vtkFFDBindingKind::GetNumberOfArrays(this->Kind) ? arrays[index]
+                                                                                : nullptr;
 }
 
-std::string vtkFFDBindingArrays::GetLimitArrays(vtkPointSet* object, LimitArrays& arrays)
+std::string vtkFFDBindingArrays::GetKindArrays(
+  vtkPointSet* object, int kind, KindArrays& arrays, vtkFFDCheckedWeights* checked)
 {
-  vtkDataArray *patch, *parameter, *local;
-  std::string why = CheckArray(object, LimitPatchName, 1, patch);
-  if (why.empty())
+  const vtkFFDBindingLayouts::Layout* row = vtkFFDBindingLayouts::Row(kind);
+  if (!row)
   {
-    why = CheckArray(object, LimitParameterName, 2, parameter);
+    return "unknown binding kind " + std::to_string(kind);
   }
-  if (why.empty())
+  vtkDataArray* anchor = object->GetPointData()->GetArray(row->Arrays[0]);
+  const int k = anchor ? anchor->GetNumberOfComponents() : 0;
+  vtkDataArray* found[4] = { nullptr, nullptr, nullptr, nullptr };
+  for (int a = 0; a < row->NumberOfArrays; ++a)
   {
-    why = CheckArray(object, LimitLocalName, 3, local);
+    const int components = row->Blended ? row->ComponentsPerAnchor[a] * k
+                                        : row->ComponentsPerAnchor[a];
+    const std::string why = CheckArray(object, row->Arrays[a], components, found[a]);
+    if (!why.empty())
+    {
+      return why;
+    }
   }
-  if (!why.empty())
+  if (anchor->GetDataType() == VTK_FLOAT || anchor->GetDataType() == VTK_DOUBLE)
   {
-    return why;
+    return std::string("point array '") + row->Arrays[0] + "' must hold integers";
   }
-  if (patch->GetDataType() == VTK_FLOAT || patch->GetDataType() == VTK_DOUBLE)
+  arrays.Kind = kind;
+  arrays.Anchors = k;
+  arrays.Anchor = AsType<vtkIdTypeArray>(found[0]);
+  arrays.Parameter = AsType<vtkDoubleArray>(found[1]);
+  arrays.Local = AsType<vtkDoubleArray>(found[2]);
+  arrays.Weight = row->Blended ? AsType<vtkDoubleArray>(found[3]) : nullptr;
+  if (!row->Blended || (checked && checked->Holds(found[0], found[3])))
   {
-    return std::string("point array '") + LimitPatchName + "' must hold integers";
+    return "";
   }
-  arrays.Patch = AsType<vtkIdTypeArray>(patch);
-  arrays.Parameter = AsType<vtkDoubleArray>(parameter);
-  arrays.Local = AsType<vtkDoubleArray>(local);
-  return "";
-}
-
-bool vtkFFDBindingArrays::HasBlendedLimitArrays(vtkPointSet* object)
-{
-  return object->GetPointData()->GetAbstractArray(BlendLimitPatchName) != nullptr;
-}
-
-std::string vtkFFDBindingArrays::GetBlendedLimitArrays(
-  vtkPointSet* object, BlendedLimitArrays& arrays, vtkFFDCheckedWeights* checked)
-{
-  AnchorArrays found;
-  const std::string why = GetAnchorArrays(object,
-    { BlendLimitPatchName, BlendLimitParameterName, BlendLimitLocalName, BlendLimitWeightName },
-    found, checked);
-  if (!why.empty())
+  const vtkIdType bad = FirstBadWeights(arrays);
+  if (bad >= 0)
   {
-    return why;
+    std::ostringstream why;
+    why << "point array '" << row->Arrays[3] << "' at point " << bad
+        << ": the weights must be finite and non-negative and sum to 1";
+    return why.str();
   }
-  arrays.Anchors = found.Anchors;
-  arrays.Patch = found.Anchor;
-  arrays.Parameter = found.Parameter;
-  arrays.Local = found.Local;
-  arrays.Weight = found.Weight;
+  if (checked)
+  {
+    checked->Remember(found[0], found[3]);
+  }
   return "";
 }

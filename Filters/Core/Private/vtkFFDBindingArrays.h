@@ -122,29 +122,35 @@ void SetStencils(vtkDataObject* surface, const Stencils& stencils);
  */
 std::string GetStencils(vtkPolyData* surface, Stencils& stencils);
 
-/** The binding arrays of a bound object, as the types the deformation loop reads. */
-struct Arrays
+/**
+ * The point arrays of a binding of one kind (vtkFFDBindingKind), as the types the filters read:
+ * K = Anchors slots a point (1 for the nearest kinds), K anchor ids (a surface triangle or a
+ * limit patch; -1 ends a point's list), 2 K surface parameters (barycentric or ptex), 3 K local
+ * coordinates and, for the blended kinds, K weights.
+ */
+struct KindArrays
 {
-  vtkSmartPointer<vtkIdTypeArray> Triangle;
-  vtkSmartPointer<vtkDoubleArray> Barycentric;
+  int Kind = -1;
+  int Anchors = 0;
+  vtkSmartPointer<vtkIdTypeArray> Anchor;
+  vtkSmartPointer<vtkDoubleArray> Parameter;
   vtkSmartPointer<vtkDoubleArray> Local;
+  vtkSmartPointer<vtkDoubleArray> Weight;
+
+  /** Array `index` in the kind's order (vtkFFDBindingKind::GetArrayName), or nullptr. */
+  vtkDataArray* Get(int index) const;
 };
 
 /**
- * Find and check the binding arrays of `object` (names, components, one tuple per point),
- * converting other numeric types. On failure returns the message and leaves `arrays` partial.
+ * Find, check and convert the point arrays of binding kind `kind` in `object`: each present
+ * with its components (vtkFFDBindingKind::GetComponentsPerAnchor times K, K the anchor array's
+ * components) and one tuple per point, the anchors integers; for the blended kinds the
+ * weights of the anchors before the first -1 finite and non-negative with a sum of 1 at every
+ * point (not checked again while `checked`, if given, holds them). Other numeric types are
+ * converted. On failure returns the message and leaves `arrays` partial.
  */
-std::string GetArrays(vtkPointSet* object, Arrays& arrays);
-
-/** The arrays of a blended binding: K = Anchors slots a point. */
-struct BlendedArrays
-{
-  int Anchors = 0;
-  vtkSmartPointer<vtkIdTypeArray> Triangle;
-  vtkSmartPointer<vtkDoubleArray> Barycentric;
-  vtkSmartPointer<vtkDoubleArray> Local;
-  vtkSmartPointer<vtkDoubleArray> Weight;
-};
+std::string GetKindArrays(vtkPointSet* object, int kind, KindArrays& arrays,
+  vtkFFDCheckedWeights* checked = nullptr);
 
 /**
  * Check the patch arrays of `surface` that blended binding and its deformation read: integer
@@ -153,19 +159,6 @@ struct BlendedArrays
  * corners a patch) and `FFDPatchCorners` (surface point ids), patch ids in range.
  */
 std::string CheckPatches(vtkPolyData* surface);
-
-/** Whether `object` carries a blended binding (an `FFDBlendTriangle` point array). */
-bool HasBlendedArrays(vtkPointSet* object);
-
-/**
- * Find and check the blended binding arrays of `object`: K components of `FFDBlendTriangle`
- * and `FFDBlendWeight`, 2 K of `FFDBlendBarycentric`, 3 K of `FFDBlendLocal`, one tuple per
- * point, converting other numeric types; at every point, the weights of the anchors before the
- * first -1 finite and non-negative with a sum of 1 (not checked again while `checked`, if
- * given, holds them). On failure returns the message.
- */
-std::string GetBlendedArrays(
-  vtkPointSet* object, BlendedArrays& arrays, vtkFFDCheckedWeights* checked = nullptr);
 
 /** What a limit surface carries for limit bindings. */
 struct LimitSurface
@@ -184,40 +177,6 @@ bool HasLimitSurface(vtkPolyData* surface);
  * from 0 increasing to the point count, point ids in range. On failure returns the message.
  */
 std::string GetLimitSurface(vtkPolyData* surface, LimitSurface& limit);
-/** The arrays of a limit binding, as the types the deformation reads. */
-struct LimitArrays
-{
-  vtkSmartPointer<vtkIdTypeArray> Patch;
-  vtkSmartPointer<vtkDoubleArray> Parameter;
-  vtkSmartPointer<vtkDoubleArray> Local;
-};
-/** Whether `object` carries a limit binding (an `FFDLimitPatch` point array). */
-bool HasLimitArrays(vtkPointSet* object);
-/**
- * Find and check the limit binding arrays of `object`: 1 integer component of `FFDLimitPatch`,
- * 2 of `FFDLimitParameter`, 3 of `FFDLimitLocal`, one tuple per point. On failure returns the
- * message.
- */
-std::string GetLimitArrays(vtkPointSet* object, LimitArrays& arrays);
-/** The arrays of a blended binding with limit anchors: K = Anchors slots a point. */
-struct BlendedLimitArrays
-{
-  int Anchors = 0;
-  vtkSmartPointer<vtkIdTypeArray> Patch;
-  vtkSmartPointer<vtkDoubleArray> Parameter;
-  vtkSmartPointer<vtkDoubleArray> Local;
-  vtkSmartPointer<vtkDoubleArray> Weight;
-};
-/** Whether `object` carries a blended limit binding (an `FFDBlendLimitPatch` point array). */
-bool HasBlendedLimitArrays(vtkPointSet* object);
-/**
- * Find and check the blended limit binding arrays of `object`: K integer components of
- * `FFDBlendLimitPatch`, K of `FFDBlendLimitWeight`, 2 K of `FFDBlendLimitParameter`, 3 K of
- * `FFDBlendLimitLocal`, one tuple per point; the weights as GetBlendedArrays checks them. On
- * failure returns the message.
- */
-std::string GetBlendedLimitArrays(vtkPointSet* object, BlendedLimitArrays& arrays,
-  vtkFFDCheckedWeights* checked = nullptr);
 /** The string field `name` of `data`, or "". */
 std::string GetFieldString(vtkDataObject* data, const char* name);
 void SetFieldString(vtkDataObject* data, const char* name, const std::string& value);

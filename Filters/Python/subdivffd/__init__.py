@@ -48,6 +48,7 @@ from importlib.util import find_spec as _find_spec
 from .SubdivisionFFDFilters import (
     vtkFFDAdaptiveRefine,
     vtkFFDBind,
+    vtkFFDBindingKind,
     vtkFFDControlSurface,
     vtkFFDDeform,
     vtkFFDFreeFormDeformation,
@@ -118,6 +119,7 @@ __all__ = [
     # SubdivisionFFD::Filters
     "vtkFFDAdaptiveRefine",
     "vtkFFDBind",
+    "vtkFFDBindingKind",
     "vtkFFDControlSurface",
     "vtkFFDDeform",
     "vtkFFDFreeFormDeformation",

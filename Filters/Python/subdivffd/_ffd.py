@@ -7,7 +7,8 @@ import numpy as np
 import pyvista as pv
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPolyData
 
-from .SubdivisionFFDFilters import vtkFFDBind, vtkFFDControlSurface, vtkFFDDeform
+from .SubdivisionFFDFilters import (vtkFFDBind, vtkFFDBindingKind, vtkFFDControlSurface,
+                                    vtkFFDDeform)
 from ._vtk import _as_control_mesh, _as_point_set, _output_copy, _run
 
 
@@ -28,12 +29,12 @@ _SCHEME_ALIASES = {
     "modifiedbutterfly": "modified-butterfly",
 }
 
-#: Point arrays written by vtkFFDBind; the field-data array is the surface signature.
-BINDING_POINT_ARRAYS = ("FFDTriangle", "FFDBarycentric", "FFDLocal",
-                        "FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal",
-                        "FFDBlendWeight", "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal",
-                        "FFDBlendLimitPatch", "FFDBlendLimitParameter", "FFDBlendLimitLocal",
-                        "FFDBlendLimitWeight")
+#: Point arrays written by vtkFFDBind, every binding kind's (read from vtkFFDBindingKind, the
+#: C++ side's table); the field-data array is the surface signature.
+BINDING_POINT_ARRAYS = tuple(
+    vtkFFDBindingKind.GetArrayName(kind, index)
+    for kind in range(vtkFFDBindingKind.NUMBER_OF_KINDS)
+    for index in range(vtkFFDBindingKind.GetNumberOfArrays(kind)))
 #: The binding modes of :func:`bind`.
 BINDINGS = ("nearest", "blended")
 SIGNATURE_ARRAY = "FFDSignature"
