@@ -4,7 +4,7 @@
  * @brief   Remembers the weights of a blended binding that passed their check.
  *
  * A blended binding's weights must be finite and non-negative and sum to 1 at every point
- * (vtkFFDBindingArrays::GetBlendedArrays), a check that reads all of them: on a million points
+ * (vtkFFDBindingArrays::GetKindArrays), a check that reads all of them: on a million points
  * several milliseconds, far more than a one-vertex drag places. A drag changes the control
  * points, not the binding, so vtkFFDDeform keeps which anchor and weight arrays (with their
  * modification times) it checked last and checks them again only when one of them changed.
