@@ -38,7 +38,8 @@ DEFAULT_OUTPUT = Path(__file__).resolve().parent / "output" / "bend_animation.gi
 def parse_arguments():
     """Return the command-line arguments."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("mesh", nargs="?", help="mesh file to animate (default: pyvista's airplane)")
+    parser.add_argument("mesh", nargs="?",
+                        help="mesh file to animate (default: pyvista's airplane)")
     parser.add_argument("--output", type=Path, default=DEFAULT_OUTPUT, help="the GIF to write")
     parser.add_argument("--frames", type=int, default=24, help="frames of one flap (default 24)")
     parser.add_argument("--fps", type=float, default=12.0, help="frames per second (default 12)")

@@ -27,10 +27,10 @@ Run from the repository root, after ``Scripts/setup.sh``::
     .venv/bin/python Examples/multiresolution.py ../shared/data/stanford-bunny.obj --level 2
 
 The object is the spot cow from ``../shared/data/spot.obj`` (next to the checkout) when it is
-there, otherwise pyvista's airplane (z up); any mesh pyvista can read works in its place (taken as y up,
-``--up`` says otherwise). Without an X display the script re-runs itself under ``xvfb-run``
-and renders off screen. The pictures go to ``Examples/output/`` unless ``--output-dir`` says
-otherwise.
+there, otherwise pyvista's airplane (z up); any mesh pyvista can read works in its place
+(taken as y up, ``--up`` says otherwise). Without an X display the script re-runs itself
+under ``xvfb-run`` and renders off screen. The pictures go to ``Examples/output/`` unless
+``--output-dir`` says otherwise.
 
 The edits are moderate and the box has a small margin: each point is bound to its nearest
 point on the surface (the paper's rule), so points as far from two faces of the box (its medial

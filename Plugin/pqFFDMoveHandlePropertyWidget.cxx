@@ -44,8 +44,8 @@ pqFFDMoveHandlePropertyWidget::pqFFDMoveHandlePropertyWidget(
   for (const char* name : { "HandlePosition", "FalloffRadius" })
   {
     vtkSMProperty* property = smproxy->GetProperty(name);
-    pqCoreUtilities::connect(property, vtkCommand::UncheckedPropertyModifiedEvent, this,
-      SLOT(updateFalloffSphere()));
+    pqCoreUtilities::connect(
+      property, vtkCommand::UncheckedPropertyModifiedEvent, this, SLOT(updateFalloffSphere()));
     pqCoreUtilities::connect(
       property, vtkCommand::ModifiedEvent, this, SLOT(updateFalloffSphere()));
   }

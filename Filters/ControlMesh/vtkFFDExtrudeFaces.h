@@ -45,7 +45,7 @@
 #define vtkFFDExtrudeFaces_h
 
 #include "SubdivisionFFDControlMeshModule.h" // for export macro
-#include "vtkNew.h"                      // for vtkNew
+#include "vtkNew.h"                          // for vtkNew
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkIdList;

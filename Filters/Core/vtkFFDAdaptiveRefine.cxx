@@ -310,8 +310,8 @@ bool vtkFFDAdaptiveRefine::CheckInputs(vtkPointSet* object, vtkPolyData* restSur
 {
   // An object without any binding is read as a nearest one, whose check names the first array
   // missing.
-  const int kind = std::max(static_cast<int>(vtkFFDBindingKind::NEAREST),
-    vtkFFDBindingKind::Find(object));
+  const int kind =
+    std::max(static_cast<int>(vtkFFDBindingKind::NEAREST), vtkFFDBindingKind::Find(object));
   if (vtkFFDBindingKind::IsLimit(kind))
   {
     vtkErrorMacro("the object carries a "

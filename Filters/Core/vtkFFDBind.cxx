@@ -376,8 +376,7 @@ bool vtkFFDBind::PrepareLocator(vtkPolyData* surface)
     internals.Locator.reset();
     return false;
   }
-  internals.Normals->DeepCopy(
-    surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
+  internals.Normals->DeepCopy(surface->GetPointData()->GetArray(vtkFFDBindingArrays::NormalsName));
   internals.LocatorSurface = surface;
   internals.LocatorSurfaceTime = surface->GetMTime();
   ++this->NumberOfLocatorBuilds;
@@ -414,8 +413,8 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
   const int k = this->MaximumAnchors;
   // On a limit surface the same slots hold limit anchors: patch, (s, t), local, weight.
   const bool limit = names::HasLimitSurface(surface);
-  const vtkFFDBindingArrays::KindArrays arrays = MakeKindArrays(
-    limit ? vtkFFDBindingKind::BLENDED_LIMIT : vtkFFDBindingKind::BLENDED, k, n);
+  const vtkFFDBindingArrays::KindArrays arrays =
+    MakeKindArrays(limit ? vtkFFDBindingKind::BLENDED_LIMIT : vtkFFDBindingKind::BLENDED, k, n);
   if (limit && !this->PrepareBlendedLimit(surface))
   {
     return false;
@@ -434,16 +433,15 @@ bool vtkFFDBind::BindBlended(vtkPointSet* object, vtkPolyData* surface)
       return false;
     }
     const vtkFFDBlendedBinding::Anchors all{ arrays.Anchor->GetPointer(0),
-      arrays.Parameter->GetPointer(0), arrays.Local->GetPointer(0),
-      arrays.Weight->GetPointer(0) };
+      arrays.Parameter->GetPointer(0), arrays.Local->GetPointer(0), arrays.Weight->GetPointer(0) };
     vtkIdType first = -1;
-    const vtkIdType failures = internals.BlendedLocator->BindAll(this,
-      object->GetPoints()->GetData(), SpatialOrder(object->GetPoints()->GetData()),
-      this->BlendWidth, k, all, first);
+    const vtkIdType failures =
+      internals.BlendedLocator->BindAll(this, object->GetPoints()->GetData(),
+        SpatialOrder(object->GetPoints()->GetData()), this->BlendWidth, k, all, first);
     if (failures > 0)
     {
-      vtkErrorMacro(<< failures << " object points could not be bound (the first is point "
-                    << first << "): no anchor was found, or the surface normal lies in the "
+      vtkErrorMacro(<< failures << " object points could not be bound (the first is point " << first
+                    << "): no anchor was found, or the surface normal lies in the "
                     << "plane of every anchor's triangle");
       return false;
     }
@@ -636,8 +634,8 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
     }
     const std::vector<vtkIdType> order = SpatialOrder(object->GetPoints()->GetData());
     BindPoints bind{ order.data(), object->GetPoints()->GetData(), internals.Locator.get(),
-      internals.Normals->GetPointer(0),
-      arrays.Anchor->GetPointer(0), arrays.Parameter->GetPointer(0), arrays.Local->GetPointer(0) };
+      internals.Normals->GetPointer(0), arrays.Anchor->GetPointer(0),
+      arrays.Parameter->GetPointer(0), arrays.Local->GetPointer(0) };
     vtkFFDThreading::ForInBlocks(this, numberOfPoints, bind);
     if (bind.Failures > 0)
     {
@@ -710,8 +708,7 @@ int vtkFFDBind::RequestData(
 void vtkFFDBind::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "BindingMode: " << (this->BindingMode == BLENDED ? "Blended" : "Nearest")
-     << "\n";
+  os << indent << "BindingMode: " << (this->BindingMode == BLENDED ? "Blended" : "Nearest") << "\n";
   os << indent << "BlendWidth: " << this->BlendWidth << "\n";
   os << indent << "MaximumAnchors: " << this->MaximumAnchors << "\n";
   os << indent << "InfluenceControlPoint: " << this->InfluenceControlPoint << "\n";

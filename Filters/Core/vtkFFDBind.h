@@ -57,10 +57,10 @@
  * and the patches' description `FFDLimitSignature` in field data). The frame turns smoothly
  * with the point, so the deformed object has no kinks at the level's facet edges. The nearest
  * point is found on a tessellation of the limit surface and finished by Newton steps on the
- * limit patches (vtkFFDLimitBinding); the patches are OpenSubdiv's (adaptive refinement, Gregory end caps at
- * extraordinary vertices). Blended mode on such a surface keeps its search but anchors on the
- * limit surface too (vtkFFDBlendedLimit): each anchor's point of its control face is carried to
- * its limit patch and ptex (s, t), the anchor is that exact limit point, and the point's offset
+ * limit patches (vtkFFDLimitBinding); the patches are OpenSubdiv's (adaptive refinement, Gregory
+ * end caps at extraordinary vertices). Blended mode on such a surface keeps its search but anchors
+ * on the limit surface too (vtkFFDBlendedLimit): each anchor's point of its control face is carried
+ * to its limit patch and ptex (s, t), the anchor is that exact limit point, and the point's offset
  * from it is stored in the face's frame (point arrays `FFDBlendLimitPatch` (K, vtkIdType),
  * `FFDBlendLimitParameter` (2 K), `FFDBlendLimitLocal` (3 K), `FFDBlendLimitWeight` (K), 56 bytes
  * an anchor as a facet one, with `FFDLimitSignature` and `FFDBlendWidth` in field data). Limit

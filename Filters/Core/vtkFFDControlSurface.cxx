@@ -106,17 +106,17 @@ struct PatchArrays
     this->Domain->SetNumberOfComponents(6);
     const vtkIdType triangles = static_cast<vtkIdType>(patches.TrianglePatch.size());
     this->Patch->SetNumberOfValues(triangles);
-    std::copy(patches.TrianglePatch.begin(), patches.TrianglePatch.end(),
-      this->Patch->GetPointer(0));
+    std::copy(
+      patches.TrianglePatch.begin(), patches.TrianglePatch.end(), this->Patch->GetPointer(0));
     this->Domain->SetNumberOfTuples(triangles);
-    std::copy(patches.TriangleDomain.begin(), patches.TriangleDomain.end(),
-      this->Domain->GetPointer(0));
+    std::copy(
+      patches.TriangleDomain.begin(), patches.TriangleDomain.end(), this->Domain->GetPointer(0));
     this->Offsets->SetNumberOfValues(static_cast<vtkIdType>(patches.Corners.Offsets.size()));
-    std::copy(patches.Corners.Offsets.begin(), patches.Corners.Offsets.end(),
-      this->Offsets->GetPointer(0));
+    std::copy(
+      patches.Corners.Offsets.begin(), patches.Corners.Offsets.end(), this->Offsets->GetPointer(0));
     this->Corners->SetNumberOfValues(static_cast<vtkIdType>(patches.Corners.Points.size()));
-    std::copy(patches.Corners.Points.begin(), patches.Corners.Points.end(),
-      this->Corners->GetPointer(0));
+    std::copy(
+      patches.Corners.Points.begin(), patches.Corners.Points.end(), this->Corners->GetPointer(0));
   }
 
   void AddTo(vtkPolyData* output) const
@@ -313,8 +313,8 @@ bool vtkFFDControlSurface::FillOutput(vtkPolyData* control, vtkPolyData* output)
   const vtkIdType numberOfVertices = internals.Stencils.GetNumberOfVertices();
   vtkDoubleArray* surfacePoints = nullptr;
   vtkDoubleArray* normals = nullptr;
-  const bool local = internals.LocalUpdate.Update(internals.Stencils, controlPoints, internals.SurfacePoints,
-        internals.SurfaceNormals, vtkFFDBindingArrays::NormalsName);
+  const bool local = internals.LocalUpdate.Update(internals.Stencils, controlPoints,
+    internals.SurfacePoints, internals.SurfaceNormals, vtkFFDBindingArrays::NormalsName);
   if (local)
   {
     surfacePoints = internals.LocalUpdate.GetPoints();

@@ -376,15 +376,14 @@ struct BlendedMove
   std::atomic<vtkIdType> BadTriangles{ 0 };
   std::atomic<vtkIdType> NonFinite{ 0 };
 
-  BlendedMove(vtkPolyData* input, const MovedSurface& surface,
-    const vtkFFDBindingArrays::KindArrays& arrays)
+  BlendedMove(
+    vtkPolyData* input, const MovedSurface& surface, const vtkFFDBindingArrays::KindArrays& arrays)
   {
     vtkFFDBlendedDeformation::PatchFrames(input, this->Frames, this->TrianglePatch);
     this->On = { surface.Points->GetPointer(0), surface.Corners, surface.GetNumberOfTriangles(),
       this->TrianglePatch.data(), this->Frames.data() };
-    this->Bound = { arrays.Anchors, arrays.Anchor->GetPointer(0),
-      arrays.Parameter->GetPointer(0), arrays.Local->GetPointer(0),
-      arrays.Weight->GetPointer(0) };
+    this->Bound = { arrays.Anchors, arrays.Anchor->GetPointer(0), arrays.Parameter->GetPointer(0),
+      arrays.Local->GetPointer(0), arrays.Weight->GetPointer(0) };
   }
 
   void MoveAll(vtkIdType count)
@@ -435,8 +434,8 @@ int vtkFFDDeform::RequestData(
   }
   // An object without any binding is read as a nearest one, whose check then names the first
   // array missing.
-  const int kind = std::max(static_cast<int>(vtkFFDBindingKind::NEAREST),
-    vtkFFDBindingKind::Find(object));
+  const int kind =
+    std::max(static_cast<int>(vtkFFDBindingKind::NEAREST), vtkFFDBindingKind::Find(object));
   if (vtkFFDBindingKind::IsLimit(kind))
   {
     const bool moved = vtkFFDBindingKind::IsBlended(kind)
@@ -454,8 +453,7 @@ int vtkFFDDeform::RequestData(
     vtkFFDBindingArrays::CheckSurface(surface, !this->CheckedTriangles->Holds(surface));
   if (problem.empty())
   {
-    problem =
-      vtkFFDBindingArrays::GetKindArrays(object, kind, binding, this->CheckedWeights.get());
+    problem = vtkFFDBindingArrays::GetKindArrays(object, kind, binding, this->CheckedWeights.get());
   }
   if (problem.empty() && isBlended)
   {
@@ -484,10 +482,10 @@ int vtkFFDDeform::RequestData(
   // with only their points placed again.
   std::unique_ptr<BlendedMove> blendedMove =
     isBlended ? std::make_unique<BlendedMove>(surface, movedSurface, binding) : nullptr;
-  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(isBlended
-      ? blendedMove->LocalSurface(movedSurface, surface)
-      : MakeLocalSurface(movedSurface, surface),
-    MakeLocalBinding(object, binding), *this->MovedPoints);
+  vtkDoubleArray* movedPoints =
+    this->LocalPlacement->Begin(isBlended ? blendedMove->LocalSurface(movedSurface, surface)
+                                          : MakeLocalSurface(movedSurface, surface),
+      MakeLocalBinding(object, binding), *this->MovedPoints);
   const bool local = movedPoints != nullptr;
   if (!local)
   {
@@ -525,8 +523,7 @@ int vtkFFDDeform::RequestData(
   this->UpdateProgress(1.0);
   if (move.BadTriangles > 0)
   {
-    vtkErrorMacro(<< move.BadTriangles << " points of '"
-                  << vtkFFDBindingKind::GetArrayName(kind, 0)
+    vtkErrorMacro(<< move.BadTriangles << " points of '" << vtkFFDBindingKind::GetArrayName(kind, 0)
                   << "' name a triangle outside the surface's "
                   << movedSurface.GetNumberOfTriangles() << " triangles");
     return 0;
@@ -535,7 +532,8 @@ int vtkFFDDeform::RequestData(
   {
     vtkErrorMacro(<< move.NonFinite << " points would move to NaN or infinite positions: their '"
                   << vtkFFDBindingKind::GetArrayName(kind, 1) << "' or '"
-                  << vtkFFDBindingKind::GetArrayName(kind, 2) << "' values are not finite or too large");
+                  << vtkFFDBindingKind::GetArrayName(kind, 2)
+                  << "' values are not finite or too large");
     return 0;
   }
 
@@ -605,11 +603,11 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
   this->LimitPatches->EvaluatePatchPoints(controlPoints->GetPointer(0), patchPoints);
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   // Local update: only the points whose patch reads a changed patch point are placed again.
-  const vtkFFDLocalPlacement::Surface patches = LimitLocalSurface(patchPoints,
-    this->LimitPatches->GetNumberOfPatchPoints(), this->LimitPatchVertices,
-    this->LimitPatchOffsets);
-  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches,
-    MakeLocalBinding(object, binding), *this->MovedPoints);
+  const vtkFFDLocalPlacement::Surface patches =
+    LimitLocalSurface(patchPoints, this->LimitPatches->GetNumberOfPatchPoints(),
+      this->LimitPatchVertices, this->LimitPatchOffsets);
+  vtkDoubleArray* movedPoints =
+    this->LocalPlacement->Begin(patches, MakeLocalBinding(object, binding), *this->MovedPoints);
   const bool placeChanged = movedPoints != nullptr;
   if (!placeChanged)
   {
@@ -627,9 +625,9 @@ bool vtkFFDDeform::DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkP
     this->NumberOfPlacedPoints = numberOfPoints;
   }
   this->UpdateProgress(1.0);
-  const std::string moveProblem = LimitProblems(move.Totals,
-    this->LimitPatches->GetNumberOfPatches(), names::LimitPatchName, names::LimitParameterName,
-    std::string("'") + names::LimitLocalName + "'");
+  const std::string moveProblem =
+    LimitProblems(move.Totals, this->LimitPatches->GetNumberOfPatches(), names::LimitPatchName,
+      names::LimitParameterName, std::string("'") + names::LimitLocalName + "'");
   if (!moveProblem.empty())
   {
     vtkErrorMacro(<< moveProblem);
@@ -670,11 +668,11 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
   this->BlendedLimit->Frames(patchPoints.data(), frames);
   const vtkIdType numberOfPoints = object->GetNumberOfPoints();
   // Local update: only the points one of whose anchors reads a changed patch point.
-  const vtkFFDLocalPlacement::Surface patches = LimitLocalSurface(patchPoints,
-    this->LimitPatches->GetNumberOfPatchPoints(), this->BlendedLimitVertices,
-    this->BlendedLimitOffsets);
-  vtkDoubleArray* movedPoints = this->LocalPlacement->Begin(patches,
-    MakeLocalBinding(object, binding), *this->MovedPoints);
+  const vtkFFDLocalPlacement::Surface patches =
+    LimitLocalSurface(patchPoints, this->LimitPatches->GetNumberOfPatchPoints(),
+      this->BlendedLimitVertices, this->BlendedLimitOffsets);
+  vtkDoubleArray* movedPoints =
+    this->LocalPlacement->Begin(patches, MakeLocalBinding(object, binding), *this->MovedPoints);
   const bool placeChanged = movedPoints != nullptr;
   if (!placeChanged)
   {
@@ -696,10 +694,10 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
     this->NumberOfPlacedPoints = numberOfPoints;
   }
   this->UpdateProgress(1.0);
-  const std::string moveProblem = LimitProblems(move.Totals,
-    this->LimitPatches->GetNumberOfPatches(), names::BlendLimitPatchName,
-    names::BlendLimitParameterName,
-    std::string("'") + names::BlendLimitLocalName + "' or '" + names::BlendLimitWeightName + "'");
+  const std::string moveProblem =
+    LimitProblems(move.Totals, this->LimitPatches->GetNumberOfPatches(), names::BlendLimitPatchName,
+      names::BlendLimitParameterName,
+      std::string("'") + names::BlendLimitLocalName + "' or '" + names::BlendLimitWeightName + "'");
   if (!moveProblem.empty())
   {
     vtkErrorMacro(<< moveProblem);

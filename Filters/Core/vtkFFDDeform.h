@@ -26,9 +26,10 @@
  * update's surface; for a blended binding, any of its anchor triangles or the corners of that
  * triangle's patch frame) are placed again, into the last output's point array: in place when
  * nothing downstream holds it, otherwise into the array handed out before it (brought up to
- * date) or a copy, so whoever kept the last output never sees it change. The result is bit for bit that of a full update. NumberOfPlacedPoints says how many
- * points the last update placed. The first local update of a binding indexes the points by
- * triangle (one pass over them; a few bytes a point).
+ * date) or a copy, so whoever kept the last output never sees it change. The result is bit for bit
+ * that of a full update. NumberOfPlacedPoints says how many points the last update placed. The
+ * first local update of a binding indexes the points by triangle (one pass over them; a few bytes a
+ * point).
  *
  * A limit binding (`FFDLimitPatch`, `FFDLimitParameter`, `FFDLimitLocal`, made by vtkFFDBind on
  * a Loop or Catmull-Clark surface with Limit on) is moved on the exact limit surface of the moved

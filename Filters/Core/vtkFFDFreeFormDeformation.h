@@ -96,10 +96,7 @@ public:
   void SetSchemeToLoop() { this->SetScheme(vtkFFDControlSurface::LOOP); }
   void SetSchemeToCatmullClark() { this->SetScheme(vtkFFDControlSurface::CATMULL_CLARK); }
   void SetSchemeToDooSabin() { this->SetScheme(vtkFFDControlSurface::DOO_SABIN); }
-  void SetSchemeToModifiedButterfly()
-  {
-    this->SetScheme(vtkFFDControlSurface::MODIFIED_BUTTERFLY);
-  }
+  void SetSchemeToModifiedButterfly() { this->SetScheme(vtkFFDControlSurface::MODIFIED_BUTTERFLY); }
   ///@}
 
   ///@{

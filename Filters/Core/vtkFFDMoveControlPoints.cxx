@@ -143,8 +143,8 @@ int vtkFFDMoveControlPoints::RequestData(
   }
   if (!(this->FalloffRadius >= 0.0) || !vtkMath::IsFinite(this->FalloffRadius))
   {
-    vtkErrorMacro("FalloffRadius is " << this->FalloffRadius
-                                      << ": it must be a finite number, 0 or more");
+    vtkErrorMacro(
+      "FalloffRadius is " << this->FalloffRadius << ": it must be a finite number, 0 or more");
     return 0;
   }
 
@@ -171,8 +171,8 @@ int vtkFFDMoveControlPoints::RequestData(
     const vtkIdType id = this->PointIds->GetId(i);
     if (id < 0 || id >= n)
     {
-      vtkErrorMacro("point id " << id << " (entry " << i << " of PointIds) is outside the "
-                                << n << " points of the control mesh (0 to " << n - 1 << ")");
+      vtkErrorMacro("point id " << id << " (entry " << i << " of PointIds) is outside the " << n
+                                << " points of the control mesh (0 to " << n - 1 << ")");
       return 0;
     }
     chosen[id] = 1;
@@ -192,8 +192,8 @@ int vtkFFDMoveControlPoints::RequestData(
   coordinates->DeepCopy(input->GetPoints()->GetData());
   if (coordinates->GetNumberOfComponents() != 3)
   {
-    vtkErrorMacro("the input points have " << coordinates->GetNumberOfComponents()
-                                           << " components, not 3");
+    vtkErrorMacro(
+      "the input points have " << coordinates->GetNumberOfComponents() << " components, not 3");
     return 0;
   }
   double* xyz = coordinates->GetPointer(0);
@@ -216,8 +216,8 @@ int vtkFFDMoveControlPoints::RequestData(
   double displacement[3];
   this->GetDisplacement(displacement);
   const double radius = this->FalloffRadius;
-  const bool moves = !ids.empty() && (displacement[0] != 0.0 || displacement[1] != 0.0 ||
-                                       displacement[2] != 0.0);
+  const bool moves =
+    !ids.empty() && (displacement[0] != 0.0 || displacement[1] != 0.0 || displacement[2] != 0.0);
   if (moves && radius > 0.0)
   {
     // Weights from the rest positions, so read them all before moving any point.
@@ -285,8 +285,8 @@ void vtkFFDMoveControlPoints::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfPointIds: " << this->PointIds->GetNumberOfIds() << "\n";
   os << indent << "Translation: (" << this->Translation[0] << ", " << this->Translation[1] << ", "
      << this->Translation[2] << ")\n";
-  os << indent << "HandlePosition: (" << this->HandlePosition[0] << ", "
-     << this->HandlePosition[1] << ", " << this->HandlePosition[2] << ")\n";
+  os << indent << "HandlePosition: (" << this->HandlePosition[0] << ", " << this->HandlePosition[1]
+     << ", " << this->HandlePosition[2] << ")\n";
   os << indent << "HandleOrigin: (" << this->HandleOrigin[0] << ", " << this->HandleOrigin[1]
      << ", " << this->HandleOrigin[2] << ")\n";
   os << indent << "FalloffRadius: " << this->FalloffRadius << "\n";

@@ -111,12 +111,12 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -135,7 +135,6 @@
 #include <string>
 #include <sys/stat.h>
 #include <vector>
-
 
 namespace
 {
@@ -216,8 +215,7 @@ vtkSmartPointer<vtkPolyData> MakeBox(const int n[3], const double lo[3], const d
     }
     return slot;
   };
-  const double centre[3] = { 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]),
-    0.5 * (lo[2] + hi[2]) };
+  const double centre[3] = { 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]) };
   vtkNew<vtkCellArray> polys;
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -343,7 +341,8 @@ std::vector<double> MedialPoints(vtkIdType count, double half)
   for (vtkIdType i = 0; i < rest; ++i)
   {
     const double* c = corners[i % 8];
-    const double t = 0.95 * half * static_cast<double>(i / 8 + 1) / static_cast<double>(rest / 8 + 1);
+    const double t =
+      0.95 * half * static_cast<double>(i / 8 + 1) / static_cast<double>(rest / 8 + 1);
     xyz.insert(xyz.end(), { t * c[0], t * c[1], t * c[2] });
   }
   return xyz;
@@ -409,8 +408,8 @@ double Diagonal(vtkDataSet* data)
 {
   double b[6];
   data->GetBounds(b);
-  return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
 
 /// Case b's object: `sphere` plus `extra` points far away and `extra` on the medial axis of the
@@ -471,8 +470,8 @@ struct TopMover
     vtkPoints* points = control->GetPoints();
     const double below = this->Bottom - (this->Top - this->Bottom);
     const double height = this->Top - below;
-    const double scale = (step % 2 == 0) ? 1.0 + this->Amount / height
-                                         : 1.0 / (1.0 + this->Amount / height);
+    const double scale =
+      (step % 2 == 0) ? 1.0 + this->Amount / height : 1.0 / (1.0 + this->Amount / height);
     for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
     {
       double p[3];
@@ -497,7 +496,7 @@ struct Config
   int Level = 3;
   bool Limit = false;
   bool WithDPS = true;
-  bool Blended = false; // vtkFFDBind::SetBindingModeToBlended
+  bool Blended = false;    // vtkFFDBind::SetBindingModeToBlended
   double BlendWidth = 0.0; // 0: vtkFFDBind's default
   int MaximumAnchors = 0;  // 0: vtkFFDBind's default
 };
@@ -515,7 +514,8 @@ struct Row
   Config Setup;
   int Threads = 1;
   vtkIdType Points = 0, ControlPoints = 0, Triangles = 0;
-  double Build = NAN, FirstBind = NAN, Bind = NAN, SurfaceUpdate = NAN, Deform = NAN, UpdateTotal = NAN;
+  double Build = NAN, FirstBind = NAN, Bind = NAN, SurfaceUpdate = NAN, Deform = NAN,
+         UpdateTotal = NAN;
   double Floor = NAN, Stream = NAN, BytesPerPoint = NAN;
   double IdentityError = NAN;
   DPSFigures DPS;
@@ -611,8 +611,8 @@ double GatherFloorMs(const FlatSurface& surface, const vtkIdType* triangle,
 }
 
 /// A contiguous read of the 48 binding bytes per point and a write of 24.
-double StreamFloorMs(
-  const vtkIdType* triangle, const double* barycentric, const double* local, double* out, vtkIdType n)
+double StreamFloorMs(const vtkIdType* triangle, const double* barycentric, const double* local,
+  double* out, vtkIdType n)
 {
   return TimeMs(
     [&]
@@ -622,8 +622,8 @@ double StreamFloorMs(
         {
           for (vtkIdType i = first; i < last; ++i)
           {
-            const double s = static_cast<double>(triangle[i]) + barycentric[2 * i] +
-              barycentric[2 * i + 1];
+            const double s =
+              static_cast<double>(triangle[i]) + barycentric[2 * i] + barycentric[2 * i + 1];
             out[3 * i] = local[3 * i] + s;
             out[3 * i + 1] = local[3 * i + 1] + s;
             out[3 * i + 2] = local[3 * i + 2] + s;
@@ -640,8 +640,8 @@ struct DPSRun
   std::string Errors;
 };
 
-DPSRun RunDPS(vtkPolyData* object, vtkPolyData* controlIn, const Mover& move, int repeats,
-  int bindRepeats)
+DPSRun RunDPS(
+  vtkPolyData* object, vtkPolyData* controlIn, const Mover& move, int repeats, int bindRepeats)
 {
   DPSRun run;
   vtkNew<vtkPolyData> control;
@@ -671,8 +671,8 @@ DPSRun RunDPS(vtkPolyData* object, vtkPolyData* controlIn, const Mover& move, in
   return run;
 }
 
-DPSFigures MeasureDPS(vtkPolyData* object, vtkPolyData* quadControl, const Mover& move,
-  const Options& options)
+DPSFigures MeasureDPS(
+  vtkPolyData* object, vtkPolyData* quadControl, const Mover& move, const Options& options)
 {
   DPSFigures figures;
   auto control = Triangulated(quadControl);
@@ -680,8 +680,9 @@ DPSFigures MeasureDPS(vtkPolyData* object, vtkPolyData* quadControl, const Mover
   const vtkIdType m = control->GetNumberOfPoints();
   const vtkIdType triangles = control->GetNumberOfCells();
   // A probe on a subsample (about 2e7 point-triangle pairs at most) for the estimate.
-  const vtkIdType sampleSize = std::min<vtkIdType>(
-    n, std::max<vtkIdType>(100, std::min<vtkIdType>(2000, 20000000 / std::max<vtkIdType>(1, triangles))));
+  const vtkIdType sampleSize = std::min<vtkIdType>(n,
+    std::max<vtkIdType>(
+      100, std::min<vtkIdType>(2000, 20000000 / std::max<vtkIdType>(1, triangles))));
   double estBind, estDeform;
   if (sampleSize < n)
   {
@@ -705,7 +706,8 @@ DPSFigures MeasureDPS(vtkPolyData* object, vtkPolyData* quadControl, const Mover
   if (estDeform > 0)
   {
     // Keep the deforms to a fifth of the cap.
-    repeats = std::max(3, std::min(repeats, static_cast<int>(0.2e3 * options.DPSCapSeconds / estDeform)));
+    repeats =
+      std::max(3, std::min(repeats, static_cast<int>(0.2e3 * options.DPSCapSeconds / estDeform)));
   }
   const double estTotalS = 1e-3 * (estBind + repeats * estDeform);
   if (estTotalS > options.DPSCapSeconds || estBytes > options.DPSMemoryGB * 1e9)
@@ -716,10 +718,9 @@ DPSFigures MeasureDPS(vtkPolyData* object, vtkPolyData* quadControl, const Mover
     figures.BytesPerPoint = 8.0 * static_cast<double>(m);
     std::ostringstream note;
     note << "vtkDeformPointSet skipped on " << n << " points x " << m << " control points: est. "
-         << std::fixed << std::setprecision(0) << estTotalS << " s (cap "
-         << options.DPSCapSeconds << " s), weights " << std::setprecision(2) << estBytes / 1e9
-         << " GB (cap " << options.DPSMemoryGB << " GB); estimate from a " << sampleSize
-         << "-point subsample";
+         << std::fixed << std::setprecision(0) << estTotalS << " s (cap " << options.DPSCapSeconds
+         << " s), weights " << std::setprecision(2) << estBytes / 1e9 << " GB (cap "
+         << options.DPSMemoryGB << " GB); estimate from a " << sampleSize << "-point subsample";
     figures.Note = note.str();
     return figures;
   }
@@ -740,9 +741,9 @@ DPSFigures MeasureDPS(vtkPolyData* object, vtkPolyData* quadControl, const Mover
 double BindingBytes(vtkPointSet* bound)
 {
   double bytes = 0.0;
-  for (const char* name : { "FFDTriangle", "FFDBarycentric", "FFDLocal", "FFDBlendTriangle",
-         "FFDBlendBarycentric", "FFDBlendLocal", "FFDBlendWeight", "FFDLimitPatch",
-         "FFDLimitParameter", "FFDLimitLocal" })
+  for (const char* name :
+    { "FFDTriangle", "FFDBarycentric", "FFDLocal", "FFDBlendTriangle", "FFDBlendBarycentric",
+      "FFDBlendLocal", "FFDBlendWeight", "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal" })
   {
     vtkDataArray* array = bound->GetPointData()->GetArray(name);
     if (array)
@@ -794,9 +795,9 @@ Row MeasureOurs(const Config& setup, int threads, vtkPolyData* object, vtkPolyDa
   deform->SetInputConnection(bind->GetOutputPort());
   deform->SetSurfaceConnection(surfaceB->GetOutputPort());
   vtkNew<ErrorCollector> errors;
-  for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(surfaceA.Get()),
-         static_cast<vtkAlgorithm*>(surfaceB.Get()), static_cast<vtkAlgorithm*>(bind.Get()),
-         static_cast<vtkAlgorithm*>(deform.Get()) })
+  for (vtkAlgorithm* a :
+    { static_cast<vtkAlgorithm*>(surfaceA.Get()), static_cast<vtkAlgorithm*>(surfaceB.Get()),
+      static_cast<vtkAlgorithm*>(bind.Get()), static_cast<vtkAlgorithm*>(deform.Get()) })
   {
     errors->Watch(a);
   }
@@ -816,7 +817,8 @@ Row MeasureOurs(const Config& setup, int threads, vtkPolyData* object, vtkPolyDa
     row.Skipped = errors->Errors;
     return row;
   }
-  const int bindRuns = binds[0] < 100.0 ? 11 : (binds[0] < 1000.0 ? 5 : (binds[0] < 10000.0 ? 3 : 1));
+  const int bindRuns =
+    binds[0] < 100.0 ? 11 : (binds[0] < 1000.0 ? 5 : (binds[0] < 10000.0 ? 3 : 1));
   for (int r = 1; r < bindRuns; ++r)
   {
     // A modified object binds anew (a re-run on unchanged inputs keeps the last binding).
@@ -902,7 +904,8 @@ Row MeasureOurs(const Config& setup, int threads, vtkPolyData* object, vtkPolyDa
     row.Floor = Median(floors);
     row.Stream = Median(streams);
     // The same guard against a disturbed round as for the updates.
-    for (int round = 1; round < 3 && row.Floor > 2.0 * *std::min_element(floors.begin(), floors.end()); ++round)
+    for (int round = 1;
+         round < 3 && row.Floor > 2.0 * *std::min_element(floors.begin(), floors.end()); ++round)
     {
       floors.clear();
       for (int r = 0; r < floorRuns; ++r)
@@ -938,9 +941,9 @@ std::string Fmt(double value, bool estimated = false)
 
 const std::vector<std::pair<std::string, int>> Columns = { { "case", -9 }, { "scheme", -13 },
   { "L", 2 }, { "points", 8 }, { "ctrl", 6 }, { "tris", 8 }, { "thr", 3 }, { "build ms", 9 },
-  { "bind1 ms", 9 }, { "bind ms", 9 }, { "ns/pt", 6 }, { "surf upd", 9 }, { "deform", 8 }, { "upd total", 9 },
-  { "floor", 8 }, { "stream", 7 }, { "def/flr", 7 }, { "DPS bind", 10 }, { "DPS def", 9 },
-  { "bind x", 7 }, { "def x", 7 }, { "B/pt", 4 }, { "DPS B/pt", 9 } };
+  { "bind1 ms", 9 }, { "bind ms", 9 }, { "ns/pt", 6 }, { "surf upd", 9 }, { "deform", 8 },
+  { "upd total", 9 }, { "floor", 8 }, { "stream", 7 }, { "def/flr", 7 }, { "DPS bind", 10 },
+  { "DPS def", 9 }, { "bind x", 7 }, { "def x", 7 }, { "B/pt", 4 }, { "DPS B/pt", 9 } };
 
 void PrintCells(const std::vector<std::string>& cells)
 {
@@ -997,10 +1000,10 @@ void PrintRow(const Row& row)
   const double bindX = haveDPS ? d.Bind / (row.Build + row.Bind) : NAN;
   const double defX = haveDPS ? d.Deform / row.UpdateTotal : NAN;
   cells.insert(cells.end(),
-    { std::to_string(row.Triangles), std::to_string(row.Threads), Fmt(row.Build), Fmt(row.FirstBind), Fmt(row.Bind),
-      Fmt(1e6 * row.Bind / static_cast<double>(row.Points)), Fmt(row.SurfaceUpdate),
-      Fmt(row.Deform), Fmt(row.UpdateTotal), Fmt(row.Floor), Fmt(row.Stream),
-      Fmt(row.Deform / row.Floor), haveDPS ? Fmt(d.Bind, d.Estimated) : "-",
+    { std::to_string(row.Triangles), std::to_string(row.Threads), Fmt(row.Build),
+      Fmt(row.FirstBind), Fmt(row.Bind), Fmt(1e6 * row.Bind / static_cast<double>(row.Points)),
+      Fmt(row.SurfaceUpdate), Fmt(row.Deform), Fmt(row.UpdateTotal), Fmt(row.Floor),
+      Fmt(row.Stream), Fmt(row.Deform / row.Floor), haveDPS ? Fmt(d.Bind, d.Estimated) : "-",
       haveDPS ? Fmt(d.Deform, d.Estimated) : "-", haveDPS ? Fmt(bindX, d.Estimated) : "-",
       haveDPS ? Fmt(defX, d.Estimated) : "-", Fmt(row.BytesPerPoint),
       haveDPS ? Fmt(d.BytesPerPoint, d.Estimated) : "-" });
@@ -1030,8 +1033,8 @@ struct DragEdits
     {
       double p[3];
       points->GetPoint(i, p);
-      points->SetPoint(i, -5.0 + scale * (p[0] + 5.0), -4.0 + scale * (p[1] + 4.0),
-        -3.0 + scale * (p[2] + 3.0));
+      points->SetPoint(
+        i, -5.0 + scale * (p[0] + 5.0), -4.0 + scale * (p[1] + 4.0), -3.0 + scale * (p[2] + 3.0));
     }
   }
 
@@ -1122,8 +1125,8 @@ bool SamePointBits(vtkPointSet* a, vtkPointSet* b)
 /// One configuration of the drag case at one thread count: rounds of 10 whole-mesh edits, 10
 /// drag events of one vertex, 10 of ten vertices and 10 of one vertex with the last output held
 /// (as a ParaView representation holds it), the dragged vertex changing each round.
-DragRow MeasureDrag(const Config& setup, int threads, vtkPolyData* object, const DragEdits& edits,
-  int rounds)
+DragRow MeasureDrag(
+  const Config& setup, int threads, vtkPolyData* object, const DragEdits& edits, int rounds)
 {
   DragRow row;
   row.Setup = setup;
@@ -1148,9 +1151,9 @@ DragRow MeasureDrag(const Config& setup, int threads, vtkPolyData* object, const
   deform->SetInputConnection(bind->GetOutputPort());
   deform->SetSurfaceConnection(surfaceB->GetOutputPort());
   vtkNew<ErrorCollector> errors;
-  for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(surfaceA.Get()),
-         static_cast<vtkAlgorithm*>(surfaceB.Get()), static_cast<vtkAlgorithm*>(bind.Get()),
-         static_cast<vtkAlgorithm*>(deform.Get()) })
+  for (vtkAlgorithm* a :
+    { static_cast<vtkAlgorithm*>(surfaceA.Get()), static_cast<vtkAlgorithm*>(surfaceB.Get()),
+      static_cast<vtkAlgorithm*>(bind.Get()), static_cast<vtkAlgorithm*>(deform.Get()) })
   {
     errors->Watch(a);
   }
@@ -1375,8 +1378,8 @@ struct Benchmark
             dpsDone = true;
             if (!dps.Note.empty())
             {
-              this->Notes.push_back(config.Case + ", " + std::to_string(threads) +
-                " thread(s): " + dps.Note);
+              this->Notes.push_back(
+                config.Case + ", " + std::to_string(threads) + " thread(s): " + dps.Note);
               std::cout << "          (" << dps.Note << ")" << std::endl;
             }
           }
@@ -1549,7 +1552,8 @@ struct Benchmark
               << " points in boxes of growing size (Loop level 2)" << std::endl;
     PrintHeader();
     // 6 n^2 + 2 points: n = 4 -> 98, 18 -> 1946, 58 -> 20186.
-    const std::vector<int> sizes = quick ? std::vector<int>{ 2, 4, 8 } : std::vector<int>{ 4, 18, 58 };
+    const std::vector<int> sizes =
+      quick ? std::vector<int>{ 2, 4, 8 } : std::vector<int>{ 4, 18, 58 };
     for (int n : sizes)
     {
       auto control = MakeCubeBox(n, 1.3);
@@ -1593,8 +1597,8 @@ struct Benchmark
         this->SetThreads(threads);
         for (int scheme : { vtkFFDControlSurface::LOOP, vtkFFDControlSurface::CATMULL_CLARK })
         {
-          DragRow row = MeasureDrag({ "drag", scheme, 3, false, false }, threads, object, edits,
-            rounds);
+          DragRow row =
+            MeasureDrag({ "drag", scheme, 3, false, false }, threads, object, edits, rounds);
           if (!row.Skipped.empty() || !row.Bitwise)
           {
             ++this->Failures;
@@ -1672,8 +1676,8 @@ struct Benchmark
         std::cout << (sized ? verdict(one <= target) : "n/a    ") << " (drag) " << r->Points
                   << " points, " << scheme.first << " L3, " << threads
                   << " thr: one vertex dragged " << Fmt(one) << " ms <= " << Fmt(target)
-                  << " ms (full update " << Fmt(full) << " ms, x" << Fmt(full / one)
-                  << "; placed " << Fmt(Median(r->Series[1].Placed)) << " points)" << std::endl;
+                  << " ms (full update " << Fmt(full) << " ms, x" << Fmt(full / one) << "; placed "
+                  << Fmt(Median(r->Series[1].Placed)) << " points)" << std::endl;
       }
       if (scheme.second.size() >= 2)
       {
@@ -1694,12 +1698,12 @@ struct Benchmark
         }
         const double slopes = lines.back().second / lines.front().second;
         const double fixed = lines.back().first - lines.front().first;
-        std::cout << verdict(slopes <= 1.5 && fixed <= 0.2) << " (drag) " << scheme.first
-                  << ", " << threads
+        std::cout << verdict(slopes <= 1.5 && fixed <= 0.2) << " (drag) " << scheme.first << ", "
+                  << threads
                   << " thr: the update grows with the points placed, not with the object "
                      "(slopes x"
-                  << Fmt(slopes) << " <= 1.5, fixed part +" << Fmt(fixed) << " ms <= 0.2):"
-                  << fits.str() << std::endl;
+                  << Fmt(slopes) << " <= 1.5, fixed part +" << Fmt(fixed)
+                  << " ms <= 0.2):" << fits.str() << std::endl;
       }
     }
   }
@@ -1726,8 +1730,11 @@ struct Benchmark
     this->SetThreads(threads);
     std::cout << "\n(tears) " << name << " in a box of " << control->GetNumberOfPoints()
               << " control points, Loop level 3, the edit of ffd_band_blend_study.py (ties by "
-                 "point id), " << threads << " thread(s); L1, L2 = the object split 1-to-4 once, "
-                 "twice" << std::endl;
+                 "point id), "
+              << threads
+              << " thread(s); L1, L2 = the object split 1-to-4 once, "
+                 "twice"
+              << std::endl;
     std::cout << std::left << std::setw(24) << "binding" << std::right << std::setw(4) << "L"
               << std::setw(8) << "points" << std::setw(9) << "max" << std::setw(9) << "99.9%"
               << std::setw(9) << "anchors" << std::setw(7) << "B/pt" << std::setw(10)
@@ -1774,11 +1781,11 @@ struct Benchmark
           objects[level], rest, moved, setting.Mode, setting.Width, setting.Anchors);
         const vtkIdType n = objects[level]->GetNumberOfPoints();
         std::cout << std::left << std::setw(24) << label.str() << std::right << std::setw(4)
-                  << level << std::setw(8) << n << std::setw(9) << Fmt(f.MaxStretch)
-                  << std::setw(9) << Fmt(f.P999Stretch) << std::setw(9)
-                  << Fmt(f.AnchorsPerPoint) << std::setw(7) << Fmt(f.BytesPerPoint)
-                  << std::setw(10) << Fmt(1000.0 * f.BindMs / static_cast<double>(n))
-                  << std::setw(11) << Fmt(f.UpdateMs) << std::endl;
+                  << level << std::setw(8) << n << std::setw(9) << Fmt(f.MaxStretch) << std::setw(9)
+                  << Fmt(f.P999Stretch) << std::setw(9) << Fmt(f.AnchorsPerPoint) << std::setw(7)
+                  << Fmt(f.BytesPerPoint) << std::setw(10)
+                  << Fmt(1000.0 * f.BindMs / static_cast<double>(n)) << std::setw(11)
+                  << Fmt(f.UpdateMs) << std::endl;
       }
     }
   }
@@ -1819,8 +1826,9 @@ struct Benchmark
       }
       if (count)
       {
-        std::cout << verdict(worst < 1.0) << " (a) one update at level 4, 1 thread, < 1 ms:"
-                  << line.str() << " ms" << std::endl;
+        std::cout << verdict(worst < 1.0)
+                  << " (a) one update at level 4, 1 thread, < 1 ms:" << line.str() << " ms"
+                  << std::endl;
       }
       else
       {
@@ -1843,8 +1851,9 @@ struct Benchmark
       std::cout << verdict(r->Deform <= 2.0 * r->Floor) << what << "deform " << Fmt(r->Deform)
                 << " ms <= 2 x floor " << Fmt(r->Floor) << " ms (ratio "
                 << Fmt(r->Deform / r->Floor) << ")" << std::endl;
-      std::cout << verdict(r->Build + r->Bind < 2000.0) << what << "build + bind (target on 2 cores) "
-                << Fmt(r->Build + r->Bind) << " ms < 2000 ms" << std::endl;
+      std::cout << verdict(r->Build + r->Bind < 2000.0) << what
+                << "build + bind (target on 2 cores) " << Fmt(r->Build + r->Bind) << " ms < 2000 ms"
+                << std::endl;
       if (r->DPS.Measured || r->DPS.Estimated)
       {
         const std::string est = r->DPS.Estimated ? " (DPS estimated)" : "";
@@ -1852,8 +1861,8 @@ struct Benchmark
         const double bindX = r->DPS.Bind / (r->Build + r->Bind);
         std::cout << verdict(defX >= 50.0) << what << "DPS deform / our update " << Fmt(defX)
                   << "x >= 50x" << est << std::endl;
-        std::cout << verdict(bindX >= 13.0) << what << "DPS bind / our build + bind "
-                  << Fmt(bindX) << "x >= 13x" << est << std::endl;
+        std::cout << verdict(bindX >= 13.0) << what << "DPS bind / our build + bind " << Fmt(bindX)
+                  << "x >= 13x" << est << std::endl;
       }
     }
     // Memory per point independent of the control mesh size; (c) bind growth.
@@ -1877,7 +1886,8 @@ struct Benchmark
         {
           const double ratio = (r->Build + r->Bind) / (first->Build + first->Bind);
           const double bindOnly = r->Bind / first->Bind;
-          const double logRatio = std::log(double(r->ControlPoints)) / std::log(double(first->ControlPoints));
+          const double logRatio =
+            std::log(double(r->ControlPoints)) / std::log(double(first->ControlPoints));
           const double sizeRatio = double(r->ControlPoints) / double(first->ControlPoints);
           growth << "\n          " << first->ControlPoints << " -> " << r->ControlPoints
                  << " control points (x" << Fmt(sizeRatio) << ", log x" << Fmt(logRatio)
@@ -1886,7 +1896,8 @@ struct Benchmark
           // "about log": allow 2x the log ratio.
           logLike &= bindOnly <= 2.0 * logRatio;
         }
-        std::cout << verdict(logLike) << " (c) bind (vtkFFDBind) grows no faster than ~log(control size), "
+        std::cout << verdict(logLike)
+                  << " (c) bind (vtkFFDBind) grows no faster than ~log(control size), "
                   << maxThreads << " thr:" << growth.str() << std::endl;
       }
     }
@@ -1900,8 +1911,8 @@ struct Benchmark
                   << SchemeLabel(r->Setup) << " L" << r->Setup.Level << ", " << threads
                   << " thr: build + bind " << Fmt(bind) << " ms (Blender 80, target <= 40, x"
                   << Fmt(80.0 / bind) << " faster), update " << Fmt(r->UpdateTotal)
-                  << " ms (Blender 4.5, target <= 0.9, x" << Fmt(4.5 / r->UpdateTotal)
-                  << " faster)" << std::endl;
+                  << " ms (Blender 4.5, target <= 0.9, x" << Fmt(4.5 / r->UpdateTotal) << " faster)"
+                  << std::endl;
       }
       if (minThreads == maxThreads)
       {
@@ -2093,15 +2104,18 @@ int main(int argc, char* argv[])
     std::vector<double> sink(1000, 0.0);
     for (int r = 0; r < 200; ++r)
     {
-      calls.push_back(TimeMs([&] {
-        tbb::parallel_for(tbb::blocked_range<vtkIdType>(0, 1000, 100),
-          [&](const tbb::blocked_range<vtkIdType>& range) {
-            for (vtkIdType i = range.begin(); i < range.end(); ++i)
+      calls.push_back(TimeMs(
+        [&]
+        {
+          tbb::parallel_for(tbb::blocked_range<vtkIdType>(0, 1000, 100),
+            [&](const tbb::blocked_range<vtkIdType>& range)
             {
-              sink[i] += 1.0;
-            }
-          });
-      }));
+              for (vtkIdType i = range.begin(); i < range.end(); ++i)
+              {
+                sink[i] += 1.0;
+              }
+            });
+        }));
     }
     dispatch << " " << t << " thr " << Fmt(1e3 * Median(calls)) << " us;";
   }
@@ -2153,8 +2167,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::cerr << "unknown case " << c
-                << " (a, b, c, bunny, refine, tears, blendcost, drag, all)" << std::endl;
+      std::cerr << "unknown case " << c << " (a, b, c, bunny, refine, tears, blendcost, drag, all)"
+                << std::endl;
       return 2;
     }
   }

@@ -31,7 +31,7 @@ bool ffdtest::CheckClosedOutwardWithCGAL(vtkPolyData* mesh, const std::string& w
 {
   const CGALMesh cgal = ToCGAL(mesh);
   bool ok = Check(CGAL::is_closed(cgal), what + ": CGAL is_closed");
-  ok &= Check(CGAL::Polygon_mesh_processing::is_outward_oriented(cgal),
-    what + ": CGAL is_outward_oriented");
+  ok &= Check(
+    CGAL::Polygon_mesh_processing::is_outward_oriented(cgal), what + ": CGAL is_outward_oriented");
   return ok;
 }

@@ -57,10 +57,12 @@ inline int CountComponents(vtkPolyData* mesh)
 /// same place, every point used.
 inline bool CheckClosedControlMesh(vtkPolyData* mesh, const std::string& what)
 {
-  bool ok = Check(mesh->GetNumberOfPolys() > 0 && mesh->GetNumberOfCells() == mesh->GetNumberOfPolys(),
-    what + ": polygons only (" + std::to_string(mesh->GetNumberOfPolys()) + ")");
+  bool ok =
+    Check(mesh->GetNumberOfPolys() > 0 && mesh->GetNumberOfCells() == mesh->GetNumberOfPolys(),
+      what + ": polygons only (" + std::to_string(mesh->GetNumberOfPolys()) + ")");
   ok &= Check(CountFeatureEdges(mesh, true) == 0, what + ": no boundary edge (vtkFeatureEdges)");
-  ok &= Check(CountFeatureEdges(mesh, false) == 0, what + ": no non-manifold edge (vtkFeatureEdges)");
+  ok &=
+    Check(CountFeatureEdges(mesh, false) == 0, what + ": no non-manifold edge (vtkFeatureEdges)");
 
   std::set<std::pair<vtkIdType, vtkIdType>> directed;
   bool once = true, distinct = true, nonzero = true;
@@ -144,8 +146,8 @@ inline double DistanceToSurface(vtkPointSet* object, vtkPolyData* mesh)
 /// Binds `object` to the Loop level-2 surface of `control` and deforms it with the control
 /// mesh unchanged and with every control point moved by `shift`: checks that the first leaves
 /// the object in place and the second translates it by `shift`, within 1e-9 of its diagonal.
-inline bool CheckBindAndDeform(vtkPolyData* control, vtkPointSet* object, const double shift[3],
-  const std::string& what)
+inline bool CheckBindAndDeform(
+  vtkPolyData* control, vtkPointSet* object, const double shift[3], const std::string& what)
 {
   vtkNew<vtkFFDControlSurface> rest;
   rest->SetInputData(control);
@@ -157,10 +159,12 @@ inline bool CheckBindAndDeform(vtkPolyData* control, vtkPointSet* object, const 
   vtkNew<vtkFFDDeform> identity;
   identity->SetInputConnection(bind->GetOutputPort());
   identity->SetSurfaceConnection(rest->GetOutputPort());
-  bool ok = Check(identity->GetExecutive()->Update() == 1, what + ": control surface, bind and deform run");
+  bool ok =
+    Check(identity->GetExecutive()->Update() == 1, what + ": control surface, bind and deform run");
   const double diagonal = Diagonal(object);
   const double still = MaxDistance(object, identity->GetOutput()) / diagonal;
-  ok &= Check(still < 1e-9, what + ": no edit leaves the object in place (" + Format(still) + " x diagonal)");
+  ok &= Check(
+    still < 1e-9, what + ": no edit leaves the object in place (" + Format(still) + " x diagonal)");
 
   auto moved = vtkSmartPointer<vtkPolyData>::New();
   moved->DeepCopy(control);
@@ -177,10 +181,12 @@ inline bool CheckBindAndDeform(vtkPolyData* control, vtkPointSet* object, const 
   vtkNew<vtkFFDDeform> deform;
   deform->SetInputConnection(bind->GetOutputPort());
   deform->SetSurfaceConnection(movedSurface->GetOutputPort());
-  ok &= Check(deform->GetExecutive()->Update() == 1, what + ": deform with the moved control mesh runs");
+  ok &= Check(
+    deform->GetExecutive()->Update() == 1, what + ": deform with the moved control mesh runs");
   double worst = 0.0;
   vtkPointSet* result = deform->GetOutput();
-  ok &= Check(result->GetNumberOfPoints() == object->GetNumberOfPoints(), what + ": as many points");
+  ok &=
+    Check(result->GetNumberOfPoints() == object->GetNumberOfPoints(), what + ": as many points");
   for (vtkIdType i = 0; i < std::min(result->GetNumberOfPoints(), object->GetNumberOfPoints()); ++i)
   {
     double p[3], q[3];

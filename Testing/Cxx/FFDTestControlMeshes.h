@@ -18,7 +18,6 @@
 #include "vtkFFDCheckControlMesh.h"
 #include "vtkFFDControlSurface.h"
 
-
 #include <array>
 #include <string>
 #include <vector>

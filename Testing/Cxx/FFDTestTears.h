@@ -100,7 +100,8 @@ inline std::vector<vtkIdType> Lowest(vtkPolyData* control, int axis, vtkIdType c
   std::vector<vtkIdType> ids(control->GetNumberOfPoints());
   std::iota(ids.begin(), ids.end(), 0);
   std::stable_sort(ids.begin(), ids.end(),
-    [&](vtkIdType a, vtkIdType b) { return control->GetPoint(a)[axis] < control->GetPoint(b)[axis]; });
+    [&](vtkIdType a, vtkIdType b)
+    { return control->GetPoint(a)[axis] < control->GetPoint(b)[axis]; });
   ids.resize(count);
   return ids;
 }
@@ -187,8 +188,8 @@ inline std::vector<double> EdgeStretches(vtkPolyData* mesh, vtkPointSet* deforme
     mesh->GetPoint(edge.second, b);
     deformed->GetPoint(edge.first, a1);
     deformed->GetPoint(edge.second, b1);
-    stretches.push_back(std::sqrt(vtkMath::Distance2BetweenPoints(a1, b1) /
-      vtkMath::Distance2BetweenPoints(a, b)));
+    stretches.push_back(
+      std::sqrt(vtkMath::Distance2BetweenPoints(a1, b1) / vtkMath::Distance2BetweenPoints(a, b)));
   }
   return stretches;
 }
@@ -214,7 +215,7 @@ struct Figures
   double AnchorsPerPoint = 0.0; // used anchors, mean
   double BytesPerPoint = 0.0;   // the binding's point arrays
   double BindMs = 0.0;
-  double UpdateMs = 0.0;        // the deformation of an already bound object
+  double UpdateMs = 0.0; // the deformation of an already bound object
 };
 
 /// Bind `object` to `rest` (a control surface output) in `mode`, deform it with `moved`, and
@@ -240,8 +241,8 @@ inline Figures Measure(vtkPolyData* object, vtkPolyData* rest, vtkPolyData* move
     const std::string name = array && array->GetName() ? array->GetName() : "";
     if (name.rfind("FFD", 0) == 0)
     {
-      figures.BytesPerPoint += static_cast<double>(array->GetNumberOfComponents()) *
-        array->GetDataTypeSize();
+      figures.BytesPerPoint +=
+        static_cast<double>(array->GetNumberOfComponents()) * array->GetDataTypeSize();
     }
   }
   vtkDataArray* triangles = bound->GetPointData()->GetArray("FFDBlendTriangle");
@@ -265,7 +266,8 @@ inline Figures Measure(vtkPolyData* object, vtkPolyData* rest, vtkPolyData* move
   deform->Update();
   figures.UpdateMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   const std::vector<double> stretches = EdgeStretches(object, deform->GetOutput());
-  figures.MaxStretch = stretches.empty() ? 0.0 : *std::max_element(stretches.begin(), stretches.end());
+  figures.MaxStretch =
+    stretches.empty() ? 0.0 : *std::max_element(stretches.begin(), stretches.end());
   figures.P999Stretch = Percentile(stretches, 0.999);
   if (deformedOut)
   {

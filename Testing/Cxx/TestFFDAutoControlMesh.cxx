@@ -79,8 +79,8 @@ vtkSmartPointer<vtkPolyData> Sphere(double radius, double x, double y, double z,
 /// Checks a control mesh made for `object`: valid, at most `target` vertices, `components`
 /// components and Euler characteristic `euler`, every object point within `fraction` of the
 /// diagonal, bind and deform work.
-bool CheckAutoMesh(const Run& run, vtkPointSet* object, vtkIdType target, int components,
-  int euler, double fraction, const std::string& what)
+bool CheckAutoMesh(const Run& run, vtkPointSet* object, vtkIdType target, int components, int euler,
+  double fraction, const std::string& what)
 {
   bool ok = Check(run.Status == 1, what + ": Update succeeds");
   if (!ok)
@@ -90,20 +90,24 @@ bool CheckAutoMesh(const Run& run, vtkPointSet* object, vtkIdType target, int co
   vtkPolyData* mesh = run.Mesh;
   ok &= ffdtest::CheckClosedControlMesh(mesh, what);
   ok &= Check(mesh->GetNumberOfPoints() <= target && mesh->GetNumberOfPoints() >= 4,
-    what + ": " + std::to_string(mesh->GetNumberOfPoints()) + " vertices, at most " + std::to_string(target));
+    what + ": " + std::to_string(mesh->GetNumberOfPoints()) + " vertices, at most " +
+      std::to_string(target));
   ok &= Check(ffdtest::CountComponents(mesh) == components,
-    what + ": " + std::to_string(ffdtest::CountComponents(mesh)) + " components, expected " + std::to_string(components));
+    what + ": " + std::to_string(ffdtest::CountComponents(mesh)) + " components, expected " +
+      std::to_string(components));
   ok &= Check(ffdtest::EulerCharacteristic(mesh) == euler,
-    what + ": Euler characteristic " + std::to_string(ffdtest::EulerCharacteristic(mesh)) + ", expected " + std::to_string(euler));
+    what + ": Euler characteristic " + std::to_string(ffdtest::EulerCharacteristic(mesh)) +
+      ", expected " + std::to_string(euler));
   const double diagonal = ffdtest::Diagonal(object);
   const double distance = ffdtest::DistanceToSurface(object, mesh);
   std::cout << "  " << what << ": " << mesh->GetNumberOfPoints() << " vertices (wrap "
-            << run.WrapVertices << ", " << run.Attempts << " attempt(s)), "
-            << run.Seconds << " s, object-to-mesh distance " << distance / diagonal
-            << " x diagonal, " << run.Outside << " of " << object->GetNumberOfPoints()
-            << " object points outside" << std::endl;
+            << run.WrapVertices << ", " << run.Attempts << " attempt(s)), " << run.Seconds
+            << " s, object-to-mesh distance " << distance / diagonal << " x diagonal, "
+            << run.Outside << " of " << object->GetNumberOfPoints() << " object points outside"
+            << std::endl;
   ok &= Check(distance <= fraction * diagonal,
-    what + ": every object point within " + Format(fraction) + " x diagonal of the mesh (" + Format(distance / diagonal) + ")");
+    what + ": every object point within " + Format(fraction) + " x diagonal of the mesh (" +
+      Format(distance / diagonal) + ")");
   ok &= Check(std::abs(distance - run.FilterDistance) <= 1e-6 * diagonal,
     what + ": the filter's ObjectDistance agrees with vtkCellLocator");
   const double shift[3] = { 0.1 * diagonal, -0.05 * diagonal, 0.2 * diagonal };
@@ -125,10 +129,12 @@ int TeapotCases(ffdtest::MessageObserver* observer)
   reader->Update();
   vtkPolyData* teapot = reader->GetOutput();
   // At alpha 0.05 the handle's hole is closed over (genus 0); at 0.03 it stays (genus 1).
-  bool ok = CheckAutoMesh(AutoControl(teapot, 200, false, observer), teapot, 200, 1, 2, 0.1, "teapot");
-  ok &= CheckAutoMesh(AutoControl(teapot, 200, false, observer, 0.03), teapot, 200, 1, 0, 0.1,
-    "teapot, alpha 0.03");
-  ok &= CheckAutoMesh(AutoControl(teapot, 40, false, observer), teapot, 40, 1, 2, 0.15, "teapot, 40 vertices");
+  bool ok =
+    CheckAutoMesh(AutoControl(teapot, 200, false, observer), teapot, 200, 1, 2, 0.1, "teapot");
+  ok &= CheckAutoMesh(
+    AutoControl(teapot, 200, false, observer, 0.03), teapot, 200, 1, 0, 0.1, "teapot, alpha 0.03");
+  ok &= CheckAutoMesh(
+    AutoControl(teapot, 40, false, observer), teapot, 40, 1, 2, 0.15, "teapot, 40 vertices");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 }
@@ -156,28 +162,32 @@ int TestFFDAutoControlMesh(int argc, char* argv[])
   append->AddInputConnection(cube->GetOutputPort());
   append->Update();
   vtkPolyData* pieces = append->GetOutput();
-  ok &= CheckAutoMesh(AutoControl(pieces, 150, false, observer), pieces, 150, 3, 6, 0.05, "three pieces");
+  ok &= CheckAutoMesh(
+    AutoControl(pieces, 150, false, observer), pieces, 150, 3, 6, 0.05, "three pieces");
   ok &= CheckAutoMesh(AutoControl(pieces, 150, true, observer), pieces, 150, 1, 2, 0.15,
     "three pieces, single component");
 
   // The same points without cells, and as a tetrahedral volume mesh.
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(pieces->GetPoints());
-  ok &= CheckAutoMesh(AutoControl(cloud, 100, true, observer), cloud, 100, 1, 2, 0.15, "point cloud");
+  ok &=
+    CheckAutoMesh(AutoControl(cloud, 100, true, observer), cloud, 100, 1, 2, 0.15, "point cloud");
   vtkNew<vtkDelaunay3D> delaunay;
   delaunay->SetInputData(Sphere(1.0, 0.0, 0.0, 0.0, 16));
   delaunay->Update();
   vtkUnstructuredGrid* volume = delaunay->GetOutput();
   ok &= Check(volume->GetNumberOfCells() > 100, "volume mesh: a tetrahedral grid");
-  ok &= CheckAutoMesh(AutoControl(volume, 60, false, observer), volume, 60, 1, 2, 0.05, "volume mesh");
+  ok &=
+    CheckAutoMesh(AutoControl(volume, 60, false, observer), volume, 60, 1, 2, 0.05, "volume mesh");
 
   // A 100k-triangle object: timing only.
   auto big = Sphere(1.0, 0.0, 0.0, 0.0, 225);
   const Run bigRun = AutoControl(big, 200, false, observer);
-  std::cout << "100k-triangle sphere (" << big->GetNumberOfCells() << " triangles): "
-            << bigRun.Mesh->GetNumberOfPoints() << " vertices in " << bigRun.Seconds << " s"
-            << std::endl;
-  ok &= Check(bigRun.Status == 1 && bigRun.Mesh->GetNumberOfPoints() <= 200, "100k-triangle sphere: done");
+  std::cout << "100k-triangle sphere (" << big->GetNumberOfCells()
+            << " triangles): " << bigRun.Mesh->GetNumberOfPoints() << " vertices in "
+            << bigRun.Seconds << " s" << std::endl;
+  ok &= Check(
+    bigRun.Status == 1 && bigRun.Mesh->GetNumberOfPoints() <= 200, "100k-triangle sphere: done");
 
   // Bad input.
   Run bad = AutoControl(pieces, 3, false, observer);
@@ -188,8 +198,8 @@ int TestFFDAutoControlMesh(int argc, char* argv[])
   nan->DeepCopy(pieces);
   nan->GetPoints()->SetPoint(7, 0.0, std::numeric_limits<double>::infinity(), 0.0);
   bad = AutoControl(nan, 100, false, observer);
-  ok &= Check(bad.Status == 0 && observer->ErrorSays("non-finite") && observer->ErrorSays("point 7") &&
-      bad.Mesh->GetNumberOfPoints() == 0,
+  ok &= Check(bad.Status == 0 && observer->ErrorSays("non-finite") &&
+      observer->ErrorSays("point 7") && bad.Mesh->GetNumberOfPoints() == 0,
     "infinite coordinate: an error naming the point, empty output");
   vtkNew<vtkPolyData> empty;
   const Run none = AutoControl(empty, 100, false, observer);

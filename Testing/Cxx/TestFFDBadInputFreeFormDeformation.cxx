@@ -103,12 +103,13 @@ bool ExpectError(Scene& scene, int port, vtkPolyData* bad, const Words& words,
 bool TestMovedMeshMismatch(Scene& scene)
 {
   bool ok = true;
-  auto extraPoint = Changed(scene.Moved, [](vtkPolyData* mesh)
-    { mesh->GetPoints()->InsertNextPoint(0.0, 0.0, 3.0); });
+  auto extraPoint = Changed(
+    scene.Moved, [](vtkPolyData* mesh) { mesh->GetPoints()->InsertNextPoint(0.0, 0.0, 3.0); });
   ok &= ExpectError(scene, 2, extraPoint,
     { "the Moved Control Mesh has 9 points and the Control Mesh 8", "same points, same faces" },
     "a moved mesh with one more point");
-  auto otherFaces = Changed(scene.Moved, [](vtkPolyData* mesh)
+  auto otherFaces = Changed(scene.Moved,
+    [](vtkPolyData* mesh)
     {
       vtkNew<vtkCellArray> polys;
       vtkIdType n;
@@ -132,10 +133,11 @@ bool TestControlMeshFaults(Scene& scene)
 {
   bool ok = true;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto noPolygons = Changed(scene.Control, [](vtkPolyData* mesh)
-    { mesh->SetPolys(vtkSmartPointer<vtkCellArray>::New()); });
+  auto noPolygons = Changed(
+    scene.Control, [](vtkPolyData* mesh) { mesh->SetPolys(vtkSmartPointer<vtkCellArray>::New()); });
   ok &= ExpectError(scene, 1, noPolygons, { "the Control Mesh: " }, "a control mesh of no faces");
-  auto nonManifold = Changed(scene.Control, [](vtkPolyData* mesh)
+  auto nonManifold = Changed(scene.Control,
+    [](vtkPolyData* mesh)
     {
       // The first face again: each of its edges is then in three faces.
       vtkNew<vtkIdList> face;
@@ -146,8 +148,8 @@ bool TestControlMeshFaults(Scene& scene)
     "a control mesh with a face twice");
   auto nanControl =
     Changed(scene.Control, [nan](vtkPolyData* mesh) { mesh->GetPoints()->SetPoint(3, nan, 0, 0); });
-  ok &= ExpectError(scene, 1, nanControl, { "the Control Mesh: ", "control point 3" },
-    "a NaN control point");
+  ok &= ExpectError(
+    scene, 1, nanControl, { "the Control Mesh: ", "control point 3" }, "a NaN control point");
   auto nanMoved =
     Changed(scene.Moved, [nan](vtkPolyData* mesh) { mesh->GetPoints()->SetPoint(5, 0, nan, 0); });
   ok &= ExpectError(scene, 2, nanMoved, { "the Moved Control Mesh: ", "control point 5" },
@@ -183,7 +185,8 @@ bool TestSettingFaults(Scene& scene)
 
 bool TestWarningsPassedOn(Scene& scene)
 {
-  auto withLine = Changed(scene.Control, [](vtkPolyData* mesh)
+  auto withLine = Changed(scene.Control,
+    [](vtkPolyData* mesh)
     {
       vtkNew<vtkCellArray> lines;
       const vtkIdType line[2] = { 0, 1 };

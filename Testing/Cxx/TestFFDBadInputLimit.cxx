@@ -13,16 +13,16 @@
 #include "FFDTestUtilities.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkFFDAdaptiveRefine.h"
 #include "vtkFFDBind.h"
 #include "vtkFFDControlSurface.h"
-#include "vtkFFDAdaptiveRefine.h"
 #include "vtkFFDDeform.h"
-#include "vtkTrivialProducer.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
+#include "vtkTrivialProducer.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -42,8 +42,8 @@ using Words = std::vector<std::string>;
 using ffdtest::IsEmpty;
 
 /// Update `deform` and check it fails, naming every one of `words`, with an empty output.
-bool ExpectError(vtkFFDDeform* deform, MessageObserver* observer, const Words& words,
-  const std::string& what)
+bool ExpectError(
+  vtkFFDDeform* deform, MessageObserver* observer, const Words& words, const std::string& what)
 {
   observer->Clear();
   const int status = deform->GetExecutive()->Update();
@@ -131,8 +131,8 @@ bool TestBindingArrays(const Scene& scene)
   const vtkIdType n = scene.Bound->GetNumberOfPoints();
   bool ok = Check(scene.Bound->GetPointData()->HasArray("FFDLimitPatch") == 1,
     "the object is bound to the limit surface");
-  auto missing = Edited<vtkPointSet>(scene.Bound,
-    [](vtkPointSet* copy) { copy->GetPointData()->RemoveArray("FFDLimitParameter"); });
+  auto missing = Edited<vtkPointSet>(
+    scene.Bound, [](vtkPointSet* copy) { copy->GetPointData()->RemoveArray("FFDLimitParameter"); });
   ok &= Rejected(scene, missing, scene.Surface, { "no point array 'FFDLimitParameter'" },
     "object without FFDLimitParameter");
 
@@ -284,9 +284,9 @@ bool TestBlendedBindingArrays(const Scene& scene)
 bool TestSignatures(const Scene& scene)
 {
   auto box = ffdtest::MakeBox(2);
-  bool ok = Rejected(scene, scene.Bound, LimitSurface(box, 3),
-    { "does not match", "level 2", "level 3" },
-    "a limit surface of level 3 for a binding of level 2");
+  bool ok =
+    Rejected(scene, scene.Bound, LimitSurface(box, 3), { "does not match", "level 2", "level 3" },
+      "a limit surface of level 3 for a binding of level 2");
   auto edited = Edited<vtkPointSet>(scene.Bound,
     [](vtkPointSet* copy)
     {
@@ -307,8 +307,8 @@ bool TestLimitSurfaceArrays(const Scene& scene)
   auto outside = Edited<vtkPolyData>(scene.Surface,
     [](vtkPolyData* copy)
     {
-      auto* points = vtkIdTypeArray::SafeDownCast(
-        copy->GetFieldData()->GetAbstractArray("FFDLimitFacePoints"));
+      auto* points =
+        vtkIdTypeArray::SafeDownCast(copy->GetFieldData()->GetAbstractArray("FFDLimitFacePoints"));
       points->SetValue(4, 1000);
     });
   bool ok = Rejected(scene, scene.Bound, outside, { "limit face point 4", "1000" },
@@ -341,8 +341,8 @@ bool TestAdaptiveRefine(
   bool ok = Check(refine->GetExecutive()->Update() == 0, "refine a limit binding: Update fails");
   ok &= Check(observer->ErrorSays(named) && observer->ErrorSays("Limit off"),
     "refine a limit binding: the error names the " + named + " and the way out");
-  ok &= Check(
-    IsEmpty(refine->GetOutputDataObject(0)), "refine a limit binding: the output is empty");
+  ok &=
+    Check(IsEmpty(refine->GetOutputDataObject(0)), "refine a limit binding: the output is empty");
   if (!ok)
   {
     std::cout << "  the errors were: " << observer->Errors << std::endl;
@@ -404,8 +404,7 @@ int TestFFDBadInputLimit(int, char*[])
   ok &= TestBlendedBindingArrays(blended);
   ok &= TestSignatures(blended);
   ok &= TestLimitSurfaceArrays(blended);
-  ok &= TestAdaptiveRefine(
-    blended, "blended binding with limit anchors ('FFDBlendLimitPatch')");
+  ok &= TestAdaptiveRefine(blended, "blended binding with limit anchors ('FFDBlendLimitPatch')");
   ok &= TestLimitTooLarge();
   std::cout << (ok ? "TestFFDBadInputLimit passed" : "TestFFDBadInputLimit FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

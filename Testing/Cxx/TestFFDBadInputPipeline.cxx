@@ -432,8 +432,8 @@ bool TestObjectFaults()
     pipeline.Observer->Clear();
     const std::string what = "vtkFFDBind, object point 3 at 1e35";
     ok &= Check(pipeline.Bind->GetExecutive()->Update() == 0, what + ": fails");
-    ok &= Says(pipeline.Observer, { "1 object points could not be bound", "the first is point 3" },
-      what);
+    ok &= Says(
+      pipeline.Observer, { "1 object points could not be bound", "the first is point 3" }, what);
     ok &= Check(IsEmpty(pipeline.Bind->GetOutputDataObject(0)), what + ": the output is empty");
     ++ErrorCases;
   }
@@ -728,13 +728,15 @@ bool TestBlendedFaults()
       },
       { "'FFDBlendLocal' has 3 components, expected 72" } },
     { "an FFDBlendTriangle outside the surface",
-      [](vtkPointSet* b) { b->GetPointData()->GetArray("FFDBlendTriangle")->SetComponent(3, 0, 1e6); },
+      [](vtkPointSet* b)
+      { b->GetPointData()->GetArray("FFDBlendTriangle")->SetComponent(3, 0, 1e6); },
       { "1 points of 'FFDBlendTriangle' name a triangle outside" } },
     { "a NaN in FFDBlendWeight",
       [](vtkPointSet* b)
       {
-        b->GetPointData()->GetArray("FFDBlendWeight")->SetComponent(
-          5, 0, std::numeric_limits<double>::quiet_NaN());
+        b->GetPointData()
+          ->GetArray("FFDBlendWeight")
+          ->SetComponent(5, 0, std::numeric_limits<double>::quiet_NaN());
       },
       { "'FFDBlendWeight' at point 5", "sum to 1" } },
     { "FFDBlendWeight tripled",

@@ -121,7 +121,8 @@ int TestFFDBadInputRefine(int, char*[])
   oneWeight->SetNumberOfTuples(badBlend->GetNumberOfPoints());
   oneWeight->Fill(1.0);
   badBlend->GetPointData()->AddArray(oneWeight);
-  ok &= f.Fails("blended binding with 1-component weights", { "FFDBlendWeight" },
+  ok &= f.Fails(
+    "blended binding with 1-component weights", { "FFDBlendWeight" },
     [&] { refine->SetInputData(badBlend); },
     [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });
   // A blended binding whose stored BlendWidth is negative, or not one number.
@@ -133,7 +134,8 @@ int TestFFDBadInputRefine(int, char*[])
     width->SetNumberOfTuples(values);
     width->Fill(values == 1 ? -2.0 : 2.0);
     badWidth->GetFieldData()->AddArray(width);
-    ok &= f.Fails(values == 1 ? "blended binding with BlendWidth -2" : "two BlendWidths",
+    ok &= f.Fails(
+      values == 1 ? "blended binding with BlendWidth -2" : "two BlendWidths",
       { "FFDBlendWidth", values == 1 ? "-2" : "holds 2 numbers" },
       [&] { refine->SetInputData(badWidth); },
       [&f] { f.Refine->SetInputConnection(f.Pipe.Bind->GetOutputPort()); });

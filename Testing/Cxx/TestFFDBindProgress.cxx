@@ -56,8 +56,8 @@ int TestFFDBindProgress(int, char*[])
     values += " " + std::to_string(x);
   }
   std::cout << "progress values:" << values << std::endl;
-  ok &= Check(!v.empty() && v.front() == 0.0 && v.back() == 1.0,
-    "progress starts at 0 and ends at 1");
+  ok &=
+    Check(!v.empty() && v.front() == 0.0 && v.back() == 1.0, "progress starts at 0 and ends at 1");
   ok &= Check(increasing, "progress never decreases");
   ok &= Check(between >= 5,
     "progress reports " + std::to_string(between) + " values strictly between 0 and 1 (need 5)");

@@ -128,8 +128,8 @@ int TestFFDBindingKinds(int, char*[])
     deform->SetSurfaceConnection(surface->GetOutputPort());
     deform->Update();
     const double error = LargestDistance(deform->GetOutput(), object);
-    ok &= Check(error < 1e-9, what + ": the rest surface gives the points back (" +
-        ffdtest::Format(error) + ")");
+    ok &= Check(error < 1e-9,
+      what + ": the rest surface gives the points back (" + ffdtest::Format(error) + ")");
     for (const Case& next : Cases)
     {
       if (next.Limit != c.Limit || next.Kind == c.Kind)

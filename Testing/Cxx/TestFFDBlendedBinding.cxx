@@ -40,8 +40,8 @@ using ffdtest::Format;
 using ffdtest::Transformed;
 
 /// The object deformed from `control` to `moved`, blended, at `level`.
-vtkSmartPointer<vtkPointSet> Blended(vtkPolyData* control, vtkPolyData* moved,
-  vtkPointSet* object, const ffdtest::Setting& setting, int level)
+vtkSmartPointer<vtkPointSet> Blended(vtkPolyData* control, vtkPolyData* moved, vtkPointSet* object,
+  const ffdtest::Setting& setting, int level)
 {
   auto rest = ffdtest::MakeSurface(control, setting, level);
   auto after = ffdtest::MakeSurface(moved, setting, level);
@@ -93,11 +93,11 @@ bool CheckArrays(vtkPointSet* bound, int anchors)
   auto* barycentric = bound->GetPointData()->GetArray("FFDBlendBarycentric");
   auto* local = bound->GetPointData()->GetArray("FFDBlendLocal");
   if (!Check(triangle && weight && barycentric && local &&
-        triangle->GetNumberOfComponents() == anchors &&
-        weight->GetNumberOfComponents() == anchors &&
-        barycentric->GetNumberOfComponents() == 2 * anchors &&
-        local->GetNumberOfComponents() == 3 * anchors &&
-        !bound->GetPointData()->GetArray("FFDTriangle"),
+          triangle->GetNumberOfComponents() == anchors &&
+          weight->GetNumberOfComponents() == anchors &&
+          barycentric->GetNumberOfComponents() == 2 * anchors &&
+          local->GetNumberOfComponents() == 3 * anchors &&
+          !bound->GetPointData()->GetArray("FFDTriangle"),
         "blended arrays with " + std::to_string(anchors) + " slots, and no nearest arrays"))
   {
     return false;
@@ -210,14 +210,13 @@ int TearCases()
     auto refined = ffdtears::Refined(object, level);
     for (int mode : { vtkFFDBind::NEAREST, vtkFFDBind::BLENDED })
     {
-      const ffdtears::Figures f = ffdtears::Measure(refined, rest, after, mode,
-        defaults->GetBlendWidth(), defaults->GetMaximumAnchors());
+      const ffdtears::Figures f = ffdtears::Measure(
+        refined, rest, after, mode, defaults->GetBlendWidth(), defaults->GetMaximumAnchors());
       figures[mode][level] = f;
       std::cout << "  L" << level << " (" << refined->GetNumberOfPoints() << " points) "
-                << (mode == vtkFFDBind::NEAREST ? "nearest" : "blended")
-                << ": max stretch " << f.MaxStretch << ", 99.9th percentile " << f.P999Stretch
-                << ", anchors per point " << f.AnchorsPerPoint << ", " << f.BytesPerPoint
-                << " bytes per point" << std::endl;
+                << (mode == vtkFFDBind::NEAREST ? "nearest" : "blended") << ": max stretch "
+                << f.MaxStretch << ", 99.9th percentile " << f.P999Stretch << ", anchors per point "
+                << f.AnchorsPerPoint << ", " << f.BytesPerPoint << " bytes per point" << std::endl;
     }
   }
   const ffdtears::Figures* nearest = figures[vtkFFDBind::NEAREST];
@@ -250,10 +249,11 @@ int TestFFDBlendedBinding(int argc, char* argv[])
   std::vector<double> corners;
   for (int i = 0; i < 8; ++i)
   {
-    corners.insert(corners.end(), { (i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0 });
+    corners.insert(
+      corners.end(), { (i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0 });
   }
-  auto openCube = ffdtest::MakePolyData(corners,
-    { { 0, 2, 3, 1 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } });
+  auto openCube = ffdtest::MakePolyData(
+    corners, { { 0, 2, 3, 1 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } });
   bool ok = CheckExactness("box 2x2", box);
   ok &= CheckExactness("open cube", openCube);
   ok &= CheckPiecesAndReExecution(box);

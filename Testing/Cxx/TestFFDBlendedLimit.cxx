@@ -8,9 +8,10 @@
 //   the box without its top (valence 3, open), a pentagonal prism (pentagons: Catmull-Clark
 //   n-gons of 5 ptex faces, Loop fans).
 // - Continuity (Cxx.TestFFDBlendedLimit.SharedData, skipped without spot): the tear measure of
-//   TestFFDBlendedBinding (FFDTestTears.h) with Limit on, Loop level 3: the largest stretch at L0, L1, L2 within 10 % of the facet anchors' (Limit off),
-//   and its growth from L0 to L2 within 5 % of theirs; near the pentagons of the prism, where
-//   the ptex maps of n-gons and fans meet, within 1.25x of facet anchors' at L1 and L3.
+//   TestFFDBlendedBinding (FFDTestTears.h) with Limit on, Loop level 3: the largest stretch at L0,
+//   L1, L2 within 10 % of the facet anchors' (Limit off), and its growth from L0 to L2 within 5 %
+//   of theirs; near the pentagons of the prism, where the ptex maps of n-gons and fans meet,
+//   within 1.25x of facet anchors' at L1 and L3.
 // - The segment of issue 20 (TestFFDLimitBinding), blended: largest |p''|, turns and kinks
 //   (runs of samples with |p''| > 5) for limit and facet anchors, printed. The blend's own kinks
 //   (weights, chord feet) dominate the largest |p''| for both; the assertions are what was
@@ -19,8 +20,8 @@
 //   where facet anchors are piecewise straight.
 // - FFDInfluence of a blended limit binding: over all control points the influences sum to 1.
 
-#include "FFDTestTears.h"
 #include "FFDTestSegment.h"
+#include "FFDTestTears.h"
 #include "FFDTestUtilities.h"
 
 #include "vtkFFDBind.h"
@@ -52,9 +53,9 @@ using ffdsegment::Top;
 using ffdtest::Transformed;
 
 /// `object` bound blended to `control`'s surface and deformed with `moved`'s.
-vtkSmartPointer<vtkPointSet> Blended(vtkPolyData* control, vtkPolyData* moved,
-  vtkPointSet* object, int scheme, bool limit, int level,
-  vtkSmartPointer<vtkPointSet>* bound = nullptr, double width = -1.0)
+vtkSmartPointer<vtkPointSet> Blended(vtkPolyData* control, vtkPolyData* moved, vtkPointSet* object,
+  int scheme, bool limit, int level, vtkSmartPointer<vtkPointSet>* bound = nullptr,
+  double width = -1.0)
 {
   const ffdtest::Setting setting{ scheme, limit };
   auto rest = ffdtest::MakeSurface(control, setting, level);
@@ -150,8 +151,8 @@ bool TestIdentityAndRigid()
     const char* Name;
     vtkSmartPointer<vtkPolyData> Control;
   };
-  const Mesh meshes[] = { { "icosahedron", ffdtest::MakeIcosahedron() },
-    { "open box", OpenBox() }, { "pentagonal prism", PentagonalPrism() } };
+  const Mesh meshes[] = { { "icosahedron", ffdtest::MakeIcosahedron() }, { "open box", OpenBox() },
+    { "pentagonal prism", PentagonalPrism() } };
   vtkNew<vtkTransform> motion;
   motion->Translate(3.0, -1.0, 2.0);
   motion->RotateWXYZ(37.0, 1.0, 2.0, 3.0);
@@ -183,15 +184,15 @@ bool TestIdentityAndRigid()
       for (int m = 0; m < 2; ++m)
       {
         const vtkSmartPointer<vtkPointSet> moved = Transformed(mesh.Control, motions[m]);
-        rigid[m] = ffdtest::MaxDistance(Transformed(object, motions[m]),
-                     Blended(mesh.Control, vtkPolyData::SafeDownCast(moved), object, scheme,
-                       true, 2)) /
+        rigid[m] =
+          ffdtest::MaxDistance(Transformed(object, motions[m]),
+            Blended(mesh.Control, vtkPolyData::SafeDownCast(moved), object, scheme, true, 2)) /
           diagonal;
       }
       ok &= Check(identity < 1e-9, name + ": identity error / diagonal " + Format(identity));
       ok &= Check(rigid[0] < 1e-7 && rigid[1] < 1e-7,
-        name + ": rigid-motion error / diagonal " + Format(rigid[0]) + ", " +
-          Format(rigid[1]) + " 1000 diagonals from the origin");
+        name + ": rigid-motion error / diagonal " + Format(rigid[0]) + ", " + Format(rigid[1]) +
+          " 1000 diagonals from the origin");
     }
   }
   return ok;
@@ -218,8 +219,9 @@ bool TestInfluence()
     vtkDataArray* influence = bind->GetOutput()->GetPointData()->GetArray("FFDInfluence");
     if (!influence || influence->GetNumberOfTuples() != object->GetNumberOfPoints())
     {
-      return Check(false, "blended limit binding: FFDInfluence of control point " +
-          std::to_string(k) + " covers every point");
+      return Check(false,
+        "blended limit binding: FFDInfluence of control point " + std::to_string(k) +
+          " covers every point");
     }
     for (vtkIdType i = 0; i < object->GetNumberOfPoints(); ++i)
     {
@@ -233,9 +235,9 @@ bool TestInfluence()
     worst = std::max(worst, std::abs(total - 1.0));
   }
   return Check(worst < 1e-12 && bind->GetNumberOfBindings() == 1,
-    "blended limit binding: the influences of the " +
-      std::to_string(control->GetNumberOfPoints()) + " control points sum to 1 within " +
-      Format(worst) + " (lowest " + Format(lowest) + "), from one binding");
+    "blended limit binding: the influences of the " + std::to_string(control->GetNumberOfPoints()) +
+      " control points sum to 1 within " + Format(worst) + " (lowest " + Format(lowest) +
+      "), from one binding");
 }
 
 /// The tear measure on spot with limit anchors beside facet anchors; VTK_SKIP_RETURN_CODE when
@@ -342,22 +344,20 @@ bool TestPentagonContinuity()
       after->ShallowCopy(ffdtest::MakeSurface(moved, setting, 2)->GetOutput());
       for (int level = 0; level < 2; ++level)
       {
-        largest[k][level] =
-          ffdtears::Measure(ffdtears::Refined(sphere, 1 + 2 * level), rest, after,
-            vtkFFDBind::BLENDED, defaults->GetBlendWidth(), defaults->GetMaximumAnchors())
-            .MaxStretch;
+        largest[k][level] = ffdtears::Measure(ffdtears::Refined(sphere, 1 + 2 * level), rest, after,
+          vtkFFDBind::BLENDED, defaults->GetBlendWidth(), defaults->GetMaximumAnchors())
+                              .MaxStretch;
       }
     }
     const std::string name = ffdtest::Setting{ scheme, true }.Name();
     std::cout << "  pentagonal prism " << name
               << " level 2, blended: largest stretch facet anchors " << largest[0][0] << " (L1), "
-              << largest[0][1] << " (L3); limit anchors " << largest[1][0] << ", "
-              << largest[1][1] << std::endl;
+              << largest[0][1] << " (L3); limit anchors " << largest[1][0] << ", " << largest[1][1]
+              << std::endl;
     ok &= Check(largest[1][0] <= 1.25 * largest[0][0] && largest[1][1] <= 1.25 * largest[0][1],
-      "pentagonal prism " + name + ": largest stretch with limit anchors " +
-        Format(largest[1][0]) + " (L1), " + Format(largest[1][1]) +
-        " (L3), within 1.25x of facet anchors' " + Format(largest[0][0]) + ", " +
-        Format(largest[0][1]));
+      "pentagonal prism " + name + ": largest stretch with limit anchors " + Format(largest[1][0]) +
+        " (L1), " + Format(largest[1][1]) + " (L3), within 1.25x of facet anchors' " +
+        Format(largest[0][0]) + ", " + Format(largest[0][1]));
   }
   return ok;
 }
@@ -393,11 +393,11 @@ bool TestSegment()
     {
       auto segment = Segment(samples[r]);
       const double spacing = ffdsegment::Spacing(samples[r]);
-      limit[w][r] = Measure(Blended(box, bent, segment, vtkFFDControlSurface::CATMULL_CLARK,
-                              true, 3, nullptr, widths[w]),
+      limit[w][r] = Measure(Blended(box, bent, segment, vtkFFDControlSurface::CATMULL_CLARK, true,
+                              3, nullptr, widths[w]),
         spacing);
-      facet[w][r] = Measure(Blended(box, bent, segment, vtkFFDControlSurface::CATMULL_CLARK,
-                              false, 3, nullptr, widths[w]),
+      facet[w][r] = Measure(Blended(box, bent, segment, vtkFFDControlSurface::CATMULL_CLARK, false,
+                              3, nullptr, widths[w]),
         spacing);
     }
     std::cout << "Segment of issue 20 (4,000 and 16,000 samples, Catmull-Clark level 3), blended, "

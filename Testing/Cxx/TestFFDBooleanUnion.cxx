@@ -81,7 +81,8 @@ double SmallestAngle(vtkPolyData* mesh)
       mesh->GetPoint(ids[(k + npts - 1) % npts], d);
       vtkMath::Subtract(b, a, u);
       vtkMath::Subtract(d, a, v);
-      smallest = std::min(smallest, vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(u, v)));
+      smallest =
+        std::min(smallest, vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(u, v)));
     }
   }
   return smallest;
@@ -144,34 +145,39 @@ int TestFFDBooleanUnion(int, char*[])
   std::cout << "two spheres united twice in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
             << " s" << std::endl;
-  ok &= Check(raw.Status == 1 && clean.Status == 1 && observer->Errors.empty(), "spheres: the unions succeed");
+  ok &= Check(raw.Status == 1 && clean.Status == 1 && observer->Errors.empty(),
+    "spheres: the unions succeed");
   ok &= ffdtest::CheckClosedControlMesh(raw.Mesh, "spheres, slivers kept");
   ok &= ffdtest::CheckClosedControlMesh(clean.Mesh, "spheres, slivers removed");
   ok &= Check(ffdtest::EulerCharacteristic(clean.Mesh) == 2, "spheres: Euler characteristic 2");
   ok &= Check(ffdtest::CountComponents(clean.Mesh) == 1, "spheres: one component");
-  ok &= Check(clean.CurveEdges > 20, "spheres: an intersection curve (" + std::to_string(clean.CurveEdges) + " edges)");
+  ok &= Check(clean.CurveEdges > 20,
+    "spheres: an intersection curve (" + std::to_string(clean.CurveEdges) + " edges)");
 
   const double pi = vtkMath::Pi();
   const double d = std::sqrt(vtkMath::Dot(c2, c2));
   const double balls = BallUnionVolume(r1, r2, d);
   const double deficit = (4.0 / 3.0 * pi * r1 * r1 * r1 - ffdtest::MassVolume(a)) +
     (4.0 / 3.0 * pi * r2 * r2 * r2 - ffdtest::MassVolume(b));
-  const double rawVolume = ffdtest::MassVolume(raw.Mesh), cleanVolume = ffdtest::MassVolume(clean.Mesh);
+  const double rawVolume = ffdtest::MassVolume(raw.Mesh),
+               cleanVolume = ffdtest::MassVolume(clean.Mesh);
   std::cout << "  union of the balls " << balls << ", deficit of the polyhedra " << deficit
-            << ", union volume " << rawVolume << " (slivers kept), " << cleanVolume
-            << " (removed)" << std::endl;
+            << ", union volume " << rawVolume << " (slivers kept), " << cleanVolume << " (removed)"
+            << std::endl;
   ok &= Check(rawVolume <= balls * (1 + 1e-12) && rawVolume >= balls - deficit,
     "spheres: the union volume is between the ball union minus the deficits and the ball union");
   ok &= Check(cleanVolume <= balls && cleanVolume >= balls - deficit,
     "spheres: so is the volume without slivers");
   ok &= Check(std::abs(cleanVolume - rawVolume) < 2e-3 * rawVolume,
-    "spheres: removing slivers changes the volume by " + Format(std::abs(cleanVolume - rawVolume) / rawVolume) + " (< 2e-3)");
+    "spheres: removing slivers changes the volume by " +
+      Format(std::abs(cleanVolume - rawVolume) / rawVolume) + " (< 2e-3)");
   ok &= Check(std::abs(ffdtest::SignedVolume(clean.Mesh) - cleanVolume) < 1e-9 * cleanVolume,
     "spheres: vtkMassProperties and the divergence theorem agree");
   const double rawAngle = SmallestAngle(raw.Mesh), cleanAngle = SmallestAngle(clean.Mesh);
   std::cout << "  smallest angle " << rawAngle << " degrees with slivers, " << cleanAngle
             << " without; input " << std::min(SmallestAngle(a), SmallestAngle(b)) << std::endl;
-  ok &= Check(cleanAngle > rawAngle && cleanAngle > 5.0, "spheres: sliver removal raises the smallest angle above 5 degrees");
+  ok &= Check(cleanAngle > rawAngle && cleanAngle > 5.0,
+    "spheres: sliver removal raises the smallest angle above 5 degrees");
   double ab[6], bb[6], ub[6];
   a->GetBounds(ab);
   b->GetBounds(bb);
@@ -182,7 +188,8 @@ int TestFFDBooleanUnion(int, char*[])
     bounds = std::max(bounds, std::abs(ub[2 * k] - std::min(ab[2 * k], bb[2 * k])));
     bounds = std::max(bounds, std::abs(ub[2 * k + 1] - std::max(ab[2 * k + 1], bb[2 * k + 1])));
   }
-  ok &= Check(bounds < 1e-12, "spheres: bounds of the union are the union of the bounds (" + Format(bounds) + ")");
+  ok &= Check(bounds < 1e-12,
+    "spheres: bounds of the union are the union of the bounds (" + Format(bounds) + ")");
   auto inside = ffdtest::MakePointShells({ 0.3, 0.6, 0.9 }, 100, 1.0);
   ok &= ffdtest::CheckBindAndDeform(clean.Mesh, inside, shift, "spheres");
 
@@ -191,7 +198,8 @@ int TestFFDBooleanUnion(int, char*[])
   const Result apart = Unite(a, far, true, observer);
   ok &= Check(apart.Status == 1, "disjoint spheres: the union succeeds");
   ok &= ffdtest::CheckClosedControlMesh(apart.Mesh, "disjoint spheres");
-  ok &= Check(ffdtest::EulerCharacteristic(apart.Mesh) == 4, "disjoint spheres: Euler characteristic 4");
+  ok &= Check(
+    ffdtest::EulerCharacteristic(apart.Mesh) == 4, "disjoint spheres: Euler characteristic 4");
   ok &= Check(ffdtest::CountComponents(apart.Mesh) == 2, "disjoint spheres: two components");
   const double sum = ffdtest::MassVolume(a) + ffdtest::MassVolume(far);
   ok &= Check(std::abs(ffdtest::MassVolume(apart.Mesh) - sum) < 1e-9 * sum,
@@ -208,8 +216,9 @@ int TestFFDBooleanUnion(int, char*[])
   // [-1,1]^3 and [0.5,2]^2 x [-0.75,0.75] overlap in [0.5,1]^2 x [-0.75,0.75].
   const double boxVolume = 8.0 + 1.5 * 1.5 * 1.5 - 0.5 * 0.5 * 1.5;
   const double boxError = std::abs(ffdtest::MassVolume(boxes.Mesh) - boxVolume) / boxVolume;
-  ok &= Check(boxError < 2e-3, "boxes: volume " + Format(ffdtest::MassVolume(boxes.Mesh)) +
-      " against " + Format(boxVolume) + " (relative error " + Format(boxError) + ")");
+  ok &= Check(boxError < 2e-3,
+    "boxes: volume " + Format(ffdtest::MassVolume(boxes.Mesh)) + " against " + Format(boxVolume) +
+      " (relative error " + Format(boxError) + ")");
   ok &= ffdtest::CheckBindAndDeform(boxes.Mesh, inside, shift, "boxes");
 
   // Boxes sharing a face: one box.
@@ -235,7 +244,8 @@ int TestFFDBooleanUnion(int, char*[])
   open->BuildCells();
   open->DeleteCell(0);
   open->RemoveDeletedCells();
-  ok &= ExpectError(box, open, { "second input", "not closed", "4 boundary edges" }, "open second input", observer);
+  ok &= ExpectError(
+    box, open, { "second input", "not closed", "4 boundary edges" }, "open second input", observer);
   vtkNew<vtkAppendPolyData> append;
   append->AddInputData(a);
   append->AddInputData(b);
@@ -251,7 +261,8 @@ int TestFFDBooleanUnion(int, char*[])
   auto nan = vtkSmartPointer<vtkPolyData>::New();
   nan->DeepCopy(box);
   nan->GetPoints()->SetPoint(5, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
-  ok &= ExpectError(nan, box, { "first input", "non-finite", "point 5" }, "NaN coordinate", observer);
+  ok &=
+    ExpectError(nan, box, { "first input", "non-finite", "point 5" }, "NaN coordinate", observer);
   ok &= ExpectError(box, Shifted(box, 2.0, 2.0, 0.0), { "not a manifold surface" },
     "boxes touching along an edge", observer);
 

@@ -170,8 +170,8 @@ int TestFFDDeterminism(int, char*[])
   // the nearest triangle is a tie and the rule that breaks it matters.
   auto object = ffdtest::MakePointShells({ 0.2, 0.6, 1.0, 1.4, 2.5 }, 12000, 1.0, 11);
   const char* names[] = { "surface points", "surface normals", "moved surface points",
-    "FFDTriangle (FFDLimitPatch)", "FFDBarycentric (FFDLimitParameter)",
-    "FFDLocal (FFDLimitLocal)", "deformed points" };
+    "FFDTriangle (FFDLimitPatch)", "FFDBarycentric (FFDLimitParameter)", "FFDLocal (FFDLimitLocal)",
+    "deformed points" };
   const std::string initialBackend = vtkSMPTools::GetBackend();
   bool ok = Check(Run({ vtkFFDControlSurface::LOOP, false }, object, 2).Ok &&
       vtkSMPTools::GetBackend() == initialBackend,

@@ -160,8 +160,8 @@ bool TestOutputIsTheObject(vtkPolyData* object)
   ok &= Check(output && output->GetNumberOfPolys() == object->GetNumberOfPolys() &&
       output->GetPolys()->GetData() == object->GetPolys()->GetData(),
     "the output is polygonal data with the object's cells (shared)");
-  ok &= Check(output && output->GetPointData()->GetNumberOfArrays() ==
-        object->GetPointData()->GetNumberOfArrays() &&
+  ok &= Check(output &&
+      output->GetPointData()->GetNumberOfArrays() == object->GetPointData()->GetNumberOfArrays() &&
       output->GetPointData()->GetArray("Label") == object->GetPointData()->GetArray("Label") &&
       !output->GetPointData()->GetArray("FFDTriangle") &&
       !output->GetFieldData()->GetAbstractArray("FFDSignature"),
@@ -217,7 +217,8 @@ bool TestEmptyObject()
   ffd->SetControlMeshData(control);
   ffd->SetMovedControlMeshData(control);
   const int status = ffd->GetExecutive()->Update();
-  return Check(status == 1 && observer->Errors.empty() && ffd->GetOutput()->GetNumberOfPoints() == 0,
+  return Check(
+    status == 1 && observer->Errors.empty() && ffd->GetOutput()->GetNumberOfPoints() == 0,
     "an empty object: empty output, no error");
 }
 }

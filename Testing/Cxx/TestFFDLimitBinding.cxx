@@ -104,8 +104,7 @@ bool TestSegment()
             << cage.LargestTurn << " deg, median turn " << cage.MedianTurn << " deg\n";
   ok &= ffdtest::Check(limit[0].SecondDifference <= 3.0 * cage.SecondDifference,
     "limit |p''| " + ffdtest::Format(limit[0].SecondDifference) +
-      " within 3x vtkDeformPointSet's " +
-      ffdtest::Format(cage.SecondDifference));
+      " within 3x vtkDeformPointSet's " + ffdtest::Format(cage.SecondDifference));
   ok &= ffdtest::Check(limit[1].SecondDifference <= 1.2 * limit[0].SecondDifference,
     "limit |p''| grows " + ffdtest::Format(limit[1].SecondDifference / limit[0].SecondDifference) +
       "x with 4x finer sampling (at most 1.2x)");
@@ -120,18 +119,16 @@ bool TestSegment()
       facet[0].LargestTurn > 3.0 * facet[0].MedianTurn,
     "the measure sees the facet binding's kinks: |p''| " +
       ffdtest::Format(facet[0].SecondDifference) + ", growth " +
-      ffdtest::Format(facet[1].SecondDifference / facet[0].SecondDifference) +
-      "x, turn ratio " + ffdtest::Format(facet[0].LargestTurn / facet[0].MedianTurn) +
-      " (each over its bound)");
+      ffdtest::Format(facet[1].SecondDifference / facet[0].SecondDifference) + "x, turn ratio " +
+      ffdtest::Format(facet[0].LargestTurn / facet[0].MedianTurn) + " (each over its bound)");
   return ok;
 }
-
 
 /// The control mesh as `scheme` refines it: Loop is given triangles.
 vtkSmartPointer<vtkPolyData> ForScheme(vtkPolyData* control, int scheme)
 {
   return scheme == vtkFFDControlSurface::LOOP ? ffdtest::FanTriangulated(control)
-                                               : vtkSmartPointer<vtkPolyData>(control);
+                                              : vtkSmartPointer<vtkPolyData>(control);
 }
 
 /// The rest limit surface's vertices, bound, move onto the moved limit surface's vertices; the
@@ -160,8 +157,8 @@ bool TestLimitPointsStay()
     }
     ok &= ffdtest::Check(bytes == 48 && !arrays->GetArray("FFDTriangle"),
       setting.Name() + ": a limit binding of " + std::to_string(bytes) + " bytes a point");
-    const double error = ffdtest::MaxDistance(deformed, movedSurface->GetOutput()) /
-      ffdtest::Diagonal(object);
+    const double error =
+      ffdtest::MaxDistance(deformed, movedSurface->GetOutput()) / ffdtest::Diagonal(object);
     ok &= ffdtest::Check(error < 1e-6,
       setting.Name() + ": limit points move onto the moved limit surface, error / diagonal " +
         ffdtest::Format(error));
@@ -199,8 +196,7 @@ bool TestIdentityAndRigid()
     const char* Name;
     vtkSmartPointer<vtkPolyData> Control;
   };
-  const Mesh meshes[] = { { "icosahedron", ffdtest::MakeIcosahedron() },
-    { "open box", openBox } };
+  const Mesh meshes[] = { { "icosahedron", ffdtest::MakeIcosahedron() }, { "open box", openBox } };
   vtkNew<vtkTransform> motion;
   motion->Translate(3.0, -1.0, 2.0);
   motion->RotateWXYZ(37.0, 1.0, 2.0, 3.0);
@@ -217,13 +213,13 @@ bool TestIdentityAndRigid()
         ffdtest::MaxDistance(object, DeformFFD(control, control, object, true, 2, scheme)) /
         diagonal;
       const vtkSmartPointer<vtkPointSet> moved = Transformed(control, motion);
-      const double rigid = ffdtest::MaxDistance(Transformed(object, motion),
-                             DeformFFD(control, vtkPolyData::SafeDownCast(moved), object, true,
-                               2, scheme)) /
+      const double rigid =
+        ffdtest::MaxDistance(Transformed(object, motion),
+          DeformFFD(control, vtkPolyData::SafeDownCast(moved), object, true, 2, scheme)) /
         diagonal;
       const std::string name = std::string(mesh.Name) + " " + setting.Name();
-      ok &= ffdtest::Check(identity < 1e-9, name + ": identity error / diagonal " +
-          ffdtest::Format(identity));
+      ok &= ffdtest::Check(
+        identity < 1e-9, name + ": identity error / diagonal " + ffdtest::Format(identity));
       ok &= ffdtest::Check(
         rigid < 1e-7, name + ": rigid-motion error / diagonal " + ffdtest::Format(rigid));
     }

@@ -61,8 +61,8 @@ vtkSmartPointer<vtkPolyData> Bent(vtkPolyData* control)
 }
 
 /// The renderer of the sphere deformed with Limit `limit`, in `viewport` of the window.
-vtkSmartPointer<vtkRenderer> Deformed(vtkPolyData* control, vtkPolyData* moved,
-  vtkPolyData* sphere, bool limit, const double viewport[4])
+vtkSmartPointer<vtkRenderer> Deformed(vtkPolyData* control, vtkPolyData* moved, vtkPolyData* sphere,
+  bool limit, const double viewport[4])
 {
   vtkNew<vtkFFDControlSurface> rest, movedSurface;
   for (vtkFFDControlSurface* surface : { rest.Get(), movedSurface.Get() })

@@ -126,8 +126,8 @@ struct Pipeline
     const std::string& name, bool blended = false)
     : Control(control)
     , Object(object)
-    , Name(name + (blended ? " blended " : " ") + setting.Name() + " level " +
-        std::to_string(level))
+    , Name(
+        name + (blended ? " blended " : " ") + setting.Name() + " level " + std::to_string(level))
   {
     if (blended)
     {
@@ -500,13 +500,12 @@ int TestFFDLocalUpdates(int argc, char* argv[])
     {
       for (int level : { 0, 2 })
       {
-        Pipeline closed(ffdtest::MakeBox(4),
-          ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0), setting, level, "closed box",
-          blended);
+        Pipeline closed(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0),
+          setting, level, "closed box", blended);
         ok &= TestRandomEdits(closed, edits, seed++);
       }
-      Pipeline open(MakeOpenBox(4), ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0),
-        setting, 2, "open box", blended);
+      Pipeline open(MakeOpenBox(4), ffdtest::MakePointShells({ 0.5, 0.95, 1.3 }, 200, 1.0), setting,
+        2, "open box", blended);
       ok &= TestRandomEdits(open, edits, seed++);
       ok &= TestHeldAndChangedOutputs(open);
       ok &= TestHeldDrag(open);
@@ -528,9 +527,8 @@ int TestFFDLocalUpdates(int argc, char* argv[])
       Pipeline large(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 250000, 1.0),
         ffdtest::AllSettings[1], 3, "500,000 points");
       ok &= TestRandomEdits(large, 8, seed++);
-      Pipeline largeBlended(ffdtest::MakeBox(4),
-        ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0), ffdtest::AllSettings[1], 3,
-        "100,000 points", true);
+      Pipeline largeBlended(ffdtest::MakeBox(4), ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0),
+        ffdtest::AllSettings[1], 3, "100,000 points", true);
       ok &= TestRandomEdits(largeBlended, 8, seed++);
       Pipeline largeBlendedLimit(ffdtest::MakeBox(4),
         ffdtest::MakePointShells({ 0.6, 0.9 }, 50000, 1.0), ffdtest::AllSettings[5], 3,

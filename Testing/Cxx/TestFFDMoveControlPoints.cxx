@@ -201,8 +201,7 @@ bool TestFalloff(vtkPolyData* control)
     "the radius leaves " + std::to_string(partial) + " points partly moved and " +
       std::to_string(outside) + " outside (need 4 each)");
   ok &= Check(worst <= 1e-12,
-    "points within the radius move by translation x (1 - t^2)^2 (max error " + Format(worst) +
-      ")");
+    "points within the radius move by translation x (1 - t^2)^2 (max error " + Format(worst) + ")");
   ok &= Check(outsideStays, "points beyond the radius stay (bitwise)");
 
   // The weight is smooth: 1 with zero slope at 0, 0 with zero slope at 1, 0 beyond.
@@ -288,7 +287,8 @@ bool TestSelection(vtkPolyData* control)
   auto ids = MakeSelection(vtkSelectionNode::INDICES, vtkSelectionNode::POINT);
   ids->AddID(-1, 4);
   ids->AddID(-1, 11);
-  ok &= ChoosesExactly(control, ids, { 4, 20 }, { 4, 11, 20 }, "point ids 4, 11 and PointIds 4, 20");
+  ok &=
+    ChoosesExactly(control, ids, { 4, 20 }, { 4, 11, 20 }, "point ids 4, 11 and PointIds 4, 20");
 
   // PointTag is 7 i: the threshold [70, 91] picks points 10 to 13.
   auto values = MakeSelection(vtkSelectionNode::THRESHOLDS, vtkSelectionNode::POINT);

@@ -261,8 +261,8 @@ bool TestRecycledArrays(Pipeline& live)
   MoveControlPoints(live.MovedControl, 5);
   bool ok = MatchesFresh(live, "edit with the outputs' arrays held");
   HeldArrays now(live);
-  ok &= Check(now.SurfacePoints != held.SurfacePoints && now.SurfaceNormals != held.SurfaceNormals &&
-      now.DeformedPoints != held.DeformedPoints,
+  ok &= Check(now.SurfacePoints != held.SurfacePoints &&
+      now.SurfaceNormals != held.SurfaceNormals && now.DeformedPoints != held.DeformedPoints,
     "held arrays: the edit handed out new surface points, normals and deformed points");
   ok &= Check(MaxDifference(held.SurfacePoints, surfaceCopy) == 0.0 &&
       MaxDifference(held.SurfaceNormals, normalsCopy) == 0.0 &&

@@ -212,14 +212,13 @@ int TestFFDSaveLoad(int, char*[])
       const std::string what = std::string(kind == 0 ? ".vtp" : ".vtu") + " " + name;
       if (kind == 0)
       {
-        ok &=
-          RoundTrip<vtkXMLPolyDataWriter, vtkXMLPolyDataReader>(bound, movedOutput,
-            folder / ("bound-" + name + ".vtp"), mode % 2, what);
+        ok &= RoundTrip<vtkXMLPolyDataWriter, vtkXMLPolyDataReader>(
+          bound, movedOutput, folder / ("bound-" + name + ".vtp"), mode % 2, what);
       }
       else
       {
-        ok &= RoundTrip<vtkXMLUnstructuredGridWriter, vtkXMLUnstructuredGridReader>(bound,
-          movedOutput, folder / ("bound-" + name + ".vtu"), mode % 2, what);
+        ok &= RoundTrip<vtkXMLUnstructuredGridWriter, vtkXMLUnstructuredGridReader>(
+          bound, movedOutput, folder / ("bound-" + name + ".vtu"), mode % 2, what);
       }
     }
   }

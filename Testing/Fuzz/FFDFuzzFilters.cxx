@@ -670,8 +670,8 @@ void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
 
 /// The bound object with cells from the bytes (triangles, quads, lines, strips over its points,
 /// sometimes naming a point that is not there), refined with settings from the bytes (some bad).
-void RefineStage(Reader& in, vtkAlgorithm* bind, vtkAlgorithm* surface, vtkAlgorithm* moved,
-  Messages* messages)
+void RefineStage(
+  Reader& in, vtkAlgorithm* bind, vtkAlgorithm* surface, vtkAlgorithm* moved, Messages* messages)
 {
   auto* bound = vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0));
   auto object = vtkSmartPointer<vtkPolyData>::New();
@@ -723,8 +723,8 @@ void RefineStage(Reader& in, vtkAlgorithm* bind, vtkAlgorithm* surface, vtkAlgor
     {
       Broken("the refined object has non-finite points");
     }
-    for (vtkCellArray* array : { output->GetVerts(), output->GetLines(), output->GetPolys(),
-           output->GetStrips() })
+    for (vtkCellArray* array :
+      { output->GetVerts(), output->GetLines(), output->GetPolys(), output->GetStrips() })
     {
       double range[2];
       array->GetConnectivityArray()->GetRange(range, 0);
@@ -877,8 +877,8 @@ void FuzzOneStep(Reader& in, Messages* messages, vtkPointSet* object, vtkPolyDat
       return;
     }
     ++Counts.OneStepDeformed;
-    moved->GetPoints()->SetPoint(in.Byte() % moved->GetNumberOfPoints(), in.Coordinate(),
-      in.Coordinate(), in.Coordinate());
+    moved->GetPoints()->SetPoint(
+      in.Byte() % moved->GetNumberOfPoints(), in.Coordinate(), in.Coordinate(), in.Coordinate());
     moved->Modified();
   }
 }
@@ -934,11 +934,11 @@ std::string FFDFuzzDescribeCounts()
     std::to_string(c.SurfacesMade) + " control surfaces made, " + std::to_string(c.Bound) +
     " objects bound (nearest " + std::to_string(c.BoundNearest) + ", blended " +
     std::to_string(c.BoundBlended) + ", limit " + std::to_string(c.BoundLimit) +
-    ", blended limit " + std::to_string(c.BoundBlendedLimit) + "), " +
-    std::to_string(c.Deformed) + " deformed (" + std::to_string(c.TamperedBindings) +
-    " from tampered bindings), " + std::to_string(c.LocalUpdates) + " local updates, " +
-    std::to_string(c.Refined) + " refined, " + std::to_string(c.OneStepDeformed) +
-    " one-step deformations, " + std::to_string(c.SelectionMoves) + " selections moved";
+    ", blended limit " + std::to_string(c.BoundBlendedLimit) + "), " + std::to_string(c.Deformed) +
+    " deformed (" + std::to_string(c.TamperedBindings) + " from tampered bindings), " +
+    std::to_string(c.LocalUpdates) + " local updates, " + std::to_string(c.Refined) + " refined, " +
+    std::to_string(c.OneStepDeformed) + " one-step deformations, " +
+    std::to_string(c.SelectionMoves) + " selections moved";
 }
 
 namespace

@@ -69,12 +69,14 @@ def main():
                   "FFDBooleanUnion: reports the intersection curve")
 
     spheres = AppendDatasets(Input=[Sphere(Radius=0.6), Sphere(Radius=0.5, Center=[4, 0, 0]),
-                                    Box(Center=[2.0, 0.0, 0.0], XLength=1.2, YLength=0.6, ZLength=0.8)])
+                                    Box(Center=[2.0, 0.0, 0.0], XLength=1.2, YLength=0.6,
+                                        ZLength=0.8)])
     pieces = ExtractSurface(Input=spheres)
     auto = FFDAutoControlMesh(Input=pieces)
     checker.check(auto.TargetVertexCount == 200, "FFDAutoControlMesh: TargetVertexCount 200")
     checker.check(abs(auto.RelativeAlpha - 0.05) < 1e-12, "FFDAutoControlMesh: RelativeAlpha 0.05")
-    checker.check(abs(auto.RelativeOffset - 0.02) < 1e-12, "FFDAutoControlMesh: RelativeOffset 0.02")
+    checker.check(abs(auto.RelativeOffset - 0.02) < 1e-12,
+                  "FFDAutoControlMesh: RelativeOffset 0.02")
     auto.TargetVertexCount = 120
     auto.SingleComponent = 1
     control = servermanager.Fetch(auto)

@@ -9,9 +9,9 @@ With --write-inputs it writes the files the GUI script opens: an object (a spher
 generatrix (a half circle), a sweep profile (a closed circle) and a sweep path. The GUI script
 then opens them from the File menu and creates the control-mesh tools of the plugin (the CGAL
 ones included) from the Filters menu (Subdivision FFD) with an input selected in the pipeline
-browser, the primitive source from the Sources menu, and saves a state. With --state this script loads that state and checks that each
-proxy is there with the inputs the clicks chose and a non-empty output, valid control meshes
-where a tool makes one.
+browser, the primitive source from the Sources menu, and saves a state. With --state this
+script loads that state and checks that each proxy is there with the inputs the clicks chose
+and a non-empty output, valid control meshes where a tool makes one.
 """
 
 import math

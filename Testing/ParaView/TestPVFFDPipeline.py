@@ -177,7 +177,8 @@ def check_move(checker):
     handles = [g for g in groups if g.GetPanelWidget() == "FFDMoveHandle"]
     checker.check(
         len(handles) == 1
-        and handles[0].GetProperty("WorldPosition") is move.GetProperty("HandlePosition").SMProperty,
+        and handles[0].GetProperty("WorldPosition")
+        is move.GetProperty("HandlePosition").SMProperty,
         "the property group 'FFDMoveHandle' binds the plugin's handle widget to HandlePosition",
     )
     for name, domain_class in (("PointIds", "vtkSMIntRangeDomain"),

@@ -36,7 +36,7 @@ def test_blended_arrays_and_identity(box, sphere):
 
 
 def test_blended_limit_anchors(box, sphere):
-    """With limit=True the blended anchors are limit points: their own arrays, stripped on deform."""
+    """With limit=True the blended anchors are limit points: own arrays, stripped on deform."""
     binding = subdivffd.bind(sphere, box, scheme="catmull-clark", level=2, limit=True,
                              binding="blended", max_anchors=6)
     bound = binding.bound

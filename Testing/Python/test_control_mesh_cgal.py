@@ -61,10 +61,12 @@ def test_airplane_gets_a_closed_control_mesh_that_follows_it(airplane):
     control, filter_ = auto_control(airplane, target=150)
     assert_closed_control_mesh(control)
     assert 4 <= control.n_points <= 150
-    assert euler_characteristic(control) == 2 * control.connectivity().point_data["RegionId"].max() + 2
+    regions = control.connectivity().point_data["RegionId"].max() + 1
+    assert euler_characteristic(control) == 2 * regions
     distance = np.abs(airplane.compute_implicit_distance(control)["implicit_distance"]).max()
     assert distance < 0.06 * airplane.length
-    assert filter_.GetObjectDistance() == pytest.approx(distance, rel=1e-4, abs=1e-9 * airplane.length)
+    assert filter_.GetObjectDistance() == pytest.approx(distance, rel=1e-4,
+                                                        abs=1e-9 * airplane.length)
 
 
 def test_airplane_deforms_through_its_automatic_control_mesh(airplane):
@@ -180,7 +182,8 @@ def test_boolean_union_slivers_option_changes_the_result():
 
 def test_boolean_union_helper_raises_the_filters_error():
     closed = pv.Box(level=1, quads=True).clean()
-    with pytest.raises(RuntimeError, match=r"boolean_union failed: .*second input \(port 1\) is not closed"):
+    with pytest.raises(RuntimeError,
+                       match=r"boolean_union failed: .*second input \(port 1\) is not closed"):
         subdivffd.boolean_union(closed, closed.remove_cells([0]))
     with pytest.raises(TypeError, match="control mesh must be a pyvista.PolyData"):
         subdivffd.boolean_union(closed, np.zeros((4, 3)))

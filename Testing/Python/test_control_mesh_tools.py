@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Control-mesh tools from Python: valid meshes by the check and by pyvista, errors as exceptions."""
+"""Control-mesh tools from Python: valid meshes by the check and pyvista, errors as exceptions."""
 
 import doctest
 
@@ -132,8 +132,9 @@ def test_report_lists_each_problem():
         (lambda: subdivffd.revolution_control_mesh([[1, 0, 0]]), "at least 2"),
         (lambda: subdivffd.revolution_control_mesh([[1, 0, 0], [1, 0, 1]], sections=0),
          "Resolution is 0"),
-        (lambda: subdivffd.sweep_control_mesh(pv.lines_from_points([[0, 0, 0], [1, 0, 0], [1, 1, 0]]),
-                                              [[0, 0, 0], [0, 0, 1]]), "open"),
+        (lambda: subdivffd.sweep_control_mesh(
+            pv.lines_from_points([[0, 0, 0], [1, 0, 0], [1, 1, 0]]), [[0, 0, 0], [0, 0, 1]]),
+         "open"),
         (lambda: subdivffd.sweep_control_mesh([[0, 0, 0], [1, 0, 0], [1, 1, 0.5], [0, 1, 0]],
                                               [[0, 0, 0], [0, 0, 1]]), "not planar"),
         (lambda: subdivffd.extrude_faces(subdivffd.primitive_control_mesh(), [99]),

@@ -114,7 +114,8 @@ def test_bad_files_give_plain_errors(tmp_path):
     (tmp_path / "broken.vtp").write_text("<VTKFile>not a mesh</VTKFile>")
     (tmp_path / "empty.stl").write_bytes(b"")
     pv.PolyData(np.random.default_rng(0).random((5, 3))).save(tmp_path / "cloud.vtp")
-    for name, reason in (("missing.ply", "no such file"), ("broken.vtp", "cannot be read|no points"),
+    for name, reason in (("missing.ply", "no such file"),
+                         ("broken.vtp", "cannot be read|no points"),
                          ("empty.stl", "cannot be read|no points")):
         with pytest.raises(MeshFileError, match=reason):
             read_object(tmp_path / name)

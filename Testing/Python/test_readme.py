@@ -88,7 +88,8 @@ def test_every_code_block_is_run(repo_root):
 
 
 def test_readme_quick_start_commands_are_the_ones_ci_runs(repo_root):
-    commands = [line.split("#")[0].strip() for line in block(repo_root, "README.md", 0).splitlines()]
+    commands = [line.split("#")[0].strip()
+                for line in block(repo_root, "README.md", 0).splitlines()]
     assert commands == ["bash Scripts/run-example.sh", "bash Scripts/run-tests.sh"]
     assert "bash Scripts/run-tests.sh" in (repo_root / ".ci" / "run").read_text()
     assert "Examples/bend_airplane.py" in (repo_root / "Scripts" / "run-example.sh").read_text()

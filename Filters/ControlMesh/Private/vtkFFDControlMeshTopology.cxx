@@ -41,7 +41,8 @@ enum class FaceFault
 
 /// The first fault of the polygon `ids` (`size` point ids, each below `numberOfPoints`), with
 /// `at` the index of the offending id.
-FaceFault FindFaceFault(const vtkIdType* ids, vtkIdType size, vtkIdType numberOfPoints, vtkIdType& at)
+FaceFault FindFaceFault(
+  const vtkIdType* ids, vtkIdType size, vtkIdType numberOfPoints, vtkIdType& at)
 {
   if (size < 3)
   {

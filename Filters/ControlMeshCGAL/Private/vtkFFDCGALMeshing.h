@@ -100,19 +100,19 @@ struct WrapSettings
   double Alpha = 0.0;  // absolute alpha of the first attempt
   double Offset = 0.0; // absolute offset
   vtkIdType TargetVertexCount = 200;
-  int MaximumAttempts = 4; // each retry doubles alpha
+  int MaximumAttempts = 4;      // each retry doubles alpha
   bool SingleComponent = false; // retry until the wrap is one connected surface
 };
 
 struct WrapReport : Messages
 {
-  double Alpha = 0.0;               // alpha of the attempt that was kept
-  int Attempts = 0;                 // wraps computed
-  vtkIdType WrapVertexCount = 0;    // vertices of the kept wrap before simplification
-  double ObjectDistance = 0.0;      // largest distance from an object point to the result
-  vtkIdType PointsOutside = 0;      // object points outside the volume of the result
-  int Components = 0;               // connected components of the result
-  int EulerCharacteristic = 0;      // V - E + F of the result
+  double Alpha = 0.0;            // alpha of the attempt that was kept
+  int Attempts = 0;              // wraps computed
+  vtkIdType WrapVertexCount = 0; // vertices of the kept wrap before simplification
+  double ObjectDistance = 0.0;   // largest distance from an object point to the result
+  vtkIdType PointsOutside = 0;   // object points outside the volume of the result
+  int Components = 0;            // connected components of the result
+  int EulerCharacteristic = 0;   // V - E + F of the result
 };
 
 /// A closed, 2-manifold, outward-oriented triangle mesh around the object: CGAL's alpha wrap,

@@ -253,8 +253,8 @@ struct KeepCurveVisitor : SMS::Edge_collapse_visitor_base<DoubleMesh>
   }
 };
 
-double SmallestAngleCosineComplement(const Kernel::Point_3& a, const Kernel::Point_3& b,
-  const Kernel::Point_3& c)
+double SmallestAngleCosineComplement(
+  const Kernel::Point_3& a, const Kernel::Point_3& b, const Kernel::Point_3& c)
 {
   // The largest cosine of the three angles (the smallest angle has the largest cosine).
   const Kernel::Point_3* p[3] = { &a, &b, &c };
@@ -304,10 +304,10 @@ int FlipCaps(DoubleMesh& mesh, EdgeFlags onCurve)
           continue;
         }
         const auto& other = mesh.point(otherVertex);
-        const double before =
-          std::max(SmallestAngleCosineComplement(s, t, apex), SmallestAngleCosineComplement(t, s, other));
-        const double after = std::max(
-          SmallestAngleCosineComplement(s, other, apex), SmallestAngleCosineComplement(t, apex, other));
+        const double before = std::max(
+          SmallestAngleCosineComplement(s, t, apex), SmallestAngleCosineComplement(t, s, other));
+        const double after = std::max(SmallestAngleCosineComplement(s, other, apex),
+          SmallestAngleCosineComplement(t, apex, other));
         const auto oldNormal = CGAL::normal(s, t, apex) + CGAL::normal(t, s, other);
         const bool sameSide = CGAL::normal(s, other, apex) * oldNormal > 0.0 &&
           CGAL::normal(t, apex, other) * oldNormal > 0.0;

@@ -76,8 +76,8 @@ void Simplify(SurfaceMesh& mesh, std::size_t target)
 }
 
 /// Distance from the object's points to `mesh`, and how many are outside its volume.
-void MeasureObject(
-  const vtkFFDCGALMeshing::WrapInput& input, const SurfaceMesh& mesh, vtkFFDCGALMeshing::WrapReport& report)
+void MeasureObject(const vtkFFDCGALMeshing::WrapInput& input, const SurfaceMesh& mesh,
+  vtkFFDCGALMeshing::WrapReport& report)
 {
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
@@ -165,8 +165,8 @@ bool vtkFFDCGALMeshing::Wrap(
       const vtkIdType vertices = static_cast<vtkIdType>(mesh.number_of_vertices());
       problem = Defects(mesh, selfIntersecting);
       std::ostringstream text;
-      text << "the wrap with alpha " << alpha << " (" << wrapVertices
-           << " vertices) simplified to " << vertices << " vertices ";
+      text << "the wrap with alpha " << alpha << " (" << wrapVertices << " vertices) simplified to "
+           << vertices << " vertices ";
       if (vertices > settings.TargetVertexCount)
       {
         text << "could not get down to " << settings.TargetVertexCount
@@ -184,8 +184,8 @@ bool vtkFFDCGALMeshing::Wrap(
       candidate.Alpha = alpha;
       candidate.WrapVertexCount = wrapVertices;
       std::vector<std::size_t> component(mesh.number_of_faces());
-      candidate.Components = static_cast<int>(PMP::connected_components(mesh,
-        CGAL::make_property_map(component)));
+      candidate.Components =
+        static_cast<int>(PMP::connected_components(mesh, CGAL::make_property_map(component)));
       candidate.EulerCharacteristic = static_cast<int>(mesh.number_of_vertices()) -
         static_cast<int>(mesh.number_of_edges()) + static_cast<int>(mesh.number_of_faces());
       if (!selfIntersecting)

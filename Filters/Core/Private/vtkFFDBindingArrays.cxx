@@ -138,8 +138,7 @@ vtkIdType vtkFFDBindingArrays::FirstNonFinite(vtkDataArray* array)
   return -1;
 }
 
-vtkIdType vtkFFDBindingArrays::FirstNonFinite(
-  vtkDoubleArray* array, const vtkFFDChangedIds& tuples)
+vtkIdType vtkFFDBindingArrays::FirstNonFinite(vtkDoubleArray* array, const vtkFFDChangedIds& tuples)
 {
   const int components = std::max(1, array->GetNumberOfComponents());
   const double* data = array->GetPointer(0);
@@ -315,9 +314,8 @@ namespace
 {
 vtkDataArray* IntegerArray(vtkDataArray* array)
 {
-  return array && array->GetDataType() != VTK_FLOAT && array->GetDataType() != VTK_DOUBLE
-    ? array
-    : nullptr;
+  return array && array->GetDataType() != VTK_FLOAT && array->GetDataType() != VTK_DOUBLE ? array
+                                                                                          : nullptr;
 }
 }
 
@@ -590,8 +588,8 @@ std::string vtkFFDBindingArrays::GetKindArrays(
   vtkDataArray* found[4] = { nullptr, nullptr, nullptr, nullptr };
   for (int a = 0; a < row->NumberOfArrays; ++a)
   {
-    const int components = row->Blended ? row->ComponentsPerAnchor[a] * k
-                                        : row->ComponentsPerAnchor[a];
+    const int components =
+      row->Blended ? row->ComponentsPerAnchor[a] * k : row->ComponentsPerAnchor[a];
     const std::string why = CheckArray(object, row->Arrays[a], components, found[a]);
     if (!why.empty())
     {

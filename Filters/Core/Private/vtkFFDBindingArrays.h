@@ -149,8 +149,8 @@ struct KindArrays
  * point (not checked again while `checked`, if given, holds them). Other numeric types are
  * converted. On failure returns the message and leaves `arrays` partial.
  */
-std::string GetKindArrays(vtkPointSet* object, int kind, KindArrays& arrays,
-  vtkFFDCheckedWeights* checked = nullptr);
+std::string GetKindArrays(
+  vtkPointSet* object, int kind, KindArrays& arrays, vtkFFDCheckedWeights* checked = nullptr);
 
 /**
  * Check the patch arrays of `surface` that blended binding and its deformation read: integer

@@ -36,8 +36,7 @@ inline constexpr Layout Rows[vtkFFDBindingKind::NUMBER_OF_KINDS] = {
     { "FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal", "FFDBlendWeight" },
     { 1, 2, 3, 1 } },
   { "BlendedLimit", true, true, 4,
-    { "FFDBlendLimitPatch", "FFDBlendLimitParameter", "FFDBlendLimitLocal",
-      "FFDBlendLimitWeight" },
+    { "FFDBlendLimitPatch", "FFDBlendLimitParameter", "FFDBlendLimitLocal", "FFDBlendLimitWeight" },
     { 1, 2, 3, 1 } },
 };
 

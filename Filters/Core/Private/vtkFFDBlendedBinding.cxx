@@ -158,8 +158,7 @@ inline double vtkFFDBlendedBinding::RankBound(
   const double p[3], vtkIdType chord, double h, double slack) const
 {
   const double* sphere = &this->ChordSphere[4 * chord];
-  const double beyondSphere =
-    std::sqrt(vtkMath::Distance2BetweenPoints(p, sphere)) - sphere[3];
+  const double beyondSphere = std::sqrt(vtkMath::Distance2BetweenPoints(p, sphere)) - sphere[3];
   return RankOf(std::max(0.0, std::max(h, beyondSphere) - slack), h);
 }
 
@@ -257,9 +256,9 @@ private:
   const double Radius;
   const std::size_t Keep;
   const double Slack;
-  double Reach;             // how far a chord can be and still count, with the slack
-  bool Bounded = false;     // K + 1 are kept: WorstKept bounds the ranks that count
-  double WorstKept = 0.0;   // the worst kept rank, with the slack
+  double Reach;           // how far a chord can be and still count, with the slack
+  bool Bounded = false;   // K + 1 are kept: WorstKept bounds the ranks that count
+  double WorstKept = 0.0; // the worst kept rank, with the slack
   std::vector<Candidate>& Best;
   double Weights[3];
 };
@@ -360,10 +359,10 @@ void vtkFFDBlendedBinding::BuildDomainGrids()
     const vtkIdType p = this->TrianglePatch[t];
     const double* d = &this->TriangleDomain[6 * t];
     int x0, x1, y0, y1;
-    CellRange(std::min({ d[0], d[2], d[4] }), std::max({ d[0], d[2], d[4] }), this->GridSize[p],
-      x0, x1);
-    CellRange(std::min({ d[1], d[3], d[5] }), std::max({ d[1], d[3], d[5] }), this->GridSize[p],
-      y0, y1);
+    CellRange(
+      std::min({ d[0], d[2], d[4] }), std::max({ d[0], d[2], d[4] }), this->GridSize[p], x0, x1);
+    CellRange(
+      std::min({ d[1], d[3], d[5] }), std::max({ d[1], d[3], d[5] }), this->GridSize[p], y0, y1);
     for (int y = y0; y <= y1; ++y)
     {
       for (int x = x0; x <= x1; ++x)
@@ -514,8 +513,8 @@ bool vtkFFDBlendedBinding::BindPoint(const double p[3], double width, int maximu
     if (this->Limit)
     {
       // Limit anchors: the domain point's limit patch, (s, t) and limit point.
-      triangle = this->Limit->ToLimit(this->ChordPatch[chord.Triangle], domain, onSurface[0],
-        onSurface[1]);
+      triangle =
+        this->Limit->ToLimit(this->ChordPatch[chord.Triangle], domain, onSurface[0], onSurface[1]);
       if (triangle < 0)
       {
         continue;

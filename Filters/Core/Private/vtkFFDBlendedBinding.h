@@ -66,10 +66,10 @@ public:
   /** Where BindPoint() writes one point's K anchors. */
   struct Anchors
   {
-    vtkIdType* Triangle;  // K
-    double* Barycentric;  // 2 K
-    double* Local;        // 3 K
-    double* Weight;       // K
+    vtkIdType* Triangle; // K
+    double* Barycentric; // 2 K
+    double* Local;       // 3 K
+    double* Weight;      // K
   };
 
   /** A candidate chord triangle: its nearest point to the point bound, and its rank. */
@@ -139,7 +139,7 @@ private:
   vtkIdType LocateFrom(
     vtkIdType last, vtkIdType patch, const double domain[2], double weights[3]) const;
 
-  vtkFFDSurfaceLocator Chords;          // the chord triangles over the surface's points
+  vtkFFDSurfaceLocator Chords; // the chord triangles over the surface's points
   vtkIdType NumberOfPatches = 0;
   std::vector<vtkIdType> ChordPatch;    // per chord triangle
   std::vector<double> ChordDomain;      // per chord triangle, 6: its corners in the domain
@@ -158,7 +158,7 @@ private:
   std::vector<vtkIdType> GridStart;
   std::vector<vtkIdType> CellOffsets;
   std::vector<vtkIdType> CellTriangles;
-  double CoordinateScale = 0.0; // the largest absolute coordinate of the surface
+  double CoordinateScale = 0.0;              // the largest absolute coordinate of the surface
   const vtkFFDBlendedLimit* Limit = nullptr; // limit anchors (UseLimit), else facet ones
   const double* LimitPatchPoints = nullptr;
   std::string ErrorMessage;

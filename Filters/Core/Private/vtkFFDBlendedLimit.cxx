@@ -218,8 +218,7 @@ void vtkFFDBlendedLimit::AnchorVertices(
 }
 
 FFD_HEAVY_LOOP void vtkFFDBlendedLimit::MoveRange(const double* patchPoints, const double* frames,
-  const Binding& binding, vtkIdType first, vtkIdType last, double* moved,
-  Problems& problems) const
+  const Binding& binding, vtkIdType first, vtkIdType last, double* moved, Problems& problems) const
 {
   const vtkIdType patches = static_cast<vtkIdType>(this->PatchFace.size());
   const int anchors = binding.Anchors;
@@ -249,8 +248,8 @@ FFD_HEAVY_LOOP void vtkFFDBlendedLimit::MoveRange(const double* patchPoints, con
       const double* l = local + 3 * j;
       for (int c = 0; c < 3; ++c)
       {
-        sum[c] += weight[j] *
-          (sample.P[c] + l[0] * frame[c] + l[1] * frame[3 + c] + l[2] * frame[6 + c]);
+        sum[c] +=
+          weight[j] * (sample.P[c] + l[0] * frame[c] + l[1] * frame[3 + c] + l[2] * frame[6 + c]);
       }
     }
     moved[3 * i] = sum[0];

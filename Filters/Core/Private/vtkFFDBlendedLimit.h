@@ -70,10 +70,10 @@ public:
   struct Binding
   {
     int Anchors;
-    const vtkIdType* Patch;   // K
-    const double* Parameter;  // 2 K
-    const double* Local;      // 3 K
-    const double* Weight;     // K
+    const vtkIdType* Patch;  // K
+    const double* Parameter; // 2 K
+    const double* Local;     // 3 K
+    const double* Weight;    // K
   };
   struct Problems
   {
@@ -93,8 +93,8 @@ private:
   void Corner(vtkIdType face, int k, int& ptex, double& s, double& t) const;
 
   const vtkFFDLimitPatches* Patches = nullptr;
-  std::vector<int> FaceSize;   // corners of each face
-  std::vector<int> FirstPtex;  // each face's first ptex face
+  std::vector<int> FaceSize;        // corners of each face
+  std::vector<int> FirstPtex;       // each face's first ptex face
   std::vector<vtkIdType> PatchFace; // the face of each limit patch
 };
 

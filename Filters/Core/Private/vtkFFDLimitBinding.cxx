@@ -244,9 +244,9 @@ bool vtkFFDLimitBinding::Bind(const double p[3], vtkIdType& hint, Bound& bound) 
       [this](const vtkFFDSurfaceLocator::Nearest& x, const vtkFFDSurfaceLocator::Nearest& y)
       {
         const int fx = this->TriangleFaces[x.Triangle], fy = this->TriangleFaces[y.Triangle];
-        return fx != fy ? fx < fy
-                        : (x.Distance2 != y.Distance2 ? x.Distance2 < y.Distance2
-                                                      : x.Triangle < y.Triangle);
+        return fx != fy
+          ? fx < fy
+          : (x.Distance2 != y.Distance2 ? x.Distance2 < y.Distance2 : x.Triangle < y.Triangle);
       });
     for (std::size_t k = 0; k < around.size(); ++k)
     {

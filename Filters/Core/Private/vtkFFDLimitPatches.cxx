@@ -57,8 +57,7 @@ vtkFFDLimitPatches::vtkFFDLimitPatches()
 
 vtkFFDLimitPatches::~vtkFFDLimitPatches() = default;
 
-bool vtkFFDLimitPatches::Build(
-  const vtkFFDBindingArrays::LimitSurface& limit, double memoryBudget)
+bool vtkFFDLimitPatches::Build(const vtkFFDBindingArrays::LimitSurface& limit, double memoryBudget)
 {
   const bool loop = limit.Loop;
   const vtkIdType numberOfControlPoints = limit.ControlPoints->GetNumberOfTuples();
@@ -274,10 +273,10 @@ int vtkFFDLimitPatches::GetNumberOfPtexFaces() const
 std::string vtkFFDLimitPatches::GetDescription() const
 {
   std::ostringstream description;
-  description << (this->Loop ? "Loop" : "CatmullClark") << " limit patches: "
-              << this->GetNumberOfPtexFaces() << " ptex faces, " << this->GetNumberOfPatches()
-              << " patches, " << this->RowOffsets.size() - 1 << " patch points, isolation "
-              << this->IsolationLevel;
+  description << (this->Loop ? "Loop" : "CatmullClark")
+              << " limit patches: " << this->GetNumberOfPtexFaces() << " ptex faces, "
+              << this->GetNumberOfPatches() << " patches, " << this->RowOffsets.size() - 1
+              << " patch points, isolation " << this->IsolationLevel;
   return description.str();
 }
 
@@ -624,8 +623,8 @@ bool vtkFFDLimitPatches::ReproducesBasis(int flat, const double* map, const doub
   return true;
 }
 
-void vtkFFDLimitPatches::EvaluateGeneral(const double* patchPoints, int patch, double s,
-  double t, Sample& sample, bool second) const
+void vtkFFDLimitPatches::EvaluateGeneral(
+  const double* patchPoints, int patch, double s, double t, Sample& sample, bool second) const
 {
   const vtkInternals& internals = *this->Internals;
   const Far::PatchTable::PatchHandle& handle = internals.Handles[patch];

@@ -126,24 +126,24 @@ public:
     double Dtt[3];
   };
   /** P, Ds, Dt always; the second derivatives when `second` (else they are left as they were). */
-  void Evaluate(const double* patchPoints, int patch, double s, double t, Sample& sample,
-    bool second) const;
+  void Evaluate(
+    const double* patchPoints, int patch, double s, double t, Sample& sample, bool second) const;
 
 private:
   /** Evaluate() of the other patches, through OpenSubdiv's patch basis. */
-  void EvaluateGeneral(const double* patchPoints, int patch, double s, double t, Sample& sample,
-    bool second) const;
+  void EvaluateGeneral(
+    const double* patchPoints, int patch, double s, double t, Sample& sample, bool second) const;
   /**
    * Evaluate() of an interior regular Catmull-Clark patch (a bicubic B-spline) and of a regular
    * Loop patch (a quartic), from their coefficients in the power basis (Horner's rule), inline
    * in the caller's loop.
    */
   template <bool Second>
-  void EvaluateBicubic(const double* patchPoints, int patch, double s, double t,
-    Sample& sample) const;
+  void EvaluateBicubic(
+    const double* patchPoints, int patch, double s, double t, Sample& sample) const;
   template <bool Second>
-  void EvaluateQuartic(const double* patchPoints, int patch, double s, double t,
-    Sample& sample) const;
+  void EvaluateQuartic(
+    const double* patchPoints, int patch, double s, double t, Sample& sample) const;
   /** The patch's square (x, y) at ptex (s, t); returns its scale, 1 / the patch's size. */
   double ToSquare(int patch, double s, double t, double& x, double& y) const;
   /**
@@ -194,15 +194,15 @@ private:
     QUARTIC
   };
   std::vector<unsigned char> Kinds;
-  std::vector<double> QuarticMaps; // 15 x 12 a quartic patch
-  std::vector<int> QuarticIndex;   // a patch's row among the quartic patches (or -1)
+  std::vector<double> QuarticMaps;    // 15 x 12 a quartic patch
+  std::vector<int> QuarticIndex;      // a patch's row among the quartic patches (or -1)
   std::vector<double> QuarticCenters; // the monomials' origin in the patch's square, 2 a patch
   // Where a quartic's or bicubic's coefficients start in EvaluatePatchPoints()'s output (or -1),
   // and that output's size without its padding.
   std::vector<vtkIdType> CoefficientStart;
   vtkIdType PatchValues = 0;
-  std::vector<double> PatchCorner; // (s0, t0) a patch
-  std::vector<double> PatchScale; // 1 / the patch's size in its ptex face
+  std::vector<double> PatchCorner;   // (s0, t0) a patch
+  std::vector<double> PatchScale;    // 1 / the patch's size in its ptex face
   std::vector<int> FirstPatchVertex; // 16 patch point ids a B-spline patch, from here
   std::vector<int> BSplineVertices;
   // Rows of the patch points over the original control points.
@@ -212,8 +212,8 @@ private:
   std::string ErrorMessage;
 };
 
-inline void vtkFFDLimitPatches::Evaluate(const double* patchPoints, int patch, double s, double t,
-  Sample& sample, bool second) const
+inline void vtkFFDLimitPatches::Evaluate(
+  const double* patchPoints, int patch, double s, double t, Sample& sample, bool second) const
 {
   switch (this->Kinds[patch])
   {
@@ -283,8 +283,8 @@ __attribute__((always_inline)) inline void vtkFFDLimitPatches::EvaluateQuartic(
 
 template <int Rows, bool Second>
 __attribute__((always_inline)) inline void vtkFFDLimitPatches::CombineRows(
-  const vtkFFDHorner::Lanes* row, const vtkFFDHorner::Lanes* rowX,
-  const vtkFFDHorner::Lanes* rowXX, double y, double scale, Sample& sample)
+  const vtkFFDHorner::Lanes* row, const vtkFFDHorner::Lanes* rowX, const vtkFFDHorner::Lanes* rowXX,
+  double y, double scale, Sample& sample)
 {
   using vtkFFDHorner::Held;
   using vtkFFDHorner::Horner;

@@ -32,8 +32,7 @@ void vtkFFDOwnedFilterMessages::Execute(vtkObject* caller, unsigned long event, 
   {
     return; // an executive's repetition
   }
-  const std::string text =
-    subject->second + ": " + MessageText(static_cast<const char*>(callData));
+  const std::string text = subject->second + ": " + MessageText(static_cast<const char*>(callData));
   if (event == vtkCommand::ErrorEvent)
   {
     if (this->Error.empty())

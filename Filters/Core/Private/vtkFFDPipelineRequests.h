@@ -22,16 +22,16 @@ class vtkInformationVector;
 namespace vtkFFDPipelineRequests
 {
 /** Set the output's TIME_STEPS and TIME_RANGE to the union of the `ports` inputs'. */
-void UnionOfInputTimes(vtkInformationVector** inputVector, int ports,
-  vtkInformationVector* outputVector);
+void UnionOfInputTimes(
+  vtkInformationVector** inputVector, int ports, vtkInformationVector* outputVector);
 
 /** Ask ports 1 .. ports-1 for their whole data, and every port for the output's time. */
-void RequestWholeControlData(vtkInformationVector** inputVector, int ports,
-  vtkInformationVector* outputVector);
+void RequestWholeControlData(
+  vtkInformationVector** inputVector, int ports, vtkInformationVector* outputVector);
 
 /** Copy the DATA_TIME_STEP of the first of the `ports` inputs that has one to the output. */
-void CopyInputDataTime(vtkInformationVector** inputVector, int ports,
-  vtkInformationVector* outputVector);
+void CopyInputDataTime(
+  vtkInformationVector** inputVector, int ports, vtkInformationVector* outputVector);
 }
 
 #endif

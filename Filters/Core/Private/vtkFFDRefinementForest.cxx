@@ -603,7 +603,7 @@ vtkIdType vtkFFDRefinementForest::RefinePass(const double* deformed, double tole
     changed += bad && this->Refine(static_cast<vtkIdType>(t));
   }
   const std::size_t polygons = this->Polygons.size();
-  for (std::size_t p = 0; p < polygons && this->MaximumLevel > 0; ++p)
+  for (std::size_t p = 0; p<polygons&& this->MaximumLevel> 0; ++p)
   {
     bad = untested = false;
     if (this->Polygons[p].Good || this->Polygons[p].FirstTriangle >= 0)

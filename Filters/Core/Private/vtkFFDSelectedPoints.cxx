@@ -71,8 +71,7 @@ std::string Mark(vtkPolyData* mesh, vtkSelection* selection, std::vector<char>& 
   {
     return std::string("the Selection picks ") +
       vtkSelectionNode::GetFieldTypeAsString(selection->GetNode(other)->GetFieldType()) +
-      " elements (node " + std::to_string(other) +
-      "): select points or cells of the control mesh";
+      " elements (node " + std::to_string(other) + "): select points or cells of the control mesh";
   }
   vtkNew<vtkPolyData> marked;
   marked->ShallowCopy(mesh); // with its arrays: value and threshold selections read them

@@ -48,8 +48,8 @@ struct vtkFFDSurfacePatches
   /** Corner k of the regular n-gon, the domain of a face with n corners. */
   static void RegularCorner(vtkIdType n, vtkIdType k, double domain[2])
   {
-    const double angle = 2.0 * 3.14159265358979323846 * static_cast<double>(k % n) /
-      static_cast<double>(n);
+    const double angle =
+      2.0 * 3.14159265358979323846 * static_cast<double>(k % n) / static_cast<double>(n);
     domain[0] = std::cos(angle);
     domain[1] = std::sin(angle);
   }
@@ -70,7 +70,8 @@ struct vtkFFDSurfacePatches
     frame[6] = frame[1] * frame[5] - frame[2] * frame[4];
     frame[7] = frame[2] * frame[3] - frame[0] * frame[5];
     frame[8] = frame[0] * frame[4] - frame[1] * frame[3];
-    const double length = std::sqrt(frame[6] * frame[6] + frame[7] * frame[7] + frame[8] * frame[8]);
+    const double length =
+      std::sqrt(frame[6] * frame[6] + frame[7] * frame[7] + frame[8] * frame[8]);
     if (!(length > 0.0))
     {
       return false;

@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""pyvista helpers for the control-mesh tools (paper section 3.1): pyvista meshes in, pyvista meshes out."""
+"""pyvista helpers for the control-mesh tools (paper section 3.1).
+
+pyvista meshes in, pyvista meshes out.
+"""
 
 import operator
 
@@ -28,7 +31,8 @@ def _polyline(points_or_mesh, closed, role):
         return points_or_mesh
     points = np.asarray(points_or_mesh, dtype=float)
     if points.ndim != 2 or points.shape[1] != 3:
-        raise ValueError(f"the {role} must be a PolyData or an (n, 3) array, got shape {points.shape}")
+        raise ValueError(
+            f"the {role} must be a PolyData or an (n, 3) array, got shape {points.shape}")
     ids = list(range(len(points))) + ([0] if closed and len(points) else [])
     return pv.PolyData(points, lines=[len(ids), *ids])
 

@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""pyvista helpers for the CGAL control-mesh tools: the Boolean union and the automatic control mesh.
+"""pyvista helpers for the CGAL control-mesh tools.
+
+The Boolean union and the automatic control mesh.
 
 Only imported when the build has the SubdivisionFFD::ControlMeshCGAL module.
 """
@@ -155,7 +157,8 @@ def auto_control_mesh(obj, target_vertices=200, alpha=0.05, offset=0.02, attempt
         ("offset", "RelativeOffset", float(offset)),
         ("attempts", "MaximumAttempts", operator.index(attempts)),
     ):
-        low, high = getattr(tool, f"Get{setting}MinValue")(), getattr(tool, f"Get{setting}MaxValue")()
+        low = getattr(tool, f"Get{setting}MinValue")()
+        high = getattr(tool, f"Get{setting}MaxValue")()
         if not low <= value <= high:
             raise ValueError(f"{parameter} must be between {low} and {high}, got {value}")
         getattr(tool, f"Set{setting}")(value)

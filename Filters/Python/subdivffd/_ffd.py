@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""The FFD itself for pyvista: control surfaces, multiresolution refinement, binding and deformation."""
+"""The FFD itself for pyvista.
+
+Control surfaces, multiresolution refinement, binding and deformation.
+"""
 
 import operator
 
@@ -703,8 +706,9 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
     and every deformation run on as many threads as VTK's SMP backend gives, one by default
     (``pv.enable_smp_tools()`` gives them all the cores, as it does VTK's filters). It stores
     48 bytes per point, whatever the size of the control mesh. Each :meth:`Binding.deform`
-    reuses the binding and the cached refinement of the control connectivity; no edit gives back the object to rounding, and a rigid motion of the control
-    mesh moves the object rigidly. Each point is bound to its nearest surface point (the
+    reuses the binding and the cached refinement of the control connectivity; no edit gives
+    back the object to rounding, and a rigid motion of the control mesh moves the object
+    rigidly. Each point is bound to its nearest surface point (the
     paper's rule): points as far from two parts of the surface (its medial axis, e.g. the
     middle of a box) may go to either, and a strong non-rigid edit can tear the object there;
     keep the control mesh close around the object.

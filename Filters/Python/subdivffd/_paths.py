@@ -38,10 +38,10 @@ def resolve_inside(root, name):
     >>> from subdivffd._paths import resolve_inside
     >>> resolve_inside("/srv/meshes", "parts/wing.vtp").as_posix()
     '/srv/meshes/parts/wing.vtp'
-    >>> resolve_inside("/srv/meshes", "../secret.vtp")
+    >>> resolve_inside("/srv/meshes", "../secret.vtp")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    subdivffd._paths.UnsafePathError: '../secret.vtp' has a '..' part: give a file name inside the served folder
+    subdivffd._paths.UnsafePathError: '../secret.vtp' has a '..' part: give a file name ...
     """
     text = str(name).strip()
     if not text:
