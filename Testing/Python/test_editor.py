@@ -35,6 +35,22 @@ def test_a_drag_gives_the_scripted_deformation(editor, sphere):
     assert np.abs(editor.deformed.points - sphere.points).max() > 0.01
 
 
+def test_a_deferred_binding_shows_the_rest_and_binds_at_the_first_edit(editor, sphere):
+    deferred = subdivffd.CageEditor(sphere, level=2, bind=False)
+    assert not deferred.is_bound and deferred.binding is None
+    np.testing.assert_array_equal(pv.wrap(deferred.output()).points, sphere.points)
+    np.testing.assert_allclose(pv.wrap(deferred.surface_output()).points,
+                               pv.wrap(editor.surface_output()).points, rtol=0, atol=1e-12)
+    deferred.move(5, (0.2, 0.0, -0.1))
+    editor.move(5, (0.2, 0.0, -0.1))
+    assert deferred.is_bound
+    np.testing.assert_array_equal(deferred.deformed.points, editor.deformed.points)
+    with pytest.raises(RuntimeError, match="Limit"):
+        subdivffd.CageEditor(sphere, scheme="doo-sabin", limit=True, bind=False)
+    with pytest.raises(ValueError, match="unknown binding"):
+        subdivffd.CageEditor(sphere, binding="glued", bind=False)
+
+
 def test_undo_and_redo_restore_exactly(editor, sphere):
     editor.move(0, (0.2, 0.1, 0.0))
     after_first = editor.deformed.points.copy()

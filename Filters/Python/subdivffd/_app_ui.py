@@ -6,9 +6,11 @@ One :class:`EditorPage` serves the app (``python -m subdivffd.app``) and each
 editors can share one trame server (the one pyvista starts in a Jupyter kernel).
 """
 
+import asyncio
 import itertools
 
 import numpy as np
+from vtkmodules.vtkCommonCore import vtkCommand
 
 from trame.ui.vuetify3 import SinglePageWithDrawerLayout
 from trame.widgets import html
@@ -22,6 +24,8 @@ from ._paths import UnsafePathError, resolve_inside
 
 #: Rendering choices: pyvista's trame view modes.
 RENDERINGS = {"server": "server", "local": "client", "both": "trame"}
+#: Seconds the view stays still after its first pictures before an unbound editor is bound.
+BIND_WHEN_STILL = 0.5
 _PAGES = itertools.count(1)
 
 
@@ -46,6 +50,12 @@ class EditorPage:
     ui_name : str, optional
         The layout's template name: ``"main"`` for the page at the server's root, by default
         a name of its own (``?ui=<name>`` in the address).
+
+    An editor made with ``bind=False`` is shown at rest, and bound (with the scene's drag
+    proxy, :meth:`subdivffd._scene.EditorScene.prepare`) once the view has shown its first
+    pictures and been still for :data:`BIND_WHEN_STILL` seconds: the binding holds the server
+    for its seconds, after the first picture rather than before it. A press on a control
+    point before then binds at once.
     """
 
     def __init__(self, server, scene, root, rendering="server", title="SubdivisionFFD",
@@ -63,6 +73,8 @@ class EditorPage:
         self._initial_state()
         self._watch()
         self.layout = self._build(RENDERINGS[rendering])
+        if not scene.editor.is_bound:
+            self._bind_when_still()
 
     def name(self, key):
         """Return the state name of ``key`` on this page."""
@@ -93,10 +105,14 @@ class EditorPage:
         self.state[self.name("can_undo")] = editor.can_undo
         self.state[self.name("can_redo")] = editor.can_redo
         self.state[self.name("picked")] = -1 if editor.picked is None else editor.picked
-        placed = editor.binding.deform_filter.GetNumberOfPlacedPoints()
         status = (f"{editor.rest_object.n_points:,} object points, "
-                  f"{editor.rest_control.n_points} control points; last update "
-                  f"{editor.update_milliseconds:.2f} ms, {placed:,} points placed")
+                  f"{editor.rest_control.n_points} control points; ")
+        if editor.is_bound:
+            placed = editor.binding.deform_filter.GetNumberOfPlacedPoints()
+            status += (f"last update {editor.update_milliseconds:.2f} ms, {placed:,} points "
+                       "placed")
+        else:
+            status += "binding the object after the first picture (a drag waits for it)"
         events = self.scene.event_milliseconds
         # The last drag's times per event, for Testing/App/app_latency.py to read.
         self.state[self.name("drag_ms")] = [round(ms, 4) for ms in events]
@@ -115,6 +131,25 @@ class EditorPage:
         change(self.name("colouring"))(self._on_colouring)
         change(self.name("picked"))(self._on_picked)
         change(self.name("show_surface"), self.name("show_control"))(self._on_visibility)
+
+    def _bind_when_still(self):
+        """Prepare the scene once no picture was rendered for :data:`BIND_WHEN_STILL` s."""
+        window = self.scene.plotter.render_window
+        timer = None
+
+        def rendered(*_):
+            nonlocal timer
+            if timer is not None:
+                timer.cancel()
+            timer = asyncio.get_running_loop().call_later(BIND_WHEN_STILL, still)
+
+        def still():
+            window.RemoveObserver(tag)
+            with self.state:
+                self.scene.prepare()
+                self._sync()
+
+        tag = window.AddObserver(vtkCommand.EndEvent, rendered)
 
     def _report(self, error=None, message=""):
         self.state[self.name("error")] = "" if error is None else str(error)

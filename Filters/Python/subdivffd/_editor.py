@@ -16,7 +16,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from .SubdivisionFFDFilters import vtkFFDMoveControlPoints
 from ._control_mesh import primitive_control_mesh
-from ._ffd import Binding, _check_control_point_id, _scheme_name, _strip_binding
+from ._ffd import (Binding, _check_binding_name, _check_control_point_id, _make_surface_filter,
+                   _scheme_name, _strip_binding)
 from ._vtk import _as_control_mesh, _as_point_set, _run
 
 #: What :meth:`CageEditor.colours` can colour the object by.
@@ -50,6 +51,10 @@ class CageEditor:
         Use the exact limit surface (Loop and Catmull-Clark).
     binding : str, default: "nearest"
         Binding mode, one of :data:`subdivffd.BINDINGS`.
+    bind : bool, default: True
+        Bind the object now. With False the settings are checked and the subdivision surface
+        made, but the binding (seconds for an object of a million points) waits for
+        :meth:`bind`, which the first edit calls: until then the object is shown at rest.
 
     Attributes
     ----------
@@ -79,7 +84,7 @@ class CageEditor:
     """
 
     def __init__(self, obj, control=None, *, scheme="catmull-clark", level=3, limit=False,
-                 binding="nearest"):
+                 binding="nearest", bind=True):
         self._object = _as_point_set(obj).copy(deep=True)
         rest = primitive_control_mesh(self._object) if control is None else control
         self._rest = _as_control_mesh(rest).copy(deep=True)
@@ -87,6 +92,8 @@ class CageEditor:
         self._moved = self._rest.copy(deep=True)
         self._settings = {}
         self._binding = None
+        # Before bind(): the subdivision surface of the control mesh, without a binding.
+        self._rest_surface = None
         self._mover = vtkFFDMoveControlPoints()
         self._drag_start = None
         self._undo, self._redo = [], []
@@ -95,7 +102,15 @@ class CageEditor:
         self.falloff = 0.0
         self.update_milliseconds = 0.0
         self.drag_milliseconds = []
-        self.configure(scheme=scheme, level=level, limit=limit, binding=binding)
+        if bind:
+            self.configure(scheme=scheme, level=level, limit=limit, binding=binding)
+            return
+        self._settings = self._checked(scheme=scheme, level=level, limit=limit, binding=binding)
+        self._rest_surface = _make_surface_filter(self._settings["scheme"],
+                                                  self._settings["level"],
+                                                  self._settings["limit"])
+        self._rest_surface.SetInputData(self._moved)
+        _run(self._rest_surface, "subdividing the control mesh")
 
     # --- settings ----------------------------------------------------------------------------
 
@@ -127,6 +142,16 @@ class CageEditor:
         >>> editor.settings["scheme"], editor.settings["limit"]
         ('loop', True)
         """
+        settings = self._checked(**changes)
+        binding = Binding(self._object, self._rest, settings["scheme"], settings["level"],
+                          settings["limit"], binding=settings["binding"])
+        binding.surface_filter.SetInputData(self._moved)
+        _run(binding.deform_filter, "deforming the object", binding.surface_filter)
+        self._binding, self._settings = binding, settings
+        self._rest_surface = None
+
+    def _checked(self, **changes):
+        """The settings with ``changes``, in canonical form; TypeError, ValueError if bad."""
         unknown = set(changes) - {"scheme", "level", "limit", "binding"}
         if unknown:
             raise TypeError(f"unknown settings {sorted(unknown)}: use scheme, level, limit, "
@@ -135,15 +160,35 @@ class CageEditor:
         settings["scheme"] = _scheme_name(settings["scheme"])
         settings["level"] = int(settings["level"])
         settings["limit"] = bool(settings["limit"])
-        binding = Binding(self._object, self._rest, settings["scheme"], settings["level"],
-                          settings["limit"], binding=settings["binding"])
-        binding.surface_filter.SetInputData(self._moved)
-        _run(binding.deform_filter, "deforming the object", binding.surface_filter)
-        self._binding, self._settings = binding, settings
+        _check_binding_name(settings["binding"])
+        return settings
+
+    def bind(self):
+        """Bind the object with the current settings, unless it is bound already.
+
+        Examples
+        --------
+        >>> import pyvista as pv
+        >>> import subdivffd
+        >>> editor = subdivffd.CageEditor(pv.Sphere(radius=0.5), level=2, bind=False)
+        >>> editor.is_bound, editor.binding is None
+        (False, True)
+        >>> editor.bind()
+        >>> editor.is_bound
+        True
+        """
+        if self._binding is None:
+            self.configure()
+
+    @property
+    def is_bound(self):
+        """bool: whether the object is bound (False only before :meth:`bind` or an edit)."""
+        return self._binding is not None
 
     @property
     def binding(self):
-        """subdivffd.Binding: the binding in use; its filters hold the edited state."""
+        """subdivffd.Binding: the binding in use, whose filters hold the edited state; None
+        before :meth:`bind`."""
         return self._binding
 
     # --- what is edited ----------------------------------------------------------------------
@@ -169,11 +214,16 @@ class CageEditor:
         return self._moved.copy(deep=True)
 
     def output(self):
-        """vtkPointSet: the deform filter's output, overwritten by the next update."""
+        """vtkPointSet: the deform filter's output, overwritten by the next update (the
+        object at rest before :meth:`bind`)."""
+        if self._binding is None:
+            return self._object
         return self._binding.deform_filter.GetOutputDataObject(0)
 
     def surface_output(self):
         """vtkPolyData: the subdivision surface of the edited control mesh (the filter's)."""
+        if self._binding is None:
+            return self._rest_surface.GetOutputDataObject(0)
         return self._binding.surface_filter.GetOutputDataObject(0)
 
     @property
@@ -213,6 +263,7 @@ class CageEditor:
             The control point taken by the mouse.
         """
         self.pick(index)
+        self.bind()
         start = self._moved.copy(deep=True)
         self._mover.SetInputData(start)
         self._mover.RemoveAllPointIds()
@@ -292,6 +343,7 @@ class CageEditor:
         if points.shape != (self._rest.n_points, 3):
             raise ValueError(f"control points must have shape ({self._rest.n_points}, 3), "
                              f"got {points.shape}")
+        self.bind()
         self._undo.append(np.array(self._moved.points))
         self._redo.clear()
         self._moved.points[:] = points
@@ -368,6 +420,7 @@ class CageEditor:
         if colouring == "influence":
             if self.picked is None:
                 return np.zeros(self._object.n_points)
+            self.bind()
             return np.array(self._binding.influence(self.picked)["FFDInfluence"], dtype=float)
         return self._stretch()
 

@@ -187,10 +187,15 @@ def refine_control(control, scheme="loop", *, progress_bar=False):
                            progress_bar=progress_bar)
 
 
-def _set_binding_mode(bind_filter, binding, blend_width, max_anchors):
-    """Set the binding mode of a vtkFFDBind from the Python names; ValueError on a bad one."""
+def _check_binding_name(binding):
+    """Raise ValueError unless ``binding`` is one of :data:`BINDINGS`."""
     if binding not in BINDINGS:
         raise ValueError(f"unknown binding {binding!r}: choose one of {', '.join(BINDINGS)}")
+
+
+def _set_binding_mode(bind_filter, binding, blend_width, max_anchors):
+    """Set the binding mode of a vtkFFDBind from the Python names; ValueError on a bad one."""
+    _check_binding_name(binding)
     if binding == "nearest":
         bind_filter.SetBindingModeToNearest()
         return

@@ -8,6 +8,8 @@ browser's mouse events reach that interactor. Pressing a sphere starts a drag of
 point, every mouse move while it is held is a drag event (the editor's local update), the
 release ends it (one step of undo). While the mouse drags, the view shows a lighter scene: a
 proxy of a big object (:func:`drag_proxy`) and no anti-aliasing; the release shows it all again.
+An editor made with ``bind=False`` is shown at rest; :meth:`EditorScene.prepare` (or the first
+press) binds it and makes the proxy.
 """
 
 import math
@@ -175,6 +177,7 @@ class EditorScene:
         self.editor = None
         self._object = None
         self._proxy = self._proxy_ids = self._proxy_actor = None
+        self._prepared = False
         self._surface = pv.PolyData()
         self._actors = []
         self._widgets = []
@@ -209,20 +212,35 @@ class EditorScene:
         ]
         self._actors[0].mapper.SetScalarVisibility(False)
         self._actors[0].prop.color = OBJECT_COLOUR  # add_mesh ignores it next to scalars
-        proxy = drag_proxy(editor.rest_object)
+        self._add_widgets()
+        self.reset_camera()
+        if editor.is_bound:
+            self.prepare()
+
+    def prepare(self):
+        """Make what a drag needs, unless it is made: the editor's binding and the proxy.
+
+        A scene shows an editor made with ``bind=False`` at rest; this takes the seconds the
+        binding of a big object needs, after the first picture (or at the first press).
+        """
+        if self._prepared:
+            return
+        self.editor.bind()
+        proxy = drag_proxy(self.editor.rest_object)
         if proxy is not None:
             self._proxy, self._proxy_ids = proxy
             self._proxy.point_data[COLOUR_ARRAY] = np.zeros(self._proxy.n_points)
-            actor = add(self._proxy, color=OBJECT_COLOUR, scalars=COLOUR_ARRAY,
-                        cmap="viridis", show_scalar_bar=False, name="ffd-proxy",
-                        reset_camera=False)
+            actor = self.plotter.add_mesh(
+                self._proxy, color=OBJECT_COLOUR, scalars=COLOUR_ARRAY, cmap="viridis",
+                show_scalar_bar=False, name="ffd-proxy", reset_camera=False, render=False)
             actor.mapper.SetScalarVisibility(False)
             actor.mapper.SetLookupTable(self._actors[0].mapper.GetLookupTable())
             actor.prop.color = OBJECT_COLOUR
             actor.SetVisibility(False)
             self._proxy_actor = actor
-        self._add_widgets()
-        self.reset_camera()
+        self._prepared = True
+        # The object's points are the deform filter's from now on.
+        self.refresh(widgets=False)
 
     def _add_widgets(self):
         control = self.editor.moved_control
@@ -242,6 +260,7 @@ class EditorScene:
                 self.plotter.remove_actor(actor, render=False)
         self._actors = []
         self._proxy = self._proxy_ids = self._proxy_actor = None
+        self._prepared = False
         if self._widgets:
             self.plotter.clear_sphere_widgets()
         self._widgets = []
@@ -253,6 +272,7 @@ class EditorScene:
     # --- mouse -----------------------------------------------------------------------------
 
     def _on_press(self, widget, _event):
+        self.prepare()
         self.editor.begin_drag(widget.WIDGET_INDEX)
         center = self._display(widget.GetCenter())
         self._grab = (center[2], center[:2] - self._mouse())

@@ -85,9 +85,11 @@ def build(arguments, root):
     from ._scene import EditorScene
 
     obj = read_object(arguments.object)
+    # Bound after the page's first picture of the object at rest (EditorPage): the binding
+    # of a big object takes seconds, which the first picture does not need.
     editor = CageEditor(obj, load_control(arguments.control, obj), scheme=arguments.scheme,
                         level=arguments.level, limit=arguments.limit,
-                        binding=arguments.binding)
+                        binding=arguments.binding, bind=False)
     server = get_server(SERVER_NAME, client_type="vue3")
     plotter = pv.Plotter(off_screen=True, window_size=list(arguments.size))
     # FXAA, one pass over the picture, instead of pyvista's 8 samples a pixel, which made
