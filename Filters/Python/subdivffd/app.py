@@ -47,8 +47,10 @@ def parse_arguments(argv=None):
     parser.add_argument("--rendering", default="server", choices=sorted(RENDERINGS),
                         help="server: VTK renders, the mouse drags control points (default); "
                              "local: vtk.js renders in the browser (view only); both: a switch")
-    parser.add_argument("--size", type=int, nargs=2, default=(900, 700), metavar=("W", "H"),
-                        help="the render window's first size, in pixels")
+    # The page gives the view its own size and shows no picture of another: the first size
+    # only makes the pictures before that (the first render, the view's first) cost less.
+    parser.add_argument("--size", type=int, nargs=2, default=(300, 300), metavar=("W", "H"),
+                        help="the render window's size until the page sets it, in pixels")
     return parser.parse_args(argv)
 
 
