@@ -9,8 +9,9 @@ It writes a sphere of about ``--points`` points into a scratch folder, starts
 ``python -m subdivffd.app`` on it (server-side rendering), opens it in headless Debian
 Chromium and prints
 
-- startup: from the launch to the line ``serving ...``, and to the first picture in the page
-  (Chromium starts beside the app, as a browser a user has open);
+- startup: from the launch to the line ``serving ...``, to the first picture in the page
+  (Chromium starts beside the app, as a browser a user has open), and to the page's status
+  saying the object is bound (the app binds after its first picture; a drag waits for it);
 - per drag event (real mouse moves over a control point, ``--pause`` apart): the server's time in
   the editor's filters (vtkFFDMoveControlPoints, vtkFFDControlSurface, vtkFFDDeform: the local
   update), the server's time with the update of what is shown, and the time from the mouse
@@ -104,6 +105,9 @@ def main():
         index = browser.nearest_point(camera, rest.points)
         with browser.app_in_chromium(["object.vtp"], folder) as (_, page, _, times):
             serving, first_picture = times
+            shown = time.perf_counter()
+            browser.wait_for_text(page, "ffd-status", "last update", timeout=60.0)
+            bound = first_picture + time.perf_counter() - shown
             pictures_before = page.evaluate("() => window.ffdPictures.length")
             browser.wait_until_still(page)
             box, size = browser.view_geometry(page)
@@ -115,7 +119,7 @@ def main():
     print(f"object: {obj.n_points:,} points, control mesh {rest.n_points} points, "
           f"catmull-clark level 3, server-side rendering, window {size[0]}x{size[1]}")
     print(f"startup: serving after {serving:.2f} s, first picture in the page after "
-          f"{first_picture:.2f} s (target 5 s)")
+          f"{first_picture:.2f} s (target 5 s), bound (the drag ready) after {bound:.2f} s")
     print("per drag event, milliseconds:")
     print(summary("server: the editor's filters (local update)", filters, "5 ms"))
     print(summary("server: filters and the scene's update", scene))
