@@ -146,7 +146,10 @@ class EditorPage:
         def still():
             window.RemoveObserver(tag)
             with self.state:
-                self.scene.prepare()
+                try:
+                    self.scene.prepare()
+                except (ValueError, RuntimeError) as error:  # what the filters refuse
+                    self._report(error)
                 self._sync()
 
         tag = window.AddObserver(vtkCommand.EndEvent, rendered)
