@@ -47,8 +47,10 @@ def parse_arguments(argv=None):
     parser.add_argument("--rendering", default="server", choices=sorted(RENDERINGS),
                         help="server: VTK renders, the mouse drags control points (default); "
                              "local: vtk.js renders in the browser (view only); both: a switch")
-    parser.add_argument("--size", type=int, nargs=2, default=(900, 700), metavar=("W", "H"),
-                        help="the render window's first size, in pixels")
+    # The page gives the view its own size and shows no picture of another: the first size
+    # only makes the pictures before that (the first render, the view's first) cost less.
+    parser.add_argument("--size", type=int, nargs=2, default=(300, 300), metavar=("W", "H"),
+                        help="the render window's size until the page sets it, in pixels")
     return parser.parse_args(argv)
 
 
@@ -85,9 +87,11 @@ def build(arguments, root):
     from ._scene import EditorScene
 
     obj = read_object(arguments.object)
+    # Bound after the page's first picture of the object at rest (EditorPage): the binding
+    # of a big object takes seconds, which the first picture does not need.
     editor = CageEditor(obj, load_control(arguments.control, obj), scheme=arguments.scheme,
                         level=arguments.level, limit=arguments.limit,
-                        binding=arguments.binding)
+                        binding=arguments.binding, bind=False)
     server = get_server(SERVER_NAME, client_type="vue3")
     plotter = pv.Plotter(off_screen=True, window_size=list(arguments.size))
     # FXAA, one pass over the picture, instead of pyvista's 8 samples a pixel, which made
