@@ -26,18 +26,32 @@ mkdir -p "$corpus" "$artifacts"
 rm -f "$artifacts"/*
 # Leaks: LeakSanitizer needs ptrace-free stop-the-world; it is on unless LSan cannot run here
 # (Scripts/sanitize.sh finds out the same way).
-export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=${FUZZ_DETECT_LEAKS:-1}:allocator_may_return_null=1"
+# No stack is recorded at each allocation (malloc_context_size=0, about 15 % of the time of a
+# cheap input): a report then lacks the allocation's stack, which the crash input's replay
+# (Fuzz.Regressions under Scripts/sanitize.sh) gives in full.
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=${FUZZ_DETECT_LEAKS:-1}:allocator_may_return_null=1:malloc_context_size=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-log="$build/fuzz.log"
+# One fuzzing process a core (libFuzzer's -jobs/-workers), sharing the corpus folder; each
+# writes its log, fuzz-N.log, into $logs.
+jobs=$(nproc)
+logs="$build/fuzz-logs"
+rm -rf "$logs"
+mkdir -p "$logs"
 status=0
-"$build/bin/ffd_fuzz" "$corpus" "$root/Testing/Fuzz/seeds" "$root/Testing/Fuzz/regressions" \
+(cd "$logs" && "$build/bin/ffd_fuzz" "$corpus" "$root/Testing/Fuzz/seeds" \
+  "$root/Testing/Fuzz/regressions" -jobs="$jobs" -workers="$jobs" \
   -max_total_time="$seconds" -rss_limit_mb=3072 -malloc_limit_mb=2048 -timeout=20 \
-  -max_len=1024 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$log" 2>&1 || status=$?
-grep -E "^stat::|Done [0-9]+ runs|^FFD fuzz paths:" "$log" || true
-runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-echo "== fuzzing: ${runs:-?} executions in $seconds s, $(ls "$corpus" | wc -l) inputs in the corpus"
+  -max_len=1024 -print_final_stats=1 -artifact_prefix="$artifacts/" > fuzz.log 2>&1) \
+  || status=$?
+for log in "$logs"/fuzz-*.log; do
+  grep -E "^stat::number_of_executed_units|Done [0-9]+ runs|^FFD fuzz paths:" "$log" || true
+done
+runs=$(cat "$logs"/fuzz-*.log | sed -n 's/^stat::number_of_executed_units: *//p' |
+  awk '{ total += $1 } END { print total }')
+echo "== fuzzing: ${runs:-?} executions in $seconds s on $jobs processes," \
+  "$(ls "$corpus" | wc -l) inputs in the corpus"
 if [ "$status" -ne 0 ] || ls "$artifacts"/* > /dev/null 2>&1; then
-  tail -60 "$log"
+  tail -60 "$logs"/fuzz*.log
   for crash in "$artifacts"/*; do
     [ -e "$crash" ] || continue
     cp "$crash" "$root/Testing/Fuzz/regressions/"
