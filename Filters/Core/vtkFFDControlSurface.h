@@ -24,24 +24,12 @@
  * copied first, so whoever kept the last output never sees it change.
  * NumberOfUpdatedVertices says how many surface vertices the last execution computed.
  *
- * The schemes (paper section 3.2, figure 11):
- * - Loop (approximating, splits triangles): through OpenSubdiv. Other polygons are first split
- *   into a fan from their first vertex.
- * - Catmull-Clark (approximating, splits faces into quads): through OpenSubdiv; any polygons.
- * - Doo-Sabin (approximating, splits vertices): level by level, one new point per face corner
- *   with the Doo-Sabin weights; new faces for every face, interior edge and interior vertex.
- * - Modified Butterfly (interpolating, splits triangles; Zorin, Schroeder and Sweldens 1996, with
- *   the rules of vtkButterflySubdivisionFilter): level by level; other polygons are first split
- *   into fans. The surface passes through every control point.
- * Every split into triangles is made by connectivity alone (fans from the first vertex), never by
- * geometry, so a moved control mesh triangulates exactly like the one an object was bound to.
- *
- * Boundaries: Loop and Catmull-Clark follow OpenSubdiv's "edge and corner" rule (boundary edges
- * become smooth boundary curves, boundary vertices of valence two stay sharp corners).
- * Butterfly uses the four-point rule (-1/16, 9/16, 9/16, -1/16) on boundary edges and, where the
- * ring of an interior edge meets the boundary, the butterfly with a missing wing point replaced
- * by the opposite point of the edge's other triangle. Doo-Sabin makes no new face for boundary
- * edges and vertices: the surface ends at the shrunk copies of the boundary faces.
+ * The schemes (paper section 3.2, figure 11): Loop and Catmull-Clark (approximating) through
+ * OpenSubdiv, Doo-Sabin (approximating) and Modified Butterfly (interpolating, the rules of
+ * vtkButterflySubdivisionFilter) level by level; Loop and Butterfly split other polygons into
+ * fans from their first vertex first. Every split into triangles is made by connectivity alone,
+ * never by geometry, so a moved control mesh triangulates exactly like the one an object was
+ * bound to. Documentation/method.md gives each scheme's rules and its boundary rule.
  *
  * With `Limit` (Loop and Catmull-Clark), the output vertices are the exact limit positions of
  * the level's vertices and `Normals` the exact limit normals (the cross product of the two limit
