@@ -116,16 +116,8 @@ double vtkFFDMoveControlPoints::FalloffWeight(double t)
   return t <= 0.0 ? 1.0 : s * s;
 }
 
-int vtkFFDMoveControlPoints::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkFFDMoveControlPoints::CheckSettings()
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkSelection* selection = vtkSelection::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  output->Initialize();
-  this->ChosenCenter[0] = this->ChosenCenter[1] = this->ChosenCenter[2] = 0.0;
-  this->NumberOfChosenPoints = 0;
-
   const struct
   {
     const char* Name;
@@ -138,32 +130,30 @@ int vtkFFDMoveControlPoints::RequestData(
     {
       vtkErrorMacro(<< vector.Name << " is (" << vector.Value[0] << ", " << vector.Value[1] << ", "
                     << vector.Value[2] << "): NaN or infinite; nothing was moved");
-      return 0;
+      return false;
     }
   }
   if (!(this->FalloffRadius >= 0.0) || !vtkMath::IsFinite(this->FalloffRadius))
   {
     vtkErrorMacro(
       "FalloffRadius is " << this->FalloffRadius << ": it must be a finite number, 0 or more");
-    return 0;
+    return false;
   }
+  return true;
+}
 
+bool vtkFFDMoveControlPoints::ChoosePoints(vtkPolyData* input, vtkSelection* selection,
+  std::vector<char>& chosen, std::vector<vtkIdType>& ids)
+{
   const vtkIdType n = input->GetNumberOfPoints();
-  if (n == 0)
-  {
-    output->ShallowCopy(input);
-    return 1;
-  }
-
-  // The chosen points, each once: the selected ones, then those listed.
-  std::vector<char> chosen(n, 0);
+  chosen.assign(n, 0);
   if (selection)
   {
     const std::string problem = vtkFFDSelectedPoints::Mark(input, selection, chosen);
     if (!problem.empty())
     {
       vtkErrorMacro(<< problem);
-      return 0;
+      return false;
     }
   }
   for (vtkIdType i = 0; i < this->PointIds->GetNumberOfIds(); ++i)
@@ -173,17 +163,101 @@ int vtkFFDMoveControlPoints::RequestData(
     {
       vtkErrorMacro("point id " << id << " (entry " << i << " of PointIds) is outside the " << n
                                 << " points of the control mesh (0 to " << n - 1 << ")");
-      return 0;
+      return false;
     }
     chosen[id] = 1;
   }
-  std::vector<vtkIdType> ids;
+  ids.clear();
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (chosen[i])
     {
       ids.push_back(i);
     }
+  }
+  return true;
+}
+
+void vtkFFDMoveControlPoints::MovePoints(double* xyz, vtkIdType n, const std::vector<char>& chosen,
+  const std::vector<vtkIdType>& ids, const double displacement[3])
+{
+  const double radius = this->FalloffRadius;
+  if (radius == 0.0)
+  {
+    for (vtkIdType id : ids)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        xyz[3 * id + k] += displacement[k];
+      }
+    }
+    return;
+  }
+  // Weights from the rest positions, so read them all before moving any point.
+  vtkNew<vtkPoints> chosenPoints;
+  chosenPoints->SetDataTypeToDouble();
+  chosenPoints->SetNumberOfPoints(static_cast<vtkIdType>(ids.size()));
+  for (std::size_t c = 0; c < ids.size(); ++c)
+  {
+    chosenPoints->SetPoint(static_cast<vtkIdType>(c), xyz + 3 * ids[c]);
+  }
+  vtkNew<vtkPolyData> chosenSet;
+  chosenSet->SetPoints(chosenPoints);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(chosenSet);
+  locator->BuildLocator();
+
+  std::vector<double> weight(n, 0.0);
+  vtkFFDThreading::For(0, n,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        if (chosen[i])
+        {
+          weight[i] = 1.0;
+          continue;
+        }
+        double distance2 = 0.0;
+        if (locator->FindClosestPointWithinRadius(radius, xyz + 3 * i, distance2) >= 0)
+        {
+          weight[i] = FalloffWeight(std::sqrt(distance2) / radius);
+        }
+      }
+    });
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      xyz[3 * i + k] += weight[i] * displacement[k];
+    }
+  }
+}
+
+int vtkFFDMoveControlPoints::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkSelection* selection = vtkSelection::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  this->ChosenCenter[0] = this->ChosenCenter[1] = this->ChosenCenter[2] = 0.0;
+  this->NumberOfChosenPoints = 0;
+  if (!this->CheckSettings())
+  {
+    return 0;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n == 0)
+  {
+    output->ShallowCopy(input);
+    return 1;
+  }
+  std::vector<char> chosen;
+  std::vector<vtkIdType> ids;
+  if (!this->ChoosePoints(input, selection, chosen, ids))
+  {
+    return 0;
   }
   this->NumberOfChosenPoints = static_cast<vtkIdType>(ids.size());
 
@@ -197,78 +271,23 @@ int vtkFFDMoveControlPoints::RequestData(
     return 0;
   }
   double* xyz = coordinates->GetPointer(0);
-
-  if (!ids.empty())
+  for (vtkIdType id : ids)
   {
-    for (vtkIdType id : ids)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        this->ChosenCenter[k] += xyz[3 * id + k];
-      }
-    }
     for (int k = 0; k < 3; ++k)
     {
-      this->ChosenCenter[k] /= static_cast<double>(ids.size());
+      this->ChosenCenter[k] += xyz[3 * id + k];
     }
+  }
+  for (int k = 0; ids.size() > 0 && k < 3; ++k)
+  {
+    this->ChosenCenter[k] /= static_cast<double>(ids.size());
   }
 
   double displacement[3];
   this->GetDisplacement(displacement);
-  const double radius = this->FalloffRadius;
-  const bool moves =
-    !ids.empty() && (displacement[0] != 0.0 || displacement[1] != 0.0 || displacement[2] != 0.0);
-  if (moves && radius > 0.0)
+  if (!ids.empty() && (displacement[0] != 0.0 || displacement[1] != 0.0 || displacement[2] != 0.0))
   {
-    // Weights from the rest positions, so read them all before moving any point.
-    vtkNew<vtkPoints> chosenPoints;
-    chosenPoints->SetDataTypeToDouble();
-    chosenPoints->SetNumberOfPoints(static_cast<vtkIdType>(ids.size()));
-    for (std::size_t c = 0; c < ids.size(); ++c)
-    {
-      chosenPoints->SetPoint(static_cast<vtkIdType>(c), xyz + 3 * ids[c]);
-    }
-    vtkNew<vtkPolyData> chosenSet;
-    chosenSet->SetPoints(chosenPoints);
-    vtkNew<vtkStaticPointLocator> locator;
-    locator->SetDataSet(chosenSet);
-    locator->BuildLocator();
-
-    std::vector<double> weight(n, 0.0);
-    vtkFFDThreading::For(0, n,
-      [&](vtkIdType first, vtkIdType last)
-      {
-        for (vtkIdType i = first; i < last; ++i)
-        {
-          if (chosen[i])
-          {
-            weight[i] = 1.0;
-            continue;
-          }
-          double distance2 = 0.0;
-          if (locator->FindClosestPointWithinRadius(radius, xyz + 3 * i, distance2) >= 0)
-          {
-            weight[i] = FalloffWeight(std::sqrt(distance2) / radius);
-          }
-        }
-      });
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        xyz[3 * i + k] += weight[i] * displacement[k];
-      }
-    }
-  }
-  else if (moves)
-  {
-    for (vtkIdType id : ids)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        xyz[3 * id + k] += displacement[k];
-      }
-    }
+    this->MovePoints(xyz, n, chosen, ids, displacement);
   }
 
   output->ShallowCopy(input);

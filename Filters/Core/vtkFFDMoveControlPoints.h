@@ -67,6 +67,8 @@
 #include "vtkNew.h"                      // for vtkNew
 #include "vtkPolyDataAlgorithm.h"
 
+#include <vector> // for std::vector
+
 class vtkIdList;
 class vtkSelection;
 
@@ -152,6 +154,19 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /** Whether the vectors are finite and FalloffRadius a finite number, 0 or more (else an
+   * error). */
+  bool CheckSettings();
+  /**
+   * Mark the chosen points of `input` in `chosen` (the selected ones, then PointIds) and list
+   * them, each once, in `ids`. False, with an error, for a bad selection or an id out of range.
+   */
+  bool ChoosePoints(vtkPolyData* input, vtkSelection* selection, std::vector<char>& chosen,
+    std::vector<vtkIdType>& ids);
+  /** Move the chosen points of `xyz` and, within FalloffRadius of them, their neighbours. */
+  void MovePoints(double* xyz, vtkIdType n, const std::vector<char>& chosen,
+    const std::vector<vtkIdType>& ids, const double displacement[3]);
 
   vtkNew<vtkIdList> PointIds;
   double Translation[3] = { 0.0, 0.0, 0.0 };
