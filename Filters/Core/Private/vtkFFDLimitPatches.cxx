@@ -59,18 +59,31 @@ vtkFFDLimitPatches::~vtkFFDLimitPatches() = default;
 
 bool vtkFFDLimitPatches::Build(const vtkFFDBindingArrays::LimitSurface& limit, double memoryBudget)
 {
+  this->Loop = limit.Loop;
+  this->NumberOfControlPoints = limit.ControlPoints->GetNumberOfTuples();
+  this->IsolationLevel = Isolation;
+  std::vector<vtkIdType> original;
+  if (!this->CreateRefiner(limit, memoryBudget, original))
+  {
+    return false;
+  }
+  this->BuildPatchTable();
+  this->BuildPatchPointRows(original);
+  this->ClassifyPatches();
+  return true;
+}
+
+bool vtkFFDLimitPatches::CreateRefiner(const vtkFFDBindingArrays::LimitSurface& limit,
+  double memoryBudget, std::vector<vtkIdType>& original)
+{
   const bool loop = limit.Loop;
-  const vtkIdType numberOfControlPoints = limit.ControlPoints->GetNumberOfTuples();
   const vtkIdType* offsets = limit.FaceOffsets->GetPointer(0);
   const vtkIdType* points = limit.FacePoints->GetPointer(0);
-  this->Loop = loop;
-  this->NumberOfControlPoints = numberOfControlPoints;
-  this->IsolationLevel = Isolation;
   // OpenSubdiv wants the used points only, numbered compactly.
-  std::vector<int> compact(numberOfControlPoints, -1), corners;
+  std::vector<int> compact(this->NumberOfControlPoints, -1), corners;
   std::vector<int>& sizes = this->BaseFaceSizes;
   sizes.clear();
-  std::vector<vtkIdType> original;
+  original.clear();
   auto addCorner = [&](vtkIdType point)
   {
     int& id = compact[point];
@@ -121,6 +134,12 @@ bool vtkFFDLimitPatches::Build(const vtkFFDBindingArrays::LimitSurface& limit, d
     internals.Refiner.reset();
     return false;
   }
+  return true;
+}
+
+void vtkFFDLimitPatches::BuildPatchTable()
+{
+  vtkInternals& internals = *this->Internals;
   Far::PatchTableFactory::Options patchOptions(Isolation);
   patchOptions.SetPatchPrecision<double>();
   patchOptions.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
@@ -128,8 +147,12 @@ bool vtkFFDLimitPatches::Build(const vtkFFDBindingArrays::LimitSurface& limit, d
   internals.Refiner->RefineAdaptive(patchOptions.GetRefineAdaptiveOptions());
   internals.Patches.reset(Far::PatchTableFactory::Create(*internals.Refiner, patchOptions));
   internals.Map.reset(new Far::PatchMap(*internals.Patches));
+}
 
+void vtkFFDLimitPatches::BuildPatchPointRows(const std::vector<vtkIdType>& original)
+{
   // One table of every patch point over the control points, in OpenSubdiv's point order.
+  vtkInternals& internals = *this->Internals;
   Far::StencilTableFactoryReal<double>::Options stencilOptions;
   stencilOptions.generateOffsets = true;
   stencilOptions.generateIntermediateLevels = true;
@@ -156,7 +179,11 @@ bool vtkFFDLimitPatches::Build(const vtkFFDBindingArrays::LimitSurface& limit, d
     }
     this->RowOffsets.push_back(static_cast<vtkIdType>(this->RowIndices.size()));
   }
+}
 
+void vtkFFDLimitPatches::ClassifyPatches()
+{
+  vtkInternals& internals = *this->Internals;
   internals.Handles.clear();
   this->PatchFaces.clear();
   this->Kinds.clear();
@@ -185,7 +212,7 @@ bool vtkFFDLimitPatches::Build(const vtkFFDBindingArrays::LimitSurface& limit, d
       this->PatchFaces.push_back(param.GetFaceId());
       const bool bspline =
         internals.Patches->GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::REGULAR &&
-        !loop && param.GetBoundary() == 0;
+        !this->Loop && param.GetBoundary() == 0;
       const double fraction = param.GetParamFraction();
       this->PatchCorner.push_back(param.GetU() * fraction);
       this->PatchCorner.push_back(param.GetV() * fraction);
@@ -207,7 +234,6 @@ bool vtkFFDLimitPatches::Build(const vtkFFDBindingArrays::LimitSurface& limit, d
       }
     }
   }
-  return true;
 }
 
 double vtkFFDLimitPatches::EstimatePatches() const

@@ -153,6 +153,19 @@ private:
   template <int Rows, bool Second>
   static void CombineRows(const vtkFFDHorner::Lanes* row, const vtkFFDHorner::Lanes* rowX,
     const vtkFFDHorner::Lanes* rowXX, double y, double scale, Sample& sample);
+  /**
+   * OpenSubdiv's refiner of the control polygons of `limit` (Loop: split into fans), over the
+   * used control points numbered compactly; `original` maps them back. False and Error() when
+   * OpenSubdiv refuses the topology or the patches would not fit in `memoryBudget` bytes.
+   */
+  bool CreateRefiner(const vtkFFDBindingArrays::LimitSurface& limit, double memoryBudget,
+    std::vector<vtkIdType>& original);
+  /** The adaptive refinement, patch table and patch map of the refiner. */
+  void BuildPatchTable();
+  /** The rows of every patch point over the control points (`original` numbering). */
+  void BuildPatchPointRows(const std::vector<vtkIdType>& original);
+  /** Each patch's face, parametrization, kind (bicubic, quartic, general) and coefficients. */
+  void ClassifyPatches();
   /** About how many patches the refined topology will make, from its base level. */
   double EstimatePatches() const;
   /** False and Error() when the patches would not fit in `memoryBudget` bytes. */
