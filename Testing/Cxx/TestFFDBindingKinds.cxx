@@ -19,8 +19,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
-#include <algorithm>
-#include <cmath>
 #include <string>
 
 namespace
@@ -76,20 +74,6 @@ bool CheckBound(vtkPointSet* bound, const Case& c, const std::string& what)
   return ok;
 }
 
-/// The largest distance between the points of `a` and `b`.
-double LargestDistance(vtkPointSet* a, vtkPointSet* b)
-{
-  double largest = 0.0;
-  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    a->GetPoint(i, p);
-    b->GetPoint(i, q);
-    largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-  }
-  return largest;
-}
-
 bool TestTable()
 {
   bool ok = Check(vtkFFDBindingKind::GetName(-1) == nullptr &&
@@ -127,7 +111,7 @@ int TestFFDBindingKinds(int, char*[])
     deform->SetInputConnection(bind->GetOutputPort());
     deform->SetSurfaceConnection(surface->GetOutputPort());
     deform->Update();
-    const double error = LargestDistance(deform->GetOutput(), object);
+    const double error = ffdtest::MaxDistance(deform->GetOutput(), object);
     ok &= Check(error < 1e-9,
       what + ": the rest surface gives the points back (" + ffdtest::Format(error) + ")");
     for (const Case& next : Cases)
