@@ -210,7 +210,7 @@ vtkFFDBindingArrays::KindArrays MakeKindArrays(int kind, int anchors, vtkIdType 
   arrays.Anchor = MakeArray<vtkIdTypeArray>(name(0), components(0), tuples).Get();
   arrays.Parameter = MakeArray<vtkDoubleArray>(name(1), components(1), tuples).Get();
   arrays.Local = MakeArray<vtkDoubleArray>(name(2), components(2), tuples).Get();
-  if (vtkFFDBindingKind::HasWeights(kind))
+  if (vtkFFDBindingKind::IsBlended(kind))
   {
     arrays.Weight = MakeArray<vtkDoubleArray>(name(3), components(3), tuples).Get();
   }

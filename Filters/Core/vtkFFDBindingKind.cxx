@@ -31,11 +31,6 @@ bool vtkFFDBindingKind::IsBlended(int kind)
   return row && row->Blended;
 }
 
-bool vtkFFDBindingKind::HasWeights(int kind)
-{
-  return vtkFFDBindingKind::IsBlended(kind);
-}
-
 int vtkFFDBindingKind::GetNumberOfArrays(int kind)
 {
   const Layout* row = Row(kind);

@@ -57,7 +57,7 @@ public:
   /** Whether the kind's anchors are limit patches (a surface with Limit on). */
   static bool IsLimit(int kind);
 
-  /** Whether the kind blends several anchors a point with weights. */
+  /** Whether the kind blends several anchors a point with weights (its last array). */
   static bool IsBlended(int kind);
 
   /** How many point arrays the kind stores (0 for a kind out of range). */
@@ -71,9 +71,6 @@ public:
    * components (K = 1 for the nearest kinds). 0 when out of range.
    */
   static int GetComponentsPerAnchor(int kind, int index);
-
-  /** Whether the kind's last array holds the anchors' weights (the blended kinds). */
-  static bool HasWeights(int kind);
 
   /**
    * The kind of binding `object` carries (the first kind whose anchor array it has), or -1.
