@@ -50,6 +50,7 @@ if (SUBDIVFFD_BUILD_PLUGIN AND PARAVIEW_USE_QT)
 endif ()
 find_package(OpenSubdiv REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The filters run their threads on TBB's pool, as many as VTK's SMP backend gives (vtkFFDThreading).
 find_package(TBB REQUIRED)
 # CGAL's corefinement, alpha wrap and simplification are GPL-3.0-or-later: with the CGAL module the

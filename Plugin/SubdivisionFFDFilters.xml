@@ -175,6 +175,7 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Nearest" />
           <Entry value="1" text="Blended" />
+          <Entry value="2" text="Volume" />
         </EnumerationDomain>
         <Documentation>
           How object points are bound. Nearest (default, the paper's rule): one anchor, the
@@ -186,8 +187,44 @@
           about as many times the deformation cost. On a surface made with Limit the blended
           anchors are exact limit points ("FFDBlendLimitPatch", "FFDBlendLimitParameter",
           "FFDBlendLimitLocal", "FFDBlendLimitWeight"), with the same search and weights.
+          Volume: for a loose control mesh around the object, the points read a smooth
+          displacement field of the volume inside the surface (a grid whose nodes near the
+          surface follow it by the nearest rule and whose deeper nodes are the harmonic
+          extension of those), by cubic B-spline: no tears, no crumples, exact rigid motions,
+          24 bytes a point ("FFDVolumeRest"; the grid in field data). An open control mesh has
+          no inside and is bound by the nearest rule, with a warning.
         </Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="VolumeResolution"
+                         command="SetVolumeResolution"
+                         number_of_elements="1"
+                         default_values="40">
+        <IntRangeDomain name="range" min="8" max="512" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BindingMode" value="2" />
+        </Hints>
+        <Documentation>
+          Volume binding: the grid's nodes along the longest side of the control surface.
+          Finer follows the surface's bends more closely and costs more to bind and update.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="VolumeBand"
+                            command="SetVolumeBand"
+                            number_of_elements="1"
+                            default_values="1.5">
+        <DoubleRangeDomain name="range" min="0.5" max="16" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BindingMode" value="2" />
+        </Hints>
+        <Documentation>
+          Volume binding: the depth, in grid spacings, of the band inside the surface whose
+          nodes follow the surface by the nearest rule.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <DoubleVectorProperty name="BlendWidth"
                             command="SetBlendWidth"

@@ -13,9 +13,10 @@ debian_packages=(
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
   libqt5opengl5-dev
   libopenmpi-dev libosd-dev libembree-dev libcgal-dev libtbb-dev
+  libeigen3-dev # the volume binding's sparse Cholesky (and ParaView's CMake package)
   # Development files ParaView's CMake package looks for behind the VTK components we use.
   libdouble-conversion-dev liblz4-dev liblzma-dev libexpat1-dev libfreetype-dev libpng-dev
-  libjpeg-dev libtiff-dev zlib1g-dev libglew-dev libgl2ps-dev libxml2-dev libeigen3-dev
+  libjpeg-dev libtiff-dev zlib1g-dev libglew-dev libgl2ps-dev libxml2-dev
   libutfcpp-dev libx11-dev libgl-dev
   cmake ninja-build g++ ccache python3-venv python3-numpy python3-matplotlib python3-pil
   # Progress bars (progress_bar=True) and the GIF of Examples/animate_bend.py.

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # SubdivisionFFD::Filters: the control surface, binding, deformation and control-point moves,
-# on OpenSubdiv and Embree.
+# on OpenSubdiv, Embree and Eigen (the volume binding's sparse Cholesky).
 set(classes
   vtkFFDAdaptiveRefine
   vtkFFDBind
@@ -23,6 +23,8 @@ set(private_classes
   vtkFFDChangedIds
   vtkFFDDooSabinRefinement
   vtkFFDEmptyOnFailurePipeline
+  vtkFFDGridMultigrid
+  vtkFFDHarmonicField
   vtkFFDLimitBinding
   vtkFFDLimitPatches
   vtkFFDLocalFrame
@@ -36,7 +38,11 @@ set(private_classes
   vtkFFDSubdivisionStencils
   vtkFFDSurfaceLocator
   vtkFFDSurfacePatches
-  vtkFFDThreading)
+  vtkFFDThreading
+  vtkFFDTricubicRead
+  vtkFFDVolumeBinding
+  vtkFFDVolumeDeformation
+  vtkFFDVolumeLattice)
 set(private_sources ${private_classes})
 list(TRANSFORM private_sources PREPEND "Private/")
 list(TRANSFORM private_sources APPEND ".cxx")
@@ -58,4 +64,5 @@ vtk_module_link(SubdivisionFFD::Filters
   PRIVATE
     OpenSubdiv::osdCPU
     embree
+    Eigen3::Eigen
     TBB::tbb)

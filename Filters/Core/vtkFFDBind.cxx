@@ -11,6 +11,7 @@
 #include "vtkFFDLocalFrame.h"
 #include "vtkFFDSurfaceLocator.h"
 #include "vtkFFDThreading.h"
+#include "vtkFFDVolumeBinding.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -252,6 +253,12 @@ struct vtkFFDBind::vtkInternals
   int Mode = NEAREST;
   double Width = 0.0;
   int Anchors = 0;
+  int Resolution = 0;
+  double Band = 0.0;
+
+  // The volume binding's grid and node binding (volume mode; made on first use, since it owns
+  // a vtkFFDBind of its own).
+  std::unique_ptr<vtkFFDVolumeBinding> Volume;
 
   // The blended binding's search structures for the last surface, kept like Locator below.
   std::unique_ptr<vtkFFDBlendedBinding> BlendedLocator;
@@ -281,10 +288,13 @@ struct vtkFFDBind::vtkInternals
   {
     const bool sameSettings = this->Mode == bind->BindingMode &&
       (this->Mode == NEAREST ||
-        (this->Width == bind->BlendWidth && this->Anchors == bind->MaximumAnchors));
-    return this->Bound.Anchor && sameSettings && this->Object == object &&
-      this->Surface == surface && this->ObjectTime == object->GetMTime() &&
-      this->SurfaceTime == surface->GetMTime();
+        (this->Mode == BLENDED && this->Width == bind->BlendWidth &&
+          this->Anchors == bind->MaximumAnchors) ||
+        (this->Mode == VOLUME && this->Resolution == bind->VolumeResolution &&
+          this->Band == bind->VolumeBand));
+    const bool bound = this->Bound.Anchor || this->Bound.Kind == vtkFFDBindingKind::VOLUME;
+    return bound && sameSettings && this->Object == object && this->Surface == surface &&
+      this->ObjectTime == object->GetMTime() && this->SurfaceTime == surface->GetMTime();
   }
 
   void Remember(vtkPointSet* object, vtkPolyData* surface, const vtkFFDBind* bind)
@@ -296,6 +306,8 @@ struct vtkFFDBind::vtkInternals
     this->Mode = bind->BindingMode;
     this->Width = bind->BlendWidth;
     this->Anchors = bind->MaximumAnchors;
+    this->Resolution = bind->VolumeResolution;
+    this->Band = bind->VolumeBand;
   }
 
   bool HoldsLocator(vtkPolyData* surface) const
@@ -604,7 +616,19 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
   {
     return false;
   }
-  if (this->BindingMode == NEAREST && vtkFFDBindingArrays::HasLimitSurface(surface))
+  bool boundInVolume = false;
+  if (this->BindingMode == VOLUME && numberOfPoints > 0 &&
+    !this->BindVolume(surface, boundInVolume))
+  {
+    return false;
+  }
+  if (boundInVolume)
+  {
+    internals.Remember(object, surface, this);
+    ++this->NumberOfBindings;
+    return true;
+  }
+  if (this->BindingMode != BLENDED && vtkFFDBindingArrays::HasLimitSurface(surface))
   {
     if (!this->BindLimit(object, surface))
     {
@@ -651,6 +675,35 @@ bool vtkFFDBind::BindObject(vtkPointSet* object, vtkPolyData* surface)
   return true;
 }
 
+bool vtkFFDBind::BindVolume(vtkPolyData* surface, bool& bound)
+{
+  bound = false;
+  if (!vtkFFDVolumeBinding::IsClosed(surface))
+  {
+    vtkWarningMacro("the control surface is open (it has boundary edges), so it has no inside "
+                    "to fill: the object is bound by the nearest rule instead of the volume");
+    return true;
+  }
+  if (!this->PrepareLocator(surface))
+  {
+    return false;
+  }
+  if (!this->Internals->Volume)
+  {
+    this->Internals->Volume = std::make_unique<vtkFFDVolumeBinding>();
+  }
+  const std::string problem = this->Internals->Volume->Bind(
+    surface, *this->Internals->Locator, this->VolumeResolution, this->VolumeBand);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  this->Internals->Bound.Kind = vtkFFDBindingKind::VOLUME;
+  bound = true;
+  return true;
+}
+
 int vtkFFDBind::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -680,7 +733,14 @@ int vtkFFDBind::RequestData(
       output->GetPointData()->RemoveArray(vtkFFDBindingKind::GetArrayName(kind, a));
     }
   }
-  for (int a = 0; a < vtkFFDBindingKind::GetNumberOfArrays(bound.Kind); ++a)
+  vtkFFDVolumeBinding::Remove(output);
+  if (bound.Kind == vtkFFDBindingKind::VOLUME)
+  {
+    this->Internals->Volume->Write(output);
+  }
+  for (int a = 0; bound.Kind != vtkFFDBindingKind::VOLUME &&
+       a < vtkFFDBindingKind::GetNumberOfArrays(bound.Kind);
+       ++a)
   {
     output->GetPointData()->AddArray(bound.Get(a));
   }
@@ -694,6 +754,11 @@ int vtkFFDBind::RequestData(
       this->Internals->LimitPatches.GetDescription());
   }
   vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
+  if (this->InfluenceControlPoint >= 0 && bound.Kind == vtkFFDBindingKind::VOLUME)
+  {
+    vtkWarningMacro("FFDInfluence is not written for a volume binding");
+    return 1;
+  }
   const bool influence = this->InfluenceControlPoint >= 0 &&
     (vtkFFDBindingKind::IsLimit(bound.Kind) ? this->AddLimitInfluence(output)
                                             : this->AddInfluence(surface, output));
@@ -708,7 +773,10 @@ int vtkFFDBind::RequestData(
 void vtkFFDBind::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "BindingMode: " << (this->BindingMode == BLENDED ? "Blended" : "Nearest") << "\n";
+  const char* modes[] = { "Nearest", "Blended", "Volume" };
+  os << indent << "BindingMode: " << modes[this->BindingMode] << "\n";
+  os << indent << "VolumeResolution: " << this->VolumeResolution << "\n";
+  os << indent << "VolumeBand: " << this->VolumeBand << "\n";
   os << indent << "BlendWidth: " << this->BlendWidth << "\n";
   os << indent << "MaximumAnchors: " << this->MaximumAnchors << "\n";
   os << indent << "InfluenceControlPoint: " << this->InfluenceControlPoint << "\n";

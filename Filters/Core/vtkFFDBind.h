@@ -66,6 +66,17 @@
  * an anchor as a facet one, with `FFDLimitSignature` and `FFDBlendWidth` in field data). Limit
  * off, Doo-Sabin and Butterfly keep the facet binding.
  *
+ * Volume binding (SetBindingModeToVolume()): for a loose control mesh, a box around the object,
+ * whose medial axis the nearest rule tears at and the blended mode crumples around. A regular
+ * grid of VolumeResolution nodes along the longest side covers the surface; nodes outside the
+ * surface or within VolumeBand spacings inside it are bound by the nearest rule (on the limit
+ * surface when the surface has one), and the displacement of the deeper nodes is the harmonic
+ * extension of theirs. Object points read that displacement by cubic B-spline at their rest
+ * position: smooth (C2) everywhere, exact for identity and rigid motions, and 24 bytes a point
+ * (the point array `FFDVolumeRest`) whatever the control mesh; the grid (`FFDVolumeGrid`,
+ * `FFDVolumeDeep` and the nodes' binding `FFDVolumeNode...`) is in field data. See
+ * Documentation/binding-modes.md.
+ *
  * Errors, each with an empty output: a surface without triangles, `Normals` or `FFDSignature`,
  * or with non-finite points or normals or point ids out of range; object points with NaN or
  * infinite coordinates (the first is named); points Embree cannot place; a point whose frame
@@ -103,12 +114,14 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * Binding modes: the paper's nearest point, or a blend of several anchors.
+   * Binding modes: the paper's nearest point, a blend of several anchors, or the volume space
+   * of the control surface.
    */
   enum BindingModeType
   {
     NEAREST = 0,
-    BLENDED = 1
+    BLENDED = 1,
+    VOLUME = 2
   };
 
   ///@{
@@ -116,12 +129,36 @@ public:
    * How points are bound. NEAREST (default): the paper's rule, one anchor at the nearest surface
    * point, 48 bytes a point; it tears where two sheets of the surface are about equally near.
    * BLENDED: up to MaximumAnchors anchors with smooth weights, continuous everywhere (see the
-   * class description), 56 bytes an anchor slot.
+   * class description), 56 bytes an anchor slot. VOLUME: the points read a smooth displacement
+   * field of the volume inside a closed control surface (see the class description), 24 bytes
+   * a point; an open surface has no inside, and is bound as NEAREST with a warning.
    */
-  vtkSetClampMacro(BindingMode, int, NEAREST, BLENDED);
+  vtkSetClampMacro(BindingMode, int, NEAREST, VOLUME);
   vtkGetMacro(BindingMode, int);
   void SetBindingModeToNearest() { this->SetBindingMode(NEAREST); }
   void SetBindingModeToBlended() { this->SetBindingMode(BLENDED); }
+  void SetBindingModeToVolume() { this->SetBindingMode(VOLUME); }
+  ///@}
+
+  ///@{
+  /**
+   * Volume mode: the nodes of the volume grid along the longest side of the control surface's
+   * bounds (the grid has cubic cells and 2 more on each side). Finer follows the surface's
+   * bends more closely and costs more at binding time and at each update. Default 40, range 8
+   * to 512.
+   */
+  vtkSetClampMacro(VolumeResolution, int, 8, 512);
+  vtkGetMacro(VolumeResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * Volume mode: the depth, in grid spacings, of the band inside the control surface whose
+   * nodes follow the surface by the nearest rule; deeper nodes take the harmonic extension of
+   * theirs. Default 1.5, range 0.5 to 16.
+   */
+  vtkSetClampMacro(VolumeBand, double, 0.5, 16.0);
+  vtkGetMacro(VolumeBand, double);
   ///@}
 
   ///@{
@@ -181,6 +218,8 @@ protected:
   int BindingMode = NEAREST;
   double BlendWidth = 2.0;
   int MaximumAnchors = 24;
+  int VolumeResolution = 40;
+  double VolumeBand = 1.5;
   vtkIdType InfluenceControlPoint = -1;
   vtkIdType NumberOfBindings = 0;
   vtkIdType NumberOfLocatorBuilds = 0;
@@ -192,6 +231,8 @@ private:
   bool CheckObjectPoints(vtkPointSet* object);
   bool PrepareLocator(vtkPolyData* surface);
   bool BindObject(vtkPointSet* object, vtkPolyData* surface);
+  /** Volume mode: false (after an error) when it failed, else `bound` says whether it bound. */
+  bool BindVolume(vtkPolyData* surface, bool& bound);
   bool PrepareBlended(vtkPolyData* surface);
   bool BindBlended(vtkPointSet* object, vtkPolyData* surface);
   bool AddInfluence(vtkPolyData* surface, vtkPointSet* output);

@@ -52,9 +52,10 @@ int vtkFFDBindingKind::GetComponentsPerAnchor(int kind, int index)
 int vtkFFDBindingKind::Find(vtkPointSet* object)
 {
   vtkPointData* data = object ? object->GetPointData() : nullptr;
-  // Limit kinds before facet kinds and blended before nearest, the order vtkFFDDeform has always
-  // read them in; vtkFFDBind's output carries one kind (it removes the arrays of the others).
-  for (int kind : { BLENDED_LIMIT, NEAREST_LIMIT, BLENDED, NEAREST })
+  // Volume first, then limit kinds before facet kinds and blended before nearest, the order
+  // vtkFFDDeform has always read them in; vtkFFDBind's output carries one kind (it removes the
+  // arrays of the others).
+  for (int kind : { VOLUME, BLENDED_LIMIT, NEAREST_LIMIT, BLENDED, NEAREST })
   {
     if (data && data->GetAbstractArray(Rows[kind].Arrays[0]))
     {

@@ -18,7 +18,11 @@
  * | BLENDED_LIMIT  | BLENDED on a surface with Limit| FFDBlendLimitPatch (K), FFDBlendLimitPara- |
  * |                |                                | meter (2 K), FFDBlendLimitLocal (3 K),     |
  * |                |                                | FFDBlendLimitWeight (K)                    |
+ * | VOLUME         | BindingMode VOLUME             | FFDVolumeRest (3)                          |
  *
+ * A VOLUME binding keeps only the rest position of each point: the point reads the
+ * displacement of a lattice of nodes (field arrays `FFDVolumeGrid`, `FFDVolumeDeep` and the
+ * nodes' own nearest binding, `FFDVolumeNode...`; see vtkFFDBind), so it has no anchors.
  * K is the number of anchor slots a point has (vtkFFDBind's MaximumAnchors); the first array
  * of a kind holds the anchors (a surface triangle or a limit patch; -1 ends a point's list),
  * and its presence says which kind an object carries (Find()). This class is that table, the
@@ -48,10 +52,12 @@ public:
     NEAREST_LIMIT,
     BLENDED,
     BLENDED_LIMIT,
+    VOLUME,
     NUMBER_OF_KINDS
   };
 
-  /** The kind's name ("Nearest", "NearestLimit", "Blended", "BlendedLimit"), or nullptr. */
+  /** The kind's name ("Nearest", "NearestLimit", "Blended", "BlendedLimit",
+   * "Volume"), or nullptr. */
   static const char* GetName(int kind);
 
   /** Whether the kind's anchors are limit patches (a surface with Limit on). */

@@ -14,6 +14,7 @@
 #include "vtkFFDLocalPlacement.h"
 #include "vtkFFDRecycledArray.h"
 #include "vtkFFDThreading.h"
+#include "vtkFFDVolumeDeformation.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -436,6 +437,15 @@ int vtkFFDDeform::RequestData(
   // array missing.
   const int kind =
     std::max(static_cast<int>(vtkFFDBindingKind::NEAREST), vtkFFDBindingKind::Find(object));
+  if (kind == vtkFFDBindingKind::VOLUME)
+  {
+    const bool moved = this->DeformInVolume(object, surface, output);
+    if (!moved)
+    {
+      this->LocalPlacement->End(false);
+    }
+    return moved ? 1 : 0;
+  }
   if (vtkFFDBindingKind::IsLimit(kind))
   {
     const bool moved = vtkFFDBindingKind::IsBlended(kind)
@@ -703,6 +713,27 @@ bool vtkFFDDeform::DeformBlendedOnLimit(
     vtkErrorMacro(<< moveProblem);
     return false;
   }
+  this->HandOut(object, movedPoints, output);
+  return true;
+}
+
+bool vtkFFDDeform::DeformInVolume(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output)
+{
+  const vtkIdType numberOfPoints = object->GetNumberOfPoints();
+  if (!this->Volume)
+  {
+    // Made on first use: it owns a vtkFFDDeform of its own.
+    this->Volume = std::make_unique<vtkFFDVolumeDeformation>();
+  }
+  vtkDoubleArray* movedPoints = this->MovedPoints->Get(numberOfPoints, 3);
+  const std::string problem = this->Volume->Move(object, surface, movedPoints->GetPointer(0));
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  this->NumberOfPlacedPoints = numberOfPoints;
+  this->UpdateProgress(1.0);
   this->HandOut(object, movedPoints, output);
   return true;
 }

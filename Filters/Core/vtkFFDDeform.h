@@ -44,6 +44,13 @@
  * (vtkFFDBlendedLimit). Local updates re-place the points one of whose anchors' patches, or
  * the patches of its face's frame corners, reads a moved patch point.
  *
+ * A volume binding (`FFDVolumeRest` and the field arrays of its grid, vtkFFDBind in volume
+ * mode) moves the grid's bound nodes with the moved surface (limit or facets, as they were
+ * bound), extends their displacement harmonically to the deep nodes (a sparse Cholesky
+ * factorization per binding, one solve per update) and moves every point by the cubic B-spline
+ * read of that field at its rest position. The deep nodes depend on the whole control mesh, so
+ * every point is placed at every update (NumberOfPlacedPoints counts them all).
+ *
  * Errors, each with an empty output and a message that names the problem: a missing binding
  * array, one with the wrong number of components or of tuples (both counts are given), a
  * triangle id outside the surface, a surface whose `FFDSignature` differs from the one the
@@ -84,6 +91,7 @@ class vtkFFDLimitPatches;
 class vtkIdTypeArray;
 class vtkFFDLocalPlacement;
 class vtkFFDRecycledArray;
+class vtkFFDVolumeDeformation;
 class vtkPointSet;
 class vtkPolyData;
 
@@ -116,6 +124,8 @@ private:
 
   /** Moves a limit-bound object on the limit surface of `surface` into `output`. */
   bool DeformOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output);
+  /** Moves a volume binding with the volume space of `surface`. */
+  bool DeformInVolume(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output);
   /** Moves a blended binding with limit anchors on the limit surface of `surface`. */
   bool DeformBlendedOnLimit(vtkPointSet* object, vtkPolyData* surface, vtkPointSet* output);
   /**
@@ -130,6 +140,7 @@ private:
   std::unique_ptr<vtkFFDLocalPlacement> LocalPlacement;
   std::unique_ptr<vtkFFDCheckedTriangles> CheckedTriangles;
   std::unique_ptr<vtkFFDCheckedWeights> CheckedWeights;
+  std::unique_ptr<vtkFFDVolumeDeformation> Volume;
   // The limit patches of the last limit surface, by its FFDSignature.
   std::unique_ptr<vtkFFDLimitPatches> LimitPatches;
   std::string LimitPatchesSignature;

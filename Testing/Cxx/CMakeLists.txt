@@ -20,8 +20,8 @@ set(cxx_tests
   TestFFDLimit
   TestFFDLimitBinding
   TestFFDLimitRender
-  TestFFDLocality
   TestFFDLocalUpdates
+  TestFFDLocality
   TestFFDMoveControlPoints
   TestFFDMultiresolution
   TestFFDReExecution
@@ -29,7 +29,8 @@ set(cxx_tests
   TestFFDRigidMotion
   TestFFDSaveLoad
   TestFFDScale
-  TestFFDSweepFrames)
+  TestFFDSweepFrames
+  TestFFDVolumeBinding)
 # Tests that need CGAL: the CGAL module's tools, or CGAL's own subdivision and mesh checks as an
 # independent reference. A build without CGAL reports them as skipped.
 set(cxx_cgal_tests

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkFFDBindingKind is the table the filters and the Python package read the binding arrays
-// from; this test holds it against what vtkFFDBind writes. For each kind (nearest and blended,
-// each on a facet surface and on a limit surface) the bound object carries exactly the kind's
-// arrays with the table's components, Find() names that kind, and vtkFFDDeform of the rest
+// from; this test holds it against what vtkFFDBind writes. For each kind (nearest, blended and
+// volume, each on a facet surface and on a limit surface) the bound object carries exactly the
+// kind's arrays with the table's components, Find() names that kind, and vtkFFDDeform of the rest
 // surface gives back the object's points. Binding the output again in every other mode leaves
 // the new kind's arrays only (an object bound before carries no stale binding that Deform could
 // read instead), and out-of-range kinds answer nothing.
@@ -35,7 +35,9 @@ struct Case
 const Case Cases[] = { { vtkFFDBindingKind::NEAREST, vtkFFDBind::NEAREST, false },
   { vtkFFDBindingKind::NEAREST_LIMIT, vtkFFDBind::NEAREST, true },
   { vtkFFDBindingKind::BLENDED, vtkFFDBind::BLENDED, false },
-  { vtkFFDBindingKind::BLENDED_LIMIT, vtkFFDBind::BLENDED, true } };
+  { vtkFFDBindingKind::BLENDED_LIMIT, vtkFFDBind::BLENDED, true },
+  { vtkFFDBindingKind::VOLUME, vtkFFDBind::VOLUME, false },
+  { vtkFFDBindingKind::VOLUME, vtkFFDBind::VOLUME, true } };
 
 const int Anchors = 5;
 

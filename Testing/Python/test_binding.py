@@ -67,7 +67,8 @@ def test_bound_object_carries_the_binding_arrays(box, sphere):
 
 @pytest.mark.parametrize("mode, limit, kind", [
     ("nearest", False, "Nearest"), ("nearest", True, "NearestLimit"),
-    ("blended", False, "Blended"), ("blended", True, "BlendedLimit")])
+    ("blended", False, "Blended"), ("blended", True, "BlendedLimit"),
+    ("volume", False, "Volume"), ("volume", True, "Volume")])
 def test_binding_arrays_are_the_kinds_of_the_cxx_table(box, sphere, mode, limit, kind):
     """The names the package strips and reads are vtkFFDBindingKind's, as vtkFFDBind writes."""
     kinds = subdivffd.vtkFFDBindingKind
@@ -78,7 +79,7 @@ def test_binding_arrays_are_the_kinds_of_the_cxx_table(box, sphere, mode, limit,
     expected = {kinds.GetArrayName(found, index) for index in range(kinds.GetNumberOfArrays(found))}
     written = set(bound.point_data.keys()) & set(subdivffd._ffd.BINDING_POINT_ARRAYS)
     assert written == expected
-    assert len(subdivffd._ffd.BINDING_POINT_ARRAYS) == 14
+    assert len(subdivffd._ffd.BINDING_POINT_ARRAYS) == 15
 
 
 def test_properties_and_repr(box, hex_grid):

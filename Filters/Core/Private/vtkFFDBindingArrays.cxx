@@ -583,6 +583,11 @@ std::string vtkFFDBindingArrays::GetKindArrays(
   {
     return "unknown binding kind " + std::to_string(kind);
   }
+  if (kind == vtkFFDBindingKind::VOLUME)
+  {
+    return std::string("a volume binding ('") + row->Arrays[0] +
+      "') has no surface anchors to read here; bind the object in nearest or blended mode";
+  }
   vtkDataArray* anchor = object->GetPointData()->GetArray(row->Arrays[0]);
   const int k = anchor ? anchor->GetNumberOfComponents() : 0;
   vtkDataArray* found[4] = { nullptr, nullptr, nullptr, nullptr };

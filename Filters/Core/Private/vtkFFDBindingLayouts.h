@@ -38,6 +38,7 @@ inline constexpr Layout Rows[vtkFFDBindingKind::NUMBER_OF_KINDS] = {
   { "BlendedLimit", true, true, 4,
     { "FFDBlendLimitPatch", "FFDBlendLimitParameter", "FFDBlendLimitLocal", "FFDBlendLimitWeight" },
     { 1, 2, 3, 1 } },
+  { "Volume", false, false, 1, { "FFDVolumeRest", nullptr, nullptr, nullptr }, { 3, 0, 0, 0 } },
 };
 
 /** The row of `kind`, or nullptr when it is out of range. */

@@ -39,10 +39,12 @@ BINDING_POINT_ARRAYS = tuple(
     for kind in range(vtkFFDBindingKind.NUMBER_OF_KINDS)
     for index in range(vtkFFDBindingKind.GetNumberOfArrays(kind)))
 #: The binding modes of :func:`bind`.
-BINDINGS = ("nearest", "blended")
+BINDINGS = ("nearest", "blended", "volume")
 SIGNATURE_ARRAY = "FFDSignature"
 #: Field-data array of a limit binding (Limit on, Loop and Catmull-Clark): its patches.
 LIMIT_SIGNATURE_ARRAY = "FFDLimitSignature"
+#: Prefix of the field-data arrays of a volume binding: its grid and the grid nodes' binding.
+VOLUME_FIELD_PREFIX = "FFDVolume"
 #: Point array of the influence of one control point, written when ``influence=`` is given.
 INFLUENCE_ARRAY = "FFDInfluence"
 #: Field-data arrays of vtkFFDControlSurface's output: the stencil table of the surface.
@@ -203,6 +205,9 @@ def _set_binding_mode(bind_filter, binding, blend_width, max_anchors):
     if binding == "nearest":
         bind_filter.SetBindingModeToNearest()
         return
+    if binding == "volume":
+        bind_filter.SetBindingModeToVolume()
+        return
     bind_filter.SetBindingModeToBlended()
     if blend_width is not None:
         if not 0.0 <= float(blend_width) <= 100.0:
@@ -236,6 +241,9 @@ def _strip_binding(dataset):
         dataset.point_data.pop(name, None)
     dataset.field_data.pop(SIGNATURE_ARRAY, None)
     dataset.field_data.pop(LIMIT_SIGNATURE_ARRAY, None)
+    for name in list(dataset.field_data.keys()):
+        if name.startswith(VOLUME_FIELD_PREFIX):
+            dataset.field_data.pop(name, None)
 
 
 class Binding:

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFFDVolumeBinding.h"
+
+#include "vtkFFDAvailableMemory.h"
+#include "vtkFFDBind.h"
+#include "vtkFFDBindingArrays.h"
+#include "vtkFFDBindingKind.h"
+#include "vtkFFDOwnedFilterMessages.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
+const char* const vtkFFDVolumeBinding::DeepName = "FFDVolumeDeep";
+
+namespace
+{
+// Cells beyond the surface's bounds: the B-spline's reach, so every point within the bounds
+// reads nodes that exist.
+constexpr int Padding = 2;
+}
+
+std::string vtkFFDVolumeBinding::NodeArrayName(const char* name)
+{
+  const std::string full(name);
+  return "FFDVolumeNode" + (full.rfind("FFD", 0) == 0 ? full.substr(3) : full);
+}
+
+vtkFFDVolumeBinding::vtkFFDVolumeBinding()
+{
+  this->Messages->Watch(this->NodeBind, "the volume grid's nodes");
+}
+
+vtkFFDVolumeBinding::~vtkFFDVolumeBinding() = default;
+
+bool vtkFFDVolumeBinding::IsClosed(vtkPolyData* surface)
+{
+  std::unordered_map<vtkIdType, std::unordered_map<vtkIdType, int>> uses;
+  auto cells = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(size, ids);
+    for (vtkIdType e = 0; e < size; ++e)
+    {
+      const vtkIdType a = ids[e];
+      const vtkIdType b = ids[(e + 1) % size];
+      ++uses[std::min(a, b)][std::max(a, b)];
+    }
+  }
+  if (uses.empty())
+  {
+    return false;
+  }
+  for (const auto& from : uses)
+  {
+    for (const auto& edge : from.second)
+    {
+      if (edge.second != 2)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::string vtkFFDVolumeBinding::Bind(
+  vtkPolyData* surface, const vtkFFDSurfaceLocator& locator, int resolution, double band)
+{
+  this->Deep = nullptr;
+  double bounds[6];
+  surface->GetBounds(bounds);
+  this->Lattice.Place(bounds, resolution, Padding);
+  const double nodes = static_cast<double>(this->Lattice.GetNumberOfNodes());
+  // A byte, a displacement and a node binding a node, and the Cholesky factor of the deep
+  // nodes' Laplacian (fill of order n^(4/3) in three dimensions).
+  const double bytes = 100.0 * nodes + 200.0 * std::pow(nodes, 4.0 / 3.0);
+  if (bytes > vtkFFDAvailableMemory::Bytes())
+  {
+    std::ostringstream why;
+    why << "the volume grid of " << this->Lattice.Dimensions[0] << " x "
+        << this->Lattice.Dimensions[1] << " x " << this->Lattice.Dimensions[2]
+        << " nodes would need about " << bytes / 1e9 << " GB, more than the "
+        << vtkFFDAvailableMemory::Bytes() / 1e9 << " GB available: lower VolumeResolution";
+    return why.str();
+  }
+  const std::vector<unsigned char> deep = this->Lattice.ClassifyDeep(surface, locator, band);
+  vtkNew<vtkPoints> fixedNodes;
+  fixedNodes->SetDataTypeToDouble();
+  for (vtkIdType n = 0; n < this->Lattice.GetNumberOfNodes(); ++n)
+  {
+    if (!deep[n])
+    {
+      double p[3];
+      this->Lattice.GetNode(n, p);
+      fixedNodes->InsertNextPoint(p);
+    }
+  }
+  vtkNew<vtkPolyData> nodeSet;
+  nodeSet->SetPoints(fixedNodes);
+  this->Messages->Clear();
+  this->NodeBind->SetBindingModeToNearest();
+  this->NodeBind->SetInputData(0, nodeSet);
+  this->NodeBind->SetInputData(1, surface);
+  this->NodeBind->Update();
+  if (!this->Messages->FirstError().empty())
+  {
+    return this->Messages->FirstError();
+  }
+  this->Deep = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  this->Deep->SetName(DeepName);
+  this->Deep->SetNumberOfValues(static_cast<vtkIdType>(deep.size()));
+  std::copy(deep.begin(), deep.end(), this->Deep->GetPointer(0));
+  return "";
+}
+
+void vtkFFDVolumeBinding::Remove(vtkDataObject* data)
+{
+  vtkFieldData* field = data->GetFieldData();
+  field->RemoveArray(vtkFFDVolumeLattice::GridName);
+  field->RemoveArray(DeepName);
+  for (int kind : { vtkFFDBindingKind::NEAREST, vtkFFDBindingKind::NEAREST_LIMIT })
+  {
+    for (int a = 0; a < vtkFFDBindingKind::GetNumberOfArrays(kind); ++a)
+    {
+      field->RemoveArray(NodeArrayName(vtkFFDBindingKind::GetArrayName(kind, a)).c_str());
+    }
+  }
+}
+
+void vtkFFDVolumeBinding::Write(vtkPointSet* output) const
+{
+  vtkNew<vtkDoubleArray> rest;
+  rest->DeepCopy(output->GetPoints()->GetData());
+  rest->SetName(vtkFFDBindingKind::GetArrayName(vtkFFDBindingKind::VOLUME, 0));
+  output->GetPointData()->AddArray(rest);
+  this->Lattice.Write(output);
+  vtkFieldData* field = output->GetFieldData();
+  field->AddArray(this->Deep);
+  vtkPointSet* nodes = vtkPointSet::SafeDownCast(this->NodeBind->GetOutputDataObject(0));
+  const int kind = vtkFFDBindingKind::Find(nodes);
+  for (int a = 0; a < vtkFFDBindingKind::GetNumberOfArrays(kind); ++a)
+  {
+    const char* name = vtkFFDBindingKind::GetArrayName(kind, a);
+    vtkDataArray* array = nodes->GetPointData()->GetArray(name);
+    vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(array->NewInstance());
+    copy->ShallowCopy(array);
+    copy->SetName(NodeArrayName(name).c_str());
+    field->AddArray(copy);
+  }
+  if (vtkFFDBindingKind::IsLimit(kind))
+  {
+    vtkFFDBindingArrays::SetFieldString(output, vtkFFDBindingArrays::LimitSignatureName,
+      vtkFFDBindingArrays::GetFieldString(nodes, vtkFFDBindingArrays::LimitSignatureName));
+  }
+}
