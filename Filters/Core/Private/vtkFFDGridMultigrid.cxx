@@ -22,6 +22,7 @@ struct vtkFFDGridMultigrid::Level
   vtkIdType Stride[3];
   std::vector<unsigned char> Deep;
   std::vector<vtkIdType> Red, Black; // deep nodes by the parity of i + j + k
+  std::vector<vtkIdType> Nodes;      // every deep node, in node order
   std::vector<double> B, X, R;       // 3 a node
 
   Level(const int dims[3], const unsigned char* deep)
@@ -42,6 +43,7 @@ struct vtkFFDGridMultigrid::Level
           if (this->Deep[n])
           {
             ((i + j + k) % 2 ? this->Black : this->Red).push_back(n);
+            this->Nodes.push_back(n);
           }
         }
       }
@@ -56,26 +58,29 @@ struct vtkFFDGridMultigrid::Level
     return static_cast<vtkIdType>(this->Red.size() + this->Black.size());
   }
 
-  /// Sum of the six neighbours' values of field `c` at node `n`.
-  double Neighbours(const double* x, vtkIdType n, int c) const
+  /// Sum of the six neighbours' values of the three fields at node `n`.
+  void Neighbours(const double* x, vtkIdType n, double sum[3]) const
   {
-    const double* at = x + 3 * n + c;
-    double sum = 0.0;
-    for (int a = 0; a < 3; ++a)
+    const double* at = x + 3 * n;
+    const vtkIdType di = 3, dj = 3 * this->Stride[1], dk = 3 * this->Stride[2];
+    for (int c = 0; c < 3; ++c)
     {
-      sum += at[3 * this->Stride[a]] + at[-3 * this->Stride[a]];
+      sum[c] = at[c - di] + at[c + di] + at[c - dj] + at[c + dj] + at[c - dk] + at[c + dk];
     }
-    return sum;
   }
 
   /// One Gauss-Seidel pass over `nodes`: each solves its row for the neighbours' values.
   void Relax(const std::vector<vtkIdType>& nodes)
   {
+    double* x = this->X.data();
+    const double* b = this->B.data();
     for (const vtkIdType n : nodes)
     {
+      double sum[3];
+      this->Neighbours(x, n, sum);
       for (int c = 0; c < 3; ++c)
       {
-        this->X[3 * n + c] = (this->B[3 * n + c] + this->Neighbours(this->X.data(), n, c)) / 6.0;
+        x[3 * n + c] = (b[3 * n + c] + sum[c]) * (1.0 / 6.0);
       }
     }
   }
@@ -83,14 +88,13 @@ struct vtkFFDGridMultigrid::Level
   /// y = L x on the deep nodes.
   void Apply(const double* x, double* y) const
   {
-    for (const auto* nodes : { &this->Red, &this->Black })
+    for (const vtkIdType n : this->Nodes)
     {
-      for (const vtkIdType n : *nodes)
+      double sum[3];
+      this->Neighbours(x, n, sum);
+      for (int c = 0; c < 3; ++c)
       {
-        for (int c = 0; c < 3; ++c)
-        {
-          y[3 * n + c] = 6.0 * x[3 * n + c] - this->Neighbours(x, n, c);
-        }
+        y[3 * n + c] = 6.0 * x[3 * n + c] - sum[c];
       }
     }
   }
@@ -215,30 +219,28 @@ void vtkFFDGridMultigrid::Cycle(size_t level)
     }
     return;
   }
-  std::fill(fine.X.begin(), fine.X.end(), 0.0);
+  for (const vtkIdType n : fine.Nodes)
+  {
+    fine.X[3 * n] = fine.X[3 * n + 1] = fine.X[3 * n + 2] = 0.0;
+  }
   for (int s = 0; s < Sweeps; ++s)
   {
     fine.Relax(fine.Red);
     fine.Relax(fine.Black);
   }
   fine.Apply(fine.X.data(), fine.R.data());
-  for (const auto* nodes : { &fine.Red, &fine.Black })
+  for (const vtkIdType n : fine.Nodes)
   {
-    for (const vtkIdType n : *nodes)
+    for (int c = 0; c < 3; ++c)
     {
-      for (int c = 0; c < 3; ++c)
-      {
-        fine.R[3 * n + c] = fine.B[3 * n + c] - fine.R[3 * n + c];
-      }
+      fine.R[3 * n + c] = fine.B[3 * n + c] - fine.R[3 * n + c];
     }
   }
   // Restriction P^T / 2 onto the coarse deep nodes (the fine residual is zero off the deep
   // nodes: R is only ever written there).
   Level& coarse = *this->Levels[level + 1];
-  std::fill(coarse.B.begin(), coarse.B.end(), 0.0);
-  for (const auto* nodes : { &coarse.Red, &coarse.Black })
   {
-    for (const vtkIdType m : *nodes)
+    for (const vtkIdType m : coarse.Nodes)
     {
       const vtkIdType i = m % coarse.Dims[0];
       const vtkIdType j = (m / coarse.Dims[0]) % coarse.Dims[1];
@@ -268,9 +270,8 @@ void vtkFFDGridMultigrid::Cycle(size_t level)
   }
   this->Cycle(level + 1);
   // Trilinear prolongation of the coarse correction onto the fine deep nodes.
-  for (const auto* nodes : { &fine.Red, &fine.Black })
   {
-    for (const vtkIdType n : *nodes)
+    for (const vtkIdType n : fine.Nodes)
     {
       const vtkIdType index[3] = { n % fine.Dims[0], (n / fine.Dims[0]) % fine.Dims[1],
         n / fine.Stride[2] };
@@ -310,21 +311,22 @@ void vtkFFDGridMultigrid::Cycle(size_t level)
 int vtkFFDGridMultigrid::Solve(const double* b, double* x, double tolerance, int maxIterations)
 {
   Level& top = *this->Levels[0];
-  const size_t values = top.X.size();
-  std::fill(x, x + values, 0.0);
-  std::vector<double> r(b, b + values), p(values, 0.0), q(values, 0.0);
-  auto dot = [&](const std::vector<double>& u, const std::vector<double>& v, double out[3])
+  const std::vector<vtkIdType>& nodes = top.Nodes;
+  std::fill(x, x + top.X.size(), 0.0);
+  std::vector<double> r(b, b + top.X.size()), p(top.X.size(), 0.0), q(top.X.size(), 0.0);
+  // Per-field dot products over the deep nodes, in node order (the same sums every run).
+  auto dot = [&](const double* u, const double* v, double out[3])
   {
     out[0] = out[1] = out[2] = 0.0;
-    for (size_t i = 0; i < values; i += 3)
+    for (const vtkIdType n : nodes)
     {
-      out[0] += u[i] * v[i];
-      out[1] += u[i + 1] * v[i + 1];
-      out[2] += u[i + 2] * v[i + 2];
+      out[0] += u[3 * n] * v[3 * n];
+      out[1] += u[3 * n + 1] * v[3 * n + 1];
+      out[2] += u[3 * n + 2] * v[3 * n + 2];
     }
   };
   double limit[3];
-  dot(r, r, limit);
+  dot(r.data(), r.data(), limit);
   for (double& l : limit)
   {
     l *= tolerance * tolerance;
@@ -332,7 +334,7 @@ int vtkFFDGridMultigrid::Solve(const double* b, double* x, double tolerance, int
   auto converged = [&]()
   {
     double rr[3];
-    dot(r, r, rr);
+    dot(r.data(), r.data(), rr);
     return rr[0] <= limit[0] && rr[1] <= limit[1] && rr[2] <= limit[2];
   };
   if (converged())
@@ -341,41 +343,55 @@ int vtkFFDGridMultigrid::Solve(const double* b, double* x, double tolerance, int
   }
   auto precondition = [&]()
   {
-    std::copy(r.begin(), r.end(), top.B.begin());
+    for (const vtkIdType n : nodes)
+    {
+      std::copy(&r[3 * n], &r[3 * n] + 3, &top.B[3 * n]);
+    }
     this->Cycle(0);
   };
   precondition();
-  p = top.X;
+  for (const vtkIdType n : nodes)
+  {
+    std::copy(&top.X[3 * n], &top.X[3 * n] + 3, &p[3 * n]);
+  }
   double rz[3];
-  dot(r, top.X, rz);
+  dot(r.data(), top.X.data(), rz);
   for (int iteration = 1; iteration <= maxIterations; ++iteration)
   {
     top.Apply(p.data(), q.data());
-    double pq[3];
-    dot(p, q, pq);
-    double alpha[3];
+    double pq[3], alpha[3];
+    dot(p.data(), q.data(), pq);
     for (int c = 0; c < 3; ++c)
     {
       alpha[c] = pq[c] > 0.0 ? rz[c] / pq[c] : 0.0;
     }
-    for (size_t i = 0; i < values; ++i)
+    for (const vtkIdType n : nodes)
     {
-      x[i] += alpha[i % 3] * p[i];
-      r[i] -= alpha[i % 3] * q[i];
+      for (int c = 0; c < 3; ++c)
+      {
+        x[3 * n + c] += alpha[c] * p[3 * n + c];
+        r[3 * n + c] -= alpha[c] * q[3 * n + c];
+      }
     }
     if (converged())
     {
       return iteration;
     }
     precondition();
-    double next[3];
-    dot(r, top.X, next);
-    for (size_t i = 0; i < values; ++i)
+    double next[3], beta[3];
+    dot(r.data(), top.X.data(), next);
+    for (int c = 0; c < 3; ++c)
     {
-      const int c = static_cast<int>(i % 3);
-      p[i] = top.X[i] + (rz[c] > 0.0 ? next[c] / rz[c] : 0.0) * p[i];
+      beta[c] = rz[c] > 0.0 ? next[c] / rz[c] : 0.0;
+      rz[c] = next[c];
     }
-    std::copy(next, next + 3, rz);
+    for (const vtkIdType n : nodes)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        p[3 * n + c] = top.X[3 * n + c] + beta[c] * p[3 * n + c];
+      }
+    }
   }
   return -1;
 }

@@ -8,9 +8,10 @@
 
 namespace
 {
-// Relative residual of the conjugate gradients, on what the fixed nodes add to their affine fit:
-// far below what the eye or a rigid motion (1e-7 of the diagonal) could notice.
-constexpr double Tolerance = 1e-10;
+// Relative residual of the conjugate gradients, on what the fixed nodes add to their affine fit
+// (rigid motions leave nothing there): far below what the eye could notice, 9 iterations on
+// issue 26's case against 11 for 1e-10.
+constexpr double Tolerance = 1e-8;
 constexpr int MaximumIterations = 200;
 }
 

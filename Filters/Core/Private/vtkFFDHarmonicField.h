@@ -11,7 +11,7 @@
  * neighbours' displacements. Factorize() builds the levels of a geometric multigrid for L
  * (vtkFFDGridMultigrid) once for a lattice and mask; Solve() then fills the deep nodes for each
  * new set of fixed ones by multigrid-preconditioned conjugate gradients from zero, to a relative
- * residual of 1e-10, so the result depends on the update's input alone. (Direct sparse Cholesky
+ * residual of 1e-8, so the result depends on the update's input alone. (Direct sparse Cholesky
  * factorizations took 1.3 to 29 s to build for 41,600 unknowns on a 2-core machine, and
  * incomplete-Cholesky conjugate gradients about 115 iterations; see
  * Documentation/binding-modes.md.)
