@@ -50,7 +50,8 @@ class FFDAccessor:
         return self._binding
 
     def bind(self, control, scheme="loop", level=3, limit=False, influence=None, *,
-             binding="nearest", blend_width=None, max_anchors=None, progress_bar=False):
+             binding="nearest", blend_width=None, max_anchors=None, volume_resolution=None,
+             volume_band=None, progress_bar=False):
         """Bind this mesh to the subdivision surface of ``control``.
 
         Parameters
@@ -67,10 +68,12 @@ class FFDAccessor:
             A control point whose influence to write as ``FFDInfluence``, see
             :func:`subdivffd.bind`.
         binding : str, default: "nearest"
-            ``"nearest"`` or ``"blended"`` (no tears in loose control meshes), see
-            :func:`subdivffd.bind`, which also explains ``blend_width`` and ``max_anchors``.
+            ``"nearest"``, ``"blended"`` or ``"volume"`` (smooth in loose control meshes),
+            see :func:`subdivffd.bind`, which also explains the other settings.
         blend_width, max_anchors : float, int, optional
             Blended binding's settings.
+        volume_resolution, volume_band : int, float, optional
+            Volume binding's settings.
         progress_bar : bool, default: False
             Show the progress of the subdivision and of the binding.
 
@@ -89,7 +92,8 @@ class FFDAccessor:
         """
         return Binding(self._mesh, control, scheme=scheme, level=level, limit=limit,
                        influence=influence, binding=binding, blend_width=blend_width,
-                       max_anchors=max_anchors, progress_bar=progress_bar)
+                       max_anchors=max_anchors, volume_resolution=volume_resolution,
+                       volume_band=volume_band, progress_bar=progress_bar)
 
     def deform(self, control, moved_control, scheme="loop", level=3, limit=False, *,
                binding="nearest", progress_bar=False):
@@ -113,7 +117,7 @@ class FFDAccessor:
         limit : bool, default: False
             Use the exact limit surface.
         binding : str, default: "nearest"
-            ``"nearest"`` or ``"blended"``, see :func:`subdivffd.bind`.
+            ``"nearest"``, ``"blended"`` or ``"volume"``, see :func:`subdivffd.bind`.
         progress_bar : bool, default: False
             Show the progress of the binding (when it is made) and of the deformation.
 

@@ -199,7 +199,21 @@ def _check_binding_name(binding):
         raise ValueError(f"unknown binding {binding!r}: choose one of {', '.join(BINDINGS)}")
 
 
-def _set_binding_mode(bind_filter, binding, blend_width, max_anchors):
+def _set_volume_settings(bind_filter, volume_resolution, volume_band):
+    """Set the volume binding's grid of a vtkFFDBind; ValueError on a value out of range."""
+    if volume_resolution is not None:
+        if int(volume_resolution) != volume_resolution or not 8 <= int(volume_resolution) <= 512:
+            raise ValueError(
+                f"volume_resolution must be an integer from 8 to 512, not {volume_resolution}")
+        bind_filter.SetVolumeResolution(int(volume_resolution))
+    if volume_band is not None:
+        if not 0.5 <= float(volume_band) <= 16.0:
+            raise ValueError(f"volume_band must be between 0.5 and 16, not {volume_band}")
+        bind_filter.SetVolumeBand(float(volume_band))
+
+
+def _set_binding_mode(bind_filter, binding, blend_width, max_anchors, volume_resolution=None,
+                      volume_band=None):
     """Set the binding mode of a vtkFFDBind from the Python names; ValueError on a bad one."""
     _check_binding_name(binding)
     if binding == "nearest":
@@ -207,6 +221,7 @@ def _set_binding_mode(bind_filter, binding, blend_width, max_anchors):
         return
     if binding == "volume":
         bind_filter.SetBindingModeToVolume()
+        _set_volume_settings(bind_filter, volume_resolution, volume_band)
         return
     bind_filter.SetBindingModeToBlended()
     if blend_width is not None:
@@ -308,10 +323,13 @@ class Binding:
     """
 
     def __init__(self, obj, control, scheme="loop", level=3, limit=False, influence=None, *,
-                 binding="nearest", blend_width=None, max_anchors=None, progress_bar=False):
+                 binding="nearest", blend_width=None, max_anchors=None, volume_resolution=None,
+                 volume_band=None, progress_bar=False):
         self._scheme = _scheme_name(scheme)
         self._binding_settings = dict(binding=binding, blend_width=blend_width,
-                                      max_anchors=max_anchors)
+                                      max_anchors=max_anchors,
+                                      volume_resolution=volume_resolution,
+                                      volume_band=volume_band)
         mesh = _as_point_set(obj)
         self._control = _as_control_mesh(control).copy(deep=True)
         self._moved_control = self._control.copy(deep=True)
@@ -326,7 +344,8 @@ class Binding:
         self._surface = _output_copy(self.surface_filter)
 
         self.bind_filter = vtkFFDBind()
-        _set_binding_mode(self.bind_filter, binding, blend_width, max_anchors)
+        _set_binding_mode(self.bind_filter, binding, blend_width, max_anchors, volume_resolution,
+                          volume_band)
         self.bind_filter.SetInputData(mesh)
         self.bind_filter.SetSurfaceData(self._surface)
         if influence is not None:
@@ -620,7 +639,8 @@ class Binding:
 
 
 def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
-         binding="nearest", blend_width=None, max_anchors=None, progress_bar=False):
+         binding="nearest", blend_width=None, max_anchors=None, volume_resolution=None,
+         volume_band=None, progress_bar=False):
     """Bind an object to the subdivision surface of a control mesh, once, to deform it later.
 
     The free-form deformation of Feng et al. (2005): the control mesh is subdivided into a
@@ -668,12 +688,23 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
         control mesh (the middle of a box) can tear there under a non-rigid edit.
         ``"blended"``: up to ``max_anchors`` anchors with smooth weights, continuous
         everywhere, no tears, for 56 bytes an anchor slot and about as many times the
-        deformation cost. See ``Documentation/binding-modes.md``.
+        deformation cost. ``"volume"``: for a loose control mesh (a box around the object), the
+        points read a smooth displacement field of the volume inside the control surface, a
+        grid whose nodes near the surface follow it by the nearest rule and whose deeper nodes
+        are the harmonic extension of theirs: no tears and no crumples, exact rigid motions,
+        24 bytes a point; an open control mesh is bound by the nearest rule with a warning.
+        See ``Documentation/binding-modes.md``.
     blend_width : float, optional
         Blended mode: the band of anchors, relative to the nearest distance (default 2, from
         0 to 100); wider is smoother and uses more anchors.
     max_anchors : int, optional
         Blended mode: the most anchors a point keeps (default 24, from 1 to 64).
+    volume_resolution : int, optional
+        Volume mode: the grid's nodes along the longest side of the control surface (default
+        40, from 8 to 512); finer follows the surface's bends more closely and costs more.
+    volume_band : float, optional
+        Volume mode: the depth in grid spacings of the band inside the surface whose nodes
+        follow it by the nearest rule (default 1.5, from 0.5 to 16).
     progress_bar : bool, default: False
         Show the progress of the subdivision and of the binding (pyvista's tqdm progress bar,
         as its own filters show with ``progress_bar=True``; a plain progress line on stderr
@@ -768,4 +799,5 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
     """
     return Binding(obj, control, scheme=scheme, level=level, limit=limit, influence=influence,
                    binding=binding, blend_width=blend_width, max_anchors=max_anchors,
+                   volume_resolution=volume_resolution, volume_band=volume_band,
                    progress_bar=progress_bar)
