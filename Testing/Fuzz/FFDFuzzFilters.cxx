@@ -547,6 +547,17 @@ void CheckBound(vtkPointSet* bound, vtkPointSet* object, vtkIdType triangles)
     CheckBlendedLimitBound(bound, n);
     return;
   }
+  if (vtkDataArray* rest = bound->GetPointData()->GetArray("FFDVolumeRest"))
+  {
+    ++Counts.BoundVolume;
+    if (rest->GetNumberOfTuples() != n || rest->GetNumberOfComponents() != 3 || !AllFinite(rest) ||
+      !bound->GetFieldData()->GetArray("FFDVolumeGrid") ||
+      !bound->GetFieldData()->GetArray("FFDVolumeDeep"))
+    {
+      Broken("a volume binding lacks its rest positions or its grid");
+    }
+    return;
+  }
   // A nearest binding, or a blended one (K anchors, unused slots -1 after the used ones).
   const bool blended = bound->GetPointData()->GetArray("FFDBlendTriangle") != nullptr;
   ++(blended ? Counts.BoundBlended : Counts.BoundNearest);
@@ -594,8 +605,27 @@ void Corrupt(Reader& in, vtkPointSet* bound, vtkPolyData* surface)
   const char* limitNames[] = { "FFDLimitPatch", "FFDLimitParameter", "FFDLimitLocal" };
   const char* blendedLimitNames[] = { "FFDBlendLimitPatch", "FFDBlendLimitParameter",
     "FFDBlendLimitLocal" };
-  const char* name =
-    (blendedLimit ? blendedLimitNames : (limit ? limitNames : names))[in.Int(0, 2)];
+  const bool volume = pd->GetArray("FFDVolumeRest") != nullptr;
+  const char* name = volume
+    ? "FFDVolumeRest"
+    : (blendedLimit ? blendedLimitNames : (limit ? limitNames : names))[in.Int(0, 2)];
+  if (volume && in.Chance(2))
+  {
+    // The grid of the volume binding, in field data: a value, the mask or a node array.
+    vtkFieldData* field = bound->GetFieldData();
+    const char* fieldNames[] = { "FFDVolumeGrid", "FFDVolumeDeep", "FFDVolumeNodeLimitPatch",
+      "FFDVolumeNodeTriangle", "FFDVolumeNodeLocal" };
+    vtkDataArray* target = field->GetArray(fieldNames[in.Int(0, 4)]);
+    if (target && target->GetNumberOfValues() > 0 && in.Chance(2))
+    {
+      target->SetComponent(in.Byte() % target->GetNumberOfTuples(), 0, in.Coordinate() * 8.0);
+    }
+    else if (target)
+    {
+      field->RemoveArray(target->GetName());
+    }
+    return;
+  }
   vtkDataArray* array = pd->GetArray(name);
   switch (in.Int(0, 9))
   {
@@ -934,8 +964,9 @@ std::string FFDFuzzDescribeCounts()
     std::to_string(c.SurfacesMade) + " control surfaces made, " + std::to_string(c.Bound) +
     " objects bound (nearest " + std::to_string(c.BoundNearest) + ", blended " +
     std::to_string(c.BoundBlended) + ", limit " + std::to_string(c.BoundLimit) +
-    ", blended limit " + std::to_string(c.BoundBlendedLimit) + "), " + std::to_string(c.Deformed) +
-    " deformed (" + std::to_string(c.TamperedBindings) + " from tampered bindings), " +
+    ", blended limit " + std::to_string(c.BoundBlendedLimit) + ", volume " +
+    std::to_string(c.BoundVolume) + "), " + std::to_string(c.Deformed) + " deformed (" +
+    std::to_string(c.TamperedBindings) + " from tampered bindings), " +
     std::to_string(c.LocalUpdates) + " local updates, " + std::to_string(c.Refined) + " refined, " +
     std::to_string(c.OneStepDeformed) + " one-step deformations, " +
     std::to_string(c.SelectionMoves) + " selections moved";
@@ -1012,6 +1043,12 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     bind->SetBindingModeToBlended();
     bind->SetMaximumAnchors(in.Int(1, 8));
     bind->SetBlendWidth(in.Byte() / 32.0);
+  }
+  else if (in.Chance(3))
+  {
+    bind->SetBindingModeToVolume();
+    bind->SetVolumeResolution(in.Int(6, 24)); // 6 and 7 are clamped to 8
+    bind->SetVolumeBand(in.Byte() / 16.0);
   }
   const bool bound = Run(bind, messages, "vtkFFDBind");
   if (bound)

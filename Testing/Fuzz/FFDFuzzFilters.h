@@ -29,6 +29,7 @@ struct FFDFuzzCounts
   long BoundBlended = 0;
   long BoundLimit = 0;
   long BoundBlendedLimit = 0;
+  long BoundVolume = 0;
   long Deformed = 0;
   long TamperedBindings = 0; // deformations of a damaged copy of the binding
   long LocalUpdates = 0;     // control points dragged after a deformation, checked bitwise
