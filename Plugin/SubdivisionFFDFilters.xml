@@ -451,7 +451,95 @@
         </Documentation>
       </IntVectorProperty>
 
-      <!-- The binding settings of FFD Bind go here when vtkFFDBind has them (BindingMode). -->
+      <IntVectorProperty name="BindingMode"
+                         command="SetBindingMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Nearest" />
+          <Entry value="1" text="Blended" />
+          <Entry value="2" text="Volume" />
+        </EnumerationDomain>
+        <Documentation>
+          How object points are bound. Nearest (default, the paper's rule): one anchor, the
+          nearest surface point ("FFDTriangle", "FFDBarycentric", "FFDLocal"); an object deep
+          inside a loose control mesh (the middle of a Box) can tear where two sides of the
+          surface are about equally near. Blended: up to Maximum Anchors anchors with smooth
+          weights ("FFDBlendTriangle", "FFDBlendBarycentric", "FFDBlendLocal",
+          "FFDBlendWeight"), continuous everywhere, no tears, for 56 bytes an anchor slot and
+          about as many times the deformation cost. On a surface made with Limit the blended
+          anchors are exact limit points ("FFDBlendLimitPatch", "FFDBlendLimitParameter",
+          "FFDBlendLimitLocal", "FFDBlendLimitWeight"), with the same search and weights.
+          Volume: for a loose control mesh around the object, the points read a smooth
+          displacement field of the volume inside the surface (a grid whose nodes near the
+          surface follow it by the nearest rule and whose deeper nodes are the harmonic
+          extension of those), by cubic B-spline: no tears, no crumples, exact rigid motions,
+          24 bytes a point ("FFDVolumeRest"; the grid in field data). An open control mesh has
+          no inside and is bound by the nearest rule, with a warning.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="VolumeResolution"
+                         command="SetVolumeResolution"
+                         number_of_elements="1"
+                         default_values="40">
+        <IntRangeDomain name="range" min="8" max="512" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BindingMode" value="2" />
+        </Hints>
+        <Documentation>
+          Volume binding: the grid's nodes along the longest side of the control surface.
+          Finer follows the surface's bends more closely and costs more to bind and update.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="VolumeBand"
+                            command="SetVolumeBand"
+                            number_of_elements="1"
+                            default_values="1.5">
+        <DoubleRangeDomain name="range" min="0.5" max="16" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BindingMode" value="2" />
+        </Hints>
+        <Documentation>
+          Volume binding: the depth, in grid spacings, of the band inside the surface whose
+          nodes follow the surface by the nearest rule.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="BlendWidth"
+                            command="SetBlendWidth"
+                            number_of_elements="1"
+                            default_values="2">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BindingMode" value="1" />
+        </Hints>
+        <Documentation>
+          Blended binding: the band of anchors, relative to a point's nearest distance (anchors
+          up to 1 + Blend Width times as far count, with weights falling to zero at the band's
+          edge). Wider is smoother and uses more anchors.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaximumAnchors"
+                         command="SetMaximumAnchors"
+                         number_of_elements="1"
+                         default_values="24">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BindingMode" value="1" />
+        </Hints>
+        <Documentation>
+          Blended binding: the most anchors a point keeps, which fixes the number of components
+          of its arrays (56 bytes a point per anchor, whatever the control mesh).
+        </Documentation>
+      </IntVectorProperty>
+
 
       <IdTypeVectorProperty name="NumberOfBindings"
                             label="Number Of Bindings"

@@ -185,8 +185,12 @@ void vtkFFDFreeFormDeformation::ConfigureOwnedFilters()
     surface->SetLevel(this->Level);
     surface->SetLimit(this->Limit);
   }
-  // The binding settings go to this->Internals->Bind here, e.g. a binding mode when vtkFFDBind
-  // has one.
+  vtkFFDBind* bind = this->Internals->Bind;
+  bind->SetBindingMode(this->BindingMode);
+  bind->SetBlendWidth(this->BlendWidth);
+  bind->SetMaximumAnchors(this->MaximumAnchors);
+  bind->SetVolumeResolution(this->VolumeResolution);
+  bind->SetVolumeBand(this->VolumeBand);
 }
 
 bool vtkFFDFreeFormDeformation::CheckSettings()
@@ -293,5 +297,10 @@ void vtkFFDFreeFormDeformation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scheme: " << vtkFFDControlSurface::GetSchemeName(this->Scheme) << "\n";
   os << indent << "Level: " << this->Level << "\n";
   os << indent << "Limit: " << (this->Limit ? "On" : "Off") << "\n";
+  os << indent << "BindingMode: " << this->BindingMode << "\n";
+  os << indent << "BlendWidth: " << this->BlendWidth << "\n";
+  os << indent << "MaximumAnchors: " << this->MaximumAnchors << "\n";
+  os << indent << "VolumeResolution: " << this->VolumeResolution << "\n";
+  os << indent << "VolumeBand: " << this->VolumeBand << "\n";
   os << indent << "NumberOfBindings: " << this->GetNumberOfBindings() << "\n";
 }

@@ -14,7 +14,8 @@
  * output). Scheme, Level and Limit are set once and apply to both control surfaces, so the two
  * can never disagree. The output is the object with the moved points: its cells, point, cell
  * and field arrays pass through unchanged, and none of the binding arrays is added (use the
- * three filters to keep or save a binding).
+ * three filters to keep or save a binding). BindingMode and the settings of the blended and
+ * volume modes go to the owned vtkFFDBind.
  *
  * The filter owns the four filters of the pipeline and runs them internally. The binding is
  * kept while the object, the control mesh and the settings are unchanged: moving the control
@@ -55,6 +56,7 @@
 #define vtkFFDFreeFormDeformation_h
 
 #include "SubdivisionFFDFiltersModule.h" // for export macro
+#include "vtkFFDBind.h"                  // for the binding modes
 #include "vtkFFDControlSurface.h"        // for the scheme values
 #include "vtkPointSetAlgorithm.h"
 
@@ -117,6 +119,23 @@ public:
   vtkBooleanMacro(Limit, bool);
   ///@}
 
+  ///@{
+  /**
+   * How the object is bound (vtkFFDBind::NEAREST, the default, BLENDED or VOLUME) and the
+   * settings of those modes; see vtkFFDBind. Changing one binds the object again.
+   */
+  vtkSetClampMacro(BindingMode, int, vtkFFDBind::NEAREST, vtkFFDBind::VOLUME);
+  vtkGetMacro(BindingMode, int);
+  vtkSetClampMacro(BlendWidth, double, 0.0, 100.0);
+  vtkGetMacro(BlendWidth, double);
+  vtkSetClampMacro(MaximumAnchors, int, 1, 64);
+  vtkGetMacro(MaximumAnchors, int);
+  vtkSetClampMacro(VolumeResolution, int, 8, 512);
+  vtkGetMacro(VolumeResolution, int);
+  vtkSetClampMacro(VolumeBand, double, 0.5, 16.0);
+  vtkGetMacro(VolumeBand, double);
+  ///@}
+
   /**
    * How many times the owned vtkFFDBind has bound the object. Moving only the control points
    * of port 2 leaves it unchanged.
@@ -140,6 +159,11 @@ protected:
   int Scheme = vtkFFDControlSurface::LOOP;
   int Level = 3;
   bool Limit = false;
+  int BindingMode = vtkFFDBind::NEAREST;
+  double BlendWidth = 2.0;
+  int MaximumAnchors = 24;
+  int VolumeResolution = 40;
+  double VolumeBand = 1.5;
 
 private:
   vtkFFDFreeFormDeformation(const vtkFFDFreeFormDeformation&) = delete;

@@ -18,6 +18,7 @@
 #include "vtkFFDBindingKind.h"
 #include "vtkFFDControlSurface.h"
 #include "vtkFFDDeform.h"
+#include "vtkFFDFreeFormDeformation.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
@@ -150,6 +151,35 @@ bool TestSaveLoad()
       ")");
 }
 
+bool TestFreeFormDeformation()
+{
+  const ffdtest::Setting setting{ vtkFFDControlSurface::CATMULL_CLARK, true };
+  auto control = ffdtest::MakeBox(3);
+  vtkNew<vtkTransform> squeeze;
+  squeeze->Scale(1.0, 0.7, 1.3);
+  auto movedControl = Moved(control, squeeze);
+  auto object = ffdtest::MakePointShells({ 0.4, 0.8 }, 60, 1.0);
+  VolumePipeline pipeline(object, ffdtest::MakeSurface(control, setting, 2),
+    ffdtest::MakeSurface(movedControl, setting, 2));
+  pipeline.Deform->Update();
+  vtkNew<vtkFFDFreeFormDeformation> ffd;
+  ffd->SetInputData(object);
+  ffd->SetControlMeshData(control);
+  ffd->SetMovedControlMeshData(movedControl);
+  ffd->SetScheme(setting.Scheme);
+  ffd->SetLimit(true);
+  ffd->SetLevel(2);
+  ffd->SetBindingMode(vtkFFDBind::VOLUME);
+  ffd->Update();
+  const double error = ffdtest::MaxDistance(ffd->GetOutput(), pipeline.Deform->GetOutput());
+  return Check(ffd->GetOutput()->GetNumberOfPoints() == object->GetNumberOfPoints() &&
+      error == 0.0 && !ffd->GetOutput()->GetPointData()->GetArray("FFDVolumeRest") &&
+      !ffd->GetOutput()->GetFieldData()->GetArray("FFDVolumeGrid"),
+    "vtkFFDFreeFormDeformation in volume mode: the three filters' result bit for bit, no "
+    "binding arrays (" +
+      ffdtest::Format(error) + ")");
+}
+
 bool TestOpenControlMesh()
 {
   auto box = ffdtest::MakeBox(2);
@@ -231,6 +261,7 @@ int TestFFDVolumeBinding(int, char*[])
   }
   ok &= TestSmoothness();
   ok &= TestSaveLoad();
+  ok &= TestFreeFormDeformation();
   ok &= TestOpenControlMesh();
   ok &= TestTampered();
   std::cout << (ok ? "TestFFDVolumeBinding passed" : "TestFFDVolumeBinding FAILED") << std::endl;
