@@ -756,7 +756,14 @@ int vtkFFDBind::RequestData(
   vtkFFDBindingArrays::SetSignature(output, vtkFFDBindingArrays::GetSignature(surface));
   if (this->InfluenceControlPoint >= 0 && bound.Kind == vtkFFDBindingKind::VOLUME)
   {
-    vtkWarningMacro("FFDInfluence is not written for a volume binding");
+    const std::string problem =
+      this->Internals->Volume->AddInfluence(output, this->InfluenceControlPoint);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< problem);
+      output->Initialize();
+      return 0;
+    }
     return 1;
   }
   const bool influence = this->InfluenceControlPoint >= 0 &&

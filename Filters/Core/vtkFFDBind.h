@@ -188,7 +188,9 @@ public:
    * point in the point's anchor q on the surface (the sum over the anchor triangle's corners of
    * barycentric weight times the corner's subdivision weight), zero where q does not depend on
    * it. Colour the object by it to see the region the control point moves (paper figures 12,
-   * 15, 22). It is read from the stencil arrays the control surface carries in field data.
+   * 15, 22). It is read from the stencil arrays the control surface carries in field data. A
+   * volume binding reads it like its displacement: the grid nodes' influence, extended
+   * harmonically to the deep nodes.
    * Changing only this setting does not bind again: the last binding is kept while the object
    * and the surface are unchanged, and only `FFDInfluence` is computed anew.
    */

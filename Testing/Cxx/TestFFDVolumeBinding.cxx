@@ -21,6 +21,7 @@
 #include "vtkFFDFreeFormDeformation.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -30,8 +31,10 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -180,6 +183,65 @@ bool TestFreeFormDeformation()
       ffdtest::Format(error) + ")");
 }
 
+/// The influence of every control point of the box, summed at each point: the field's
+/// partition of unity (anchors' weights, harmonic extension and B-spline read all keep sums).
+bool TestInfluence()
+{
+  const ffdtest::Setting setting{ vtkFFDControlSurface::CATMULL_CLARK, true };
+  auto control = ffdtest::MakeBox(2);
+  auto surface = ffdtest::MakeSurface(control, setting, 2);
+  auto object = ffdtest::MakePointShells({ 0.3, 0.8 }, 40, 1.0);
+  VolumePipeline pipeline(object, surface, surface);
+  std::vector<double> sum(object->GetNumberOfPoints(), 0.0);
+  double corner = 0.0, opposite = 0.0; // influence of control point 0 at the nearest and
+                                       // farthest object points
+  double p0[3];
+  control->GetPoint(0, p0);
+  vtkIdType nearest = 0, farthest = 0;
+  for (vtkIdType i = 0; i < object->GetNumberOfPoints(); ++i)
+  {
+    const double d = vtkMath::Distance2BetweenPoints(object->GetPoint(i), p0);
+    nearest = d < vtkMath::Distance2BetweenPoints(object->GetPoint(nearest), p0) ? i : nearest;
+    farthest = d > vtkMath::Distance2BetweenPoints(object->GetPoint(farthest), p0) ? i : farthest;
+  }
+  const vtkIdType bindings = pipeline.Bind->GetNumberOfBindings();
+  for (vtkIdType c = 0; c < control->GetNumberOfPoints(); ++c)
+  {
+    pipeline.Bind->SetInfluenceControlPoint(c);
+    pipeline.Bind->Update();
+    vtkDataArray* influence = pipeline.Bind->GetOutput()->GetPointData()->GetArray("FFDInfluence");
+    if (!influence || influence->GetNumberOfTuples() != object->GetNumberOfPoints())
+    {
+      return Check(
+        false, "the volume binding writes FFDInfluence for control point " + std::to_string(c));
+    }
+    for (vtkIdType i = 0; i < influence->GetNumberOfTuples(); ++i)
+    {
+      sum[i] += influence->GetComponent(i, 0);
+    }
+    if (c == 0)
+    {
+      corner = influence->GetComponent(nearest, 0);
+      opposite = influence->GetComponent(farthest, 0);
+    }
+  }
+  double worst = 0.0;
+  for (const double s : sum)
+  {
+    worst = std::max(worst, std::abs(s - 1.0));
+  }
+  // Each deep node's influence is an iterative solve's, to 1e-8 of its residual.
+  bool ok = Check(worst < 1e-6,
+    "the influences of all control points sum to 1 at every point (off by " +
+      ffdtest::Format(worst) + ")");
+  ok &= Check(corner > 10.0 * std::abs(opposite),
+    "control point 0 weighs " + ffdtest::Format(corner) + " at its nearest point, " +
+      ffdtest::Format(opposite) + " at its farthest");
+  ok &= Check(pipeline.Bind->GetNumberOfBindings() == bindings + 1,
+    "the influences bind once (" + std::to_string(pipeline.Bind->GetNumberOfBindings()) + ")");
+  return ok;
+}
+
 bool TestOpenControlMesh()
 {
   auto box = ffdtest::MakeBox(2);
@@ -262,6 +324,7 @@ int TestFFDVolumeBinding(int, char*[])
   ok &= TestSmoothness();
   ok &= TestSaveLoad();
   ok &= TestFreeFormDeformation();
+  ok &= TestInfluence();
   ok &= TestOpenControlMesh();
   ok &= TestTampered();
   std::cout << (ok ? "TestFFDVolumeBinding passed" : "TestFFDVolumeBinding FAILED") << std::endl;

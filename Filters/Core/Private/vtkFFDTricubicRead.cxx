@@ -38,6 +38,7 @@ struct ReadPoints
   const double* Displacement;
   const double* Rest;
   double* Moved;
+  bool AddRest; // out = rest + u, else out = u
 
   FFD_HEAVY_LOOP void operator()(vtkIdType first, vtkIdType last) const
   {
@@ -78,9 +79,10 @@ struct ReadPoints
         }
       }
       double* out = this->Moved + 3 * i;
-      out[0] = p[0] + u[0];
-      out[1] = p[1] + u[1];
-      out[2] = p[2] + u[2];
+      const double keep = this->AddRest ? 1.0 : 0.0;
+      out[0] = keep * p[0] + u[0];
+      out[1] = keep * p[1] + u[1];
+      out[2] = keep * p[2] + u[2];
     }
   }
 };
@@ -89,6 +91,13 @@ struct ReadPoints
 void vtkFFDTricubicRead::Move(const vtkFFDVolumeLattice& lattice, const double* displacement,
   const double* rest, vtkIdType count, double* moved)
 {
-  ReadPoints read{ &lattice, displacement, rest, moved };
+  ReadPoints read{ &lattice, displacement, rest, moved, true };
+  vtkFFDThreading::For(0, count, read);
+}
+
+void vtkFFDTricubicRead::Read(const vtkFFDVolumeLattice& lattice, const double* field,
+  const double* at, vtkIdType count, double* values)
+{
+  ReadPoints read{ &lattice, field, at, values, false };
   vtkFFDThreading::For(0, count, read);
 }

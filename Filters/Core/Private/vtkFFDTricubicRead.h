@@ -28,6 +28,10 @@ public:
    */
   static void Move(const vtkFFDVolumeLattice& lattice, const double* displacement,
     const double* rest, vtkIdType count, double* moved);
+
+  /** The field itself (3 a node) at `count` points `at` into `values` (3 a point). */
+  static void Read(const vtkFFDVolumeLattice& lattice, const double* field, const double* at,
+    vtkIdType count, double* values);
 };
 
 #endif

@@ -6,6 +6,7 @@
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBindingKind.h"
 #include "vtkFFDOwnedFilterMessages.h"
+#include "vtkFFDTricubicRead.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -76,10 +77,65 @@ bool vtkFFDVolumeBinding::IsClosed(vtkPolyData* surface)
   return true;
 }
 
+std::string vtkFFDVolumeBinding::AddInfluence(vtkPointSet* output, vtkIdType controlPoint)
+{
+  this->Messages->Clear();
+  this->NodeBind->SetInfluenceControlPoint(controlPoint);
+  this->NodeBind->Update();
+  this->NodeBind->SetInfluenceControlPoint(-1);
+  if (!this->Messages->FirstError().empty())
+  {
+    return this->Messages->FirstError();
+  }
+  vtkPointSet* nodes = vtkPointSet::SafeDownCast(this->NodeBind->GetOutputDataObject(0));
+  vtkDataArray* nodeInfluence = nodes->GetPointData()->GetArray(vtkFFDBindingArrays::InfluenceName);
+  if (!this->Field)
+  {
+    this->Field = std::make_unique<vtkFFDHarmonicField>();
+    const std::string problem = this->Field->Factorize(this->Lattice, this->Deep->GetPointer(0));
+    if (!problem.empty())
+    {
+      return problem;
+    }
+  }
+  // The influence as the first of three fields on the grid, the others zero.
+  std::vector<double> field(3 * this->Lattice.GetNumberOfNodes(), 0.0);
+  const unsigned char* deep = this->Deep->GetPointer(0);
+  vtkIdType next = 0;
+  for (vtkIdType n = 0; n < this->Lattice.GetNumberOfNodes(); ++n)
+  {
+    if (!deep[n])
+    {
+      field[3 * n] = nodeInfluence->GetComponent(next++, 0);
+    }
+  }
+  const std::string unsolved = this->Field->Solve(field.data());
+  if (!unsolved.empty())
+  {
+    return unsolved;
+  }
+  const vtkIdType count = output->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> rest;
+  rest->DeepCopy(output->GetPoints()->GetData());
+  // Read as a displacement of points at the origin, so that the read is the field itself.
+  std::vector<double> read(3 * count, 0.0);
+  vtkFFDTricubicRead::Read(this->Lattice, field.data(), rest->GetPointer(0), count, read.data());
+  vtkNew<vtkDoubleArray> influence;
+  influence->SetName(vtkFFDBindingArrays::InfluenceName);
+  influence->SetNumberOfValues(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    influence->SetValue(i, read[3 * i]);
+  }
+  output->GetPointData()->AddArray(influence);
+  return "";
+}
+
 std::string vtkFFDVolumeBinding::Bind(
   vtkPolyData* surface, const vtkFFDSurfaceLocator& locator, int resolution, double band)
 {
   this->Deep = nullptr;
+  this->Field.reset();
   double bounds[6];
   surface->GetBounds(bounds);
   this->Lattice.Place(bounds, resolution, Padding);

@@ -19,15 +19,19 @@
  * binding: the arrays of the node's nearest kind, their names prefixed by `FFDVolumeNode`
  * (`FFDVolumeNodeLimitPatch` for `FFDLimitPatch`, ...), one tuple per node that is not deep,
  * in node order. vtkFFDVolumeDeformation reads them back.
+ *
+ * The influence of a control point (AddInfluence()) is read from the nodes the same way.
  */
 
 #ifndef vtkFFDVolumeBinding_h
 #define vtkFFDVolumeBinding_h
 
+#include "vtkFFDHarmonicField.h"
 #include "vtkFFDVolumeLattice.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
+#include <memory>
 #include <string>
 
 class vtkDataObject;
@@ -67,11 +71,20 @@ public:
   /** Add the binding of `output`'s points (their rest positions) and of the lattice to it. */
   void Write(vtkPointSet* output) const;
 
+  /**
+   * Add `FFDInfluence` for control point `controlPoint` to `output` (bound by the last Bind()):
+   * the nodes' influence (that of their nearest anchors), extended harmonically to the deep
+   * nodes and read like the displacement, so it is the weight of the control point in how the
+   * point moves. The problem, or "".
+   */
+  std::string AddInfluence(vtkPointSet* output, vtkIdType controlPoint);
+
   const vtkFFDVolumeLattice& GetLattice() const { return this->Lattice; }
 
 private:
   vtkFFDVolumeLattice Lattice;
   vtkSmartPointer<vtkUnsignedCharArray> Deep;
+  std::unique_ptr<vtkFFDHarmonicField> Field; // for the influence, made with its first request
   vtkNew<vtkFFDBind> NodeBind;
   vtkNew<vtkFFDOwnedFilterMessages> Messages; // of NodeBind
 };
