@@ -45,6 +45,32 @@ def dihedral(points, faces, pairs):
     return np.degrees(np.arccos(cosine))
 
 
+def issue_case(path=str(ROOT.parent / "shared/data/spot.obj")):
+    """Issue 26's case: the object, its 4 x 4 x 4 box and the example's edit of the box."""
+    obj = pv.read(path).clean().triangulate().subdivide(1, "loop")
+    control = subdivffd.primitive_control_mesh(obj, "box", segments=(4, 4, 4), margin=0.05)
+    return obj, control, binding_modes.issue_edit(control, obj.length)
+
+
+class Measure:
+    """Largest edge stretch and the largest and 99.9th-percentile dihedral-angle change of a
+    deformed copy of a triangle mesh."""
+
+    def __init__(self, mesh):
+        self.rest = np.asarray(mesh.points, float)
+        self.faces = mesh.faces.reshape(-1, 4)[:, 1:]
+        self.edges, self.pairs = edges_and_pairs(self.faces)
+        self.length = np.linalg.norm(self.rest[self.edges[:, 0]] - self.rest[self.edges[:, 1]],
+                                     axis=1)
+        self.angle = dihedral(self.rest, self.faces, self.pairs)
+
+    def __call__(self, points):
+        stretch = np.linalg.norm(points[self.edges[:, 0]] - points[self.edges[:, 1]],
+                                 axis=1) / self.length
+        change = np.abs(dihedral(points, self.faces, self.pairs) - self.angle)
+        return stretch.max(), change.max(), np.percentile(change, 99.9)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scheme", default="catmull-clark")
@@ -52,29 +78,20 @@ def main():
     parser.add_argument("--object", default=str(ROOT.parent / "shared/data/spot.obj"))
     args = parser.parse_args()
 
-    obj = pv.read(args.object).clean().triangulate().subdivide(1, "loop")
-    control = subdivffd.primitive_control_mesh(obj, "box", segments=(4, 4, 4), margin=0.05)
-    moved = binding_modes.issue_edit(control, obj.length)
-    rest = np.asarray(obj.points, float)
-    faces = obj.faces.reshape(-1, 4)[:, 1:]
-    edges, pairs = edges_and_pairs(faces)
-    rest_length = np.linalg.norm(rest[edges[:, 0]] - rest[edges[:, 1]], axis=1)
-    rest_angle = dihedral(rest, faces, pairs)
+    obj, control, moved = issue_case(args.object)
+    measure = Measure(obj)
     print(f"{obj.n_points} points, {args.scheme} level 3, box of {control.n_points} vertices")
     print(f"{'binding':28s} {'stretch':>8s} {'dihedral max':>13s} {'p99.9':>7s} {'update':>9s}")
 
     def report(name, points, seconds):
-        stretch = np.linalg.norm(points[edges[:, 0]] - points[edges[:, 1]], axis=1) / rest_length
-        change = np.abs(dihedral(points, faces, pairs) - rest_angle)
-        print(f"{name:28s} {stretch.max():8.2f} {change.max():12.1f}° "
-              f"{np.percentile(change, 99.9):6.1f}° {seconds * 1e3:7.0f} ms", flush=True)
+        stretch, worst, p999 = measure(points)
+        print(f"{name:28s} {stretch:8.2f} {worst:12.1f}° {p999:6.1f}° {seconds * 1e3:7.0f} ms",
+              flush=True)
 
     for binding in ("nearest", "blended", "volume"):
-        options = {}
+        options = {"volume_resolution": args.resolution} if binding == "volume" else {}
         bound = subdivffd.bind(obj, control, scheme=args.scheme, level=3, limit=True,
                                binding=binding, **options)
-        if binding == "volume":
-            bound.bind_filter.SetVolumeResolution(args.resolution)
         bound.deform(control.points)  # the first update builds what updates keep
         start = time.perf_counter()
         points = np.asarray(bound.deform(moved).points, float)
