@@ -1,17 +1,22 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Nearest and blended binding on the same edit: where the nearest rule tears, blended does not.
+"""Nearest, blended and volume binding on the same edit of a loose box, beside mean value
+coordinates: where the nearest rule tears and blended binding crumples, the volume binding stays
+smooth.
 
-The object (spot from ``../shared/data/spot.obj``, or a generated ellipsoid when that is absent)
-sits deep inside a loose box control mesh (4 x 4 x 4 quads, margin 5 % of the object's size,
-as ParaView's Box or ``primitive_control_mesh`` make it). The edit of the tear study moves the top
-fifth of the control points sideways and turns the left fifth: a strong non-rigid edit. The
-object is deformed twice, once bound by the nearest-point rule (``binding="nearest"``, the
-paper's), once by blended binding (``binding="blended"``), and the two results are drawn side
-by side, each point colored by the largest stretch |e'| / |e| of its edges (1 = unchanged
-length). Nearest binding tears where the object crosses the medial axis of the box, where two
-sides of the box are equally near: edges there stretch 10 times and more (red). Blended
-binding stays continuous. The script prints the largest stretch of each mode and writes
-``binding-modes.png``.
+The object (spot from ``../shared/data/spot.obj`` after one Loop subdivision, or a generated
+ellipsoid when that is absent) sits deep inside a loose box control mesh (4 x 4 x 4 quads,
+margin 5 % of the object's size, as ParaView's Box or ``primitive_control_mesh`` make it). The
+edit of the tear study moves the top fifth of the control points sideways and turns the left
+fifth: a strong non-rigid edit. The object is deformed (Catmull-Clark level 3, Limit on) bound by
+the nearest-point rule (``binding="nearest"``, the paper's), by blended binding
+(``binding="blended"``) and by the volume binding (``binding="volume"``), and by VTK's
+vtkDeformPointSet (mean value coordinates of the triangulated box) for reference. The four
+results are drawn side by side, shaded with a specular highlight, so that tears and crumples
+show. Nearest binding tears where the object crosses the medial axis of the box, where two
+sides of the box are equally near; blended binding does not tear but folds and wrinkles; the
+volume binding is as smooth as mean value coordinates. The script prints each result's largest
+edge stretch |e'| / |e| and largest change of the dihedral angle between neighbouring triangles,
+and writes ``binding-modes.png``.
 
 Run from the repository root, after ``Scripts/setup.sh``::
 
@@ -30,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
+from vtkmodules.vtkFiltersGeneral import vtkDeformPointSet
 
 import subdivffd
 
@@ -63,9 +69,10 @@ def rerun_under_xvfb_without_display():
 
 
 def load_object():
-    """Spot (merged, triangulated), or an ellipsoid when the shared data is absent."""
+    """Spot (merged, triangulated, one Loop subdivision), or an ellipsoid when the shared data is
+    absent."""
     if SPOT.exists():
-        return pv.read(SPOT).clean().triangulate(), "spot"
+        return pv.read(SPOT).clean().triangulate().subdivide(1, "loop"), "spot"
     ellipsoid = pv.Sphere(theta_resolution=60, phi_resolution=40).scale([1.0, 0.7, 0.5])
     return ellipsoid.clean().triangulate(), "generated ellipsoid"
 
@@ -87,17 +94,53 @@ def issue_edit(control, diagonal):
     return moved
 
 
-def point_stretch(rest, deformed):
-    """The largest stretch |e'| / |e| of the edges at each point."""
-    edges = rest.extract_all_edges(use_all_points=True)
-    lines = edges.lines.reshape(-1, 3)[:, 1:]
-    length = np.linalg.norm(rest.points[lines[:, 0]] - rest.points[lines[:, 1]], axis=1)
-    stretched = np.linalg.norm(deformed.points[lines[:, 0]] - deformed.points[lines[:, 1]], axis=1)
-    stretch = stretched / length
-    result = np.ones(rest.n_points)
-    np.maximum.at(result, lines[:, 0], stretch)
-    np.maximum.at(result, lines[:, 1], stretch)
-    return result
+def largest_stretch(rest, deformed):
+    """The largest stretch |e'| / |e| of the triangles' edges."""
+    faces = rest.faces.reshape(-1, 4)[:, 1:]
+    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    before = np.linalg.norm(rest.points[edges[:, 0]] - rest.points[edges[:, 1]], axis=1)
+    after = np.linalg.norm(deformed.points[edges[:, 0]] - deformed.points[edges[:, 1]], axis=1)
+    return float((after / before).max())
+
+
+def largest_dihedral_change(rest, deformed):
+    """The largest change, in degrees, of the angle between neighbouring triangles' normals."""
+    def normals(points):
+        corners = [points[faces[:, i]] for i in range(3)]
+        n = np.cross(corners[1] - corners[0], corners[2] - corners[0])
+        return n / np.linalg.norm(n, axis=1)[:, None]
+
+    faces = rest.faces.reshape(-1, 4)[:, 1:]
+    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    edges.sort(axis=1)
+    order = np.lexsort((edges[:, 1], edges[:, 0]))
+    same = np.all(edges[order[1:]] == edges[order[:-1]], axis=1)
+    pairs = np.stack([order[:-1][same], order[1:][same]], axis=1) % len(faces)
+    angles = []
+    for points in (np.asarray(rest.points), np.asarray(deformed.points)):
+        n = normals(points)
+        cosine = np.clip((n[pairs[:, 0]] * n[pairs[:, 1]]).sum(axis=1), -1.0, 1.0)
+        angles.append(np.degrees(np.arccos(cosine)))
+    return float(np.abs(angles[1] - angles[0]).max())
+
+
+def mean_value_coordinates(mesh, control, moved):
+    """``mesh`` deformed by vtkDeformPointSet from the triangulated ``control`` to ``moved``."""
+    triangles = control.triangulate()
+    deform = vtkDeformPointSet()
+    deform.SetInputData(mesh)
+    deform.SetControlMeshData(triangles)
+    deform.InitializeWeightsOn()
+    deform.Update()
+    target = triangles.copy()
+    target.points = moved
+    deform.SetControlMeshData(target)
+    deform.InitializeWeightsOff()
+    deform.Update()
+    return pv.wrap(deform.GetOutput())
+
+
+MODES = ("nearest", "blended", "volume", "mean value coordinates")
 
 
 def main():
@@ -110,20 +153,25 @@ def main():
     moved_control = control.copy()
     moved_control.points = moved
     results = {}
-    for mode in ("nearest", "blended"):
-        deformed = subdivffd.bind(mesh, control, binding=mode).deform(moved)
-        deformed.point_data["stretch"] = point_stretch(mesh, deformed)
+    for mode in MODES:
+        if mode == "mean value coordinates":
+            deformed = mean_value_coordinates(mesh, control, moved)
+        else:
+            deformed = subdivffd.bind(mesh, control, scheme="catmull-clark", level=3, limit=True,
+                                      binding=mode).deform(moved)
         results[mode] = deformed
         print(f"{name}, {mode} binding: largest edge stretch "
-              f"{deformed.point_data['stretch'].max():.2f}")
+              f"{largest_stretch(mesh, deformed):.2f}, largest dihedral change "
+              f"{largest_dihedral_change(mesh, deformed):.1f} degrees")
 
-    plotter = pv.Plotter(shape=(1, 2), off_screen=pv.OFF_SCREEN, window_size=(1200, 560),
-                         border=False)
-    for column, mode in enumerate(("nearest", "blended")):
+    plotter = pv.Plotter(shape=(1, len(MODES)), off_screen=pv.OFF_SCREEN,
+                         window_size=(1600, 480), border=False)
+    for column, mode in enumerate(MODES):
         plotter.subplot(0, column)
-        plotter.add_text(f"{mode} binding", font_size=14)
-        plotter.add_mesh(results[mode], scalars="stretch", clim=(1.0, 4.0), cmap="coolwarm",
-                         scalar_bar_args=dict(title="edge stretch"), smooth_shading=True)
+        title = mode if mode == "mean value coordinates" else f"{mode} binding"
+        plotter.add_text(title, font_size=12)
+        plotter.add_mesh(results[mode], color="#d8d0c0", smooth_shading=True, specular=0.7,
+                         specular_power=40)
         plotter.add_mesh(moved_control, style="wireframe", color="gray", opacity=0.4)
         plotter.view_xy()
         plotter.camera.azimuth = 30

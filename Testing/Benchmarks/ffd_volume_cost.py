@@ -6,6 +6,9 @@ against the nearest binding in the same run; then the grid-resolution frontier o
 case (quality against bind and update time). Run from the project's root after its set-up:
 
     .venv/bin/python Testing/Benchmarks/ffd_volume_cost.py [--points 1000000] [--updates 5]
+        [--threads]
+
+--threads runs on VTK's STDThread SMP backend (every core) instead of the default Sequential.
 """
 import argparse
 import statistics
@@ -80,8 +83,15 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=1000000)
     parser.add_argument("--updates", type=int, default=5)
+    parser.add_argument("--threads", action="store_true")
+    parser.add_argument("--no-frontier", action="store_true")
     args = parser.parse_args()
-    frontier()
+    if args.threads:
+        from vtkmodules.vtkCommonCore import vtkSMPTools
+        vtkSMPTools.SetBackend("STDThread")
+        print(f"{vtkSMPTools.GetEstimatedNumberOfThreads()} threads")
+    if not args.no_frontier:
+        frontier()
     cost_rows(args.points, args.updates)
 
 

@@ -150,10 +150,17 @@ def test_compare_schemes(tmp_path):
 def test_binding_modes(tmp_path):
     output = python_example("binding_modes", "--output-dir", tmp_path, "--off-screen")
     assert_picture(tmp_path / "binding-modes.png", min_width=800)
-    # The nearest rule tears this loose-box edit; blended binding does not.
-    nearest = figure(r"nearest binding: largest edge stretch ([0-9.]+)", output)
-    blended = figure(r"blended binding: largest edge stretch ([0-9.]+)", output)
-    assert nearest > 2.0 * blended, output
+    # The nearest rule tears this loose-box edit; blended binding does not, but crumples; the
+    # volume binding is as smooth as mean value coordinates (issue 26's targets: stretch within
+    # 1.1 times, dihedral change within 1.2 times theirs).
+    stretch = {mode: figure(rf"{mode} binding: largest edge stretch ([0-9.]+)", output)
+               for mode in ("nearest", "blended", "volume", "mean value coordinates")}
+    dihedral = {mode: figure(rf"{mode} binding: .* change ([0-9.]+) degrees", output)
+                for mode in stretch}
+    assert stretch["nearest"] > 2.0 * stretch["blended"], output
+    assert stretch["volume"] <= 1.1 * stretch["mean value coordinates"], output
+    assert dihedral["volume"] <= 1.2 * dihedral["mean value coordinates"], output
+    assert dihedral["blended"] > 3.0 * dihedral["volume"], output
 
 
 TEAPOT_PICTURES = ("teapot_pieces.png", "teapot_deform.png", "teapot_recipe.png")
