@@ -166,6 +166,27 @@ if (SUBDIVFFD_PVBATCH_EXECUTABLE)
         FIXTURES_REQUIRED ffd_mpi_blended
         ENVIRONMENT       "${_ffd_mpi_environment}"
         PROCESSORS        2)
+    # And with a volume binding: its grid depends on the control surface alone, so every rank
+    # builds the serial run's grid and reads it at its own points.
+    set(_ffd_mpi_volume "${_ffd_temp_dir}/TestPVFFDMPI-serial-volume.vtp")
+    add_test(
+      NAME    ParaView.MPISerialReferenceVolume
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMPI.py" ${_ffd_plugin_args}
+              --write "${_ffd_mpi_volume}" --binding Volume)
+    add_test(
+      NAME    ParaView.MPITwoRanksVolume
+      COMMAND ${_ffd_launcher} "${SUBDIVFFD_MPIEXEC_EXECUTABLE}" -n 2
+              "${SUBDIVFFD_PVBATCH_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFFDMPI.py" ${_ffd_plugin_args}
+              --compare "${_ffd_mpi_volume}" --ranks 2 --binding Volume)
+    set_tests_properties(ParaView.MPISerialReferenceVolume
+      PROPERTIES FIXTURES_SETUP ffd_mpi_volume)
+    set_tests_properties(ParaView.MPITwoRanksVolume
+      PROPERTIES
+        FIXTURES_REQUIRED ffd_mpi_volume
+        ENVIRONMENT       "${_ffd_mpi_environment}"
+        PROCESSORS        2)
   endif ()
 
   # Client/server: pvpython as the client of a pvserver on localhost, serial and on 2 ranks;

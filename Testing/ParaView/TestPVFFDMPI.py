@@ -40,7 +40,7 @@ def parse_arguments():
     parser.add_argument("--write", help="save the deformed object here (serial run)")
     parser.add_argument("--compare", help="compare the gathered result with this reference")
     parser.add_argument("--ranks", type=int, default=2, help="ranks expected with --compare")
-    parser.add_argument("--binding", default="Nearest", choices=("Nearest", "Blended"),
+    parser.add_argument("--binding", default="Nearest", choices=("Nearest", "Blended", "Volume"),
                         help="FFD Bind's BindingMode (its drop-down)")
     args, _ = parser.parse_known_args()
     return args
