@@ -3,8 +3,9 @@
 // with Limit FFDLimitPatch, FFDLimitParameter, FFDLimitLocal)
 // and the deformed points are bitwise identical under every SMP backend the application can
 // choose (Sequential; STDThread on 1 and 2 threads; TBB on 2 when this VTK has it), ten runs in
-// a row each, for a Loop surface and a Catmull-Clark limit surface. The object has enough points
-// (60 000) that the threaded loops really split. Sequential means one thread: no TBB worker
+// a row each, for a Loop surface and a Catmull-Clark limit surface, and three in a row for a
+// volume binding on the latter (FFDVolumeRest and the deformed points). The object has enough
+// points (60 000) that the threaded loops really split. Sequential means one thread: no TBB worker
 // enters the loops or Embree's build, where two STDThread threads let one in. And the filters
 // leave VTK's SMP backend as they found it.
 
@@ -51,7 +52,8 @@ struct Result
   bool Ok = false;
 };
 
-Result Run(const ffdtest::Setting& setting, vtkPolyData* object, int level)
+Result Run(
+  const ffdtest::Setting& setting, vtkPolyData* object, int level, int mode = vtkFFDBind::NEAREST)
 {
   vtkNew<ffdtest::MessageObserver> observer;
   vtkNew<vtkFFDControlSurface> surface, movedSurface;
@@ -80,6 +82,7 @@ Result Run(const ffdtest::Setting& setting, vtkPolyData* object, int level)
   movedSurface->SetInputData(moved);
   bind->SetInputData(object);
   bind->SetSurfaceConnection(surface->GetOutputPort());
+  bind->SetBindingMode(mode);
   deform->SetInputConnection(bind->GetOutputPort());
   deform->SetSurfaceConnection(movedSurface->GetOutputPort());
   Result result;
@@ -90,8 +93,18 @@ Result Run(const ffdtest::Setting& setting, vtkPolyData* object, int level)
     return result;
   }
   vtkPointData* pd = vtkPointSet::SafeDownCast(bind->GetOutputDataObject(0))->GetPointData();
-  // A limit binding (Limit on) in place of the facet binding's three arrays.
+  // A limit binding (Limit on) in place of the facet binding's three arrays; a volume binding
+  // has its rest positions only (three times, to keep the count of arrays).
   const bool limit = pd->HasArray("FFDLimitPatch") == 1;
+  if (mode == vtkFFDBind::VOLUME)
+  {
+    const auto rest = Bytes(pd->GetArray("FFDVolumeRest"));
+    result.Arrays = { Bytes(surface->GetOutput()->GetPoints()->GetData()),
+      Bytes(surface->GetOutput()->GetPointData()->GetArray("Normals")),
+      Bytes(movedSurface->GetOutput()->GetPoints()->GetData()), rest, rest, rest,
+      Bytes(vtkPointSet::SafeDownCast(deform->GetOutputDataObject(0))->GetPoints()->GetData()) };
+    return result;
+  }
   result.Arrays = { Bytes(surface->GetOutput()->GetPoints()->GetData()),
     Bytes(surface->GetOutput()->GetPointData()->GetArray("Normals")),
     Bytes(movedSurface->GetOutput()->GetPoints()->GetData()),
@@ -193,10 +206,19 @@ int TestFFDDeterminism(int, char*[])
   }
   vtkSMPTools::SetBackend(initialBackend.c_str());
 
-  const ffdtest::Setting settings[] = { { vtkFFDControlSurface::LOOP, false },
-    { vtkFFDControlSurface::CATMULL_CLARK, true } };
-  for (const auto& setting : settings)
+  struct Case
   {
+    ffdtest::Setting Surface;
+    int Mode;
+    int Runs;
+  };
+  // The volume binding's solve and B-spline read are threaded too: fewer runs, it costs more.
+  const Case cases[] = { { { vtkFFDControlSurface::LOOP, false }, vtkFFDBind::NEAREST, 10 },
+    { { vtkFFDControlSurface::CATMULL_CLARK, true }, vtkFFDBind::NEAREST, 10 },
+    { { vtkFFDControlSurface::CATMULL_CLARK, true }, vtkFFDBind::VOLUME, 3 } };
+  for (const Case& c : cases)
+  {
+    const ffdtest::Setting& setting = c.Surface;
     Result reference;
     for (const Backend& backend : backends)
     {
@@ -204,11 +226,12 @@ int TestFFDDeterminism(int, char*[])
       ok &= Check(vtkSMPTools::SetBackend(backend.Name) && vtkSMPTools::GetBackend() == name,
         "backend " + name + " selected");
       vtkSMPTools::Initialize(backend.Threads);
-      for (int run = 0; run < 10; ++run)
+      for (int run = 0; run < c.Runs; ++run)
       {
-        Result result = Run(setting, object, 3);
-        const std::string what = setting.Name() + ", " + name + " on " +
-          std::to_string(backend.Threads) + " thread(s), run " + std::to_string(run + 1);
+        Result result = Run(setting, object, 3, c.Mode);
+        const std::string what = setting.Name() + (c.Mode == vtkFFDBind::VOLUME ? " volume" : "") +
+          ", " + name + " on " + std::to_string(backend.Threads) + " thread(s), run " +
+          std::to_string(run + 1);
         if (!result.Ok)
         {
           ok &= Check(false, what + ": the pipeline runs");
@@ -228,7 +251,7 @@ int TestFFDDeterminism(int, char*[])
             Check(false, what + ": " + names[a] + " bitwise as the first run");
           }
         }
-        if (run == 9 || !same)
+        if (run == c.Runs - 1 || !same)
         {
           ok &= Check(same, what + ": all seven arrays bitwise as the first run on one thread");
         }

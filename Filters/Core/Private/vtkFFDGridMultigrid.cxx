@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFFDGridMultigrid.h"
 
+#include "vtkFFDThreading.h"
+
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -14,6 +16,26 @@ namespace
 constexpr vtkIdType DirectUnknowns = 2000;
 // Red-black sweeps before and after the coarse correction.
 constexpr int Sweeps = 2;
+// Nodes a thread takes at least: a node's work is a few dozen operations.
+constexpr vtkIdType NodeGrain = 2048;
+
+/// `work(n)` for every node `n` of `nodes`, on the threads of VTK's SMP backend. Each call
+/// writes its node only and reads nodes no other call writes, so the result is the same on
+/// any number of threads.
+template <typename Work>
+void ForEachNode(const std::vector<vtkIdType>& nodes, Work&& work)
+{
+  vtkFFDThreading::For(
+    0, static_cast<vtkIdType>(nodes.size()),
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType k = first; k < last; ++k)
+      {
+        work(nodes[k]);
+      }
+    },
+    NodeGrain);
+}
 }
 
 struct vtkFFDGridMultigrid::Level
@@ -74,29 +96,31 @@ struct vtkFFDGridMultigrid::Level
   {
     double* x = this->X.data();
     const double* b = this->B.data();
-    for (const vtkIdType n : nodes)
-    {
-      double sum[3];
-      this->Neighbours(x, n, sum);
-      for (int c = 0; c < 3; ++c)
+    ForEachNode(nodes,
+      [&](vtkIdType n)
       {
-        x[3 * n + c] = (b[3 * n + c] + sum[c]) * (1.0 / 6.0);
-      }
-    }
+        double sum[3];
+        this->Neighbours(x, n, sum);
+        for (int c = 0; c < 3; ++c)
+        {
+          x[3 * n + c] = (b[3 * n + c] + sum[c]) * (1.0 / 6.0);
+        }
+      });
   }
 
   /// y = L x on the deep nodes.
   void Apply(const double* x, double* y) const
   {
-    for (const vtkIdType n : this->Nodes)
-    {
-      double sum[3];
-      this->Neighbours(x, n, sum);
-      for (int c = 0; c < 3; ++c)
+    ForEachNode(this->Nodes,
+      [&](vtkIdType n)
       {
-        y[3 * n + c] = 6.0 * x[3 * n + c] - sum[c];
-      }
-    }
+        double sum[3];
+        this->Neighbours(x, n, sum);
+        for (int c = 0; c < 3; ++c)
+        {
+          y[3 * n + c] = 6.0 * x[3 * n + c] - sum[c];
+        }
+      });
   }
 };
 
@@ -239,8 +263,8 @@ void vtkFFDGridMultigrid::Cycle(size_t level)
   // Restriction P^T / 2 onto the coarse deep nodes (the fine residual is zero off the deep
   // nodes: R is only ever written there).
   Level& coarse = *this->Levels[level + 1];
-  {
-    for (const vtkIdType m : coarse.Nodes)
+  ForEachNode(coarse.Nodes,
+    [&](vtkIdType m)
     {
       const vtkIdType i = m % coarse.Dims[0];
       const vtkIdType j = (m / coarse.Dims[0]) % coarse.Dims[1];
@@ -266,12 +290,11 @@ void vtkFFDGridMultigrid::Cycle(size_t level)
       {
         coarse.B[3 * m + c] = 0.5 * sum[c];
       }
-    }
-  }
+    });
   this->Cycle(level + 1);
   // Trilinear prolongation of the coarse correction onto the fine deep nodes.
-  {
-    for (const vtkIdType n : fine.Nodes)
+  ForEachNode(fine.Nodes,
+    [&](vtkIdType n)
     {
       const vtkIdType index[3] = { n % fine.Dims[0], (n / fine.Dims[0]) % fine.Dims[1],
         n / fine.Stride[2] };
@@ -299,8 +322,7 @@ void vtkFFDGridMultigrid::Cycle(size_t level)
           }
         }
       }
-    }
-  }
+    });
   for (int s = 0; s < Sweeps; ++s)
   {
     fine.Relax(fine.Black);
