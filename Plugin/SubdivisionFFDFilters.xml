@@ -171,14 +171,14 @@
       <IntVectorProperty name="BindingMode"
                          command="SetBindingMode"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Nearest" />
           <Entry value="1" text="Blended" />
           <Entry value="2" text="Volume" />
         </EnumerationDomain>
         <Documentation>
-          How object points are bound. Nearest (default, the paper's rule): one anchor, the
+          How object points are bound. Nearest (the paper's rule): one anchor, the
           nearest surface point ("FFDTriangle", "FFDBarycentric", "FFDLocal"); an object deep
           inside a loose control mesh (the middle of a Box) can tear where two sides of the
           surface are about equally near. Blended: up to Maximum Anchors anchors with smooth
@@ -187,7 +187,7 @@
           about as many times the deformation cost. On a surface made with Limit the blended
           anchors are exact limit points ("FFDBlendLimitPatch", "FFDBlendLimitParameter",
           "FFDBlendLimitLocal", "FFDBlendLimitWeight"), with the same search and weights.
-          Volume: for a loose control mesh around the object, the points read a smooth
+          Volume (default): for a control mesh around the object, the points read a smooth
           displacement field of the volume inside the surface (a grid whose nodes near the
           surface follow it by the nearest rule and whose deeper nodes are the harmonic
           extension of those), by cubic B-spline: no tears, no crumples, exact rigid motions,
@@ -454,14 +454,14 @@
       <IntVectorProperty name="BindingMode"
                          command="SetBindingMode"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Nearest" />
           <Entry value="1" text="Blended" />
           <Entry value="2" text="Volume" />
         </EnumerationDomain>
         <Documentation>
-          How object points are bound. Nearest (default, the paper's rule): one anchor, the
+          How object points are bound. Nearest (the paper's rule): one anchor, the
           nearest surface point ("FFDTriangle", "FFDBarycentric", "FFDLocal"); an object deep
           inside a loose control mesh (the middle of a Box) can tear where two sides of the
           surface are about equally near. Blended: up to Maximum Anchors anchors with smooth
@@ -470,7 +470,7 @@
           about as many times the deformation cost. On a surface made with Limit the blended
           anchors are exact limit points ("FFDBlendLimitPatch", "FFDBlendLimitParameter",
           "FFDBlendLimitLocal", "FFDBlendLimitWeight"), with the same search and weights.
-          Volume: for a loose control mesh around the object, the points read a smooth
+          Volume (default): for a control mesh around the object, the points read a smooth
           displacement field of the volume inside the surface (a grid whose nodes near the
           surface follow it by the nearest rule and whose deeper nodes are the harmonic
           extension of those), by cubic B-spline: no tears, no crumples, exact rigid motions,

@@ -26,7 +26,8 @@
  * loop over points is threaded (as many threads as VTK's SMP backend gives, one under
  * Sequential; the setting is never changed) and reports progress.
  *
- * Properties (defaults): BindingMode (NEAREST), BlendWidth (2), MaximumAnchors (24),
+ * Properties (defaults): BindingMode (VOLUME), VolumeResolution (40), VolumeBand (1.5),
+ * BlendWidth (2), MaximumAnchors (24),
  * InfluenceControlPoint (-1, off). Read-only counters for tests:
  * NumberOfBindings, NumberOfLocatorBuilds. Ports: see vtkFFDSurfaceInputAlgorithm (port 1 is a
  * vtkFFDControlSurface output; InfluenceControlPoint also reads its stencil arrays
@@ -126,12 +127,13 @@ public:
 
   ///@{
   /**
-   * How points are bound. NEAREST (default): the paper's rule, one anchor at the nearest surface
+   * How points are bound. NEAREST: the paper's rule, one anchor at the nearest surface
    * point, 48 bytes a point; it tears where two sheets of the surface are about equally near.
    * BLENDED: up to MaximumAnchors anchors with smooth weights, continuous everywhere (see the
-   * class description), 56 bytes an anchor slot. VOLUME: the points read a smooth displacement
-   * field of the volume inside a closed control surface (see the class description), 24 bytes
-   * a point; an open surface has no inside, and is bound as NEAREST with a warning.
+   * class description), 56 bytes an anchor slot. VOLUME (default): the points read a smooth
+   * displacement field of the volume inside a closed control surface (see the class
+   * description), 24 bytes a point; an open surface has no inside, and is bound as NEAREST
+   * with a warning.
    */
   vtkSetClampMacro(BindingMode, int, NEAREST, VOLUME);
   vtkGetMacro(BindingMode, int);
@@ -217,7 +219,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int BindingMode = NEAREST;
+  int BindingMode = VOLUME;
   double BlendWidth = 2.0;
   int MaximumAnchors = 24;
   int VolumeResolution = 40;

@@ -159,7 +159,7 @@ protected:
   int Scheme = vtkFFDControlSurface::LOOP;
   int Level = 3;
   bool Limit = false;
-  int BindingMode = vtkFFDBind::NEAREST;
+  int BindingMode = vtkFFDBind::VOLUME;
   double BlendWidth = 2.0;
   int MaximumAnchors = 24;
   int VolumeResolution = 40;

@@ -50,7 +50,7 @@ class FFDAccessor:
         return self._binding
 
     def bind(self, control, scheme="loop", level=3, limit=False, influence=None, *,
-             binding="nearest", blend_width=None, max_anchors=None, volume_resolution=None,
+             binding="volume", blend_width=None, max_anchors=None, volume_resolution=None,
              volume_band=None, progress_bar=False):
         """Bind this mesh to the subdivision surface of ``control``.
 
@@ -67,7 +67,7 @@ class FFDAccessor:
         influence : int, optional
             A control point whose influence to write as ``FFDInfluence``, see
             :func:`subdivffd.bind`.
-        binding : str, default: "nearest"
+        binding : str, default: "volume"
             ``"nearest"``, ``"blended"`` or ``"volume"`` (smooth in loose control meshes),
             see :func:`subdivffd.bind`, which also explains the other settings.
         blend_width, max_anchors : float, int, optional
@@ -96,7 +96,7 @@ class FFDAccessor:
                        volume_band=volume_band, progress_bar=progress_bar)
 
     def deform(self, control, moved_control, scheme="loop", level=3, limit=False, *,
-               binding="nearest", progress_bar=False):
+               binding="volume", progress_bar=False):
         """Return this mesh deformed from ``control`` to ``moved_control``.
 
         The binding is kept in the accessor and reused while this mesh, ``control`` (the same
@@ -116,7 +116,7 @@ class FFDAccessor:
             Subdivision level.
         limit : bool, default: False
             Use the exact limit surface.
-        binding : str, default: "nearest"
+        binding : str, default: "volume"
             ``"nearest"``, ``"blended"`` or ``"volume"``, see :func:`subdivffd.bind`.
         progress_bar : bool, default: False
             Show the progress of the binding (when it is made) and of the deformation.
@@ -209,7 +209,7 @@ class FFDAccessor:
         return refine_control(self._mesh, scheme, progress_bar=progress_bar)
 
     def edit(self, control=None, *, scheme="catmull-clark", level=3, limit=False,
-             binding="nearest", root=None, rendering="server", height="640px"):
+             binding="volume", root=None, rendering="server", height="640px"):
         """Edit this mesh's control mesh in a Jupyter cell: drag control points, watch it follow.
 
         The editor of ``python -m subdivffd.app`` inline, through pyvista's trame backend.

@@ -49,7 +49,7 @@ class CageEditor:
         Subdivision level.
     limit : bool, default: False
         Use the exact limit surface (Loop and Catmull-Clark).
-    binding : str, default: "nearest"
+    binding : str, default: "volume"
         Binding mode, one of :data:`subdivffd.BINDINGS`.
     bind : bool, default: True
         Bind the object now. With False the settings are checked and the subdivision surface
@@ -84,7 +84,7 @@ class CageEditor:
     """
 
     def __init__(self, obj, control=None, *, scheme="catmull-clark", level=3, limit=False,
-                 binding="nearest", bind=True):
+                 binding="volume", bind=True):
         self._object = _as_point_set(obj).copy(deep=True)
         rest = primitive_control_mesh(self._object) if control is None else control
         self._rest = _as_control_mesh(rest).copy(deep=True)

@@ -287,7 +287,7 @@ class Binding:
         ``FFDBlendLimitWeight``); see Documentation/binding-modes.md.
     influence : int, optional
         A control point id: :attr:`bound` then also holds ``FFDInfluence``, see :func:`bind`.
-    binding : str, default: "nearest"
+    binding : str, default: "volume"
         ``"nearest"`` or ``"blended"``, see :func:`bind`.
     blend_width, max_anchors : float, int, optional
         Blended binding's band width and most anchors a point, see :func:`bind`.
@@ -323,7 +323,7 @@ class Binding:
     """
 
     def __init__(self, obj, control, scheme="loop", level=3, limit=False, influence=None, *,
-                 binding="nearest", blend_width=None, max_anchors=None, volume_resolution=None,
+                 binding="volume", blend_width=None, max_anchors=None, volume_resolution=None,
                  volume_band=None, progress_bar=False):
         self._scheme = _scheme_name(scheme)
         self._binding_settings = dict(binding=binding, blend_width=blend_width,
@@ -639,7 +639,7 @@ class Binding:
 
 
 def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
-         binding="nearest", blend_width=None, max_anchors=None, volume_resolution=None,
+         binding="volume", blend_width=None, max_anchors=None, volume_resolution=None,
          volume_band=None, progress_bar=False):
     """Bind an object to the subdivision surface of a control mesh, once, to deform it later.
 
@@ -682,7 +682,7 @@ def bind(obj, control, scheme="loop", level=3, limit=False, influence=None, *,
         anchor on the surface, zero where it has none (colour by it to see the region the
         control point moves). :meth:`Binding.influence` gives it for any control point
         without binding again.
-    binding : str, default: "nearest"
+    binding : str, default: "volume"
         How points are bound, one of :data:`BINDINGS`. ``"nearest"`` (the paper's rule): one
         anchor, the nearest surface point, 48 bytes a point; an object deep inside a loose
         control mesh (the middle of a box) can tear there under a non-rigid edit.

@@ -82,7 +82,7 @@ def _kernel_server():
 
 
 def edit(obj, control=None, *, scheme="catmull-clark", level=3, limit=False,
-         binding="nearest", root=None, rendering="server", height="640px",
+         binding="volume", root=None, rendering="server", height="640px",
          window_size=(900, 640)):
     """Edit ``obj``'s control mesh in a notebook cell: drag control points, see it follow.
 

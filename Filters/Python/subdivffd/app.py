@@ -41,7 +41,7 @@ def parse_arguments(argv=None):
     parser.add_argument("--scheme", default="catmull-clark", choices=SCHEMES)
     parser.add_argument("--level", type=int, default=3)
     parser.add_argument("--limit", action="store_true", help="bind to the exact limit surface")
-    parser.add_argument("--binding", default="nearest", choices=BINDINGS)
+    parser.add_argument("--binding", default="volume", choices=BINDINGS)
     parser.add_argument("--host", default="127.0.0.1", help="address to listen on")
     parser.add_argument("--port", type=int, default=8080, help="port (0: any free port)")
     parser.add_argument("--rendering", default="server", choices=sorted(RENDERINGS),
