@@ -51,6 +51,9 @@ struct VolumePipeline
     this->Bind->SetInputData(object);
     this->Bind->SetSurfaceConnection(surface->GetOutputPort());
     this->Bind->SetBindingModeToVolume();
+    // Exactness, files and errors do not depend on the grid's resolution: a coarse grid keeps
+    // the test short under the sanitizers. The smoothness case sets the default back.
+    this->Bind->SetVolumeResolution(16);
     this->Deform->SetInputConnection(this->Bind->GetOutputPort());
     this->Deform->SetSurfaceConnection(moved->GetOutputPort());
   }
@@ -105,6 +108,7 @@ double SegmentSecondDifference(int mode, int samples)
   auto segment = ffdsegment::Segment(samples);
   VolumePipeline pipeline(segment, surface, bent);
   pipeline.Bind->SetBindingMode(mode);
+  pipeline.Bind->SetVolumeResolution(40);
   pipeline.Deform->Update();
   return ffdsegment::Measure(pipeline.Deform->GetOutput(), ffdsegment::Spacing(samples))
     .SecondDifference;
@@ -173,6 +177,7 @@ bool TestFreeFormDeformation()
   ffd->SetLimit(true);
   ffd->SetLevel(2);
   ffd->SetBindingMode(vtkFFDBind::VOLUME);
+  ffd->SetVolumeResolution(pipeline.Bind->GetVolumeResolution());
   ffd->Update();
   const double error = ffdtest::MaxDistance(ffd->GetOutput(), pipeline.Deform->GetOutput());
   return Check(ffd->GetOutput()->GetNumberOfPoints() == object->GetNumberOfPoints() &&
