@@ -39,6 +39,21 @@ std::vector<vtkDataArray*> NodeArrays(vtkPointSet* object, int kind)
   }
   return arrays;
 }
+
+/// The arrays a volume binding is read from: the deep mask, then the node binding's (a limit
+/// binding's if there is one). Null entries stand for missing arrays.
+std::vector<vtkAbstractArray*> SourceArrays(vtkPointSet* object)
+{
+  std::vector<vtkAbstractArray*> sources{ object->GetFieldData()->GetAbstractArray(
+    vtkFFDVolumeBinding::DeepName) };
+  std::vector<vtkDataArray*> nodes = NodeArrays(object, vtkFFDBindingKind::NEAREST_LIMIT);
+  if (nodes.empty())
+  {
+    nodes = NodeArrays(object, vtkFFDBindingKind::NEAREST);
+  }
+  sources.insert(sources.end(), nodes.begin(), nodes.end());
+  return sources;
+}
 }
 
 vtkFFDVolumeDeformation::vtkFFDVolumeDeformation()
@@ -116,8 +131,7 @@ std::string vtkFFDVolumeDeformation::ReadNodes(vtkPointSet* object)
   this->Source.clear();
   if (problem.empty())
   {
-    this->Source.emplace_back(deep, deep->GetMTime());
-    for (vtkDataArray* array : arrays)
+    for (vtkAbstractArray* array : SourceArrays(object))
     {
       this->Source.emplace_back(array, array->GetMTime());
     }
@@ -137,18 +151,13 @@ std::string vtkFFDVolumeDeformation::Prepare(vtkPointSet* object)
   const bool sameLattice = std::equal(lattice.Origin, lattice.Origin + 3, this->Lattice.Origin) &&
     lattice.Spacing == this->Lattice.Spacing &&
     std::equal(lattice.Dimensions, lattice.Dimensions + 3, this->Lattice.Dimensions);
-  bool same = sameLattice && !this->Source.empty() &&
-    this->Source[0].first ==
-      object->GetFieldData()->GetAbstractArray(vtkFFDVolumeBinding::DeepName);
-  for (const auto& source : this->Source)
+  // The last binding while the object's arrays are the ones read then, unmodified.
+  const std::vector<vtkAbstractArray*> sources = SourceArrays(object);
+  bool same = sameLattice && !this->Source.empty() && sources.size() == this->Source.size();
+  for (size_t a = 0; same && a < sources.size(); ++a)
   {
-    same = same && source.first && source.first->GetMTime() == source.second;
-  }
-  if (same && this->Source.size() > 1)
-  {
-    const char* name = this->Nodes->GetPointData()->GetAbstractArray(0)->GetName();
-    same = this->Source[1].first ==
-      object->GetFieldData()->GetAbstractArray(vtkFFDVolumeBinding::NodeArrayName(name).c_str());
+    same = sources[a] && sources[a] == this->Source[a].first &&
+      sources[a]->GetMTime() == this->Source[a].second;
   }
   if (same)
   {
