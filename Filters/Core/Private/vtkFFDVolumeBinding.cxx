@@ -8,9 +8,8 @@
 #include "vtkFFDOwnedFilterMessages.h"
 #include "vtkFFDTricubicRead.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkDoubleArray.h"
+#include "vtkFeatureEdges.h"
 #include "vtkFieldData.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -20,7 +19,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <unordered_map>
 
 const char* const vtkFFDVolumeBinding::DeepName = "FFDVolumeDeep";
 
@@ -46,35 +44,19 @@ vtkFFDVolumeBinding::~vtkFFDVolumeBinding() = default;
 
 bool vtkFFDVolumeBinding::IsClosed(vtkPolyData* surface)
 {
-  std::unordered_map<vtkIdType, std::unordered_map<vtkIdType, int>> uses;
-  auto cells = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(size, ids);
-    for (vtkIdType e = 0; e < size; ++e)
-    {
-      const vtkIdType a = ids[e];
-      const vtkIdType b = ids[(e + 1) % size];
-      ++uses[std::min(a, b)][std::max(a, b)];
-    }
-  }
-  if (uses.empty())
+  if (surface->GetNumberOfPolys() == 0)
   {
     return false;
   }
-  for (const auto& from : uses)
-  {
-    for (const auto& edge : from.second)
-    {
-      if (edge.second != 2)
-      {
-        return false;
-      }
-    }
-  }
-  return true;
+  // Edges of one polygon or of more than two: VTK's boundary and non-manifold edges.
+  vtkNew<vtkFeatureEdges> open;
+  open->SetInputData(surface);
+  open->BoundaryEdgesOn();
+  open->NonManifoldEdgesOn();
+  open->FeatureEdgesOff();
+  open->ManifoldEdgesOff();
+  open->Update();
+  return open->GetOutput()->GetNumberOfLines() == 0;
 }
 
 std::string vtkFFDVolumeBinding::AddInfluence(vtkPointSet* output, vtkIdType controlPoint)
