@@ -9,7 +9,8 @@
  * C2 everywhere. With the node values as coefficients (a quasi-interpolant, no prefilter) it
  * reproduces linear fields exactly, so a rigid motion of the nodes moves the points rigidly,
  * and a zero field leaves every point bit for bit where it was. A point outside the lattice's
- * cells reads the polynomial of the nearest cell (still exact for a linear field).
+ * cells continues the field by its first-order Taylor expansion at the nearest point of the
+ * cells: exact for a linear field, C1 across, growing only linearly with the distance.
  */
 
 #ifndef vtkFFDTricubicRead_h
