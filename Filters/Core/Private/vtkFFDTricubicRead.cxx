@@ -95,7 +95,8 @@ struct ReadPoints
       double t[3], beyond[3], w[3][4];
       for (int a = 0; a < 3; ++a)
       {
-        cell[a] = Cell((p[a] - lattice.Origin[a]) * inverse, lattice.Dimensions[a], t[a], beyond[a]);
+        cell[a] =
+          Cell((p[a] - lattice.Origin[a]) * inverse, lattice.Dimensions[a], t[a], beyond[a]);
         Basis(t[a], w[a]);
       }
       const Values* base =
