@@ -693,7 +693,7 @@ bool vtkFFDBind::BindVolume(vtkPolyData* surface, bool& bound)
     this->Internals->Volume = std::make_unique<vtkFFDVolumeBinding>();
   }
   const std::string problem = this->Internals->Volume->Bind(
-    surface, *this->Internals->Locator, this->VolumeResolution, this->VolumeBand);
+    surface, *this->Internals->Locator, this->VolumeResolution, this->VolumeBand, this);
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Progress: binding a large object reports progress through VTK (vtkCommand::ProgressEvent),
-// the way ParaView's progress bar reads it. An observer on vtkFFDBind sees values that never
-// decrease, start at 0, end at exactly 1 and include values strictly between (the filter's
-// own reports between blocks of points, not only the executive's 0 and 1).
+// Progress: binding a large object, nearest and volume, reports progress through VTK
+// (vtkCommand::ProgressEvent), the way ParaView's progress bar reads it. An observer on vtkFFDBind
+// sees values that never decrease, start at 0, end at exactly 1 and include values strictly between
+// (the filter's own reports between blocks of points, not only the executive's 0 and 1).
 
 #include "FFDTestUtilities.h"
 
@@ -24,16 +24,16 @@ public:
   }
   std::vector<double> Values;
 };
-}
 
-int TestFFDBindProgress(int, char*[])
+/// Bind `object` in `mode` and check its progress reports, with at least `needed` values
+/// strictly between 0 and 1.
+bool CheckProgress(vtkPointSet* object, int mode, const std::string& name, int needed)
 {
   using ffdtest::Check;
-  // 200 000 points: enough for the filter to bind in several blocks.
-  auto object = ffdtest::MakePointShells({ 0.3, 0.5, 0.7, 0.9 }, 50000, 1.0);
   vtkNew<vtkFFDControlSurface> surface;
   surface->SetInputData(ffdtest::MakeCube());
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingMode(mode);
   bind->SetInputData(object);
   bind->SetSurfaceConnection(surface->GetOutputPort());
   vtkNew<ProgressRecorder> recorder;
@@ -42,7 +42,7 @@ int TestFFDBindProgress(int, char*[])
 
   const std::vector<double>& v = recorder->Values;
   bool ok = Check(bind->GetOutput()->GetNumberOfPoints() == object->GetNumberOfPoints(),
-    "the object is bound (" + std::to_string(object->GetNumberOfPoints()) + " points)");
+    name + ": the object is bound (" + std::to_string(object->GetNumberOfPoints()) + " points)");
   bool increasing = true;
   int between = 0;
   for (std::size_t i = 0; i < v.size(); ++i)
@@ -55,11 +55,23 @@ int TestFFDBindProgress(int, char*[])
   {
     values += " " + std::to_string(x);
   }
-  std::cout << "progress values:" << values << std::endl;
-  ok &=
-    Check(!v.empty() && v.front() == 0.0 && v.back() == 1.0, "progress starts at 0 and ends at 1");
-  ok &= Check(increasing, "progress never decreases");
-  ok &= Check(between >= 5,
-    "progress reports " + std::to_string(between) + " values strictly between 0 and 1 (need 5)");
+  std::cout << name << ": progress values:" << values << std::endl;
+  ok &= Check(!v.empty() && v.front() == 0.0 && v.back() == 1.0,
+    name + ": progress starts at 0 and ends at 1");
+  ok &= Check(increasing, name + ": progress never decreases");
+  ok &= Check(between >= needed,
+    name + ": progress reports " + std::to_string(between) +
+      " values strictly between 0 and 1 (need " + std::to_string(needed) + ")");
+  return ok;
+}
+}
+
+int TestFFDBindProgress(int, char*[])
+{
+  // 200 000 points: enough for the nearest binding to bind in several blocks; the volume
+  // binding reports its classification and its nodes' binding.
+  auto object = ffdtest::MakePointShells({ 0.3, 0.5, 0.7, 0.9 }, 50000, 1.0);
+  bool ok = CheckProgress(object, vtkFFDBind::NEAREST, "nearest", 5);
+  ok &= CheckProgress(object, vtkFFDBind::VOLUME, "volume", 2);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -119,7 +119,7 @@ bool CheckPassThrough(vtkPolyData* control)
     output ? vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("Tag")) : nullptr;
   return ffdtest::Check(output && output->GetNumberOfCells() == 2 &&
       output->GetCellType(1) == VTK_TETRA && outputTag && outputTag->GetValue(4) == 40 &&
-      output->GetPointData()->GetArray("FFDLocal"),
+      output->GetPointData()->GetArray("FFDVolumeRest"),
     "an unstructured grid stays one, with its cells and point arrays");
 }
 }

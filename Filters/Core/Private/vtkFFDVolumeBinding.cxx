@@ -6,7 +6,10 @@
 #include "vtkFFDBindingArrays.h"
 #include "vtkFFDBindingKind.h"
 #include "vtkFFDOwnedFilterMessages.h"
+#include "vtkFFDThreading.h"
 #include "vtkFFDTricubicRead.h"
+
+#include "vtkCallbackCommand.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFeatureEdges.h"
@@ -27,6 +30,19 @@ namespace
 // Cells beyond the surface's bounds: the B-spline's reach, so every point within the bounds
 // reads nodes that exist.
 constexpr int Padding = 2;
+
+// The share of a volume bind's progress reached when the nodes are classified; the nodes'
+// nearest binding takes the rest.
+constexpr double ClassifiedProgress = 0.4;
+
+/// A ProgressEvent of the nodes' binding, reported by the algorithm in `clientData` as its own
+/// progress past the classification.
+void ForwardNodeProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  const double fraction = *static_cast<double*>(callData);
+  vtkFFDThreading::ReportProgress(static_cast<vtkAlgorithm*>(clientData),
+    ClassifiedProgress + (1.0 - ClassifiedProgress) * fraction);
+}
 }
 
 std::string vtkFFDVolumeBinding::NodeArrayName(const char* name)
@@ -113,8 +129,8 @@ std::string vtkFFDVolumeBinding::AddInfluence(vtkPointSet* output, vtkIdType con
   return "";
 }
 
-std::string vtkFFDVolumeBinding::Bind(
-  vtkPolyData* surface, const vtkFFDSurfaceLocator& locator, int resolution, double band)
+std::string vtkFFDVolumeBinding::Bind(vtkPolyData* surface, const vtkFFDSurfaceLocator& locator,
+  int resolution, double band, vtkAlgorithm* progress)
 {
   this->Deep = nullptr;
   this->Field.reset();
@@ -135,6 +151,7 @@ std::string vtkFFDVolumeBinding::Bind(
     return why.str();
   }
   const std::vector<unsigned char> deep = this->Lattice.ClassifyDeep(surface, locator, band);
+  vtkFFDThreading::ReportProgress(progress, ClassifiedProgress);
   vtkNew<vtkPoints> fixedNodes;
   fixedNodes->SetDataTypeToDouble();
   for (vtkIdType n = 0; n < this->Lattice.GetNumberOfNodes(); ++n)
@@ -152,7 +169,13 @@ std::string vtkFFDVolumeBinding::Bind(
   this->NodeBind->SetBindingModeToNearest();
   this->NodeBind->SetInputData(0, nodeSet);
   this->NodeBind->SetInputData(1, surface);
+  vtkNew<vtkCallbackCommand> forward;
+  forward->SetCallback(ForwardNodeProgress);
+  forward->SetClientData(progress);
+  const unsigned long observer =
+    progress ? this->NodeBind->AddObserver(vtkCommand::ProgressEvent, forward) : 0;
   this->NodeBind->Update();
+  this->NodeBind->RemoveObserver(observer);
   if (!this->Messages->FirstError().empty())
   {
     return this->Messages->FirstError();

@@ -34,6 +34,7 @@
 #include <memory>
 #include <string>
 
+class vtkAlgorithm;
 class vtkDataObject;
 class vtkFFDBind;
 class vtkFFDSurfaceLocator;
@@ -57,10 +58,11 @@ public:
 
   /**
    * Bind to `surface` (closed: IsClosed()) on a lattice of `resolution` nodes along its longest
-   * side, deep nodes beyond `band` spacings inside. The problem, or "" on success.
+   * side, deep nodes beyond `band` spacings inside, reporting progress as `progress` (may be
+   * null). The problem, or "" on success.
    */
-  std::string Bind(
-    vtkPolyData* surface, const vtkFFDSurfaceLocator& locator, int resolution, double band);
+  std::string Bind(vtkPolyData* surface, const vtkFFDSurfaceLocator& locator, int resolution,
+    double band, vtkAlgorithm* progress);
 
   /** Whether every edge of `surface`'s triangles has two of them: the surface has an inside. */
   static bool IsClosed(vtkPolyData* surface);
