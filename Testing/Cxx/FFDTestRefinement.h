@@ -218,6 +218,7 @@ struct Pipeline
     this->Rest->SetInputData(control);
     this->Rest->SetSchemeToCatmullClark();
     this->Rest->SetLevel(level);
+    this->Bind->SetBindingModeToNearest(); // adaptive refinement needs a facet binding
     this->Bind->SetInputData(object);
     this->Bind->SetSurfaceConnection(this->Rest->GetOutputPort());
     this->Moved->SetInputData(control);
@@ -229,6 +230,7 @@ struct Pipeline
   vtkSmartPointer<vtkPolyData> Deform(vtkPolyData* object)
   {
     vtkNew<vtkFFDBind> bind;
+    bind->SetBindingModeToNearest();
     bind->SetInputData(object);
     bind->SetSurfaceConnection(this->Rest->GetOutputPort());
     vtkNew<vtkFFDDeform> deform;

@@ -328,6 +328,7 @@ bool TestBindingOfNewPoints()
   vtkNew<vtkPolyData> points;
   points->SetPoints(rest->GetPoints());
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: adaptive refinement needs a facet binding
   bind->SetInputData(points);
   bind->SetSurfaceConnection(setup.Pipe.Rest->GetOutputPort());
   bind->Update();
@@ -627,6 +628,7 @@ bool TestBlendedObject()
     vtkNew<vtkPolyData> points;
     points->SetPoints(rest->GetPoints());
     vtkNew<vtkFFDBind> bind;
+    bind->SetBindingModeToNearest(); // the paper's rule: adaptive refinement needs a facet binding
     bind->SetInputData(points);
     bind->SetSurfaceConnection(setup.Pipe.Rest->GetOutputPort());
     if (blended)

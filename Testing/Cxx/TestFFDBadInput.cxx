@@ -194,6 +194,7 @@ vtkSmartPointer<vtkPointSet> BindTo(vtkPointSet* object, vtkPolyData* surface)
 {
   vtkNew<MessageObserver> observer;
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: its arrays are the ones tampered with here
   observer->Watch(bind);
   bind->SetInputData(object);
   bind->SetSurfaceData(surface);
@@ -695,6 +696,7 @@ bool BindRejected(
 {
   vtkNew<MessageObserver> observer;
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: its arrays are the ones tampered with here
   observer->Watch(bind);
   bind->SetInputData(ffdtest::MakePointShells({ 0.5, 1.5 }, 50, 1.0));
   bind->SetSurfaceData(MakeSurface(ffdtest::MakeCube(), 2));
@@ -734,6 +736,7 @@ bool TestBindEmptyObject()
 {
   vtkNew<MessageObserver> observer;
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: its arrays are the ones tampered with here
   vtkNew<vtkFFDDeform> deform;
   observer->Watch(bind);
   observer->Watch(deform);

@@ -80,6 +80,7 @@ Scene MakeScene(bool blended = false)
   Scene scene;
   scene.Surface = LimitSurface(ffdtest::MakeBox(2), 2);
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: its arrays are the ones tampered with here
   if (blended)
   {
     bind->SetBindingModeToBlended();
@@ -369,6 +370,7 @@ bool TestLimitTooLarge()
     ffdtest::Setting{ vtkFFDControlSurface::CATMULL_CLARK, true }, 0);
   vtkNew<MessageObserver> observer;
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: its arrays are the ones tampered with here
   observer->Watch(bind);
   bind->SetInputData(ffdtest::MakePointShells({ 0.5 }, 20, 1.0));
   bind->SetSurfaceConnection(surface->GetOutputPort());

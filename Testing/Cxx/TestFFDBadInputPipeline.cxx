@@ -205,6 +205,8 @@ struct Pipeline
   vtkNew<vtkFFDDeform> Deform;
   Pipeline()
   {
+    // The paper's rule: its arrays are the ones tampered with here.
+    this->Bind->SetBindingModeToNearest();
     for (vtkAlgorithm* filter : std::initializer_list<vtkAlgorithm*>{
            this->Surface, this->MovedSurface, this->Bind, this->Deform })
     {
@@ -578,6 +580,7 @@ bool AcceptedThroughPipeline(vtkPolyData* control, vtkPointSet* object, int sche
   vtkNew<MessageObserver> observer;
   vtkNew<vtkFFDControlSurface> surface;
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: its arrays are the ones tampered with here
   vtkNew<vtkFFDDeform> deform;
   for (vtkAlgorithm* filter : std::initializer_list<vtkAlgorithm*>{ surface, bind, deform })
   {

@@ -48,6 +48,7 @@ vtkSmartPointer<vtkPointSet> DeformFFD(vtkPolyData* control, vtkPolyData* moved,
   auto rest = ffdtest::MakeSurface(control, setting, level);
   auto movedSurface = ffdtest::MakeSurface(moved, setting, level);
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: the limit placement is measured here
   bind->SetInputData(object);
   bind->SetSurfaceConnection(rest->GetOutputPort());
   vtkNew<vtkFFDDeform> deform;

@@ -74,6 +74,7 @@ vtkSmartPointer<vtkRenderer> Deformed(vtkPolyData* control, vtkPolyData* moved, 
   rest->SetInputData(control);
   movedSurface->SetInputData(moved);
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: the limit placement is rendered here
   bind->SetInputData(sphere);
   bind->SetSurfaceConnection(rest->GetOutputPort());
   vtkNew<vtkFFDDeform> deform;

@@ -129,10 +129,8 @@ struct Pipeline
     , Name(
         name + (blended ? " blended " : " ") + setting.Name() + " level " + std::to_string(level))
   {
-    if (blended)
-    {
-      this->Bind->SetBindingModeToBlended();
-    }
+    // The facet bindings: the ones with local updates.
+    this->Bind->SetBindingMode(blended ? vtkFFDBind::BLENDED : vtkFFDBind::NEAREST);
     this->Moved->DeepCopy(control);
     this->SurfaceA->SetInputData(control);
     this->SurfaceB->SetInputData(this->Moved);

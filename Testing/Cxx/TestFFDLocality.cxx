@@ -146,6 +146,7 @@ bool CheckScheme(const ffdtest::Setting& setting, int boxSize)
   moved->SetScheme(setting.Scheme);
   moved->SetLimit(setting.Limit);
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: the one whose locality is measured here
   bind->SetInputData(object);
   bind->SetSurfaceConnection(rest->GetOutputPort());
   vtkNew<vtkFFDDeform> deform, identity;

@@ -108,6 +108,7 @@ vtkSmartPointer<vtkPointSet> Bind(vtkPointSet* object, vtkPolyData* surface, vtk
 {
   vtkNew<ffdtest::MessageObserver> observer;
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: its influence is linear to rounding
   observer->Watch(bind);
   bind->SetInputData(object);
   bind->SetSurfaceData(surface);
@@ -594,6 +595,7 @@ bool CheckErrors()
 
   vtkNew<ffdtest::MessageObserver> observer;
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingModeToNearest(); // the paper's rule: its influence is linear to rounding
   observer->Watch(bind);
   bind->SetInputData(object);
   bind->SetSurfaceData(surface);

@@ -196,6 +196,8 @@ int TestFFDSaveLoad(int, char*[])
     for (int kind = 0; kind < 2; ++kind)
     {
       vtkNew<vtkFFDBind> bind;
+      bind->SetBindingModeToNearest(); // the paper's rule: its arrays are compared here; the volume
+                                       // binding has its own file test
       bind->SetInputData(kind == 0 ? static_cast<vtkPointSet*>(cloud) : grid.Get());
       bind->SetSurfaceConnection(rest->GetOutputPort());
       if (blended)
