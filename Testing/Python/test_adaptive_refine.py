@@ -17,7 +17,7 @@ def binding():
     fine = subdivffd.refine_control(subdivffd.refine_control(box, "catmull-clark"),
                                     "catmull-clark")
     sphere = pv.Sphere(radius=1.0, theta_resolution=20, phi_resolution=20)
-    return subdivffd.bind(sphere, fine, "catmull-clark", level=2)
+    return subdivffd.bind(sphere, fine, "catmull-clark", level=2, binding="nearest")
 
 
 def bump(binding, axis, amount=0.5):

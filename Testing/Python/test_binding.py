@@ -51,8 +51,18 @@ def test_type_cells_and_arrays_are_preserved(request, box, object_name, mesh_typ
     assert np.max(np.abs(deformed.points - obj.points)) > 0.01
 
 
-def test_bound_object_carries_the_binding_arrays(box, sphere):
+def test_the_default_binding_is_the_volume_one(box, sphere):
     binding = subdivffd.bind(sphere, box, scheme="loop", level=2)
+    assert binding.bind_filter.GetBindingMode() == subdivffd.vtkFFDBind.VOLUME
+    assert sphere.ffd.bind(box).bind_filter.GetBindingMode() == subdivffd.vtkFFDBind.VOLUME
+    bound = binding.bound
+    np.testing.assert_array_equal(bound.point_data["FFDVolumeRest"], sphere.points)
+    assert "FFDTriangle" not in bound.point_data
+    np.testing.assert_array_equal(bound.points, sphere.points)
+
+
+def test_bound_object_carries_the_binding_arrays(box, sphere):
+    binding = subdivffd.bind(sphere, box, scheme="loop", level=2, binding="nearest")
     bound = binding.bound
     assert type(bound) is pv.PolyData and bound.n_points == sphere.n_points
     triangles = bound.point_data["FFDTriangle"]

@@ -88,7 +88,7 @@ def test_blended_through_the_accessor_and_refine(box, sphere):
     sphere.ffd.deform(box, sheared(box), binding="blended")
     assert sphere.ffd.binding.bind_filter.GetBindingMode() == subdivffd.vtkFFDBind.BLENDED
     sphere.ffd.deform(box, sheared(box))
-    assert sphere.ffd.binding.bind_filter.GetBindingMode() == subdivffd.vtkFFDBind.NEAREST
+    assert sphere.ffd.binding.bind_filter.GetBindingMode() == subdivffd.vtkFFDBind.VOLUME
 
 
 @pytest.mark.parametrize(

@@ -50,7 +50,7 @@ def test_moving_one_control_vertex_is_local(box, sphere):
     corner = np.argmin(np.linalg.norm(box.points - [1.0, 1.0, 1.0], axis=1))
     moved = box.points.copy()
     moved[corner] += [0.5, 0.5, 0.5]
-    binding = subdivffd.bind(sphere, box, scheme="catmull-clark", level=3)
+    binding = subdivffd.bind(sphere, box, scheme="catmull-clark", level=3, binding="nearest")
     displacement = np.linalg.norm(binding.deform(moved).points - sphere.points, axis=1)
     # The corner's support ends two control faces away, at x = -1/3.
     far_side = sphere.points[:, 0] < -0.4

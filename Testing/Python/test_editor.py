@@ -93,8 +93,14 @@ def test_colours_by_influence_and_stretch(editor):
     assert np.abs(editor.colours("stretch")).max() < 1e-6, "no edit, no stretch (to rounding)"
     editor.move(0, (0.4, 0.0, 0.0))
     influence = editor.colours("influence")
-    assert influence.max() > 0 and (influence == 0).any(), "influence is local"
+    # The volume binding (the editor's default): a harmonic weight, between 0 and 1 to the solve's
+    # tolerance, nowhere quite zero inside the box.
+    assert -1e-6 < influence.min() and influence.max() < 1 + 1e-6 and influence.max() > 0.1
     assert np.abs(editor.colours("stretch")).max() > 0.01
+    nearest = subdivffd.CageEditor(editor.rest_object, level=2, binding="nearest")
+    nearest.move(0, (0.4, 0.0, 0.0))
+    local = nearest.colours("influence")
+    assert local.max() > 0 and (local == 0).any(), "the nearest binding's influence is local"
     assert editor.colours("none") is None
     with pytest.raises(ValueError, match="unknown colouring"):
         editor.colours("rainbow")

@@ -30,7 +30,7 @@ def test_documentation_example(repo_root, tmp_path):
 
 def test_drags_equal_a_fresh_binding_bitwise(box):
     sphere = pv.Sphere(radius=0.7, theta_resolution=60, phi_resolution=60)
-    binding = subdivffd.bind(sphere, box, "loop", level=2)
+    binding = subdivffd.bind(sphere, box, "loop", level=2, binding="nearest")
     moved = box.points.copy()
     binding.deform(moved)
     rng = np.random.default_rng(3)
@@ -39,6 +39,6 @@ def test_drags_equal_a_fresh_binding_bitwise(box):
         moved[rng.integers(box.n_points)] += rng.uniform(-0.2, 0.2, 3)
         dragged = binding.deform(moved)
         placed.append(binding.deform_filter.GetNumberOfPlacedPoints())
-        fresh = subdivffd.bind(sphere, box, "loop", level=2).deform(moved)
+        fresh = subdivffd.bind(sphere, box, "loop", level=2, binding="nearest").deform(moved)
         assert np.array_equal(dragged.points.view(np.uint64), fresh.points.view(np.uint64))
     assert 0 < min(placed) and max(placed) < sphere.n_points, placed

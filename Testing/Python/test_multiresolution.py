@@ -42,7 +42,7 @@ def vertex_weights(surface, point_id):
 
 @pytest.mark.parametrize("scheme", REFINED_SCHEMES)
 def test_refine_then_identity_gives_the_deformed_object(scheme, box, fine_sphere):
-    binding = subdivffd.bind(fine_sphere, box, scheme, level=3)
+    binding = subdivffd.bind(fine_sphere, box, scheme, level=3, binding="nearest")
     bent = binding.deform(bend(box.points))
     refined = binding.refine()  # refines the last deform's control mesh
 
@@ -74,7 +74,7 @@ def test_refined_surface_one_level_lower_is_the_coarse_surface(scheme, box):
 
 
 def test_refine_with_a_moved_control_and_before_any_deform(box, sphere):
-    binding = subdivffd.bind(sphere, box, "catmull-clark", level=2)
+    binding = subdivffd.bind(sphere, box, "catmull-clark", level=2, binding="nearest")
     untouched = binding.refine()
     np.testing.assert_array_equal(untouched.bound.points, sphere.points)
     assert untouched.level == 1
@@ -96,7 +96,7 @@ def test_refine_with_a_moved_control_and_before_any_deform(box, sphere):
 
 
 def test_refine_twice(box, fine_sphere):
-    binding = subdivffd.bind(fine_sphere, box, "loop", level=3)
+    binding = subdivffd.bind(fine_sphere, box, "loop", level=3, binding="nearest")
     bent = binding.deform(bend(box.points))
     twice = binding.refine().refine()
     assert twice.level == 1
@@ -106,7 +106,7 @@ def test_refine_twice(box, fine_sphere):
 
 @pytest.mark.parametrize("scheme", REFINED_SCHEMES)
 def test_local_edit_of_a_refined_control_point(scheme, box, fine_sphere):
-    binding = subdivffd.bind(fine_sphere, box, scheme, level=3)
+    binding = subdivffd.bind(fine_sphere, box, scheme, level=3, binding="nearest")
     binding.deform(bend(box.points))
     refined = binding.refine()
     same = refined.deform(refined.control)
@@ -141,7 +141,7 @@ def test_local_edit_of_a_refined_control_point(scheme, box, fine_sphere):
 
 @pytest.mark.parametrize("scheme", ("catmull-clark", "loop"))
 def test_refined_region_is_smaller_than_the_coarse_one(scheme, box, fine_sphere):
-    binding = subdivffd.bind(fine_sphere, box, scheme, level=3)
+    binding = subdivffd.bind(fine_sphere, box, scheme, level=3, binding="nearest")
     refined = binding.refine()
     coarse_region = binding.influence(top_front_point(box.points))["FFDInfluence"] > 0
     fine_region = refined.influence(top_front_point(refined.control.points))["FFDInfluence"] > 0
@@ -150,7 +150,7 @@ def test_refined_region_is_smaller_than_the_coarse_one(scheme, box, fine_sphere)
 
 def test_influence_array_from_bind(box, sphere):
     k = top_front_point(box.points)
-    binding = subdivffd.bind(sphere, box, "catmull-clark", level=2, influence=k)
+    binding = subdivffd.bind(sphere, box, "catmull-clark", level=2, influence=k, binding="nearest")
     weights = binding.bound["FFDInfluence"]
     assert weights.shape == (sphere.n_points,) and weights.dtype == np.float64
     assert weights.min() >= 0.0 and 0.0 < weights.max() <= 1.0
@@ -169,10 +169,10 @@ def test_influence_array_from_bind(box, sphere):
 
 @pytest.mark.parametrize("scheme", ("catmull-clark", "doo-sabin", "modified-butterfly"))
 def test_influence_method_matches_the_filter(scheme, box, sphere):
-    binding = subdivffd.bind(sphere, box, scheme, level=2)
+    binding = subdivffd.bind(sphere, box, scheme, level=2, binding="nearest")
     for k in (0, top_front_point(box.points), box.n_points - 1):
         colored = binding.influence(k)
-        from_filter = subdivffd.bind(sphere, box, scheme, level=2, influence=k).bound
+        from_filter = subdivffd.bind(sphere, box, scheme, level=2, influence=k, binding="nearest").bound
         np.testing.assert_allclose(colored["FFDInfluence"], from_filter["FFDInfluence"],
                                    rtol=0, atol=1e-14)
         np.testing.assert_array_equal(colored.points, sphere.points)
@@ -181,7 +181,7 @@ def test_influence_method_matches_the_filter(scheme, box, sphere):
 
 
 def test_influences_of_all_control_points_sum_to_one(box, sphere):
-    binding = subdivffd.bind(sphere, box, "catmull-clark", level=2)
+    binding = subdivffd.bind(sphere, box, "catmull-clark", level=2, binding="nearest")
     total = sum(binding.influence(k)["FFDInfluence"] for k in range(box.n_points))
     np.testing.assert_allclose(total, 1.0, rtol=0, atol=1e-12)
 
@@ -189,7 +189,7 @@ def test_influences_of_all_control_points_sum_to_one(box, sphere):
 def test_influence_id_out_of_range_names_the_counts(box, sphere):
     with pytest.raises(ValueError, match=r"control point 56 .*56 points.*0 to 55"):
         subdivffd.bind(sphere, box, "catmull-clark", level=2, influence=56)
-    binding = subdivffd.bind(sphere, box, "catmull-clark", level=2)
+    binding = subdivffd.bind(sphere, box, "catmull-clark", level=2, binding="nearest")
     with pytest.raises(ValueError, match=r"control point -1 .*56 points"):
         binding.influence(-1)
     with pytest.raises(ValueError, match=r"control point 1000 .*56 points"):

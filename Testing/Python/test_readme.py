@@ -96,7 +96,7 @@ def test_readme_quick_start_commands_are_the_ones_ci_runs(repo_root):
 
 
 def test_readme_pyvista(repo_root, tmp_path):
-    assert float(run_script(block(repo_root, "README.md", 1), tmp_path)) == 0.82
+    assert float(run_script(block(repo_root, "README.md", 1), tmp_path)) == 0.77
 
 
 def test_readme_vtk_python(repo_root, tmp_path):
@@ -121,13 +121,13 @@ def test_readme_cxx_lines_are_the_manuals_program(repo_root):
 def test_pyvista_quick_start(repo_root, tmp_path):
     output = run_script(block(repo_root, "Documentation/pyvista.md", 0), tmp_path)
     x_min, x_max = map(float, output.split())
-    assert abs(x_min + 0.663) < 0.001 and abs(x_max - 0.678) < 0.001, output
+    assert abs(x_min + 0.622) < 0.001 and abs(x_max - 0.652) < 0.001, output
     assert (tmp_path / "deformed.png").stat().st_size > 10_000
 
 
 def test_pyvista_accessor(repo_root, tmp_path):
     code = block(repo_root, "Documentation/pyvista.md", 1) + "print(taller.bounds.z_max)\n"
-    assert abs(float(run_script(code, tmp_path)) - 1.0) < 0.01
+    assert abs(float(run_script(code, tmp_path)) - 0.764) < 0.001
 
 
 def test_pyvista_multiresolution(repo_root, tmp_path):
@@ -138,7 +138,7 @@ def test_pyvista_multiresolution(repo_root, tmp_path):
 def test_vtk_python_pipeline(repo_root, tmp_path):
     output = run_script(block(repo_root, "Documentation/vtk-python.md", 0), tmp_path)
     x_min, x_max = map(float, output.strip().strip("()").split(","))
-    assert abs(x_min + 0.813) < 0.001 and abs(x_max - 0.813) < 0.001, output
+    assert abs(x_min + 0.749) < 0.001 and abs(x_max - 0.749) < 0.001, output
 
 
 def test_vtk_python_save_and_read_back(repo_root, tmp_path):
@@ -173,5 +173,5 @@ def test_cxx_installed_build(repo_root, tmp_path):
     completed = subprocess.run(["sh", "-e", "-c", shell], cwd=repo_root, capture_output=True,
                                text=True, timeout=600, env=dict(os.environ, HOME=str(tmp_path)))
     assert completed.returncode == 0, completed.stdout + completed.stderr
-    assert "deformed 962 points, x from -0.663289 to 0.677932 (was -0.5 to 0.5)" in \
+    assert "deformed 962 points, x from -0.621561 to 0.651779 (was -0.5 to 0.5)" in \
         completed.stdout

@@ -23,7 +23,8 @@ class AdaptiveRefinement:
     Parameters
     ----------
     binding : Binding
-        The bound object, from :func:`bind`.
+        The bound object, from :func:`bind` with ``binding="nearest"`` or ``"blended"`` (Limit
+        off): refinement reads the anchors of a facet binding; the volume default has none.
     tolerance : float, default: 1e-3
         How far, as a fraction of the diagonal of the object at rest, an edge's deformed
         midpoint may lie from the midpoint of its deformed ends. Positive.
@@ -49,7 +50,7 @@ class AdaptiveRefinement:
     >>> fine_box = subdivffd.refine_control(subdivffd.refine_control(box, "catmull-clark"),
     ...                                     "catmull-clark")
     >>> sphere = pv.Sphere(radius=1.0, theta_resolution=20, phi_resolution=20)
-    >>> binding = subdivffd.bind(sphere, fine_box, "catmull-clark", level=2)
+    >>> binding = subdivffd.bind(sphere, fine_box, "catmull-clark", level=2, binding="nearest")
     >>> moved = fine_box.points.copy()
     >>> moved[np.argmax(moved[:, 0]), 0] += 0.5
     >>> refinement = subdivffd.AdaptiveRefinement(binding)
