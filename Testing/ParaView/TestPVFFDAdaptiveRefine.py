@@ -38,7 +38,7 @@ def main():
     control = FFDControlSurface(Input=once, Scheme="Catmull-Clark", Level=1, OutputTriangles=0)
     sphere = Sphere(Radius=1.0, ThetaResolution=20, PhiResolution=20)
     rest = FFDControlSurface(Input=control, Scheme="Catmull-Clark", Level=2)
-    bind = FFDBind(Input=sphere, Surface=rest)
+    bind = FFDBind(Input=sphere, Surface=rest, BindingMode="Nearest")  # refinement reads facets
     control_points = get_points(servermanager.Fetch(control))
     k = max(range(len(control_points)),
             key=lambda i: control_points[i][0] - abs(control_points[i][1])

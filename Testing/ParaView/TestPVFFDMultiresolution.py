@@ -79,7 +79,7 @@ def main():
     control = FFDControlSurface(Input=cube, Scheme="Catmull-Clark", Level=1, OutputTriangles=0)
     sphere = Sphere(Radius=0.7, ThetaResolution=48, PhiResolution=32)
     surface = FFDControlSurface(Input=control, Scheme="Catmull-Clark", Level=LEVEL)
-    bind = FFDBind(Input=sphere, Surface=surface)
+    bind = FFDBind(Input=sphere, Surface=surface, BindingMode="Nearest")  # local: its influence
 
     prop = bind.GetProperty("InfluenceControlPoint")
     checker.check(prop is not None, "FFDBind has the property InfluenceControlPoint")
@@ -124,7 +124,7 @@ def main():
 
     # Bind the deformed object to the refined control mesh, one level lower.
     refined_surface = FFDControlSurface(Input=refined, Scheme="Catmull-Clark", Level=LEVEL - 1)
-    refined_bind = FFDBind(Input=deform, Surface=refined_surface)
+    refined_bind = FFDBind(Input=deform, Surface=refined_surface, BindingMode="Nearest")
     identity = FFDDeform(Input=refined_bind, Surface=refined_surface)
     same = get_points(fetch(identity))
     error = builtins.max(distance(a, b) for a, b in zip(same, deformed))
@@ -159,7 +159,8 @@ def main():
     motion = [distance(a, b) for a, b in zip(local_points, same)]
 
     # Its influence region, through the property.
-    influence_bind = FFDBind(Input=deform, Surface=refined_surface, InfluenceControlPoint=k)
+    influence_bind = FFDBind(Input=deform, Surface=refined_surface, InfluenceControlPoint=k,
+                            BindingMode="Nearest")
     influence = point_array(fetch(influence_bind), "FFDInfluence")
     checker.check(influence is not None and len(influence) == len(same),
                   "FFDInfluence is written when InfluenceControlPoint is set")
@@ -195,7 +196,8 @@ def main():
     coarse_points = get_points(fetch(control))
     corner = builtins.max(range(len(coarse_points)),
                           key=lambda i: coarse_points[i][2] + 0.5 * coarse_points[i][0])
-    coarse_bind = FFDBind(Input=sphere, Surface=surface, InfluenceControlPoint=corner)
+    coarse_bind = FFDBind(Input=sphere, Surface=surface, InfluenceControlPoint=corner,
+                          BindingMode="Nearest")
     coarse_influence = point_array(fetch(coarse_bind), "FFDInfluence") or []
     coarse_region = builtins.sum(1 for w in coarse_influence if w > 0.0)
     checker.check(0 < len(region) < coarse_region,

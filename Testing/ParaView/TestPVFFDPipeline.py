@@ -10,7 +10,8 @@ Loads the plugin with LoadPlugin, builds the pipeline
 
 through the server manager and checks, on the fetched data:
 - the plugin's proxies exist with their documented defaults and domains;
-- the bind output carries FFDTriangle, FFDBarycentric, FFDLocal and FFDSignature;
+- the bind output carries FFDVolumeRest (the default volume binding) and FFDSignature, and in
+  nearest mode FFDTriangle, FFDBarycentric and FFDLocal;
 - identity: an unmoved control mesh leaves every point where it was (1e-9 of the diagonal);
 - rigid motion: rotating and translating the control mesh moves the object by the same
   rotation and translation (1e-7 of the diagonal);
@@ -273,15 +274,22 @@ def check_scheme(checker, scheme):
 
     bind = FFDBind(Input=sphere, Surface=surface)
     bind_data = servermanager.Fetch(bind)
-    names = point_array_names(bind_data)
-    for name, components in (("FFDTriangle", 1), ("FFDBarycentric", 2), ("FFDLocal", 3)):
-        array = bind_data.GetPointData().GetArray(name)
+    checker.check(bind.BindingMode == "Volume",
+                  "[%s] FFD Bind's default Binding Mode is Volume (got %s)"
+                  % (scheme, bind.BindingMode))
+    nearest_data = servermanager.Fetch(FFDBind(Input=sphere, Surface=surface,
+                                               BindingMode="Nearest"))
+    for data, name, components in ((bind_data, "FFDVolumeRest", 3),
+                                   (nearest_data, "FFDTriangle", 1),
+                                   (nearest_data, "FFDBarycentric", 2),
+                                   (nearest_data, "FFDLocal", 3)):
+        array = data.GetPointData().GetArray(name)
         checker.check(
             array is not None
             and array.GetNumberOfComponents() == components
             and array.GetNumberOfTuples() == sphere_data.GetNumberOfPoints(),
             "[%s] bind output has %s with %d component(s) for every point (arrays: %s)"
-            % (scheme, name, components, names),
+            % (scheme, name, components, point_array_names(data)),
         )
     checker.check(
         bind_data.GetFieldData().GetAbstractArray("FFDSignature") is not None,
