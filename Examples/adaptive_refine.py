@@ -102,7 +102,8 @@ def main():
     sphere = pv.Sphere(radius=1.0, theta_resolution=arguments.resolution,
                        phi_resolution=arguments.resolution)
     control = twice_refined_box(sphere)
-    binding = subdivffd.bind(sphere, control, "catmull-clark", level=2)
+    # Adaptive refinement reads the anchors of a facet binding: the paper's nearest rule.
+    binding = subdivffd.bind(sphere, control, "catmull-clark", level=2, binding="nearest")
     diagonal = sphere.length
     moved = control.points.copy()
     k = int(np.argmax(moved[:, 0] - np.abs(moved[:, 1]) - np.abs(moved[:, 2])))
@@ -112,7 +113,8 @@ def main():
     refinement = subdivffd.AdaptiveRefinement(binding, tolerance=arguments.tolerance,
                                               maximum_level=arguments.maximum_level)
     refined = refinement.deform(moved)
-    reference = subdivffd.bind(split(sphere, 4), control, "catmull-clark", level=2).deform(moved)
+    reference = subdivffd.bind(split(sphere, 4), control, "catmull-clark", level=2,
+                               binding="nearest").deform(moved)
 
     print(f"object:            sphere, {sphere.n_points} points, {sphere.n_cells} triangles; "
           f"control: {control.n_points} points (a cube refined twice), point {k} pushed out "
@@ -125,8 +127,8 @@ def main():
           f"{arguments.tolerance:g}, {refinement.refine_filter.GetNumberOfBoundPoints()} points "
           "bound)")
     for times in range(1, 4):
-        uniform = subdivffd.bind(split(sphere, times), control, "catmull-clark",
-                                 level=2).deform(moved)
+        uniform = subdivffd.bind(split(sphere, times), control, "catmull-clark", level=2,
+                                 binding="nearest").deform(moved)
         gap = distance(uniform, reference) / diagonal
         print(f"uniform split x{times}:  {uniform.n_points} points, distance "
               f"{gap:.2e} of the diagonal")

@@ -120,7 +120,8 @@ class ControlEditor:
     """
 
     def __init__(self, mesh, control, scheme, level):
-        self.binding = subdivffd.bind(mesh, control, scheme, level)
+        # The paper's nearest rule: its local updates re-place only the points a drag moves.
+        self.binding = subdivffd.bind(mesh, control, scheme, level, binding="nearest")
         self.n_points = mesh.n_points
         # The moved control mesh, edited in place: its surface filter and the deform filter
         # re-run on each drag, and the deform filter's output is what the plotter shows.

@@ -300,7 +300,10 @@ def main():
           f"{SCHEME} level {arguments.level}")
 
     # Stage 1: the global bend with the coarse control mesh.
-    binding, bind_ms = timed(subdivffd.bind, mesh, control, SCHEME, arguments.level)
+    # The paper's nearest rule: a control point's influence is local, so the finer level's is
+    # smaller (the volume default spreads every influence over the whole box).
+    binding, bind_ms = timed(subdivffd.bind, mesh, control, SCHEME, arguments.level,
+                             binding="nearest")
     bent_control = control.copy()
     bent_control.points = bend_ends_up(control.points, axes, arguments.bend)
     bent, deform_ms = timed(binding.deform, bent_control)

@@ -172,7 +172,8 @@ def test_influence_method_matches_the_filter(scheme, box, sphere):
     binding = subdivffd.bind(sphere, box, scheme, level=2, binding="nearest")
     for k in (0, top_front_point(box.points), box.n_points - 1):
         colored = binding.influence(k)
-        from_filter = subdivffd.bind(sphere, box, scheme, level=2, influence=k, binding="nearest").bound
+        from_filter = subdivffd.bind(sphere, box, scheme, level=2, influence=k,
+                                     binding="nearest").bound
         np.testing.assert_allclose(colored["FFDInfluence"], from_filter["FFDInfluence"],
                                    rtol=0, atol=1e-14)
         np.testing.assert_array_equal(colored.points, sphere.points)
