@@ -53,6 +53,9 @@ double IdentityError(
   vtkNew<vtkFFDBind> bind;
   bind->SetInputData(object);
   bind->SetSurfaceConnection(surface->GetOutputPort());
+  // The default volume binding on a coarse grid: identity is exact at any resolution, and the
+  // test also runs under valgrind.
+  bind->SetVolumeResolution(16);
   vtkNew<vtkFFDDeform> deform;
   deform->SetInputConnection(bind->GetOutputPort());
   deform->SetSurfaceConnection(surface->GetOutputPort());
