@@ -192,7 +192,8 @@
           surface follow it by the nearest rule and whose deeper nodes are the harmonic
           extension of those), by cubic B-spline: no tears, no crumples, exact rigid motions,
           24 bytes a point ("FFDVolumeRest"; the grid in field data). An open control mesh has
-          no inside and is bound by the nearest rule, with a warning.
+          no inside and is bound by the nearest rule, with a warning. FFD Adaptive Refine
+          and drags that update only the points they move need Nearest or Blended.
         </Documentation>
       </IntVectorProperty>
 
@@ -475,7 +476,8 @@
           surface follow it by the nearest rule and whose deeper nodes are the harmonic
           extension of those), by cubic B-spline: no tears, no crumples, exact rigid motions,
           24 bytes a point ("FFDVolumeRest"; the grid in field data). An open control mesh has
-          no inside and is bound by the nearest rule, with a warning.
+          no inside and is bound by the nearest rule, with a warning. FFD Adaptive Refine
+          and drags that update only the points they move need Nearest or Blended.
         </Documentation>
       </IntVectorProperty>
 

@@ -5,13 +5,16 @@
  *
  * vtkFFDBind takes an object on port 0 (any vtkPointSet: a surface mesh, a point cloud, an
  * unstructured grid) and the output of vtkFFDControlSurface on port 1 (SetSurfaceConnection).
- * For every object point p it finds the nearest point q on the triangulated surface (Embree
+ * How each point is bound is BindingMode. The default, VOLUME (below), binds a grid over the
+ * control surface and keeps each point's rest position: smooth in a loose cage, a box around
+ * the object, where the paper's rule tears. NEAREST is the paper's rule, local and the cheapest
+ * to update. For every object point p it finds the nearest point q on the triangulated surface (Embree
  * closest-point queries, finished in double precision), with barycentric weights (uq, vq,
  * 1 - uq - vq) of the triangle's vertices v1, v2, v3. It interpolates the vertex normals to nq,
  * builds the frame U = v2 - v1, V = v3 - v1, W = nq / |nq| and solves p = q + uU + vV + wW.
  *
  * The output is the object itself, unchanged (cells, points and arrays pass through), plus the
- * point arrays that freeze it in the deformation space:
+ * point arrays that freeze it in the deformation space, with the nearest rule:
  * - `FFDTriangle` (vtkIdType): the surface triangle holding q;
  * - `FFDBarycentric` (2 components): (uq, vq), the weights of v1 and v2;
  * - `FFDLocal` (3 components): (u, v, w);
@@ -67,7 +70,7 @@
  * an anchor as a facet one, with `FFDLimitSignature` and `FFDBlendWidth` in field data). Limit
  * off, Doo-Sabin and Butterfly keep the facet binding.
  *
- * Volume binding (SetBindingModeToVolume()): for a loose control mesh, a box around the object,
+ * Volume binding (the default, SetBindingModeToVolume()): for a loose control mesh, a box around the object,
  * whose medial axis the nearest rule tears at and the blended mode crumples around. A regular
  * grid of VolumeResolution nodes along the longest side covers the surface; nodes outside the
  * surface or within VolumeBand spacings inside it are bound by the nearest rule (on the limit
@@ -75,8 +78,10 @@
  * extension of theirs. Object points read that displacement by cubic B-spline at their rest
  * position: smooth (C2) everywhere, exact for identity and rigid motions, and 24 bytes a point
  * (the point array `FFDVolumeRest`) whatever the control mesh; the grid (`FFDVolumeGrid`,
- * `FFDVolumeDeep` and the nodes' binding `FFDVolumeNode...`) is in field data. See
- * Documentation/binding-modes.md.
+ * `FFDVolumeDeep` and the nodes' binding `FFDVolumeNode...`) is in field data. A point beyond
+ * the grid continues the field linearly. An open control surface has no inside: it is bound by
+ * the nearest rule, with a warning. vtkFFDAdaptiveRefine and the local updates of vtkFFDDeform
+ * need a nearest or blended binding. See Documentation/binding-modes.md.
  *
  * Errors, each with an empty output: a surface without triangles, `Normals` or `FFDSignature`,
  * or with non-finite points or normals or point ids out of range; object points with NaN or
@@ -91,7 +96,9 @@
  * vtkNew< vtkFFDBind > bind;
  * bind->SetInputData(object);
  * bind->SetSurfaceConnection(surface->GetOutputPort());
- * bind->Update(); // the object with FFDTriangle, FFDBarycentric, FFDLocal and FFDSignature
+ * bind->Update(); // the object with FFDVolumeRest, the grid and FFDSignature
+ * bind->SetBindingModeToNearest();
+ * bind->Update(); // the paper's rule: FFDTriangle, FFDBarycentric, FFDLocal and FFDSignature
  * @endcode
  *
  * @sa vtkFFDControlSurface vtkFFDDeform

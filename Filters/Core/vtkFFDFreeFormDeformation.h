@@ -121,7 +121,7 @@ public:
 
   ///@{
   /**
-   * How the object is bound (vtkFFDBind::NEAREST, the default, BLENDED or VOLUME) and the
+   * How the object is bound (vtkFFDBind::VOLUME, the default, NEAREST or BLENDED) and the
    * settings of those modes; see vtkFFDBind. Changing one binds the object again.
    */
   vtkSetClampMacro(BindingMode, int, vtkFFDBind::NEAREST, vtkFFDBind::VOLUME);

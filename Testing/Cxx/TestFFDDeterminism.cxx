@@ -83,6 +83,9 @@ Result Run(
   bind->SetInputData(object);
   bind->SetSurfaceConnection(surface->GetOutputPort());
   bind->SetBindingMode(mode);
+  // A 24-node grid: about 9,000 deep nodes, enough for two multigrid levels whose loops split
+  // into several blocks, at a fifth of the default grid's cost (the test also runs under ASan).
+  bind->SetVolumeResolution(24);
   deform->SetInputConnection(bind->GetOutputPort());
   deform->SetSurfaceConnection(movedSurface->GetOutputPort());
   Result result;

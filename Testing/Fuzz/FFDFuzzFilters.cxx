@@ -860,9 +860,16 @@ void FuzzOneStep(Reader& in, Messages* messages, vtkPointSet* object, vtkPolyDat
   ffd->SetScheme(settings->GetScheme());
   ffd->SetLevel(settings->GetLevel());
   ffd->SetLimit(settings->GetLimit());
+  // Every binding mode, the volume one on a small grid (the default's 40 nodes cost the most).
+  const int mode = in.Int(vtkFFDBind::NEAREST, vtkFFDBind::VOLUME);
+  constexpr int resolution = 12;
+  ffd->SetBindingMode(mode);
+  ffd->SetVolumeResolution(resolution);
 
   vtkNew<vtkFFDControlSurface> surface, movedSurface;
   vtkNew<vtkFFDBind> bind;
+  bind->SetBindingMode(mode);
+  bind->SetVolumeResolution(resolution);
   vtkNew<vtkFFDDeform> deform;
   for (vtkFFDControlSurface* each : { surface.Get(), movedSurface.Get() })
   {
@@ -1049,6 +1056,11 @@ int FFDFuzzOneInput(const std::uint8_t* data, std::size_t size)
     bind->SetBindingModeToVolume();
     bind->SetVolumeResolution(in.Int(6, 24)); // 6 and 7 are clamped to 8
     bind->SetVolumeBand(in.Byte() / 16.0);
+  }
+  else
+  {
+    // Not the default (volume on a 40-node grid): the paper's rule, the cheapest to fuzz.
+    bind->SetBindingModeToNearest();
   }
   const bool bound = Run(bind, messages, "vtkFFDBind");
   if (bound)
