@@ -8,8 +8,8 @@
  * How each point is bound is BindingMode. The default, VOLUME (below), binds a grid over the
  * control surface and keeps each point's rest position: smooth in a loose cage, a box around
  * the object, where the paper's rule tears. NEAREST is the paper's rule, local and the cheapest
- * to update. For every object point p it finds the nearest point q on the triangulated surface (Embree
- * closest-point queries, finished in double precision), with barycentric weights (uq, vq,
+ * to update. For every object point p it finds the nearest point q on the triangulated surface
+ * (Embree closest-point queries, finished in double precision), with barycentric weights (uq, vq,
  * 1 - uq - vq) of the triangle's vertices v1, v2, v3. It interpolates the vertex normals to nq,
  * builds the frame U = v2 - v1, V = v3 - v1, W = nq / |nq| and solves p = q + uU + vV + wW.
  *
@@ -70,10 +70,10 @@
  * an anchor as a facet one, with `FFDLimitSignature` and `FFDBlendWidth` in field data). Limit
  * off, Doo-Sabin and Butterfly keep the facet binding.
  *
- * Volume binding (the default, SetBindingModeToVolume()): for a loose control mesh, a box around the object,
- * whose medial axis the nearest rule tears at and the blended mode crumples around. A regular
- * grid of VolumeResolution nodes along the longest side covers the surface; nodes outside the
- * surface or within VolumeBand spacings inside it are bound by the nearest rule (on the limit
+ * Volume binding (the default, SetBindingModeToVolume()): for a loose control mesh, a box around
+ * the object, whose medial axis the nearest rule tears at and the blended mode crumples around. A
+ * regular grid of VolumeResolution nodes along the longest side covers the surface; nodes outside
+ * the surface or within VolumeBand spacings inside it are bound by the nearest rule (on the limit
  * surface when the surface has one), and the displacement of the deeper nodes is the harmonic
  * extension of theirs. Object points read that displacement by cubic B-spline at their rest
  * position: smooth (C2) everywhere, exact for identity and rigid motions, and 24 bytes a point
