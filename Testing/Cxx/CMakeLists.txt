@@ -115,15 +115,18 @@ if (TEST Cxx.TestFFDScale)
 endif ()
 
 # Valgrind (Scripts/sanitize.sh: ctest -T memcheck -L memcheck) where ASan is blind, inside the
-# libraries built without it: the bad-input tests, identity, save/load and the local updates
-# with each edit kind once instead of 25 random edits and without their large threaded cases
-# (Cxx.TestFFDLocalUpdates.Small; every binding kind between them), each about 45 times slower
-# there than here.
+# libraries built without it: the bad-input tests, identity at levels 1 and 2
+# (Cxx.TestFFDIdentity.Small; the volume default for every scheme), save/load and the local
+# updates with each edit kind once instead of 25 random edits and without their large threaded
+# cases (Cxx.TestFFDLocalUpdates.Small; every binding kind between them), each about 30 to 45
+# times slower there than here.
 add_test(NAME Cxx.TestFFDLocalUpdates.Small COMMAND SubdivisionFFDCxxTests TestFFDLocalUpdates --small)
-set_tests_properties(Cxx.TestFFDLocalUpdates.Small PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
+add_test(NAME Cxx.TestFFDIdentity.Small COMMAND SubdivisionFFDCxxTests TestFFDIdentity --small)
+set_tests_properties(Cxx.TestFFDLocalUpdates.Small Cxx.TestFFDIdentity.Small
+  PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR:;FAILED:")
 foreach (test IN ITEMS TestFFDBadInput TestFFDBadInputFreeFormDeformation TestFFDBadInputLimit
-    TestFFDBadInputPipeline TestFFDBadInputRefine TestFFDControlMeshToolsBadInput TestFFDIdentity
-    TestFFDSaveLoad TestFFDLocalUpdates.Small)
+    TestFFDBadInputPipeline TestFFDBadInputRefine TestFFDControlMeshToolsBadInput
+    TestFFDIdentity.Small TestFFDSaveLoad TestFFDLocalUpdates.Small)
   set_property(TEST Cxx.${test} APPEND PROPERTY LABELS memcheck)
 endforeach ()
 # Without CGAL these run other code (FFDTestControlMeshes.h checks against CGAL when it is there).

@@ -2,7 +2,7 @@
 // Identity: an unmoved control mesh gives every object point back, within 1e-9 of the object's
 // bounding-box diagonal, for points on, inside, outside and far from the surface, with every
 // scheme (Loop, Catmull-Clark, Doo-Sabin, Modified Butterfly, and Loop and Catmull-Clark with
-// Limit) at levels 1 to 4, on closed and open control meshes. Also: the output keeps the
+// Limit) at levels 1 to 4 (1 and 2 with --small), on closed and open control meshes. Also: the output keeps the
 // object's type, cells and arrays.
 
 #include "FFDTestUtilities.h"
@@ -16,7 +16,9 @@
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <string>
 
 namespace
 {
@@ -63,12 +65,12 @@ double IdentityError(
   return ffdtest::MaxDistance(object, deform->GetOutput()) / ffdtest::Diagonal(object);
 }
 
-bool CheckControlMesh(const char* name, vtkPolyData* control)
+bool CheckControlMesh(const char* name, vtkPolyData* control, int maximumLevel)
 {
   bool ok = true;
   for (const ffdtest::Setting& setting : ffdtest::AllSettings)
   {
-    for (int level = 1; level <= 4; ++level)
+    for (int level = 1; level <= maximumLevel; ++level)
     {
       auto surface = ffdtest::MakeSurface(control, setting, level);
       auto onSurface = PointsOnSurface(surface->GetOutput());
@@ -127,8 +129,11 @@ bool CheckPassThrough(vtkPolyData* control)
 }
 }
 
-int TestFFDIdentity(int, char*[])
+int TestFFDIdentity(int argc, char* argv[])
 {
+  // --small: levels 1 and 2 only (every code path, a quarter of the points), for valgrind.
+  const bool small = std::find(argv + 1, argv + argc, std::string("--small")) != argv + argc;
+  const int maximumLevel = small ? 2 : 4;
   auto cube = ffdtest::MakeCube();
   auto box = ffdtest::MakeBox(2);
   // An open control mesh: the cube without its top face (a boundary loop of 4 edges).
@@ -140,9 +145,9 @@ int TestFFDIdentity(int, char*[])
   {
     openCube->GetPolys()->InsertNextCell(4, face);
   }
-  bool ok = CheckControlMesh("cube", cube);
-  ok &= CheckControlMesh("box 2x2", box);
-  ok &= CheckControlMesh("open cube", openCube);
+  bool ok = CheckControlMesh("cube", cube, maximumLevel);
+  ok &= CheckControlMesh("box 2x2", box, maximumLevel);
+  ok &= CheckControlMesh("open cube", openCube, maximumLevel);
   ok &= CheckPassThrough(cube);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
