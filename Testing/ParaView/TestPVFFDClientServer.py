@@ -7,8 +7,8 @@ Usage:
 
 The pipeline of TestPVFFDMPI.py (a sphere tagged with its rest coordinates and rank, bound to
 the Loop surface of a box, the box edited by FFDMoveControlPoints, FFDDeform) for every binding
-kind (nearest and blended, each with Limit off and on), and the same edit through the one-step
-FFDFreeFormDeformation (Limit off and on), run first in the built-in session, then on a
+kind (nearest, blended and volume, each with Limit off and on), and the same edit through the
+one-step FFDFreeFormDeformation (nearest and volume, Limit off and on), run first in the built-in session, then on a
 pvserver on localhost (serial, or under mpiexec with --ranks ranks) with this pvpython as its
 client: the plugin loaded on the server and the client, the proxies created from the client,
 the results fetched to it. Each result must cover the built-in session's points and put every
@@ -45,7 +45,8 @@ def parse_arguments():
 
 # Every binding kind: (FFD Bind's BindingMode, Limit). Their arrays and field data are what a
 # client/server split could lose or alter.
-BINDING_KINDS = (("Nearest", False), ("Blended", False), ("Nearest", True), ("Blended", True))
+BINDING_KINDS = (("Nearest", False), ("Blended", False), ("Volume", False),
+                 ("Nearest", True), ("Blended", True), ("Volume", True))
 
 
 def run_workflow():
@@ -56,14 +57,14 @@ def run_workflow():
         deform = TestPVFFDMPI.build_pipeline(binding, limit)
         kind = "%s%s" % (binding.lower(), ", limit" if limit else "")
         proxies = [("three filters, " + kind, deform)]
-        if binding == "Nearest":
+        if binding in ("Nearest", "Volume"):
             bind = deform.Input
             move = deform.Surface.Input
             # The one-step filter's scheme and level default to FFD Control Surface's, as in
             # the three-filter pipeline.
             one_step = globals()["FFDFreeFormDeformation"](
                 Object=bind.Input, ControlMesh=move.Input, MovedControlMesh=move,
-                Limit=int(limit))
+                Limit=int(limit), BindingMode=binding)
             proxies.append(("one-step filter, " + kind, one_step))
         for name, proxy in proxies:
             data = vtkPolyData()
