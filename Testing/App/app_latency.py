@@ -121,7 +121,7 @@ def main():
     print(f"startup: serving after {serving:.2f} s, first picture in the page after "
           f"{first_picture:.2f} s (target 5 s), bound (the drag ready) after {bound:.2f} s")
     print("per drag event, milliseconds:")
-    print(summary("server: the editor's filters (local update)", filters, "5 ms"))
+    print(summary("server: the editor's filters", filters, "5 ms"))
     print(summary("server: filters and the scene's update", scene))
     print(summary("mouse move to the next picture shown", refresh, "100 ms"))
     print(f"{len(refresh)} moves sent {1e3 * arguments.pause:.0f} ms apart reached the page, "

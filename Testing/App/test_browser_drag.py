@@ -84,7 +84,8 @@ def test_drag_in_the_browser_equals_the_scripted_edit(folder, tmp_path):
 
     moved = rest.points.copy()
     moved[index] = control.points[index]
-    scripted = subdivffd.bind(sphere, rest, "catmull-clark", level=3).deform(moved)
+    scripted = subdivffd.bind(sphere, rest, "catmull-clark", level=3,
+                              volume_resolution=subdivffd.CageEditor.VOLUME_RESOLUTION).deform(moved)
     dragged = pv.read(folder / "deformed.vtp")
     assert np.max(np.abs(dragged.points - scripted.points)) <= 1e-9 * sphere.length
     assert np.max(np.linalg.norm(dragged.points - sphere.points, axis=1)) > 0.02 * sphere.length

@@ -2,8 +2,8 @@
 // Identity: an unmoved control mesh gives every object point back, within 1e-9 of the object's
 // bounding-box diagonal, for points on, inside, outside and far from the surface, with every
 // scheme (Loop, Catmull-Clark, Doo-Sabin, Modified Butterfly, and Loop and Catmull-Clark with
-// Limit) at levels 1 to 4 (1 and 2 with --small), on closed and open control meshes. Also: the output keeps the
-// object's type, cells and arrays.
+// Limit) at levels 1 to 4 (1 and 2 with --small), on closed and open control meshes. Also: the
+// output keeps the object's type, cells and arrays.
 
 #include "FFDTestUtilities.h"
 

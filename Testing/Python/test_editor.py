@@ -28,7 +28,8 @@ def test_a_drag_gives_the_scripted_deformation(editor, sphere):
     editor.end_drag()
     moved = editor.rest_control.points.copy()
     moved[5] = start + (0.3, 0.0, -0.3)
-    scripted = subdivffd.bind(sphere, editor.rest_control, "catmull-clark", level=2)
+    scripted = subdivffd.bind(sphere, editor.rest_control, "catmull-clark", level=2,
+                              volume_resolution=subdivffd.CageEditor.VOLUME_RESOLUTION)
     np.testing.assert_allclose(editor.deformed.points, scripted.deform(moved).points,
                                rtol=0, atol=1e-12)
     assert len(editor.drag_milliseconds) == 3

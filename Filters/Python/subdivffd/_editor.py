@@ -50,7 +50,10 @@ class CageEditor:
     limit : bool, default: False
         Use the exact limit surface (Loop and Catmull-Clark).
     binding : str, default: "volume"
-        Binding mode, one of :data:`subdivffd.BINDINGS`.
+        Binding mode, one of :data:`subdivffd.BINDINGS`. The volume binding (smooth in a loose
+        box) uses a grid of :attr:`VOLUME_RESOLUTION` nodes and updates every point on
+        each drag; "nearest" updates only the points a drag moves (fast, but it tears an object
+        deep inside a box).
     bind : bool, default: True
         Bind the object now. With False the settings are checked and the subdivision surface
         made, but the binding (seconds for an object of a million points) waits for
@@ -82,6 +85,11 @@ class CageEditor:
     >>> bool(abs(editor.deformed.bounds.z_max - 0.5) < 1e-9)
     True
     """
+
+    #: The volume binding's grid here: 24 nodes along the longest side, the coarsest that keeps
+    #: a loose box as smooth as mean value coordinates (Documentation/binding-modes.md), for
+    #: about half the default 40 nodes' time a drag (each drag updates the whole field).
+    VOLUME_RESOLUTION = 24
 
     def __init__(self, obj, control=None, *, scheme="catmull-clark", level=3, limit=False,
                  binding="volume", bind=True):
@@ -143,8 +151,10 @@ class CageEditor:
         ('loop', True)
         """
         settings = self._checked(**changes)
+        volume = settings["binding"] == "volume"
         binding = Binding(self._object, self._rest, settings["scheme"], settings["level"],
-                          settings["limit"], binding=settings["binding"])
+                          settings["limit"], binding=settings["binding"],
+                          volume_resolution=self.VOLUME_RESOLUTION if volume else None)
         binding.surface_filter.SetInputData(self._moved)
         _run(binding.deform_filter, "deforming the object", binding.surface_filter)
         self._binding, self._settings = binding, settings
