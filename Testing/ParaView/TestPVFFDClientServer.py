@@ -10,8 +10,8 @@ the Loop surface of a box, the box edited by FFDMoveControlPoints, FFDDeform) fo
 kind (nearest, blended and volume, each with Limit off and on), and the same edit through the
 one-step FFDFreeFormDeformation (nearest and volume, Limit off and on), run first in the
 built-in session, then on a pvserver on localhost (serial, or under mpiexec with --ranks ranks)
-with this pvpython as its client: the plugin loaded on the server and the client, the proxies created from the client,
-the results fetched to it. Each result must cover the built-in session's points and put every
+with this pvpython as its client: the plugin loaded on the server and the client, the proxies
+created from the client, the results fetched to it. Each result must cover the built-in session's points and put every
 point bitwise where it put the point with the same rest position (TestPVFFDMPI.compare).
 """
 
