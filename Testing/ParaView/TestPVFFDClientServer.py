@@ -5,14 +5,14 @@ Usage:
     pvpython TestPVFFDClientServer.py --plugin-file <SubdivisionFFD.so> --pvserver <pvserver> \\
         [--mpiexec <mpiexec> --ranks 2]
 
-The pipeline of TestPVFFDMPI.py (a sphere tagged with its rest coordinates and rank, bound to
-the Loop surface of a box, the box edited by FFDMoveControlPoints, FFDDeform) for every binding
-kind (nearest, blended and volume, each with Limit off and on), and the same edit through the
-one-step FFDFreeFormDeformation (nearest and volume, Limit off and on), run first in the
-built-in session, then on a pvserver on localhost (serial, or under mpiexec with --ranks ranks)
-with this pvpython as its client: the plugin loaded on the server and the client, the proxies
-created from the client, the results fetched to it. Each result must cover the built-in session's points and put every
-point bitwise where it put the point with the same rest position (TestPVFFDMPI.compare).
+The pipeline of TestPVFFDMPI.py (a sphere tagged with its rest coordinates and rank, bound to the
+Loop surface of a box, the box edited by FFDMoveControlPoints, FFDDeform) for every binding kind
+(nearest, blended and volume, each with Limit off and on), and the same edit through the one-step
+FFDFreeFormDeformation (nearest and volume, Limit off and on), run first in the built-in session,
+then on a pvserver on localhost (serial, or under mpiexec with --ranks ranks) with this pvpython as
+its client: the plugin loaded on the server and the client, the proxies created from the client, the
+results fetched to it. Each result must cover the built-in session's points and put every point
+bitwise where it put the point with the same rest position (TestPVFFDMPI.compare).
 """
 
 import os
