@@ -98,20 +98,43 @@ bool TestExactness(const ffdtest::Setting& setting)
   return ok;
 }
 
-/// Largest |p''| of the segment sampled at `samples`, bound in `mode` to the bent box.
-double SegmentSecondDifference(int mode, int samples)
+/// Largest |p''| of `curve` (samples `spacing` apart), bound in `mode` to the bent box.
+double BentSecondDifference(int mode, vtkPolyData* curve, double spacing)
 {
   const ffdtest::Setting setting{ vtkFFDControlSurface::CATMULL_CLARK, true };
   auto box = ffdtest::MakeBox(2, ffdsegment::Top);
   auto surface = ffdtest::MakeSurface(box, setting, 3);
   auto bent = ffdtest::MakeSurface(ffdsegment::Bent(box), setting, 3);
-  auto segment = ffdsegment::Segment(samples);
-  VolumePipeline pipeline(segment, surface, bent);
+  VolumePipeline pipeline(curve, surface, bent);
   pipeline.Bind->SetBindingMode(mode);
   pipeline.Bind->SetVolumeResolution(40);
   pipeline.Deform->Update();
-  return ffdsegment::Measure(pipeline.Deform->GetOutput(), ffdsegment::Spacing(samples))
-    .SecondDifference;
+  return ffdsegment::Measure(pipeline.Deform->GetOutput(), spacing).SecondDifference;
+}
+
+/// Largest |p''| of the segment sampled at `samples`, bound in `mode` to the bent box.
+double SegmentSecondDifference(int mode, int samples)
+{
+  return BentSecondDifference(mode, ffdsegment::Segment(samples), ffdsegment::Spacing(samples));
+}
+
+constexpr double RingRadius = 0.6;
+
+/// Largest |p''| of a ring of `samples` points, radius RingRadius about the box's centre in the
+/// xz-plane, bound in `mode` to the bent box. The ring crosses the box's medial planes x = z
+/// and x = -z, where the nearest rule binds neighbouring points to different faces.
+double RingSecondDifference(int mode, int samples)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int i = 0; i < samples; ++i)
+  {
+    const double angle = 2.0 * vtkMath::Pi() * i / samples;
+    points->InsertNextPoint(RingRadius * std::cos(angle), 0.0, RingRadius * std::sin(angle));
+  }
+  vtkNew<vtkPolyData> ring;
+  ring->SetPoints(points);
+  return BentSecondDifference(mode, ring, 2.0 * vtkMath::Pi() * RingRadius / samples);
 }
 
 bool TestSmoothness()
@@ -125,6 +148,15 @@ bool TestSmoothness()
   ok &= Check(fine < 2.0, "segment: largest |p''| below 2 (" + ffdtest::Format(fine) + ")");
   ok &= Check(nearestFine > fine,
     "segment: the nearest binding's |p''| " + ffdtest::Format(nearestFine) + " is larger");
+  const double ringCoarse = RingSecondDifference(vtkFFDBind::VOLUME, 4000);
+  const double ringFine = RingSecondDifference(vtkFFDBind::VOLUME, 16000);
+  const double ringNearest = RingSecondDifference(vtkFFDBind::NEAREST, 16000);
+  ok &= Check(ringFine <= 1.2 * ringCoarse,
+    "ring across the medial planes: |p''| " + ffdtest::Format(ringCoarse) + " at 4,000 samples, " +
+      ffdtest::Format(ringFine) + " at 16,000 (growth at most 1.2)");
+  ok &= Check(ringNearest > 10.0 * ringFine,
+    "ring: the nearest binding's |p''| " + ffdtest::Format(ringNearest) +
+      " is more than 10 times larger (it tears there)");
   return ok;
 }
 
