@@ -8,6 +8,10 @@ largest and the 99.9th-percentile change of the dihedral angle between neighbour
 and the time of one update. Run from the project's root after its set-up:
 
     .venv/bin/python Testing/Benchmarks/ffd_loose_cage_quality.py [--scheme loop] [--resolution 40]
+        [--object-level 1]
+
+`--object-level` sets how many Loop subdivisions of spot the object gets (1, the issue's case;
+0 and 2 show how the stretch changes with the object's own resolution).
 """
 import argparse
 import sys
@@ -45,9 +49,11 @@ def dihedral(points, faces, pairs):
     return np.degrees(np.arccos(cosine))
 
 
-def issue_case(path=str(ROOT.parent / "shared/data/spot.obj")):
-    """Issue 26's case: the object, its 4 x 4 x 4 box and the example's edit of the box."""
-    obj = pv.read(path).clean().triangulate().subdivide(1, "loop")
+def issue_case(path=str(ROOT.parent / "shared/data/spot.obj"), level=1):
+    """Issue 26's case: the object (`level` Loop subdivisions of spot), its 4 x 4 x 4 box and the
+    example's edit of the box."""
+    obj = pv.read(path).clean().triangulate()
+    obj = obj.subdivide(level, "loop") if level > 0 else obj
     control = subdivffd.primitive_control_mesh(obj, "box", segments=(4, 4, 4), margin=0.05)
     return obj, control, binding_modes.issue_edit(control, obj.length)
 
@@ -76,9 +82,10 @@ def main():
     parser.add_argument("--scheme", default="catmull-clark")
     parser.add_argument("--resolution", type=int, default=40)
     parser.add_argument("--object", default=str(ROOT.parent / "shared/data/spot.obj"))
+    parser.add_argument("--object-level", type=int, default=1)
     args = parser.parse_args()
 
-    obj, control, moved = issue_case(args.object)
+    obj, control, moved = issue_case(args.object, args.object_level)
     measure = Measure(obj)
     print(f"{obj.n_points} points, {args.scheme} level 3, box of {control.n_points} vertices")
     print(f"{'binding':28s} {'stretch':>8s} {'dihedral max':>13s} {'p99.9':>7s} {'update':>9s}")
