@@ -28,6 +28,10 @@ namespace
 {
 using ffdtest::Check;
 
+/// The volume default's grid here: what is compared does not depend on it, and a coarse one keeps
+/// the test short under ASan.
+constexpr int VolumeResolution = 16;
+
 /// The chain of the three filters with `setting` at `level`, bound to `control`.
 struct Chain
 {
@@ -46,6 +50,7 @@ struct Chain
       surface->SetLevel(level);
     }
     this->Surface->SetInputData(control);
+    this->Bind->SetVolumeResolution(VolumeResolution);
     this->Bind->SetInputData(object);
     this->Bind->SetSurfaceConnection(this->Surface->GetOutputPort());
     this->MovedSurface->SetInputConnection(moved->GetOutputPort());
@@ -123,6 +128,7 @@ bool TestEqualsChain(vtkPointSet* object, const ffdtest::Setting& setting, const
   const int level = 2;
   Chain chain(object, control, move, setting, level);
   vtkNew<vtkFFDFreeFormDeformation> ffd;
+  ffd->SetVolumeResolution(VolumeResolution);
   ffd->SetInputData(object);
   ffd->SetControlMeshData(control);
   ffd->SetMovedControlMeshConnection(move->GetOutputPort());
@@ -152,6 +158,7 @@ bool TestOutputIsTheObject(vtkPolyData* object)
   bool ok = true;
   auto control = ffdtest::MakeBox(1);
   vtkNew<vtkFFDFreeFormDeformation> ffd;
+  ffd->SetVolumeResolution(VolumeResolution);
   ffd->SetInputData(object);
   ffd->SetControlMeshData(control);
   ffd->SetMovedControlMeshData(control);
@@ -180,6 +187,7 @@ bool TestRebindsOnChange(vtkPolyData* object)
   move->SetInputData(control);
   move->AddPointId(0);
   vtkNew<vtkFFDFreeFormDeformation> ffd;
+  ffd->SetVolumeResolution(VolumeResolution);
   ffd->SetInputData(object);
   ffd->SetControlMeshData(control);
   ffd->SetMovedControlMeshConnection(move->GetOutputPort());
@@ -212,6 +220,7 @@ bool TestEmptyObject()
   vtkNew<vtkPolyData> empty;
   vtkNew<ffdtest::MessageObserver> observer;
   vtkNew<vtkFFDFreeFormDeformation> ffd;
+  ffd->SetVolumeResolution(VolumeResolution);
   observer->Watch(ffd);
   ffd->SetInputData(empty);
   ffd->SetControlMeshData(control);

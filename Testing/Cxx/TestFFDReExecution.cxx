@@ -73,6 +73,7 @@ struct Pipeline
     this->SurfaceA->SetLevel(Level);
     this->SurfaceB->SetInputData(this->MovedControl);
     this->SurfaceB->SetLevel(Level);
+    this->Bind->SetVolumeResolution(16); // the volume default, on a coarse grid: cheap under ASan
     this->Bind->SetInputData(this->Object);
     this->Bind->SetSurfaceConnection(this->SurfaceA->GetOutputPort());
     this->Deform->SetInputConnection(this->Bind->GetOutputPort());
@@ -121,6 +122,7 @@ vtkSmartPointer<vtkPointSet> FreshResult(Pipeline& live)
     surface->SetScheme(live.SurfaceB->GetScheme());
   }
   vtkNew<vtkFFDBind> bind;
+  bind->SetVolumeResolution(live.Bind->GetVolumeResolution());
   bind->SetInputData(object);
   bind->SetSurfaceConnection(surfaceA->GetOutputPort());
   vtkNew<vtkFFDDeform> deform;

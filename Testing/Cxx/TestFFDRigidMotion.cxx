@@ -31,6 +31,9 @@ double RigidError(
   moved->SetScheme(setting.Scheme);
   moved->SetLimit(setting.Limit);
   vtkNew<vtkFFDBind> bind;
+  // The volume default on a coarse grid: rigid motions are exact at any resolution, and the
+  // test also runs under ASan.
+  bind->SetVolumeResolution(16);
   bind->SetInputData(object);
   bind->SetSurfaceConnection(rest->GetOutputPort());
   vtkNew<vtkFFDDeform> deform;
