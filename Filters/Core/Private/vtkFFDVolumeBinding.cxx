@@ -172,8 +172,7 @@ std::string vtkFFDVolumeBinding::Bind(vtkPolyData* surface, const vtkFFDSurfaceL
   vtkNew<vtkCallbackCommand> forward;
   forward->SetCallback(ForwardNodeProgress);
   forward->SetClientData(progress);
-  const unsigned long observer =
-    progress ? this->NodeBind->AddObserver(vtkCommand::ProgressEvent, forward) : 0;
+  const unsigned long observer = this->NodeBind->AddObserver(vtkCommand::ProgressEvent, forward);
   this->NodeBind->Update();
   this->NodeBind->RemoveObserver(observer);
   if (!this->Messages->FirstError().empty())
